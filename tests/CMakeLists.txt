@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests mirror the source tree: tests/engine for the core, tests/render for the renderer.
+file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+add_executable(articula_engine_tests ${ENGINE_TESTS})
+target_link_libraries(articula_engine_tests PRIVATE articula_engine GTest::gtest_main)
+target_compile_definitions(articula_engine_tests PRIVATE
+  ARTICULA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")
+gtest_discover_tests(articula_engine_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+if(RENDER_TESTS)
+  add_executable(articula_render_tests ${RENDER_TESTS})
+  target_link_libraries(articula_render_tests PRIVATE articula_render GTest::gtest_main)
+  gtest_discover_tests(articula_render_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# CLI and GUI tests are shell scripts run against the built programs.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:articula> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
+if(ARTICULA_BUILD_EDITOR)
+  file(GLOB GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
+  foreach(script ${GUI_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME gui.${name} COMMAND bash ${script} $<TARGET_FILE:articula-editor>
+      $<TARGET_FILE:articula> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL ON)
+  endforeach()
+endif()
