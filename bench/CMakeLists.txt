@@ -5,6 +5,8 @@ target_link_libraries(articula-bench PRIVATE articula_engine benchmark::benchmar
 if(ARTICULA_BENCH_OCCT)
   find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData)
   target_compile_definitions(articula-bench PRIVATE ARTICULA_BENCH_OCCT=1)
-  target_include_directories(articula-bench PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-  target_link_libraries(articula-bench PRIVATE TKernel TKMath TKG3d TKGeomBase)
+  # SYSTEM: OCCT's headers use std::iterator, deprecated in C++17.
+  target_include_directories(articula-bench SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(articula-bench PRIVATE ${OpenCASCADE_FoundationClasses_LIBRARIES}
+    TKG3d TKGeomBase)
 endif()
