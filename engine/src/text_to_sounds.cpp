@@ -119,6 +119,11 @@ std::vector<Unit> foldedUnits(const DecodedText& decoded) {
                 prev.length += u.length;
                 continue;
             }
+            // Any other combining mark (a stress accent) belongs to the character before it.
+            if (u.value >= 0x300 && u.value <= 0x36F) {
+                prev.length += u.length;
+                continue;
+            }
         }
         units.push_back(u);
     }

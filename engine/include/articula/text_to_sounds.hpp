@@ -12,9 +12,9 @@
 //  4. Marks that are not pronounced make no sound and no report: quotes " ' ` « » „ “ ” ‘ ’
 //     ‚ ‹ ›, brackets ( ) [ ] { } < >, a hyphen-minus inside a word (кто-то), ‐ ‑ _ * / \ | ~
 //     ^ ¡ ¿, the soft hyphen, zero-width characters, a byte-order mark, and combining marks
-//     U+0300..U+036F (e.g. the stress accent in "мáма").
-//     Exception: и + U+0306 and е + U+0308 (decomposed й and ё, either case) are composed
-//     first, so they are spoken as й and ё.
+//     U+0300..U+036F (e.g. the stress accent in "мáма"). A combining mark is part of the
+//     character before it (its bytes are in that sound's text), except that и + U+0306 and
+//     е + U+0308 (decomposed й and ё, either case) are composed, and spoken as й and ё.
 //  5. Anything else (digits, symbols such as % or @, letters the library lacks) is reported
 //     with its byte offset, and either skipped or spoken as library.fallbackPose, as
 //     library.unknown says. Never silently.
