@@ -1,12 +1,304 @@
 #include "articula/tessellator.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+// The kernel's vector helpers are always inlined into one function per instruction set, so
+// no vector ever crosses a call boundary and GCC's notes about the vector ABI do not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace articula {
+namespace {
+
+// ---- The SIMD kernel ----
+//
+// Written once with GCC/Clang vector extensions for L lanes (L consecutive samples of a row)
+// and compiled per instruction set: L = 16 for x86-64-v4 (AVX-512), 8 for x86-64-v3
+// (AVX2 + FMA), 4 for baseline x86-64 (SSE2) and any other target. The widest the CPU
+// supports is picked at run time (pickKernel), so the build flags stay portable.
+//
+// Per sample row b, the net is first contracted in v (rows firstV[b].. of the net, which
+// the caller has converted to float with its columns unrolled across the u seam) into a
+// "curve" of 6 float arrays: position and d/dv. Then every chunk of L samples contracts
+// `width` consecutive curve columns with per-lane weights (zero where a column is outside a
+// lane's span), which gives position, d/du and d/dv in registers; the normal is computed
+// and all 6 outputs are interleaved and stored, with no intermediate arrays.
+
+template <int L>
+struct Vec {
+    typedef float F __attribute__((vector_size(4 * L)));
+    typedef int I __attribute__((vector_size(4 * L)));
+};
+
+template <int L>
+[[gnu::always_inline]] inline typename Vec<L>::F load(const float* p) {
+    typename Vec<L>::F v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+template <int L>
+[[gnu::always_inline]] inline void store(float* p, const typename Vec<L>::F& v) {
+    std::memcpy(p, &v, sizeof v);
+}
+
+template <int L, const auto& kMask, std::size_t... Is>
+[[gnu::always_inline]] inline typename Vec<L>::F shuffle(const typename Vec<L>::F& a,
+                                                         const typename Vec<L>::F& b,
+                                                         std::index_sequence<Is...>) {
+    return __builtin_shufflevector(a, b, kMask.m[Is]...);
+}
+
+template <int L>
+struct Mask {
+    int m[L];
+};
+
+// Lane j of every 128-bit group g takes element 4g + E of a (S = 0) or b (S = 1): the
+// in-lane shuffles (unpcklps, shufps) every x86 vector width has.
+template <int L, int S0, int E0, int S1, int E1, int S2, int E2, int S3, int E3>
+inline constexpr Mask<L> kInLane = [] {
+    Mask<L> r{};
+    const int s[4] = {S0, S1, S2, S3}, e[4] = {E0, E1, E2, E3};
+    for (int g = 0; g < L / 4; ++g)
+        for (int j = 0; j < 4; ++j) r.m[4 * g + j] = s[j] * L + 4 * g + e[j];
+    return r;
+}();
+
+template <int L, int S0, int E0, int S1, int E1, int S2, int E2, int S3, int E3>
+[[gnu::always_inline]] inline typename Vec<L>::F inLane(const typename Vec<L>::F& a,
+                                                        const typename Vec<L>::F& b) {
+    return shuffle<L, kInLane<L, S0, E0, S1, E1, S2, E2, S3, E3>>(a, b,
+                                                                  std::make_index_sequence<L>{});
+}
+
+// 128-bit group g of the result is group SC[2g + 1] of a (SC[2g] = 0) or b (SC[2g] = 1).
+template <int L, int... SC>
+inline constexpr Mask<L> kGroups = [] {
+    static_assert(sizeof...(SC) == 2 * (L / 4));
+    const int sc[] = {SC...};
+    Mask<L> r{};
+    for (int g = 0; g < L / 4; ++g)
+        for (int j = 0; j < 4; ++j) r.m[4 * g + j] = sc[2 * g] * L + 4 * sc[2 * g + 1] + j;
+    return r;
+}();
+
+template <int L, int... SC>
+[[gnu::always_inline]] inline typename Vec<L>::F groups(const typename Vec<L>::F& a,
+                                                        const typename Vec<L>::F& b) {
+    return shuffle<L, kGroups<L, SC...>>(a, b, std::make_index_sequence<L>{});
+}
+
+// Writes L samples of (px, py, pz, nx, ny, nz) interleaved: 6*L floats at out.
+template <int L>
+[[gnu::always_inline]] inline void storeInterleaved(float* out, const typename Vec<L>::F (&v)[6]) {
+    using F = typename Vec<L>::F;
+    // Within each 128-bit group (4 samples): a 4x4 transpose of px..nx and pairs of ny, nz,
+    // recombined into the 6 groups of 4 floats the 4 samples occupy in the output.
+    const F t0 = inLane<L, 0, 0, 1, 0, 0, 1, 1, 1>(v[0], v[1]);   // px0 py0 px1 py1
+    const F t1 = inLane<L, 0, 2, 1, 2, 0, 3, 1, 3>(v[0], v[1]);   // px2 py2 px3 py3
+    const F t2 = inLane<L, 0, 0, 1, 0, 0, 1, 1, 1>(v[2], v[3]);   // pz0 nx0 pz1 nx1
+    const F t3 = inLane<L, 0, 2, 1, 2, 0, 3, 1, 3>(v[2], v[3]);   // pz2 nx2 pz3 nx3
+    const F b01 = inLane<L, 0, 0, 1, 0, 0, 1, 1, 1>(v[4], v[5]);  // ny0 nz0 ny1 nz1
+    const F b23 = inLane<L, 0, 2, 1, 2, 0, 3, 1, 3>(v[4], v[5]);  // ny2 nz2 ny3 nz3
+    const F p0 = inLane<L, 0, 0, 0, 1, 1, 0, 1, 1>(t0, t2);       // px0 py0 pz0 nx0
+    const F p1 = inLane<L, 0, 0, 0, 1, 1, 2, 1, 3>(b01, t0);      // ny0 nz0 px1 py1
+    const F p2 = inLane<L, 0, 2, 0, 3, 1, 2, 1, 3>(t2, b01);      // pz1 nx1 ny1 nz1
+    const F p3 = inLane<L, 0, 0, 0, 1, 1, 0, 1, 1>(t1, t3);       // px2 py2 pz2 nx2
+    const F p4 = inLane<L, 0, 0, 0, 1, 1, 2, 1, 3>(b23, t1);      // ny2 nz2 px3 py3
+    const F p5 = inLane<L, 0, 2, 0, 3, 1, 2, 1, 3>(t3, b23);      // pz3 nx3 ny3 nz3
+    if constexpr (L == 4) {
+        const F o[6] = {p0, p1, p2, p3, p4, p5};
+        std::memcpy(out, o, sizeof o);
+    } else if constexpr (L == 8) {
+        typedef float H __attribute__((vector_size(16)));
+        const F p[6] = {p0, p1, p2, p3, p4, p5};
+        for (int k = 0; k < 6; ++k) {
+            const H lo = __builtin_shufflevector(p[k], p[k], 0, 1, 2, 3);
+            const H hi = __builtin_shufflevector(p[k], p[k], 4, 5, 6, 7);
+            std::memcpy(out + 4 * k, &lo, 16);
+            std::memcpy(out + 24 + 4 * k, &hi, 16);
+        }
+    } else {
+        static_assert(L == 16);
+        // Output vector m holds groups 4m..4m+3 of the stream p0.g p1.g .. p5.g, g = 0..3.
+        const F u0 = groups<16, 0, 0, 1, 0, 0, 2, 1, 2>(p0, p1);  // p0.0 p1.0 p0.2 p1.2
+        const F w0 = groups<16, 0, 0, 1, 0, 0, 2, 1, 2>(p2, p3);
+        const F u1 = groups<16, 0, 0, 1, 0, 0, 2, 1, 2>(p4, p5);
+        const F w1 = groups<16, 0, 1, 1, 1, 0, 3, 1, 3>(p0, p1);
+        const F u2 = groups<16, 0, 1, 1, 1, 0, 3, 1, 3>(p2, p3);
+        const F w2 = groups<16, 0, 1, 1, 1, 0, 3, 1, 3>(p4, p5);
+        const F o[6] = {
+            groups<16, 0, 0, 0, 1, 1, 0, 1, 1>(u0, w0), groups<16, 0, 0, 0, 1, 1, 0, 1, 1>(u1, w1),
+            groups<16, 0, 0, 0, 1, 1, 0, 1, 1>(u2, w2), groups<16, 0, 2, 0, 3, 1, 2, 1, 3>(u0, w0),
+            groups<16, 0, 2, 0, 3, 1, 2, 1, 3>(u1, w1), groups<16, 0, 2, 0, 3, 1, 2, 1, 3>(u2, w2)};
+        std::memcpy(out, o, sizeof o);
+    }
+}
+
+// 1/sqrt(x) for x >= FLT_MIN to about 2e-7 relative, without a division: the hardware
+// estimate (relative error < 3.7e-4; SSE's rsqrtps, which every x86-64 has, on 4 lanes at a
+// time) or elsewhere the classic bit-level one (< 3.5e-2), then Newton steps, each of which
+// squares the error.
+template <int L>
+[[gnu::always_inline]] inline typename Vec<L>::F rsqrt(const typename Vec<L>::F& x) {
+    using F = typename Vec<L>::F;
+#if defined(__SSE__)
+    typedef float F4 __attribute__((vector_size(16)));
+    typedef float F8 __attribute__((vector_size(32)));
+    F y;
+    if constexpr (L == 4) {
+        y = __builtin_ia32_rsqrtps(x);
+    } else if constexpr (L == 8) {
+        const F4 lo = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 0, 1, 2, 3));
+        const F4 hi = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 4, 5, 6, 7));
+        y = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+    } else {
+        const F4 q0 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 0, 1, 2, 3));
+        const F4 q1 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 4, 5, 6, 7));
+        const F4 q2 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 8, 9, 10, 11));
+        const F4 q3 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 12, 13, 14, 15));
+        const F8 lo = __builtin_shufflevector(q0, q1, 0, 1, 2, 3, 4, 5, 6, 7);
+        const F8 hi = __builtin_shufflevector(q2, q3, 0, 1, 2, 3, 4, 5, 6, 7);
+        y = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    }
+    constexpr int kSteps = 1;
+#else
+    using I = typename Vec<L>::I;
+    F y = std::bit_cast<F>(0x5f375a86 - (std::bit_cast<I>(x) >> 1));
+    constexpr int kSteps = 3;
+#endif
+    const F h = 0.5f * x;
+    for (int step = 0; step < kSteps; ++step) y = y * (1.5f - h * y * y);
+    return y;
+}
+
+// A chunk is L consecutive samples of a row: it reads curve columns [column, column + width)
+// with the width * 2L weights at `weights` (per column L value weights, then L d/du
+// weights) and has `lanes` samples (L except for the last chunk of a row).
+using Chunk = detail::TessellatorChunk;
+
+}  // namespace
+
+struct detail::TessellatorJob {
+    const float* net;  // x, y, z: 3 blocks of nv rows of `stride` unrolled columns
+    int nv, stride, kv, sv, su;
+    const float* wv;      // [b*kv + k]
+    const float* dwv;     // [b*kv + k]
+    const int* firstV;    // [b]
+    const Chunk* chunks;  // covering one row, in order
+    int chunkCount;
+    const float* weights;
+    float* curve;  // scratch: 6 arrays of `stride`
+    float* out;
+    float degenerate2;             // |du x dv|^2 at or below this: degenerate
+    unsigned char* degenerateRow;  // [b], set to 1 when row b has a degenerate sample
+};
+
+namespace {
+
+using KernelJob = detail::TessellatorJob;
+
+template <int L>
+[[gnu::always_inline]] inline void tessellateKernel(const KernelJob& job) {
+    using F = typename Vec<L>::F;
+    using I = typename Vec<L>::I;
+    const int stride = job.stride, kv = job.kv;
+    float* const curve = job.curve;
+    float* out = job.out;
+    for (int b = 0; b < job.sv; ++b) {
+        const float* wv = job.wv + b * kv;
+        const float* dwv = job.dwv + b * kv;
+        for (int q = 0; q < 3; ++q) {
+            const float* rows = job.net + (static_cast<std::size_t>(q) * job.nv + job.firstV[b]) *
+                                              static_cast<std::size_t>(stride);
+            for (int e = 0; e < stride; e += L) {
+                F p{}, d{};
+                for (int k = 0; k < kv; ++k) {
+                    const F x = load<L>(rows + k * stride + e);
+                    p += wv[k] * x;
+                    d += dwv[k] * x;
+                }
+                store<L>(curve + q * stride + e, p);
+                store<L>(curve + (q + 3) * stride + e, d);
+            }
+        }
+        I degenerate{};
+        for (int c = 0; c < job.chunkCount; ++c) {
+            const Chunk& ch = job.chunks[c];
+            const float* w = job.weights + ch.weights;
+            const float* col = curve + ch.column;
+            F p[3] = {}, du[3] = {}, dv[3] = {};
+            for (int k = 0; k < ch.width; ++k, w += 2 * L, ++col) {
+                const F wu = load<L>(w), dwu = load<L>(w + L);
+                for (int q = 0; q < 3; ++q) {
+                    const float cq = col[q * stride], dq = col[(q + 3) * stride];
+                    p[q] += wu * cq;
+                    du[q] += dwu * cq;
+                    dv[q] += wu * dq;
+                }
+            }
+            const F nx = du[1] * dv[2] - du[2] * dv[1];
+            const F ny = du[2] * dv[0] - du[0] * dv[2];
+            const F nz = du[0] * dv[1] - du[1] * dv[0];
+            F len2 = nx * nx + ny * ny + nz * nz;
+            degenerate |= len2 <= job.degenerate2;
+            len2 = len2 > FLT_MIN ? len2 : FLT_MIN;  // a zero normal stays zero, not NaN
+            const F inv = rsqrt<L>(len2);
+            const F v[6] = {p[0], p[1], p[2], nx * inv, ny * inv, nz * inv};
+            if (ch.lanes == L) {
+                storeInterleaved<L>(out, v);
+            } else {  // the row's last chunk: do not write past the row (or the buffer)
+                float tail[kFloatsPerVertex * L];
+                storeInterleaved<L>(tail, v);
+                std::memcpy(out, tail, sizeof(float) * kFloatsPerVertex * ch.lanes);
+            }
+            out += kFloatsPerVertex * ch.lanes;
+        }
+        bool any = false;
+        for (int l = 0; l < L; ++l) any |= degenerate[l] != 0;
+        job.degenerateRow[b] = any;
+    }
+}
+
+using KernelFn = detail::TessellatorKernel;
+
+void tessellateBaseline(const KernelJob& job) {
+    tessellateKernel<4>(job);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define ARTICULA_X86_DISPATCH 1
+[[gnu::target("arch=x86-64-v3")]] void tessellateV3(const KernelJob& job) {
+    tessellateKernel<8>(job);
+}
+[[gnu::target("arch=x86-64-v4")]] void tessellateV4(const KernelJob& job) {
+    tessellateKernel<16>(job);
+}
+#endif
+
+struct Kernel {
+    KernelFn fn;
+    int lanes;
+};
+
+Kernel pickKernel() {
+#ifdef ARTICULA_X86_DISPATCH
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4")) return {tessellateV4, 16};
+    if (__builtin_cpu_supports("x86-64-v3")) return {tessellateV3, 8};
+#endif
+    return {tessellateBaseline, 4};
+}
+
+}  // namespace
 
 Tessellator::Tessellator(SurfaceSpec spec, int su, int sv) : spec_(spec), su_(su), sv_(sv) {
     if (auto e = checkSurfaceSpec(spec); !e.empty()) throw std::invalid_argument(e);
@@ -14,22 +306,47 @@ Tessellator::Tessellator(SurfaceSpec spec, int su, int sv) : spec_(spec), su_(su
         throw std::invalid_argument("tessellation " + std::to_string(su) + "x" +
                                     std::to_string(sv) +
                                     " is out of range (su in 3..4096, sv in 2..4096)");
+    const Kernel kernel = pickKernel();
+    kernel_ = kernel.fn;
+    lanes_ = kernel.lanes;
+    const int L = lanes_;
     const PeriodicBasis bu(spec.nu, spec.orderU);
     const ClampedBasis bv(spec.nv, spec.orderV);
-    const int ku = spec.orderU, kv = spec.orderV;
-    wu_.assign(static_cast<std::size_t>(ku) * su, 0.f);
-    dwu_ = wu_;
-    for (int a = 0; a < su; ++a) {
-        const BasisSpan s = bu.evaluate(sampleU(a));
-        for (int k = 0; k < ku; ++k) {
-            wu_[k * su + a] = static_cast<float>(s.value[k]);
-            dwu_[k * su + a] = static_cast<float>(s.d1[k]);
-        }
-        if (uSpans_.empty() || uSpans_.back().first != s.first)
-            uSpans_.push_back({a, a + 1, s.first});
-        else
-            uSpans_.back().end = a + 1;
+    const int ku = spec.orderU, kv = spec.orderV, nu = spec.nu;
+
+    // u: the first basis function of each sample, unrolled across the seam (it wraps from
+    // nu - 1 to 0 once at most), so that a sample's columns are consecutive.
+    std::vector<BasisSpan> spans(su);
+    std::vector<int> unrolled(su);
+    for (int a = 0, wraps = 0; a < su; ++a) {
+        spans[a] = bu.evaluate(sampleU(a));
+        if (a > 0 && spans[a].first < spans[a - 1].first) ++wraps;
+        unrolled[a] = spans[a].first + nu * wraps - spans[0].first;
     }
+    const int columns = unrolled[su - 1] + ku;
+    stride_ = (columns + L - 1) / L * L;
+    columnOf_.resize(stride_);
+    for (int e = 0; e < stride_; ++e) columnOf_[e] = (spans[0].first + e) % nu;
+    for (int a0 = 0; a0 < su; a0 += L) {
+        const int lanes = std::min(L, su - a0);
+        Chunk ch{unrolled[a0], unrolled[a0 + lanes - 1] - unrolled[a0] + ku,
+                 static_cast<int>(weights_.size()), lanes};
+        weights_.resize(weights_.size() + static_cast<std::size_t>(2) * L * ch.width, 0.f);
+        float* w = weights_.data() + ch.weights;
+        // Lanes past the end of the row repeat its last sample, so that they are never
+        // taken for degenerate ones (they are not stored).
+        for (int l = 0; l < L; ++l) {
+            const int a = a0 + std::min(l, lanes - 1);
+            const BasisSpan& s = spans[a];
+            for (int k = 0; k < ku; ++k) {
+                const int c = unrolled[a] - ch.column + k;
+                w[2 * L * c + l] = static_cast<float>(s.value[k]);
+                w[2 * L * c + L + l] = static_cast<float>(s.d1[k]);
+            }
+        }
+        chunks_.push_back(ch);
+    }
+
     wv_.assign(static_cast<std::size_t>(kv) * sv, 0.f);
     dwv_ = wv_;
     firstV_.resize(sv);
@@ -41,125 +358,10 @@ Tessellator::Tessellator(SurfaceSpec spec, int su, int sv) : spec_(spec), su_(su
             dwv_[b * kv + k] = static_cast<float>(s.d1[k]);
         }
     }
-    const std::size_t curve = static_cast<std::size_t>(spec.nu + kMaxOrder);
-    curve_.assign(6 * curve, 0.f);
-    row_.assign(9 * static_cast<std::size_t>(su), 0.f);
+    netF_.assign(static_cast<std::size_t>(3) * spec.nv * stride_, 0.f);
+    curve_.assign(static_cast<std::size_t>(6) * stride_, 0.f);
+    degenerateRow_.assign(sv, 0);
 }
-
-namespace {
-
-// Contracts the (wrapped) curve arrays along u for one run of samples sharing `first`.
-// C: 6 arrays (position xyz, v-derivative xyz), R: 9 arrays (position, du, dv).
-template <int K>
-inline void contractRun(const float* const* C, int first, int begin, int end, const float* w,
-                        const float* dw, int su, float* const* R) {
-    float c[6][K];
-    for (int q = 0; q < 6; ++q)
-        for (int k = 0; k < K; ++k) c[q][k] = C[q][first + k];
-    for (int a = begin; a < end; ++a) {
-        float p[3] = {0, 0, 0}, du[3] = {0, 0, 0}, dv[3] = {0, 0, 0};
-        for (int k = 0; k < K; ++k) {
-            const float wk = w[k * su + a], dwk = dw[k * su + a];
-            for (int q = 0; q < 3; ++q) {
-                p[q] += wk * c[q][k];
-                du[q] += dwk * c[q][k];
-                dv[q] += wk * c[q + 3][k];
-            }
-        }
-        for (int q = 0; q < 3; ++q) {
-            R[q][a] = p[q];
-            R[q + 3][a] = du[q];
-            R[q + 6][a] = dv[q];
-        }
-    }
-}
-
-// The hot loop of one sample row, compiled for baseline x86-64 and for x86-64-v3
-// (AVX2 + FMA); the loader picks the best at run time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define ARTICULA_MULTIVERSION __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define ARTICULA_MULTIVERSION
-#endif
-
-struct RowJob {
-    const glm::dvec3* net;
-    int nu, ku, kv, su;
-    const float* wv;
-    const float* dwv;
-    int firstV;
-    const float* wu;
-    const float* dwu;
-    float* curve;  // 6 arrays of nu + kMaxOrder
-    float* row;    // 9 arrays of su
-    float* out;    // 6 floats per sample of this row
-    const void* spans;
-    int spanCount;
-    float degenerate2;  // |du x dv|^2 below this is treated as degenerate
-};
-
-struct Run {
-    int begin, end, first;
-};
-
-ARTICULA_MULTIVERSION
-int tessellateRow(const RowJob& job) {
-    const int nu = job.nu, stride = nu + kMaxOrder, su = job.su;
-    float* C[6];
-    for (int q = 0; q < 6; ++q) C[q] = job.curve + q * stride;
-    for (int c = 0; c < nu; ++c)
-        for (int q = 0; q < 6; ++q) C[q][c] = 0.f;
-    for (int k = 0; k < job.kv; ++k) {
-        const glm::dvec3* src = job.net + static_cast<std::size_t>(nu) * (job.firstV + k);
-        const float w = job.wv[k], dw = job.dwv[k];
-        for (int c = 0; c < nu; ++c) {
-            const float x = static_cast<float>(src[c].x), y = static_cast<float>(src[c].y),
-                        z = static_cast<float>(src[c].z);
-            C[0][c] += w * x;
-            C[1][c] += w * y;
-            C[2][c] += w * z;
-            C[3][c] += dw * x;
-            C[4][c] += dw * y;
-            C[5][c] += dw * z;
-        }
-    }
-    for (int e = 0; e < job.ku; ++e)  // wrap so that a run never needs a modulo
-        for (int q = 0; q < 6; ++q) C[q][nu + e] = C[q][e];
-
-    float* R[9];
-    for (int q = 0; q < 9; ++q) R[q] = job.row + q * su;
-    const Run* runs = static_cast<const Run*>(job.spans);
-    for (int s = 0; s < job.spanCount; ++s) {
-        const Run& r = runs[s];
-        switch (job.ku) {
-            case 2: contractRun<2>(C, r.first, r.begin, r.end, job.wu, job.dwu, su, R); break;
-            case 3: contractRun<3>(C, r.first, r.begin, r.end, job.wu, job.dwu, su, R); break;
-            case 4: contractRun<4>(C, r.first, r.begin, r.end, job.wu, job.dwu, su, R); break;
-            case 5: contractRun<5>(C, r.first, r.begin, r.end, job.wu, job.dwu, su, R); break;
-            default: contractRun<6>(C, r.first, r.begin, r.end, job.wu, job.dwu, su, R); break;
-        }
-    }
-    int degenerate = 0;
-    float* out = job.out;
-    for (int a = 0; a < su; ++a) {
-        const float ux = R[3][a], uy = R[4][a], uz = R[5][a];
-        const float vx = R[6][a], vy = R[7][a], vz = R[8][a];
-        float nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-        const float len2 = nx * nx + ny * ny + nz * nz;
-        degenerate += len2 <= job.degenerate2;
-        const float inv = 1.0f / std::sqrt(len2 > 0.f ? len2 : 1.f);
-        out[6 * a + 0] = R[0][a];
-        out[6 * a + 1] = R[1][a];
-        out[6 * a + 2] = R[2][a];
-        out[6 * a + 3] = nx * inv;
-        out[6 * a + 4] = ny * inv;
-        out[6 * a + 5] = nz * inv;
-    }
-    return degenerate;
-}
-
-}  // namespace
 
 void Tessellator::evaluate(std::span<const glm::dvec3> net, std::span<float> out) const {
     const std::size_t want = static_cast<std::size_t>(spec_.nu) * spec_.nv;
@@ -168,33 +370,65 @@ void Tessellator::evaluate(std::span<const glm::dvec3> net, std::span<float> out
                                     " points, expected " + std::to_string(want));
     if (out.size() < static_cast<std::size_t>(kFloatsPerVertex) * su_ * sv_)
         throw std::invalid_argument("tessellator: output buffer too small");
+    // The net in float, x/y/z apart, columns unrolled across the seam (a few thousand
+    // floats: small next to the samples).
     double extent = 0.0;
-    for (const auto& p : net)
-        extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    const int nu = spec_.nu, nv = spec_.nv;
+    for (int j = 0; j < nv; ++j) {
+        const glm::dvec3* row = net.data() + static_cast<std::size_t>(nu) * j;
+        float* x = &netF_[static_cast<std::size_t>(j) * stride_];
+        float* y = x + static_cast<std::size_t>(nv) * stride_;
+        float* z = y + static_cast<std::size_t>(nv) * stride_;
+        for (int e = 0; e < stride_; ++e) {
+            const glm::dvec3& p = row[columnOf_[e]];
+            x[e] = static_cast<float>(p.x);
+            y[e] = static_cast<float>(p.y);
+            z[e] = static_cast<float>(p.z);
+        }
+        for (int i = 0; i < nu; ++i)
+            extent = std::max({extent, std::abs(row[i].x), std::abs(row[i].y), std::abs(row[i].z)});
+    }
     const float tiny = static_cast<float>(1e-6 * (extent > 0 ? extent * extent : 1.0));
 
-    static_assert(sizeof(Run) == sizeof(USpan));
-    RowJob job{net.data(), spec_.nu, spec_.orderU, spec_.orderV, su_, nullptr, nullptr, 0,
-               wu_.data(), dwu_.data(), curve_.data(), row_.data(), nullptr, uSpans_.data(),
-               static_cast<int>(uSpans_.size()), tiny * tiny};
-    for (int b = 0; b < sv_; ++b) {
-        job.wv = &wv_[static_cast<std::size_t>(b) * spec_.orderV];
-        job.dwv = &dwv_[static_cast<std::size_t>(b) * spec_.orderV];
-        job.firstV = firstV_[b];
-        job.out = out.data() + static_cast<std::size_t>(kFloatsPerVertex) * su_ * b;
-        if (tessellateRow(job) > 0) fixDegenerateRow(net, b, out, tiny * tiny);
-    }
+    const KernelJob job{netF_.data(),
+                        nv,
+                        stride_,
+                        spec_.orderV,
+                        sv_,
+                        su_,
+                        wv_.data(),
+                        dwv_.data(),
+                        firstV_.data(),
+                        chunks_.data(),
+                        static_cast<int>(chunks_.size()),
+                        weights_.data(),
+                        curve_.data(),
+                        out.data(),
+                        tiny * tiny,
+                        degenerateRow_.data()};
+    kernel_(job);
+    // Rows of samples on a collapsed end row (a pole) need the limit normal too: there du is
+    // float rounding noise that the threshold cannot tell from a tiny real tangent.
+    if (collapsedRow(net, 0, extent)) degenerateRow_[0] = 1;
+    if (collapsedRow(net, nv - 1, extent)) degenerateRow_[sv_ - 1] = 1;
+    for (int b = 0; b < sv_; ++b)
+        if (degenerateRow_[b]) fixDegenerateRow(net, b, out);
 }
 
-void Tessellator::fixDegenerateRow(std::span<const glm::dvec3> net, int b, std::span<float> out,
-                                   float degenerate2) const {
-    // Rare (a collapsed row such as a pole): redo those samples exactly in double.
+bool Tessellator::collapsedRow(std::span<const glm::dvec3> net, int j, double extent) const {
+    const glm::dvec3* row = net.data() + static_cast<std::size_t>(spec_.nu) * j;
+    for (int i = 1; i < spec_.nu; ++i)
+        if (glm::length(row[i] - row[0]) > 1e-9 * extent) return false;
+    return true;
+}
+
+void Tessellator::fixDegenerateRow(std::span<const glm::dvec3> net, int b,
+                                   std::span<float> out) const {
+    // Rare (a collapsed row such as a pole): redo the row's normals exactly in double.
     const BSplineSurface surface(spec_, std::vector<glm::dvec3>(net.begin(), net.end()));
     for (int a = 0; a < su_; ++a) {
         float* o = out.data() + static_cast<std::size_t>(kFloatsPerVertex) * (a + su_ * b);
         const SurfacePoint p = surface.evaluate(sampleU(a), sampleV(b));
-        const glm::dvec3 n = glm::cross(p.du, p.dv);
-        if (static_cast<float>(glm::dot(n, n)) > degenerate2) continue;
         const glm::dvec3 m = limitNormal(p.du, p.dv, p.duv, p.duu, sampleV(b));
         o[3] = static_cast<float>(m.x);
         o[4] = static_cast<float>(m.y);
