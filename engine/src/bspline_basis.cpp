@@ -13,8 +13,7 @@ void checkOrder(int n, int order, const char* what) {
                                     std::to_string(order));
     if (n < order)
         throw std::invalid_argument(std::string(what) + ": " + std::to_string(n) +
-                                    " controls are fewer than the order " +
-                                    std::to_string(order));
+                                    " controls are fewer than the order " + std::to_string(order));
 }
 
 // De Boor's triangular scheme with derivatives ("The NURBS Book", A2.3) for the functions
@@ -88,7 +87,8 @@ BasisSpan PeriodicBasis::evaluate(double u) const {
     int span = static_cast<int>(std::floor(t));
     BasisSpan out;
     out.order = order_;
-    basisWithDerivatives(span, order_, t, [](int m) { return static_cast<double>(m); }, out);
+    basisWithDerivatives(
+        span, order_, t, [](int m) { return static_cast<double>(m); }, out);
     for (int j = 0; j < order_; ++j) {
         out.d1[j] *= n_;
         out.d2[j] *= static_cast<double>(n_) * n_;
@@ -125,7 +125,8 @@ BasisSpan ClampedBasis::evaluate(double v) const {
     const int span = s + order_ - 1;
     BasisSpan out;
     out.order = order_;
-    basisWithDerivatives(span, order_, v, [this](int m) { return knots_[m]; }, out);
+    basisWithDerivatives(
+        span, order_, v, [this](int m) { return knots_[m]; }, out);
     out.first = span - (order_ - 1);
     return out;
 }

@@ -10,8 +10,8 @@ std::string checkSurfaceSpec(const SurfaceSpec& s) {
     auto n = [](int x) { return std::to_string(x); };
     if (s.nu <= 0 || s.nv <= 0) return "the control net is empty (" + n(s.nu) + "x" + n(s.nv) + ")";
     if (s.nu > kMaxNetSize || s.nv > kMaxNetSize)
-        return "the control net " + n(s.nu) + "x" + n(s.nv) + " is larger than " +
-               n(kMaxNetSize) + "x" + n(kMaxNetSize);
+        return "the control net " + n(s.nu) + "x" + n(s.nv) + " is larger than " + n(kMaxNetSize) +
+               "x" + n(kMaxNetSize);
     if (s.orderU < kMinOrder || s.orderU > kMaxOrder)
         return "order in u must be in 2..6, got " + n(s.orderU);
     if (s.orderV < kMinOrder || s.orderV > kMaxOrder)
@@ -76,8 +76,9 @@ SurfacePoint BSplineSurface::evaluate(double u, double v) const {
 glm::dvec3 limitNormal(const glm::dvec3& du, const glm::dvec3& dv, const glm::dvec3& duv,
                        const glm::dvec3& duu, double v) {
     glm::dvec3 n = glm::cross(du, dv);
-    const double scale = glm::dot(du, du) * glm::dot(dv, dv);
-    if (glm::dot(n, n) > 1e-16 * scale && glm::dot(n, n) > 1e-24) return glm::normalize(n);
+    // Degenerate when |du x dv| is rounding noise against |dv|^2 (du has collapsed).
+    const double dv2 = glm::dot(dv, dv);
+    if (glm::dot(n, n) > 1e-20 * dv2 * dv2 && glm::dot(n, n) > 1e-300) return glm::normalize(n);
     // Collapsed row: du -> 0 like (v - v0) * duv; the sign of (v - v0) flips at the top.
     const double side = v < 0.5 ? 1.0 : -1.0;
     n = side * glm::cross(duv, dv);

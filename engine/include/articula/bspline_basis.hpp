@@ -32,7 +32,7 @@ struct BasisSpan {
 };
 
 class PeriodicBasis {
-public:
+  public:
     // Throws std::invalid_argument unless 2 <= order <= 6 and n >= order.
     PeriodicBasis(int n, int order);
     // u is reduced modulo 1 first, so any finite u is accepted.
@@ -40,13 +40,13 @@ public:
     int count() const { return n_; }
     int order() const { return order_; }
 
-private:
+  private:
     int n_;
     int order_;
 };
 
 class ClampedBasis {
-public:
+  public:
     // Throws std::invalid_argument unless 2 <= order <= 6 and n >= order.
     ClampedBasis(int n, int order);
     // v is clamped to [0, 1]; v = 1 belongs to the last span.
@@ -57,7 +57,7 @@ public:
     int count() const { return n_; }
     int order() const { return order_; }
 
-private:
+  private:
     int n_;
     int order_;
     std::vector<double> knots_;

@@ -6,11 +6,10 @@
 // Parameter domain: u in [0, 1) around the head (wraps; control column i is centred at
 // u = i/nu), v in [0, 1] bottom to top (v = 0 and v = 1 lie on the first and last rows'
 // curves). Net layout: column i (around), row j (up), index i + nu*j, nu*nv points.
+#include <glm/vec3.hpp>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "articula/bspline_basis.hpp"
 
@@ -19,10 +18,10 @@ namespace articula {
 inline constexpr int kMaxNetSize = 256;
 
 struct SurfaceSpec {
-    int nu = 0;       // control columns (around, periodic)
-    int nv = 0;       // control rows (bottom to top, clamped)
-    int orderU = 4;   // 2..6
-    int orderV = 4;   // 2..6
+    int nu = 0;      // control columns (around, periodic)
+    int nv = 0;      // control rows (bottom to top, clamped)
+    int orderU = 4;  // 2..6
+    int orderV = 4;  // 2..6
     bool operator==(const SurfaceSpec&) const = default;
 };
 
@@ -35,12 +34,12 @@ std::string checkNet(const SurfaceSpec& spec, std::span<const glm::dvec3> net);
 
 struct SurfacePoint {
     glm::dvec3 position{};
-    glm::dvec3 du{}, dv{};             // first partial derivatives
-    glm::dvec3 duu{}, duv{}, dvv{};    // second partial derivatives
+    glm::dvec3 du{}, dv{};           // first partial derivatives
+    glm::dvec3 duu{}, duv{}, dvv{};  // second partial derivatives
 };
 
 class BSplineSurface {
-public:
+  public:
     // Throws std::invalid_argument with the message of checkSurfaceSpec / checkNet.
     BSplineSurface(SurfaceSpec spec, std::vector<glm::dvec3> net);
 
@@ -54,7 +53,7 @@ public:
     const std::vector<glm::dvec3>& net() const { return net_; }
     const glm::dvec3& control(int i, int j) const { return net_[i + spec_.nu * j]; }
 
-private:
+  private:
     SurfaceSpec spec_;
     std::vector<glm::dvec3> net_;
     PeriodicBasis basisU_;

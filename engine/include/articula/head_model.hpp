@@ -5,11 +5,10 @@
 // Conventions (MODEL.md §1-2): column i is centred at u = i/nu; the face's midline is column
 // nu/2 (alpha = 0), the u = 0 seam is at the back (alpha = pi); row j goes from the neck
 // (j = 0) to the crown (j = nv - 1). Net index i + nu*j.
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "articula/bspline_surface.hpp"
 #include "articula/spherical.hpp"
@@ -24,14 +23,17 @@ struct Landmark {
 
 // Landmark names every head carries (the default head defines them; libraries must too).
 namespace landmark {
-inline constexpr const char* kUpperLip = "upper_lip";              // upper lip, outer middle
-inline constexpr const char* kLowerLip = "lower_lip";              // lower lip, outer middle
-inline constexpr const char* kUpperLipInner = "upper_lip_inner";   // upper lip's contact edge
-inline constexpr const char* kLowerLipInner = "lower_lip_inner";   // lower lip's contact edge
+inline constexpr const char* kUpperLip = "upper_lip";                   // upper lip, outer middle
+inline constexpr const char* kLowerLip = "lower_lip";                   // lower lip, outer middle
+inline constexpr const char* kUpperLipInner = "upper_lip_inner";        // upper lip's contact edge
+inline constexpr const char* kLowerLipInner = "lower_lip_inner";        // lower lip's contact edge
 inline constexpr const char* kMouthCornerLeft = "mouth_corner_left";    // head's left (+x)
 inline constexpr const char* kMouthCornerRight = "mouth_corner_right";  // head's right (-x)
 inline constexpr const char* kChin = "chin";
 inline constexpr const char* kNoseTip = "nose_tip";
+// Optional: centres of the eyes, for painting them.
+inline constexpr const char* kEyeLeft = "eye_left";
+inline constexpr const char* kEyeRight = "eye_right";
 }  // namespace landmark
 
 struct HeadModel {

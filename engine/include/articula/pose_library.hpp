@@ -39,9 +39,9 @@ struct Muscle {
 };
 
 struct MuscleActivation {
-    double alpha0 = 0.0;  // radians (before the 1/(2 pi) peak factor)
-    double beta0 = 0.0;   // radians
-    double r0 = 0.0;      // head units
+    double alpha0 = 0.0;          // radians (before the 1/(2 pi) peak factor)
+    double beta0 = 0.0;           // radians
+    double r0 = 0.0;              // head units
     std::optional<double> sigma;  // per-pose override of the muscle's width
 };
 
@@ -58,8 +58,8 @@ struct Pose {
     std::string label;        // optional, short, shown in UIs
     std::string description;  // optional
     std::map<std::string, MuscleActivation> muscles;  // absent muscles are at rest
-    std::optional<double> duration;  // seconds; library default when absent
-    std::optional<double> minHold;   // seconds the shape must be held at least
+    std::optional<double> duration;                   // seconds; library default when absent
+    std::optional<double> minHold;                    // seconds the shape must be held at least
     std::optional<Dominance> dominance;
     // The sound has no shape of its own and keeps the previous sound's shape (ь, ъ).
     bool keepsPrevious = false;
@@ -79,9 +79,9 @@ struct PoseLibrary {
     std::string name;
     std::string author;
     std::string license;
-    std::string language;           // BCP 47 code, e.g. "ru"
-    std::string alphabet;           // the language's letters (UTF-8), for coverage
-    double defaultDuration = 0.2;   // seconds a sound
+    std::string language;          // BCP 47 code, e.g. "ru"
+    std::string alphabet;          // the language's letters (UTF-8), for coverage
+    double defaultDuration = 0.2;  // seconds a sound
     HeadModel head;
     std::vector<Muscle> muscles;
     std::vector<Pose> poses;
@@ -92,7 +92,7 @@ struct PoseLibrary {
 
     const Pose* findPose(const std::string& key) const;
     Pose* findPose(const std::string& key);
-    int poseIndex(const std::string& key) const;    // -1 when absent
+    int poseIndex(const std::string& key) const;     // -1 when absent
     int muscleIndex(const std::string& name) const;  // -1 when absent
 };
 

@@ -1,0 +1,28 @@
+#pragma once
+// What head a command draws: the default head, or a library's head in one of its poses.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "articula/head_model.hpp"
+
+namespace articula::cli {
+
+struct HeadSourceOptions {
+    std::string library;  // empty: the engine's default head
+    std::string pose;     // empty: rest
+};
+
+struct LoadedHead {
+    HeadModel model;
+    std::vector<glm::dvec3> net;  // deformed by the pose, x y z
+};
+
+void addHeadSourceOptions(CLI::App& sub, HeadSourceOptions& options);
+// Throws std::runtime_error with the library's validation messages or "no pose KEY".
+LoadedHead loadHead(const HeadSourceOptions& options);
+
+// Writes bytes to a file atomically, or to stdout for "-". Throws on failure.
+void writeOutput(const std::string& path, const std::string& bytes);
+
+}  // namespace articula::cli

@@ -1,0 +1,56 @@
+#pragma once
+// Draws a tessellated head (shaded skin, lips and a dark mouth interior), an optional
+// wireframe of its control net, an optional heat-map overlay, and point markers, into
+// whatever framebuffer is bound. Needs a current OpenGL 3.3 core context; owns its GL
+// objects. Vertex layout matches Tessellator: 6 floats (position, normal) per vertex.
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <span>
+#include <vector>
+
+#include "articula/render/camera.hpp"
+
+namespace articula::render {
+
+struct Marker {
+    glm::vec3 position{};
+    glm::vec3 colour{1, 1, 0};
+    float size = 9.0f;  // pixels
+};
+
+struct DrawOptions {
+    bool surface = true;
+    bool controlNet = false;
+    bool markers = true;
+    bool overlay = false;  // show the per-vertex heat map
+    glm::vec3 background{0.20f, 0.22f, 0.25f};
+    glm::vec3 netColour{0.35f, 0.85f, 1.0f};
+    float surfaceAlpha = 1.0f;  // < 1 draws the surface translucent (onion skin)
+    bool clear = true;
+};
+
+class HeadRenderer {
+  public:
+    HeadRenderer();
+    ~HeadRenderer();
+    HeadRenderer(const HeadRenderer&) = delete;
+    HeadRenderer& operator=(const HeadRenderer&) = delete;
+
+    void setTopology(std::span<const std::uint32_t> indices, int vertexCount);
+    void setVertices(std::span<const float> positionNormal);  // 6 floats per vertex
+    void setAlbedo(std::span<const float> rgb);               // 3 floats per vertex
+    void setOverlay(std::span<const float> weights);          // 1 float per vertex, 0..1
+    void setControlNet(std::span<const glm::dvec3> net, int nu, int nv);
+    void setMarkers(std::span<const Marker> markers);
+
+    void draw(const Camera& camera, int width, int height, const DrawOptions& options);
+
+  private:
+    unsigned program_ = 0, lineProgram_ = 0;
+    unsigned vao_ = 0, vbo_ = 0, albedoVbo_ = 0, overlayVbo_ = 0, ibo_ = 0;
+    unsigned netVao_ = 0, netVbo_ = 0, netIbo_ = 0;
+    unsigned markerVao_ = 0, markerVbo_ = 0;
+    int indexCount_ = 0, vertexCount_ = 0, netIndexCount_ = 0, markerCount_ = 0;
+};
+
+}  // namespace articula::render

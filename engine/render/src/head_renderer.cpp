@@ -1,0 +1,292 @@
+#include "articula/render/head_renderer.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "articula/render/gl.hpp"
+
+namespace articula::render {
+namespace {
+
+const char* kSurfaceVs = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec3 aAlbedo;
+layout(location = 3) in float aOverlay;
+uniform mat4 uView, uProj;
+out vec3 vPos, vNormal, vAlbedo;
+out float vOverlay;
+void main() {
+    vec4 p = uView * vec4(aPos, 1.0);
+    vPos = p.xyz;
+    vNormal = mat3(uView) * aNormal;
+    vAlbedo = aAlbedo;
+    vOverlay = aOverlay;
+    gl_Position = uProj * p;
+})";
+
+// Skin: a warm key light from the upper left, a cool fill, a rim from behind, soft
+// specular; the mouth interior (dark albedo) gets no specular.
+const char* kSurfaceFs = R"(#version 330 core
+in vec3 vPos, vNormal, vAlbedo;
+in float vOverlay;
+uniform float uOverlayOn, uAlpha;
+out vec4 fragColour;
+vec3 heat(float t) {
+    return clamp(vec3(1.5 * t, 1.5 * t - 0.5, 0.6 - 1.2 * t) + vec3(0.0, 0.0, 0.3 * t), 0.0, 1.0);
+}
+void main() {
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(-vPos);
+    vec3 albedo = pow(vAlbedo, vec3(2.2));
+    vec3 keyDir = normalize(vec3(-0.5, 0.6, 0.65));
+    vec3 fillDir = normalize(vec3(0.7, 0.1, 0.5));
+    vec3 rimDir = normalize(vec3(0.0, 0.4, -1.0));
+    float key = max(dot(n, keyDir), 0.0);
+    float fill = max(dot(n, fillDir), 0.0);
+    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, rimDir) + 0.6, 0.0);
+    float interior = 1.0 - smoothstep(0.02, 0.12, dot(albedo, vec3(0.33)));
+    vec3 h = normalize(keyDir + v);
+    float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.18 * (1.0 - interior);
+    vec3 c = albedo * (0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0))
+           + spec * vec3(1.0) + rim * 0.25 * vec3(0.9, 0.95, 1.0) * (1.0 - interior);
+    if (uOverlayOn > 0.5 && vOverlay > 0.002) c = mix(c, pow(heat(vOverlay), vec3(2.2)), 0.65);
+    fragColour = vec4(pow(c, vec3(1.0 / 2.2)), uAlpha);
+})";
+
+const char* kLineVs = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aColour;
+layout(location = 2) in float aSize;
+uniform mat4 uView, uProj;
+out vec3 vColour;
+void main() {
+    vColour = aColour;
+    gl_Position = uProj * uView * vec4(aPos, 1.0);
+    gl_Position.z -= 0.002 * gl_Position.w;  // draw over the surface it lies on
+    gl_PointSize = aSize;
+})";
+
+const char* kLineFs = R"(#version 330 core
+in vec3 vColour;
+uniform float uRound;
+out vec4 fragColour;
+void main() {
+    if (uRound > 0.5 && length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
+    fragColour = vec4(vColour, 1.0);
+})";
+
+unsigned compile(unsigned type, const char* source) {
+    const unsigned s = glCreateShader(type);
+    glShaderSource(s, 1, &source, nullptr);
+    glCompileShader(s);
+    int ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("shader compilation failed: ") + log);
+    }
+    return s;
+}
+
+unsigned link(const char* vs, const char* fs) {
+    const unsigned p = glCreateProgram();
+    const unsigned v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    int ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("shader link failed: ") + log);
+    }
+    return p;
+}
+
+void setMatrices(unsigned program, const Camera& camera, float aspect) {
+    glUseProgram(program);
+    glUniformMatrix4fv(glGetUniformLocation(program, "uView"), 1, GL_FALSE,
+                       glm::value_ptr(camera.view()));
+    glUniformMatrix4fv(glGetUniformLocation(program, "uProj"), 1, GL_FALSE,
+                       glm::value_ptr(camera.projection(aspect)));
+}
+
+}  // namespace
+
+HeadRenderer::HeadRenderer() {
+    if (!glGetString(GL_VERSION))
+        throw std::runtime_error("no current OpenGL context for the head renderer");
+    program_ = link(kSurfaceVs, kSurfaceFs);
+    lineProgram_ = link(kLineVs, kLineFs);
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    glGenBuffers(1, &vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glGenBuffers(1, &albedoVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttrib3f(2, 0.86f, 0.66f, 0.55f);
+    glGenBuffers(1, &overlayVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttrib1f(3, 0.0f);
+    glGenBuffers(1, &ibo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+
+    auto makeLineVao = [](unsigned& vao, unsigned& vbo) {
+        glGenVertexArrays(1, &vao);
+        glBindVertexArray(vao);
+        glGenBuffers(1, &vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                              reinterpret_cast<void*>(3 * sizeof(float)));
+        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                              reinterpret_cast<void*>(6 * sizeof(float)));
+        for (int a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+    };
+    makeLineVao(netVao_, netVbo_);
+    glGenBuffers(1, &netIbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, netIbo_);
+    makeLineVao(markerVao_, markerVbo_);
+    glBindVertexArray(0);
+}
+
+HeadRenderer::~HeadRenderer() {
+    const unsigned buffers[] = {vbo_, albedoVbo_, overlayVbo_, ibo_, netVbo_, netIbo_, markerVbo_};
+    glDeleteBuffers(7, buffers);
+    const unsigned arrays[] = {vao_, netVao_, markerVao_};
+    glDeleteVertexArrays(3, arrays);
+    glDeleteProgram(program_);
+    glDeleteProgram(lineProgram_);
+}
+
+void HeadRenderer::setTopology(std::span<const std::uint32_t> indices, int vertexCount) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size_bytes(), indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    indexCount_ = static_cast<int>(indices.size());
+    vertexCount_ = vertexCount;
+}
+
+void HeadRenderer::setVertices(std::span<const float> positionNormal) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, positionNormal.size_bytes(), positionNormal.data(),
+                 GL_STREAM_DRAW);
+}
+
+void HeadRenderer::setAlbedo(std::span<const float> rgb) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
+    glBufferData(GL_ARRAY_BUFFER, rgb.size_bytes(), rgb.data(), GL_STATIC_DRAW);
+    if (rgb.empty())
+        glDisableVertexAttribArray(2);
+    else
+        glEnableVertexAttribArray(2);
+    glBindVertexArray(0);
+}
+
+void HeadRenderer::setOverlay(std::span<const float> weights) {
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
+    glBufferData(GL_ARRAY_BUFFER, weights.size_bytes(), weights.data(), GL_DYNAMIC_DRAW);
+    if (weights.empty())
+        glDisableVertexAttribArray(3);
+    else
+        glEnableVertexAttribArray(3);
+    glBindVertexArray(0);
+}
+
+void HeadRenderer::setControlNet(std::span<const glm::dvec3> net, int nu, int nv) {
+    std::vector<float> vertices;
+    vertices.reserve(net.size() * 7);
+    for (const auto& p : net)
+        vertices.insert(vertices.end(), {float(p.x), float(p.y), float(p.z), 0, 0, 0, 4.0f});
+    std::vector<std::uint32_t> lines;
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            const std::uint32_t k = i + nu * j;
+            lines.insert(lines.end(), {k, std::uint32_t((i + 1) % nu + nu * j)});
+            if (j + 1 < nv) lines.insert(lines.end(), {k, std::uint32_t(k + nu)});
+        }
+    glBindVertexArray(netVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, netVbo_);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(),
+                 GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, netIbo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, lines.size() * sizeof(std::uint32_t), lines.data(),
+                 GL_DYNAMIC_DRAW);
+    glBindVertexArray(0);
+    netIndexCount_ = static_cast<int>(lines.size());
+}
+
+void HeadRenderer::setMarkers(std::span<const Marker> markers) {
+    std::vector<float> vertices;
+    for (const auto& m : markers)
+        vertices.insert(vertices.end(), {m.position.x, m.position.y, m.position.z, m.colour.r,
+                                         m.colour.g, m.colour.b, m.size});
+    glBindBuffer(GL_ARRAY_BUFFER, markerVbo_);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(),
+                 GL_DYNAMIC_DRAW);
+    markerCount_ = static_cast<int>(markers.size());
+}
+
+void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawOptions& o) {
+    const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
+    if (o.clear) {
+        glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    if (o.surface && indexCount_ > 0) {
+        setMatrices(program_, camera, aspect);
+        glUniform1f(glGetUniformLocation(program_, "uOverlayOn"), o.overlay ? 1.0f : 0.0f);
+        glUniform1f(glGetUniformLocation(program_, "uAlpha"), o.surfaceAlpha);
+        if (o.surfaceAlpha < 1.0f) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        }
+        glBindVertexArray(vao_);
+        glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+    if (o.controlNet && netIndexCount_ > 0) {
+        setMatrices(lineProgram_, camera, aspect);
+        glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 0.0f);
+        glVertexAttrib3f(1, o.netColour.r, o.netColour.g, o.netColour.b);
+        glBindVertexArray(netVao_);
+        glDisableVertexAttribArray(1);
+        glVertexAttrib3f(1, o.netColour.r, o.netColour.g, o.netColour.b);
+        glDrawElements(GL_LINES, netIndexCount_, GL_UNSIGNED_INT, nullptr);
+        glEnableVertexAttribArray(1);
+    }
+    if (o.markers && markerCount_ > 0) {
+        setMatrices(lineProgram_, camera, aspect);
+        glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 1.0f);
+        glDisable(GL_DEPTH_TEST);
+        glBindVertexArray(markerVao_);
+        glDrawArrays(GL_POINTS, 0, markerCount_);
+        glEnable(GL_DEPTH_TEST);
+    }
+    glBindVertexArray(0);
+}
+
+}  // namespace articula::render

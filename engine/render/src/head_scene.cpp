@@ -1,0 +1,29 @@
+#include "articula/render/head_scene.hpp"
+
+#include "articula/head_material.hpp"
+
+namespace articula::render {
+
+HeadScene::HeadScene(const HeadModel& head, int su, int sv)
+    : head_(head), tessellator_(head.spec, su, sv), renderer_(std::make_unique<HeadRenderer>()) {
+    setSampling(su, sv);
+    setNet(toCartesian(head.rest));
+}
+
+void HeadScene::setSampling(int su, int sv) {
+    tessellator_ = Tessellator(head_.spec, su, sv);
+    const auto indices = tessellator_.triangleIndices();
+    renderer_->setTopology(indices, tessellator_.vertexCount());
+    renderer_->setAlbedo(headAlbedo(head_, tessellator_));
+    vertices_.assign(std::size_t(kFloatsPerVertex) * tessellator_.vertexCount(), 0.0f);
+    if (!net_.empty()) setNet(std::vector<glm::dvec3>(net_));
+}
+
+void HeadScene::setNet(std::span<const glm::dvec3> net) {
+    net_.assign(net.begin(), net.end());
+    tessellator_.evaluate(net_, vertices_);
+    renderer_->setVertices(vertices_);
+    renderer_->setControlNet(net_, head_.spec.nu, head_.spec.nv);
+}
+
+}  // namespace articula::render

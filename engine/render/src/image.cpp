@@ -1,0 +1,49 @@
+#include "articula/render/image.hpp"
+
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace articula::render {
+
+void Image::blit(const Image& src, int x, int y) {
+    for (int sy = 0; sy < src.height; ++sy) {
+        const int ty = y + sy;
+        if (ty < 0 || ty >= height) continue;
+        const int x0 = std::max(0, -x), x1 = std::min(src.width, width - x);
+        if (x1 <= x0) continue;
+        std::memcpy(pixel(x + x0, ty), src.pixel(x0, sy), std::size_t(x1 - x0) * 3);
+    }
+}
+
+std::vector<std::uint8_t> encodePng(const Image& image) {
+    std::vector<std::uint8_t> bytes;
+    auto sink = [](void* ctx, void* data, int size) {
+        auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
+        const auto* p = static_cast<const std::uint8_t*>(data);
+        out->insert(out->end(), p, p + size);
+    };
+    if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 3, image.rgb.data(),
+                                image.width * 3))
+        throw std::runtime_error("PNG encoding failed");
+    return bytes;
+}
+
+void writePng(const std::string& path, const Image& image) {
+    const auto bytes = encodePng(image);
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        if (!out.flush())
+            throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0)
+        throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(errno));
+}
+
+}  // namespace articula::render

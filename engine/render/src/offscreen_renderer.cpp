@@ -1,0 +1,21 @@
+#include "articula/render/offscreen_renderer.hpp"
+
+#include "articula/render/gl.hpp"
+
+namespace articula::render {
+
+OffscreenRenderer::OffscreenRenderer(const HeadModel& head, int width, int height, int su, int sv)
+    : context_(OffscreenContext::create()),
+      framebuffer_(std::make_unique<Framebuffer>(width, height)),
+      scene_(std::make_unique<HeadScene>(head, su, sv)) {}
+
+Image OffscreenRenderer::render(std::span<const glm::dvec3> net, const Camera& camera,
+                                const DrawOptions& options) {
+    context_->makeCurrent();
+    scene_->setNet(net);
+    framebuffer_->bind();
+    scene_->renderer().draw(camera, framebuffer_->width(), framebuffer_->height(), options);
+    return framebuffer_->read();
+}
+
+}  // namespace articula::render
