@@ -314,13 +314,14 @@ class LibraryReader {
                      "the document must be a JSON object (a pose library), got " + describe(doc));
             return;
         }
+        // The version first: a newer file may well have fields this reader does not know.
+        if (!readVersion(doc)) return;
         Fields f;
         r_.object(doc, "",
                   {"format_version", "name", "author", "license", "language", "alphabet",
                    "default_duration", "pauses", "unknown", "fallback_pose", "aliases", "head",
                    "muscles", "poses"},
                   f);
-        if (!readVersion(f)) return;  // a different version may mean different fields
 
         if (auto* v = f.get("name")) r_.string(*v, "/name", lib_.name);
         if (auto* v = f.get("author")) r_.string(*v, "/author", lib_.author);
@@ -342,13 +343,17 @@ class LibraryReader {
         if (auto* v = r_.required(f, "muscles", "")) readMuscles(*v);
         if (auto* v = r_.required(f, "poses", "")) readPoses(*v);
         if (auto* v = f.get("aliases")) readAliases(*v);
-        checkPolicy(f);
+        checkPolicy();
     }
 
   private:
-    bool readVersion(const Fields& f) {
-        const OrderedJson* v = r_.required(f, "format_version", "");
-        if (v == nullptr) return true;  // reported; the rest is still worth checking
+    bool readVersion(const OrderedJson& doc) {
+        const auto it = doc.find("format_version");
+        if (it == doc.end()) {
+            r_.error("/format_version", "required field is missing");
+            return true;  // the rest is still worth checking
+        }
+        const OrderedJson* v = &*it;
         long long version = 0;
         if (!r_.integer(*v, "/format_version", version)) return true;
         if (version > kLibraryFormatVersion) {
@@ -651,6 +656,7 @@ class LibraryReader {
                               std::to_string(kMaxPoses) + " are allowed");
             return;
         }
+        posesRead_ = true;
         std::map<std::string, std::size_t> firstIndex;
         for (std::size_t k = 0; k < v.size(); ++k) {
             Pose p;
@@ -762,7 +768,7 @@ class LibraryReader {
                                    " is a pose key itself; an alias would hide that pose");
                 continue;
             }
-            if (lib_.poseIndex(key) < 0) {
+            if (posesRead_ && lib_.poseIndex(key) < 0) {
                 r_.error(aptr, "names no pose: " + inQuotes(shortened(key)) + poseSuggestion(key));
                 continue;
             }
@@ -770,8 +776,8 @@ class LibraryReader {
         }
     }
 
-    void checkPolicy(const Fields& f) {
-        if (!lib_.fallbackPose.empty() && lib_.poseIndex(lib_.fallbackPose) < 0 && f.get("poses"))
+    void checkPolicy() {
+        if (posesRead_ && !lib_.fallbackPose.empty() && lib_.poseIndex(lib_.fallbackPose) < 0)
             r_.error("/fallback_pose", "names no pose: " + inQuotes(shortened(lib_.fallbackPose)) +
                                            poseSuggestion(lib_.fallbackPose));
         if (lib_.unknown == UnknownPolicy::Fallback && lib_.fallbackPose.empty())
@@ -787,6 +793,7 @@ class LibraryReader {
     Reader& r_;
     PoseLibrary& lib_;
     bool gridOk_ = false;
+    bool posesRead_ = false;  // references to poses can be checked
     std::vector<std::string> musclePointers_;
 };
 

@@ -29,10 +29,10 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
 
     bool key(string_t& k) override {
         Frame& f = stack_.back();
-        if (!f.keys.insert(k).second)
-            problems_.push_back({"duplicate key \"" + k + "\" (the last one is used)",
-                                 pointer() + "/" + jsonPointerEscape(k), 0, 0, false});
-        f.key = std::move(k);
+        f.key = k;
+        if (!f.keys.insert(std::move(k)).second)
+            problems_.push_back(
+                {"duplicate key \"" + f.key + "\" (the last one is used)", pointer(), 0, 0, false});
         return true;
     }
 
@@ -42,12 +42,19 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
         // overflow is reported after the whole number was read, so point at its start.
         std::size_t offset = position > 0 ? position - 1 : 0;
         JsonProblem p;
+        const std::string what = ex.what();
+        // A well-formed but unexpected token ("unexpected string literal") is reported at
+        // its first character; lexical errors ("invalid literal") where reading stopped.
+        if (what.find(" - unexpected end of input") != std::string::npos)
+            offset = text_.size();
+        else if (what.find(" - unexpected ") != std::string::npos && position >= token.size())
+            offset = position - token.size();
         if (ex.id == 406) {
             offset = position >= token.size() ? position - token.size() : 0;
             p.message = "number " + token + " is out of range (not a finite double)";
             p.pointer = pointer();
         } else {
-            p.message = syntaxMessage(ex.what());
+            p.message = syntaxMessage(what);
         }
         const LineColumn lc = LineIndex(text_).at(offset);
         p.line = lc.line;
@@ -77,14 +84,30 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
         if (m.rfind("syntax error while parsing ", 0) == 0) {
             if (const auto dash = m.find(" - "); dash != std::string::npos) m = m.substr(dash + 3);
         }
-        return "syntax error: " + m;
+        return "syntax error: " + validUtf8(m);
+    }
+
+    // The "last read" text may hold the very bytes that are not UTF-8; messages must be.
+    static std::string validUtf8(const std::string& s) {
+        std::string out;
+        for (const CodePoint& cp : decodeUtf8(s, Utf8Mode::Lenient).codePoints)
+            appendUtf8(out, cp.value);
+        return out;
     }
 
     std::string pointer() const {
         std::string p;
-        for (const Frame& f : stack_) {
+        for (std::size_t k = 0; k < stack_.size(); ++k) {
+            const Frame& f = stack_[k];
             p += '/';  // appended separately: GCC 12 warns falsely on "/" + std::string&&
-            p += f.node->is_object() ? jsonPointerEscape(f.key) : std::to_string(f.node->size());
+            if (f.node->is_object()) {
+                p += jsonPointerEscape(f.key);
+            } else {
+                // An enclosing array's last element is the open container; the innermost
+                // array's next element is the value being read.
+                const std::size_t n = f.node->size();
+                p += std::to_string(k + 1 < stack_.size() && n > 0 ? n - 1 : n);
+            }
         }
         return p;
     }
