@@ -118,6 +118,7 @@ template <int L>
         const F o[6] = {p0, p1, p2, p3, p4, p5};
         std::memcpy(out, o, sizeof o);
     } else if constexpr (L == 8) {
+        // Stored as 128-bit halves: measured faster than recombining them with vperm2f128.
         typedef float H __attribute__((vector_size(16)));
         const F p[6] = {p0, p1, p2, p3, p4, p5};
         for (int k = 0; k < 6; ++k) {
@@ -182,14 +183,15 @@ template <int L>
 
 // A chunk is L consecutive samples of a row: it reads curve columns [column, column + width)
 // with the width * 2L weights at `weights` (per column L value weights, then L d/du
-// weights) and has `lanes` samples (L except for the last chunk of a row).
+// weights) and has `lanes` samples (L except for the last chunk of a row, whose other lanes
+// repeat its last sample and are not stored).
 using Chunk = detail::TessellatorChunk;
 
 }  // namespace
 
 struct detail::TessellatorJob {
     const float* net;  // x, y, z: 3 blocks of nv rows of `stride` unrolled columns
-    int nv, stride, kv, sv, su;
+    int nv, stride, kv, sv;
     const float* wv;      // [b*kv + k]
     const float* dwv;     // [b*kv + k]
     const int* firstV;    // [b]
@@ -274,7 +276,9 @@ void tessellateBaseline(const KernelJob& job) {
     tessellateKernel<4>(job);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+// Plain functions behind a pointer picked once per Tessellator (no ifunc), so this also works
+// in sanitizer builds.
+#if defined(__x86_64__) && defined(__GNUC__)
 #define ARTICULA_X86_DISPATCH 1
 [[gnu::target("arch=x86-64-v3")]] void tessellateV3(const KernelJob& job) {
     tessellateKernel<8>(job);
@@ -395,7 +399,6 @@ void Tessellator::evaluate(std::span<const glm::dvec3> net, std::span<float> out
                         stride_,
                         spec_.orderV,
                         sv_,
-                        su_,
                         wv_.data(),
                         dwv_.data(),
                         firstV_.data(),
