@@ -3,33 +3,60 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "articula/render/image.hpp"
+#include "articula/atomic_file.hpp"
+#include "articula/library_io.hpp"
+#include "articula/muscle_field.hpp"
 
 namespace articula::cli {
 
 void addHeadSourceOptions(CLI::App& sub, HeadSourceOptions& o) {
-    (void)o;
-    (void)sub;
+    sub.add_option("--library", o.library,
+                   "pose library (JSON) whose head to use; default: the engine's default head");
+    sub.add_option("--pose", o.pose, "pose key to show (needs --library); default: rest");
+}
+
+PoseLibrary loadLibraryOrThrow(const std::string& path) {
+    LoadResult r = loadLibrary(path);
+    if (!r.ok()) {
+        std::string text = r.formatted();
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        throw std::runtime_error("invalid pose library\n" + text);
+    }
+    // Warnings are printed but do not stop the command.
+    for (const auto& issue : r.issues)
+        if (issue.warning) {
+            std::fputs(r.formatted().c_str(), stderr);
+            break;
+        }
+    return std::move(*r.library);
 }
 
 LoadedHead loadHead(const HeadSourceOptions& o) {
-    (void)o;
-    LoadedHead h{makeDefaultHead(), {}};
-    h.net = toCartesian(h.model.rest);
-    return h;
+    if (o.library.empty()) {
+        if (!o.pose.empty()) throw std::runtime_error("--pose " + o.pose + " needs --library FILE");
+        LoadedHead h{makeDefaultHead(), {}};
+        h.net = toCartesian(h.model.rest);
+        return h;
+    }
+    const PoseLibrary library = loadLibraryOrThrow(o.library);
+    const std::string key = o.pose.empty() ? kRestPoseKey : o.pose;
+    const Pose* pose = library.findPose(key);
+    if (!pose) {
+        const auto alias = library.aliases.find(key);
+        if (alias != library.aliases.end()) pose = library.findPose(alias->second);
+    }
+    if (!pose) throw std::runtime_error(o.library + ": no pose '" + key + "'");
+    return {library.head, deformedNet(library, *pose)};
 }
 
 void writeOutput(const std::string& path, const std::string& bytes) {
     if (path == "-") {
-        std::fwrite(bytes.data(), 1, bytes.size(), stdout);
-        std::fflush(stdout);
+        if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() ||
+            std::fflush(stdout) != 0)
+            throw std::runtime_error("cannot write to standard output");
         return;
     }
-    std::FILE* f = std::fopen((path + ".tmp").c_str(), "wb");
-    if (!f) throw std::runtime_error(path + ": cannot write");
-    std::fwrite(bytes.data(), 1, bytes.size(), f);
-    std::fclose(f);
-    std::rename((path + ".tmp").c_str(), path.c_str());
+    writeFileAtomically(path, bytes);
 }
 
 }  // namespace articula::cli

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "articula/head_model.hpp"
+#include "articula/pose_library.hpp"
 
 namespace articula::cli {
 
@@ -21,6 +22,9 @@ struct LoadedHead {
 void addHeadSourceOptions(CLI::App& sub, HeadSourceOptions& options);
 // Throws std::runtime_error with the library's validation messages or "no pose KEY".
 LoadedHead loadHead(const HeadSourceOptions& options);
+
+// Loads a library; throws std::runtime_error carrying every validation message.
+PoseLibrary loadLibraryOrThrow(const std::string& path);
 
 // Writes bytes to a file atomically, or to stdout for "-". Throws on failure.
 void writeOutput(const std::string& path, const std::string& bytes);

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
+
+#include "articula/atomic_file.hpp"
 
 namespace articula::render {
 
@@ -34,16 +35,8 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
 
 void writePng(const std::string& path, const Image& image) {
     const auto bytes = encodePng(image);
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-        if (!out.flush())
-            throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0)
-        throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(errno));
+    writeFileAtomically(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace articula::render
