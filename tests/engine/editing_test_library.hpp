@@ -2,8 +2,13 @@
 // A small, valid pose library for the editing tests (commands, document, recovery), and exact
 // comparison of libraries.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "articula/library_io.hpp"
@@ -15,7 +20,7 @@ inline constexpr double kTestPi = 3.14159265358979323846;
 
 // 8 x 6 bicubic net on a unit sphere, column 4 the midline (alpha 0), column 0 the seam.
 // Muscles: jaw (on the midline), corner_L and its twin corner_R, brow. Poses: rest, а, о,
-// ь (keeps the previous shape). Alias ё -> о.
+// ь (keeps the previous shape). Alias ё -> о. Valid (it loads without issues).
 inline PoseLibrary editingTestLibrary() {
     PoseLibrary lib;
     lib.name = "test";
@@ -58,7 +63,11 @@ inline PoseLibrary editingTestLibrary() {
     soft.keepsPrevious = true;
     lib.poses = {rest, a, o, soft};
     lib.aliases["ё"] = "о";
-    return lib;
+    // In the form a file reads back to (landmark order, 9 significant digits), so that a
+    // library saved and loaded again compares equal to it exactly.
+    LoadResult canonical = parseLibrary(serializeLibrary(lib), "editing-test.json");
+    if (!canonical.ok()) throw std::logic_error(canonical.formatted());
+    return std::move(*canonical.library);
 }
 
 // Muscles compared field by field, exactly (the file does not store a twin's own geometry).
@@ -88,6 +97,63 @@ inline void expectSameLibrary(const PoseLibrary& a, const PoseLibrary& b) {
         EXPECT_EQ(a.head.rest[k].r, b.head.rest[k].r) << k;
     }
     expectSameMuscles(a, b);
+}
+
+// A fresh directory under the test temp dir, removed with everything in it at the end.
+class TempDir {
+  public:
+    TempDir() {
+        std::string pattern = ::testing::TempDir() + "articula-editing-XXXXXX";
+        if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+        path_ = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::permissions(path_, std::filesystem::perms::owner_all, ec);
+        std::filesystem::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::string& path() const { return path_; }
+    std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+  private:
+    std::string path_;
+};
+
+// Sets (or, with nullopt, unsets) an environment variable for the scope.
+class ScopedEnv {
+  public:
+    ScopedEnv(const char* name, std::optional<std::string> value) : name_(name) {
+        if (const char* old = getenv(name)) old_ = old;
+        if (value)
+            setenv(name, value->c_str(), 1);
+        else
+            unsetenv(name);
+    }
+    ~ScopedEnv() {
+        if (old_)
+            setenv(name_.c_str(), old_->c_str(), 1);
+        else
+            unsetenv(name_.c_str());
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+  private:
+    std::string name_;
+    std::optional<std::string> old_;
+};
+
+inline std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
 }
 
 }  // namespace articula::testing

@@ -70,6 +70,9 @@ class UndoStack {
 
     // Throws std::logic_error while a group is open (the saved state must be a step boundary).
     void markSaved();
+    // Makes the saved state unreachable: dirty until the next markSaved() (e.g. a document
+    // restored from a recovery file holds changes its file does not have).
+    void markUnsaved() { saved_.reset(); }
     bool isDirty() const;
     std::uint64_t revision() const { return revision_; }
 
