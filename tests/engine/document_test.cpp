@@ -187,5 +187,51 @@ TEST(Document, RevisionsDifferAcrossDocuments) {
     EXPECT_NE(a.revision(), b.revision());
 }
 
+// A short authoring session on the default head, undone to the start and redone to the end.
+TEST(Document, AuthoringSessionUndoesToTheStartAndRedoesToTheEnd) {
+    TempDir dir;
+    Document doc;  // the starter library: default head, rest pose only
+    const std::string start = serializeLibrary(doc.library());
+    const int nu = doc.library().head.spec.nu;
+    auto push = [&](std::unique_ptr<Command> c) {
+        std::string why;
+        ASSERT_TRUE(doc.push(std::move(c), &why)) << why;
+    };
+    push(makeAddMuscle({"jaw", "", nu / 2.0, 6, 2.0, {}, ""}));
+    push(makeAddMuscle({"corner_L", "", nu / 2.0 + 4, 10, 1.5, {}, ""}));
+    push(makeCreateMirror("corner_L", mirrorMuscleName("corner_L")));
+    Pose a;
+    a.key = "а";
+    push(makeAddPose(a));
+    doc.beginGroup("Change jaw beta0");
+    for (int k = 1; k <= 30; ++k) push(makeSetActivation("а", "jaw", jawOpen(-0.01 * k)));
+    doc.endGroup();
+    push(makeRecordFaceAsPose("о", {{"corner_L", {-0.05, 0.0, 0.02, {}}}}));
+    push(makeSetAlias("ё", "о"));
+    LibraryMetadata m = metadataOf(doc.library());
+    m.language = "ru";
+    push(makeSetLibraryMetadata(m));
+    push(makeSetControlPoints(
+        withMirroredPartners(doc.library().head, {{nu / 2 + 3 + nu * 20, {0.4, 0.3, 1.05}}})));
+    push(makeDeleteMuscle("corner_L"));  // bakes corner_R
+    EXPECT_EQ(doc.history().size(), 10u);
+
+    ASSERT_EQ(doc.saveAs(dir.file("session.json")), "");
+    const std::string end = serializeLibrary(doc.library());
+    const Document reopened = Document::open(dir.file("session.json"));
+    EXPECT_EQ(serializeLibrary(reopened.library()), end);
+    EXPECT_GE(reopened.library().muscleIndex("corner_R"), 0);
+    EXPECT_EQ(reopened.library().muscles[1].mirrorOf, "");
+
+    while (doc.undo()) {
+    }
+    EXPECT_EQ(serializeLibrary(doc.library()), start);
+    EXPECT_TRUE(doc.isDirty());
+    while (doc.redo()) {
+    }
+    EXPECT_EQ(serializeLibrary(doc.library()), end);
+    EXPECT_FALSE(doc.isDirty());
+}
+
 }  // namespace
 }  // namespace articula

@@ -37,7 +37,9 @@ namespace articula {
 // ---- Pose activations ----------------------------------------------------------------------
 
 // Sets muscle's activation (alpha0, beta0, r0 and the optional sigma override) in the pose.
-// Coalesces (same pose and muscle). Refuses a mirror twin, a non-finite value, sigma <= 0.
+// Coalesces (same pose and muscle). Refuses a mirror twin, a non-finite value, sigma <= 0,
+// and a pose that keeps the previous shape (keepsPrevious: its muscles are ignored; so do
+// makePastePose and makeRecordFaceAsPose).
 std::unique_ptr<Command> makeSetActivation(std::string poseKey, std::string muscle,
                                            MuscleActivation value);
 
