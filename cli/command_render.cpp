@@ -1,22 +1,34 @@
-// articula render: still images of the head (PNG), headless.
+// articula render: stills, contact sheets and the face speaking a phrase, headless.
+//   articula render -o head.png [--library F --pose K] [--view V] [--size WxH] [--net]
+//   articula render --contact-sheet [--library F] -o sheet.png
+//   articula render TEXT -o out.mp4 | -o frames/%05d.png
 #include <cstdio>
 #include <memory>
 #include <regex>
 #include <stdexcept>
 
+#include "articula/library_io.hpp"
+#include "articula/render/contact_sheet.hpp"
+#include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
 #include "command_registry.hpp"
 #include "head_source.hpp"
+#include "render_motion.hpp"
 
 namespace articula::cli {
 namespace {
 
 struct RenderOptions {
     std::string output;
-    std::string size = "800x800";
+    std::string size;  // default per mode: 800x800 still, 720x720 video
     std::string view = "front";
     bool net = false;
+    bool contactSheet = false;
+    int columns = 6;
+    double fps = 30.0;
+    bool noCaption = false;
     HeadSourceOptions source;
+    PhraseOptions phrase;
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -30,30 +42,98 @@ std::pair<int, int> parseSize(const std::string& s) {
     return {w, h};
 }
 
-int runRender(const RenderOptions& o) {
-    const auto [w, h] = parseSize(o.size);
+int usage(const std::string& message) {
+    std::fprintf(stderr, "articula render: %s\n", message.c_str());
+    return 2;
+}
+
+int runRender(RenderOptions& o) {
+    const auto view = *render::parseViewPreset(o.view);
+    const bool motion = hasPhrase(o.phrase);
+    if (motion && o.contactSheet) return usage("a phrase and --contact-sheet exclude each other");
+    if (motion) {
+        if (!o.source.pose.empty()) return usage("--pose shows one pose; a phrase has many");
+        if (render::frameSinkKind(o.output) == render::FrameSinkKind::Invalid)
+            return usage(
+                "for a phrase, -o must be a video (.mp4, .mkv, .mov) or a PNG frame "
+                "pattern such as frames/%05d.png, got '" +
+                o.output + "'");
+        MotionOptions m;
+        m.phrase = o.phrase;
+        m.phrase.library = o.source.library;
+        m.output = o.output;
+        std::tie(m.width, m.height) = parseSize(o.size.empty() ? "720x720" : o.size);
+        m.view = view;
+        m.fps = o.fps;
+        m.caption = !o.noCaption;
+        m.net = o.net;
+        try {
+            return renderMotion(m);
+        } catch (const PhraseError& e) {
+            std::fprintf(stderr, "articula render: %s\n", e.what());
+            return e.code;
+        }
+    }
+    if (o.contactSheet) {
+        if (!o.source.pose.empty()) return usage("--pose and --contact-sheet exclude each other");
+        const PoseLibrary library =
+            loadLibraryOrThrow(o.source.library.empty() ? defaultLibraryPath() : o.source.library);
+        render::ContactSheetOptions sheet;
+        sheet.columns = o.columns;
+        sheet.view = view;
+        if (!o.size.empty()) std::tie(sheet.cellWidth, sheet.cellHeight) = parseSize(o.size);
+        const render::Image image = render::renderContactSheet(library, sheet);
+        render::writePng(o.output, image);
+        std::fprintf(stderr, "articula render: wrote %s (%zu poses, %dx%d)\n", o.output.c_str(),
+                     library.poses.size(), image.width, image.height);
+        return 0;
+    }
+    const auto [w, h] = parseSize(o.size.empty() ? "800x800" : o.size);
     const LoadedHead head = loadHead(o.source);
     render::OffscreenRenderer renderer(head.model, w, h);
     render::DrawOptions draw;
     draw.controlNet = o.net;
-    const auto view = render::parseViewPreset(o.view);
-    const render::Image image = renderer.render(head.net, render::Camera::preset(*view), draw);
+    const render::Image image = renderer.render(head.net, render::Camera::preset(view), draw);
     render::writePng(o.output, image);
     std::fprintf(stderr, "articula render: wrote %s (%dx%d)\n", o.output.c_str(), w, h);
     return 0;
 }
 
-const bool registered =
-    registerCommand("render", "Render the head to a PNG (no display needed)", [](CLI::App& sub) {
+const bool registered = registerCommand(
+    "render", "Render the head, a pose, a contact sheet or a spoken phrase (no display needed)",
+    [](CLI::App& sub) {
         auto o = std::make_shared<RenderOptions>();
-        sub.add_option("-o,--output", o->output, "PNG file to write")->required();
-        sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
+        addPhraseOptions(sub, o->phrase,
+                         "a phrase to speak: renders a video or PNG frames instead of a still");
+        sub.remove_option(sub.get_option("--library"));
+        sub.add_option("-o,--output", o->output,
+                       "PNG for a still or a contact sheet; for a phrase a video (.mp4, .mkv, "
+                       ".mov; H.264) or a frame pattern (frames/%05d.png, numbered from 0)")
+            ->required();
+        sub.add_option("--size", o->size,
+                       "image size WxH (default 800x800 still, 720x720 video; for a contact "
+                       "sheet the size of one cell, default 220x220)");
         sub.add_option("--view", o->view, "camera: front, three-quarter or side")
             ->check(CLI::IsMember({"front", "three-quarter", "side"}))
             ->capture_default_str();
         sub.add_flag("--net", o->net, "draw the control net's wireframe over the surface");
         addHeadSourceOptions(sub, o->source);
-        sub.callback([o] { parseSize(o->size); });
+        sub.add_flag("--contact-sheet", o->contactSheet,
+                     "every pose of the library in one labelled image");
+        sub.add_option("--columns", o->columns, "contact sheet columns")
+            ->check(CLI::Range(1, 64))
+            ->capture_default_str();
+        sub.add_option("--fps", o->fps, "video frames per second (frame k at t = k/fps)")
+            ->check(CLI::Range(1.0, 240.0))
+            ->capture_default_str();
+        sub.add_flag("--no-caption", o->noCaption,
+                     "video: no subtitle of the phrase with the current sound highlighted");
+        sub.callback([o] {
+            if (!o->size.empty()) parseSize(o->size);
+        });
+        sub.footer(
+            "Exit codes: 0 ok, 1 bad input (library, text), 2 bad usage, 3 cannot "
+            "write or render (no GL, no ffmpeg).");
         return [o] { return runRender(*o); };
     });
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include "articula/bspline_surface.hpp"
 
 namespace articula {

@@ -1,0 +1,128 @@
+#include "phrase.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+#include "articula/library_io.hpp"
+#include "articula/text_to_sounds.hpp"
+#include "articula/utf8.hpp"
+
+namespace articula::cli {
+namespace {
+
+// Texts larger than this are refused: the sounds list costs ~130 bytes a letter.
+constexpr std::size_t kMaxTextBytes = 16u << 20;
+// Reports beyond this many are counted, not printed one by one.
+constexpr std::size_t kMaxPrintedReports = 50;
+
+std::string readStream(std::istream& in, const std::string& name) {
+    std::string bytes;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        bytes.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (bytes.size() > kMaxTextBytes)
+            throw PhraseError(1, name + ": the text is larger than " +
+                                     std::to_string(kMaxTextBytes >> 20) + " MiB");
+    }
+    if (in.bad()) throw PhraseError(1, "cannot read " + name);
+    return bytes;
+}
+
+InputText readInput(const PhraseOptions& o) {
+    if (!o.file.empty() && o.file != "-") {
+        std::ifstream in(o.file, std::ios::binary);
+        if (!in) throw PhraseError(1, "cannot read " + o.file + ": " + std::strerror(errno));
+        return {readStream(in, o.file), o.file};
+    }
+    if (o.file == "-" || o.text == "-") return {readStream(std::cin, "<stdin>"), "<stdin>"};
+    if (o.text.size() > kMaxTextBytes)
+        throw PhraseError(1, "<text>: the text is larger than 16 MiB");
+    return {o.text, "<text>"};
+}
+
+void printReports(const std::string& command, const InputText& input,
+                  const std::vector<TextReport>& reports) {
+    if (reports.empty()) return;
+    const LineIndex lines(input.bytes);
+    for (std::size_t k = 0; k < reports.size() && k < kMaxPrintedReports; ++k) {
+        const LineColumn at = lines.at(reports[k].offset);
+        std::fprintf(stderr, "articula %s: %s:%zu:%zu: %s\n", command.c_str(), input.name.c_str(),
+                     at.line, at.column, reports[k].message.c_str());
+    }
+    if (reports.size() > kMaxPrintedReports)
+        std::fprintf(stderr, "articula %s: %s: ... and %zu more characters without a pose\n",
+                     command.c_str(), input.name.c_str(), reports.size() - kMaxPrintedReports);
+}
+
+}  // namespace
+
+void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHelp) {
+    o.textOption = sub.add_option("TEXT", o.text, textHelp);
+    sub.add_option("-f,--file", o.file, "read the text from FILE (- for stdin)");
+    sub.add_option("--library", o.library,
+                   "pose library JSON (default: the shipped Russian poses/ru.json)");
+    sub.add_option("--blend", o.blend, "linear (the paper), eased, hold or dominance")
+        ->check(CLI::IsMember({"linear", "eased", "hold", "dominance"}))
+        ->capture_default_str();
+    sub.add_option("--rate", o.rate, "speech rate: every sound and pause lasts 1/R as long")
+        ->check(CLI::Range(0.05, 20.0))
+        ->capture_default_str();
+    sub.add_flag("--lenient", o.lenient,
+                 "replace invalid UTF-8 by U+FFFD (reported) instead of failing");
+    sub.add_option("--pause-word", o.pauseWord, "seconds a space / line break pauses")
+        ->check(CLI::Range(0.0, 10.0));
+    sub.add_option("--pause-comma", o.pauseComma, "seconds , ; : - pause")
+        ->check(CLI::Range(0.0, 10.0));
+    sub.add_option("--pause-sentence", o.pauseSentence, "seconds . ! ? ... pause")
+        ->check(CLI::Range(0.0, 10.0));
+    sub.add_option("--padding", o.padding, "seconds of rest before and after the text")
+        ->check(CLI::Range(0.0, 10.0))
+        ->capture_default_str();
+}
+
+bool hasPhrase(const PhraseOptions& o) {
+    return (o.textOption && o.textOption->count() > 0) || !o.file.empty();
+}
+
+Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {
+    const bool haveText = o.textOption && o.textOption->count() > 0;
+    if (haveText == !o.file.empty())
+        throw PhraseError(2, "give the text as TEXT, or -f FILE, or - for stdin");
+    Phrase p;
+    p.input = readInput(o);
+    p.libraryPath = o.library.empty() ? defaultLibraryPath() : o.library;
+    LoadResult loaded = loadLibrary(p.libraryPath);
+    if (!loaded.ok()) {
+        std::string text = loaded.formatted();
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        throw PhraseError(1, text);
+    }
+    if (!loaded.issues.empty()) std::fputs(loaded.formatted().c_str(), stderr);  // warnings
+    p.library = std::move(*loaded.library);
+
+    TextOptions textOptions;
+    textOptions.lenient = o.lenient;
+    textOptions.rate = o.rate;
+    textOptions.wordPause = o.pauseWord;
+    textOptions.commaPause = o.pauseComma;
+    textOptions.sentencePause = o.pauseSentence;
+    SoundSequence sounds;
+    try {
+        sounds = textToSounds(p.input.bytes, p.library, textOptions);
+    } catch (const Utf8Error& e) {
+        const LineColumn at = LineIndex(p.input.bytes).at(e.offset());
+        throw PhraseError(1, p.input.name + ":" + std::to_string(at.line) + ":" +
+                                 std::to_string(at.column) + ": " + e.what());
+    }
+    printReports(command, p.input, sounds.reports);
+    TimelineOptions timelineOptions;
+    timelineOptions.blend = *parseBlendMode(o.blend);
+    timelineOptions.restPadding = o.padding;
+    p.timeline.emplace(p.library, std::move(sounds.sounds), timelineOptions);
+    return p;
+}
+
+}  // namespace articula::cli

@@ -1,0 +1,28 @@
+#pragma once
+// A contact sheet: every pose of a library in one labelled image, so a user sees a library
+// at a glance. Cells in the library's pose order (the alphabet's letters first, in
+// alphabet order, then any other keys, rest first of all), each a close-up of the face with
+// the key, the label and the mouth figures (opening / width / protrusion).
+#include <string>
+
+#include "articula/pose_library.hpp"
+#include "articula/render/camera.hpp"
+#include "articula/render/image.hpp"
+
+namespace articula::render {
+
+struct ContactSheetOptions {
+    int columns = 6;
+    int cellWidth = 220;
+    int cellHeight = 220;  // the face render; the caption goes below it
+    ViewPreset view = ViewPreset::Front;
+    std::string title;  // default: the library's name and language
+};
+
+// Renders headless (EGL). Throws std::runtime_error (no GL, no font) or std::invalid_argument.
+Image renderContactSheet(const PoseLibrary& library, const ContactSheetOptions& options = {});
+
+// The close-up camera the sheet uses for a view.
+Camera faceCloseUp(ViewPreset view);
+
+}  // namespace articula::render
