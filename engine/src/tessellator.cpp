@@ -31,6 +31,10 @@ namespace {
 // lane's span), which gives position, d/du and d/dv in registers; the normal is computed
 // and all 6 outputs are interleaved and stored, with no intermediate arrays.
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ARTICULA_X86_DISPATCH 1  // kernels for x86-64-v3 and v4 besides the baseline one
+#endif
+
 template <int L>
 struct Vec {
     typedef float F __attribute__((vector_size(4 * L)));
@@ -144,37 +148,43 @@ template <int L>
     }
 }
 
+// The hardware estimates of 1/sqrt at full width (relative error < 3.7e-4, resp. 2^-14). They
+// are not always_inline: the kernel template that calls them has the default target and
+// only becomes AVX once inlined into tessellateV3 / V4, where these then inline too.
+#ifdef ARTICULA_X86_DISPATCH
+typedef float F8 __attribute__((vector_size(32)));
+typedef float F16 __attribute__((vector_size(64)));
+[[gnu::target("arch=x86-64-v3")]] inline F8 rsqrtEstimateV3(F8 x) {
+    return __builtin_ia32_rsqrtps256(x);
+}
+[[gnu::target("arch=x86-64-v4")]] inline F16 rsqrtEstimateV4(F16 x) {
+    return __builtin_ia32_rsqrt14ps512_mask(x, x, static_cast<unsigned short>(0xffff));
+}
+#endif
+
 // 1/sqrt(x) for x >= FLT_MIN to about 2e-7 relative, without a division: the hardware
-// estimate (relative error < 3.7e-4; SSE's rsqrtps, which every x86-64 has, on 4 lanes at a
-// time) or elsewhere the classic bit-level one (< 3.5e-2), then Newton steps, each of which
-// squares the error.
+// estimate (SSE's rsqrtps on 4 lanes, which every x86-64 has, or the above) or elsewhere the
+// classic bit-level one (< 3.5e-2), then Newton steps, each of which squares the error.
 template <int L>
 [[gnu::always_inline]] inline typename Vec<L>::F rsqrt(const typename Vec<L>::F& x) {
     using F = typename Vec<L>::F;
-#if defined(__SSE__)
-    typedef float F4 __attribute__((vector_size(16)));
-    typedef float F8 __attribute__((vector_size(32)));
-    F y;
-    if constexpr (L == 4) {
-        y = __builtin_ia32_rsqrtps(x);
-    } else if constexpr (L == 8) {
-        const F4 lo = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 0, 1, 2, 3));
-        const F4 hi = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 4, 5, 6, 7));
-        y = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
-    } else {
-        const F4 q0 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 0, 1, 2, 3));
-        const F4 q1 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 4, 5, 6, 7));
-        const F4 q2 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 8, 9, 10, 11));
-        const F4 q3 = __builtin_ia32_rsqrtps(__builtin_shufflevector(x, x, 12, 13, 14, 15));
-        const F8 lo = __builtin_shufflevector(q0, q1, 0, 1, 2, 3, 4, 5, 6, 7);
-        const F8 hi = __builtin_shufflevector(q2, q3, 0, 1, 2, 3, 4, 5, 6, 7);
-        y = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    }
     constexpr int kSteps = 1;
+    F y;
+#ifdef ARTICULA_X86_DISPATCH
+    if constexpr (L == 16)
+        y = rsqrtEstimateV4(x);
+    else if constexpr (L == 8)
+        y = rsqrtEstimateV3(x);
+    else
+        y = __builtin_ia32_rsqrtps(x);
+#elif defined(__SSE__)
+    static_assert(L == 4);
+    y = __builtin_ia32_rsqrtps(x);
 #else
     using I = typename Vec<L>::I;
-    F y = std::bit_cast<F>(0x5f375a86 - (std::bit_cast<I>(x) >> 1));
-    constexpr int kSteps = 3;
+    y = std::bit_cast<F>(0x5f375a86 - (std::bit_cast<I>(x) >> 1));
+    y = y * (1.5f - 0.5f * x * y * y);
+    y = y * (1.5f - 0.5f * x * y * y);
 #endif
     const F h = 0.5f * x;
     for (int step = 0; step < kSteps; ++step) y = y * (1.5f - h * y * y);
@@ -278,8 +288,7 @@ void tessellateBaseline(const KernelJob& job) {
 
 // Plain functions behind a pointer picked once per Tessellator (no ifunc), so this also works
 // in sanitizer builds.
-#if defined(__x86_64__) && defined(__GNUC__)
-#define ARTICULA_X86_DISPATCH 1
+#ifdef ARTICULA_X86_DISPATCH
 [[gnu::target("arch=x86-64-v3")]] void tessellateV3(const KernelJob& job) {
     tessellateKernel<8>(job);
 }
