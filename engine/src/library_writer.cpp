@@ -351,11 +351,11 @@ std::string serializeLibrary(const PoseLibrary& lib) {
     top("aliases");
     w.raw("{");
     std::size_t n = 0;
-    for (const auto& [letter, key] : lib.aliases) {
+    for (const auto& alias : lib.aliases) {  // (clang 14 cannot capture structured bindings)
         w.raw(n++ == 0 ? "\n" : ",\n");
         w.indent(2);
-        w.key(letter);
-        w.string(key, [&] { return at("/aliases", letter); });
+        w.key(alias.first);
+        w.string(alias.second, [&] { return at("/aliases", alias.first); });
     }
     w.raw(lib.aliases.empty() ? "},\n" : "\n  },\n");
     writeHead(w, lib.head);
