@@ -10,8 +10,9 @@
 #include <string>
 #include <utility>
 
-// The kernel's vector helpers are always inlined into one function per instruction set, so
-// no vector ever crosses a call boundary and GCC's notes about the vector ABI do not apply.
+// The kernel's vector helpers are inlined into one function per instruction set (at -O0 the
+// rsqrt estimates stay calls, but between functions of the same target), so GCC's notes
+// that passing vectors changes with the target do not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace articula {
