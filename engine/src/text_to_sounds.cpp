@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -91,26 +92,40 @@ bool isSilentMark(char32_t c) {
 
 // One character of the text after case folding and composition; spans its source bytes.
 struct Unit {
-    char32_t value = 0;
     std::size_t offset = 0;
-    std::size_t length = 0;
+    char32_t value = 0;
+    std::uint32_t length = 0;
     bool replaced = false;  // ill-formed bytes (lenient mode)
 };
 
-std::vector<Unit> foldedUnits(const DecodedText& decoded) {
+struct FoldedText {
     std::vector<Unit> units;
-    units.reserve(decoded.codePoints.size());
-    auto replaced = decoded.replacements.begin();
-    for (const CodePoint& cp : decoded.codePoints) {
-        Unit u{toLowerCase(cp.value), cp.offset, cp.length, false};
-        while (replaced != decoded.replacements.end() && replaced->offset < cp.offset) ++replaced;
-        if (replaced != decoded.replacements.end() && replaced->offset == cp.offset) {
-            u.value = kReplacementCharacter;
-            u.replaced = true;
+    std::vector<std::string> reasons;  // why, for each replaced unit in order
+};
+
+// Decodes, lower-cases and composes in one pass (no intermediate code point array).
+FoldedText foldText(std::string_view text, bool lenient) {
+    FoldedText out;
+    std::size_t leads = 0;
+    for (const unsigned char c : text) leads += (c & 0xC0) != 0x80;
+    out.units.reserve(leads);
+    std::vector<Unit>& units = out.units;
+    std::string reason;
+    for (std::size_t pos = 0; pos < text.size();) {
+        CodePoint cp;
+        const bool ok = decodeUtf8At(text, pos, cp, reason);
+        if (!ok && !lenient) throw Utf8Error(pos, reason);
+        const Unit u{pos, ok ? toLowerCase(cp.value) : kReplacementCharacter,
+                     static_cast<std::uint32_t>(cp.length), !ok};
+        pos += cp.length;
+        if (!ok) {
+            out.reasons.push_back(reason);
+            units.push_back(u);
+            continue;
         }
-        // Decomposed й (и + combining breve) and ё (е + combining diaeresis).
         if (!units.empty() && !units.back().replaced) {
             Unit& prev = units.back();
+            // Decomposed й (и + combining breve) and ё (е + combining diaeresis).
             const char32_t composed = (prev.value == 0x438 && u.value == 0x306)   ? 0x439
                                       : (prev.value == 0x435 && u.value == 0x308) ? 0x451
                                                                                   : 0;
@@ -127,7 +142,7 @@ std::vector<Unit> foldedUnits(const DecodedText& decoded) {
         }
         units.push_back(u);
     }
-    return units;
+    return out;
 }
 
 std::size_t codePointCount(std::string_view utf8) {
@@ -225,13 +240,14 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
     const int restPose = library.poseIndex(kRestPoseKey);
     KeyMatcher matcher(library);
 
-    const DecodedText decoded =
-        decodeUtf8(text, options.lenient ? Utf8Mode::Lenient : Utf8Mode::Strict);
-    const std::vector<Unit> units = foldedUnits(decoded);
+    const FoldedText folded = foldText(text, options.lenient);
+    const std::vector<Unit>& units = folded.units;
 
     SoundSequence out;
+    out.sounds.reserve(units.size());  // at most one sound a character
     // Units each sound covers, [first, last), to fill Sound::text at the end.
     std::vector<std::pair<std::size_t, std::size_t>> spans;
+    spans.reserve(units.size());
 
     const auto letterDuration = [&](int pose) {
         return library.poses[pose].duration.value_or(library.defaultDuration) / options.rate;
@@ -280,12 +296,12 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
         return i >= units.size() || isWhitespace(units[i].value);
     };
 
-    auto replacement = decoded.replacements.begin();
+    std::size_t replaced = 0;
     for (std::size_t i = 0; i < units.size();) {
         const Unit& u = units[i];
         if (u.replaced) {
-            while (replacement->offset < u.offset) ++replacement;
-            unknown(i, TextReport::Kind::InvalidUtf8, "invalid UTF-8: " + replacement->reason);
+            unknown(i, TextReport::Kind::InvalidUtf8,
+                    "invalid UTF-8: " + folded.reasons[replaced++]);
             ++i;
             continue;
         }
@@ -315,7 +331,7 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
         const auto [first, last] = spans[s];
         sound.offset = units[first].offset;
         sound.length = units[last - 1].offset + units[last - 1].length - sound.offset;
-        if (decoded.replacements.empty()) {
+        if (folded.reasons.empty()) {
             sound.text.assign(text.substr(sound.offset, sound.length));
         } else {
             for (std::size_t k = first; k < last; ++k) {
@@ -326,6 +342,8 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
             }
         }
     }
+    if (out.sounds.capacity() > out.sounds.size() + out.sounds.size() / 4)
+        out.sounds.shrink_to_fit();
     return out;
 }
 

@@ -64,7 +64,7 @@ Timeline::Timeline(const PoseLibrary& library, std::vector<Sound> sounds,
     for (Sound& s : sounds) sounds_.push_back({std::move(s)});
     if (options.restPadding > 0) sounds_.push_back({rest(textEnd)});
     if (sounds_.empty()) sounds_.push_back({rest(0)});
-    sounds.clear();
+    std::vector<Sound>().swap(sounds);  // free the moved-from strings' vector now
 
     double t = 0.0;
     int previousTarget = restPose_;
@@ -81,7 +81,9 @@ Timeline::Timeline(const PoseLibrary& library, std::vector<Sound> sounds,
         double length = s.duration;
         if (pose && pose->minHold) length = std::max(length, *pose->minHold);
         ts.start = t;
-        ts.end = t + length;
+        // Whole nanoseconds, so boundaries print as written (0.6, not 0.6000000000000001)
+        // and stay exact sums however long the text.
+        ts.end = std::round((t + length) * 1e9) / 1e9;
         t = ts.end;
         if (s.kind != Sound::Kind::Letter)
             ts.target = restPose_;
@@ -139,6 +141,16 @@ void Timeline::stateAt(double t, std::vector<PoseWeight>& out) const {
     t = clamp(t);
     if (options_.blend == BlendMode::Dominance) {
         dominanceStateAt(t, out);
+        // Within the padding, fade to exact rest at both ends (see the header).
+        const std::size_t k = soundAt(t);
+        const TimedSound& ts = sounds_[k];
+        const bool padding = options_.restPadding > 0 && ts.sound.kind == Sound::Kind::Rest;
+        const double length = ts.end - ts.start;
+        if (padding && length > 0 && (k == 0 || k + 1 == sounds_.size())) {
+            const double w = k == 0 ? (t - ts.start) / length : (ts.end - t) / length;
+            for (PoseWeight& pw : out) pw.weight *= w;
+            addWeight(out, restPose_, 1.0 - w);
+        }
     } else {
         const std::size_t k = soundAt(t);
         const TimedSound& ts = sounds_[k];

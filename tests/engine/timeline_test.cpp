@@ -66,6 +66,9 @@ TEST(Timeline, MamaIsFourSoundsBetweenTwoRests) {
         if (k > 0) {
             EXPECT_EQ(s.start, tl.sounds()[k - 1].end);  // contiguous, exactly
         }
+        // Whole nanoseconds: the ends are the doubles nearest 0.6 etc., not 0.6000000000000001.
+        const double ends[] = {0.2, 0.4, 0.6, 0.8, 1.0, 1.2};
+        EXPECT_EQ(s.end, ends[k]);
     }
     EXPECT_EQ(tl.sounds().front().sound.kind, Sound::Kind::Rest);
     EXPECT_EQ(tl.sounds().back().sound.kind, Sound::Kind::Rest);
@@ -157,6 +160,7 @@ TEST(Timeline, DominanceMatchesTheFullSumOverEverySound) {
     lib.poses[kA].dominance = Dominance{0.7, 8.0, 15.0};
     lib.poses[kO].dominance = Dominance{1.5, 20.0, 6.0};
     const Timeline tl = makeTimeline(lib, "мама мыло, ёлка. ама", BlendMode::Dominance);
+    const double padding = tl.sounds().front().end, end = tl.duration();
     for (double t = 0.0; t <= tl.duration(); t += 0.0371) {
         std::map<int, double> expected;
         double total = 0;
@@ -168,6 +172,10 @@ TEST(Timeline, DominanceMatchesTheFullSumOverEverySound) {
             expected[s.target] += D;
             total += D;
         }
+        // The fade to exact rest within the padding at both ends.
+        const double w = t < padding ? t / padding : t > end - padding ? (end - t) / padding : 1;
+        for (auto& [pose, weight] : expected) weight *= w;
+        expected[kRest] += (1 - w) * total;
         const std::map<int, double> got = asMap(tl.stateAt(t));
         double sum = 0;
         for (const auto& [pose, weight] : got) {
@@ -180,6 +188,23 @@ TEST(Timeline, DominanceMatchesTheFullSumOverEverySound) {
                 EXPECT_TRUE(got.count(pose)) << pose << " at " << t;
             }
     }
+}
+
+TEST(Timeline, DominanceStartsAndEndsAtExactRest) {
+    const PoseLibrary lib = speechTestLibrary();
+    const Timeline tl = makeTimeline(lib, "ма", BlendMode::Dominance);
+    expectState(tl, 0.0, {{kRest, 1.0}});
+    expectState(tl, tl.duration(), {{kRest, 1.0}});
+    // Mid-padding: half the dominance blend, half rest.
+    const double t = 0.1;
+    const double dr = std::exp(0.0), dm = std::exp(-12 * 0.2), da = std::exp(-12 * 0.4),
+                 de = std::exp(-12 * 0.6), total = dr + dm + da + de;
+    expectState(
+        tl, t,
+        {{kRest, 0.5 + 0.5 * (dr + de) / total}, {kM, 0.5 * dm / total}, {kA, 0.5 * da / total}});
+    // From the end of the first padding on, the pure dominance blend.
+    const Timeline bare = makeTimeline(lib, "ма", BlendMode::Dominance, 0.0);
+    EXPECT_GT(asMap(bare.stateAt(0.0)).at(kA), 0.0);  // anticipation without padding
 }
 
 TEST(Timeline, MinHoldLengthensShortSoundsAndShiftsTheRest) {

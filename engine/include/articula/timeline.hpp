@@ -9,7 +9,8 @@
 // default, divided by the rate), lengthened to the pose's minHold when that is longer; the
 // following sounds are shifted later (so the whole timeline grows). In `hold` mode this makes
 // every shape visible at least minHold; in the other modes the movement towards it takes at
-// least that long. minHold is in seconds and is not divided by the rate.
+// least that long. minHold is in seconds and is not divided by the rate. Boundaries are
+// rounded to whole nanoseconds (so 3 x 0.2 s ends at 0.6, not 0.6000000000000001).
 //
 // Targets. A sound's target is its pose; pauses and padding target the rest pose; a sound
 // whose pose keepsPrevious (ь, ъ) targets the previous sound's target (rest for the first).
@@ -27,7 +28,11 @@
 //              pose has none), theta = options.dominanceShape; the state is
 //              sum_k D_k P_k / sum_k D_k. Terms are omitted once D_k < 1e-6 * strength_k
 //              (i.e. |t - c_k| > (ln(1e6)/rate)^(1/theta), at most 10 s), so an evaluation
-//              visits only the neighbours within that reach.
+//              visits only the neighbours within that reach. Dominance anticipates: at t = 0
+//              the first sound already has a share (e^-3.6 = 2.7 % for the defaults), so
+//              within the first and the last padding sound the state is faded linearly to
+//              exact rest at t = 0 and t = duration (w D-blend + (1 - w) rest, w going 0 -> 1
+//              over the first padding and 1 -> 0 over the last). Without padding, no fade.
 // Interpolating weights of poses is interpolating the muscle amplitudes (MODEL.md §5).
 //
 // A state is a list of PoseWeight (muscle_field.hpp) with distinct poses, no zero weights,

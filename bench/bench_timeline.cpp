@@ -1,0 +1,243 @@
+// Text to motion at scale (issue 4, "Scale"): a 1 MB Russian text through text -> sounds ->
+// timeline -> track, frames streamed to a null stream. Reports bytes/s of text and frames/s.
+//
+//   BM_TextToSounds/1MB         UTF-8 decode, case folding, longest match, pauses (bytes/s)
+//   BM_TimelineBuild/1MB        laying the sounds out in time (bytes/s of text)
+//   BM_TimelineState/<mode>     stateAt at every frame of the 1 MB timeline, 30 fps (frames/s)
+//   BM_FrameFace                one frame's muscle amplitudes, deformed net and mouth
+//                               measurements (what `say` computes per frame; frames/s)
+//   BM_SayTrack/csv:<0|1>       the 1 MB pipeline as `articula say` runs it at 30 fps with
+//                               amplitudes and JSON (0) or CSV (1), landmarks left out
+//                               (bytes/s of text, frames/s)
+//   BM_SayFull/16KB             all of `say` per frame, landmarks included, on 16 KiB
+//
+// The library is the shipped poses/ru.json when it loads, else a synthetic one on the default
+// head with the same shape (33 letters, 8 muscles); the label says which.
+#include <benchmark/benchmark.h>
+
+#include <ostream>
+#include <streambuf>
+#include <string>
+#include <string_view>
+
+#include "articula/head_model.hpp"
+#include "articula/library_io.hpp"
+#include "articula/mouth_metrics.hpp"
+#include "articula/muscle_field.hpp"
+#include "articula/text_to_sounds.hpp"
+#include "articula/timeline.hpp"
+#include "articula/track_writer.hpp"
+
+namespace {
+
+using namespace articula;
+
+constexpr double kFps = 30.0;
+
+class NullBuffer : public std::streambuf {
+  protected:
+    int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+PoseLibrary syntheticLibrary() {
+    PoseLibrary lib;
+    lib.name = "synthetic";
+    lib.head = makeDefaultHead();
+    const int mid = lib.head.midlineColumn();
+    const char* names[] = {"jaw",      "upper_lip", "lower_lip", "corner_l",
+                           "corner_r", "lip_push",  "cheek_l",   "cheek_r"};
+    for (int m = 0; m < 8; ++m) {
+        Muscle muscle;
+        muscle.name = names[m];
+        muscle.centerI = mid + (m % 3) - 1;
+        muscle.centerJ = 8 + m % 4;
+        muscle.sigma = 1.5;
+        lib.muscles.push_back(muscle);
+    }
+    Pose rest;
+    rest.key = "rest";
+    lib.poses.push_back(rest);
+    const std::string letters[] = {"а", "б", "в", "г", "д", "е", "ё", "ж", "з", "и", "й",
+                                   "к", "л", "м", "н", "о", "п", "р", "с", "т", "у", "ф",
+                                   "х", "ц", "ч", "ш", "щ", "ъ", "ы", "ь", "э", "ю", "я"};
+    for (std::size_t k = 0; k < std::size(letters); ++k) {
+        Pose pose;
+        pose.key = letters[k];
+        pose.keepsPrevious = letters[k] == "ь" || letters[k] == "ъ";
+        if (!pose.keepsPrevious)
+            for (std::size_t m = 0; m < 3; ++m)
+                pose.muscles[names[(k + m) % 8]] =
+                    MuscleActivation{0.01 * m, -0.02 * (k % 5), 0.005 * m, std::nullopt};
+        lib.poses.push_back(pose);
+    }
+    return lib;
+}
+
+struct Workload {
+    PoseLibrary library;
+    std::string label;
+    std::string text;
+};
+
+const Workload& workload() {
+    static const Workload w = [] {
+        Workload out;
+        const LoadResult loaded = loadLibrary(defaultLibraryPath());
+        if (loaded.ok()) {
+            out.library = *loaded.library;
+            out.label = "ru.json";
+        } else {
+            out.library = syntheticLibrary();
+            out.label = "synthetic";
+        }
+        const std::string paragraph =
+            "Мама мыла раму. Съешь же ещё этих мягких французских булок, да выпей чаю!\n"
+            "Широкая электрификация южных губерний даст мощный толчок подъёму сельского "
+            "хозяйства — и это хорошо… ";
+        while (out.text.size() < (1u << 20)) out.text += paragraph;
+        return out;
+    }();
+    return w;
+}
+
+void BM_TextToSounds(benchmark::State& state) {
+    const Workload& w = workload();
+    for (auto _ : state) benchmark::DoNotOptimize(textToSounds(w.text, w.library).sounds.size());
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
+    state.SetLabel(w.label);
+}
+BENCHMARK(BM_TextToSounds)->Name("BM_TextToSounds/1MB")->Unit(benchmark::kMillisecond);
+
+void BM_TimelineBuild(benchmark::State& state) {
+    const Workload& w = workload();
+    const std::vector<Sound> sounds = textToSounds(w.text, w.library).sounds;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::vector<Sound> copy = sounds;
+        state.ResumeTiming();
+        const Timeline tl(w.library, std::move(copy));
+        benchmark::DoNotOptimize(tl.duration());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
+    state.SetLabel(w.label);
+}
+BENCHMARK(BM_TimelineBuild)->Name("BM_TimelineBuild/1MB")->Unit(benchmark::kMillisecond);
+
+void BM_TimelineState(benchmark::State& state) {
+    const Workload& w = workload();
+    TimelineOptions options;
+    options.blend = static_cast<BlendMode>(state.range(0));
+    const Timeline tl(w.library, textToSounds(w.text, w.library).sounds, options);
+    const std::size_t frames = frameCount(tl.duration(), kFps);
+    std::vector<PoseWeight> mix;
+    for (auto _ : state) {
+        for (std::size_t k = 0; k < frames; ++k) {
+            tl.stateAt(frameTime(k, kFps), mix);
+            benchmark::DoNotOptimize(mix.data());
+        }
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * frames));
+    state.SetLabel(w.label + ", " + std::to_string(frames) + " frames");
+}
+BENCHMARK(BM_TimelineState)
+    ->Name("BM_TimelineState")
+    ->ArgName("mode")
+    ->Arg(static_cast<int>(BlendMode::Linear))
+    ->Arg(static_cast<int>(BlendMode::Dominance))
+    ->Unit(benchmark::kMillisecond);
+
+void BM_FrameFace(benchmark::State& state) {
+    const Workload& w = workload();
+    const PoseField field(w.library);
+    const MouthMeter meter(w.library.head);
+    const std::vector<PoseWeight> mix = {{1, 0.3}, {2, 0.7}};
+    std::vector<glm::dvec3> net;
+    for (auto _ : state) {
+        const std::vector<MuscleActivation> muscles = field.amplitudes(mix);
+        field.net(mix, net);
+        const MouthMetrics mouth = meter.measure(net);
+        benchmark::DoNotOptimize(muscles.data());
+        benchmark::DoNotOptimize(mouth.open);
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(w.label + ", " + std::to_string(net.size()) + " control points");
+}
+BENCHMARK(BM_FrameFace)->Name("BM_FrameFace")->Unit(benchmark::kMicrosecond);
+
+// text -> sounds -> timeline -> track to a null stream, as `articula say` runs it; with
+// `face`, each frame also deforms the net and measures the mouth (the landmarks).
+std::size_t runSay(const Workload& w, std::string_view text, TrackFormat format,
+                   const PoseField& field, const MouthMeter* face) {
+    const Timeline tl(w.library, textToSounds(text, w.library).sounds);
+    NullBuffer sink;
+    std::ostream out(&sink);
+    const auto writer = makeTrackWriter(format, out);
+    TrackHeader header;
+    header.library = w.library.name;
+    header.fps = kFps;
+    header.duration = tl.duration();
+    for (const Muscle& m : w.library.muscles) header.muscles.push_back(m.name);
+    writer->begin(header, tl.sounds());
+    const std::size_t frames = frameCount(tl.duration(), kFps);
+    std::vector<PoseWeight> mix;
+    std::vector<glm::dvec3> net;
+    for (std::size_t k = 0; k < frames; ++k) {
+        TrackFrame frame;
+        frame.t = frameTime(k, kFps);
+        frame.sound = tl.soundAt(frame.t);
+        frame.key = tl.sounds()[frame.sound].sound.key;
+        tl.stateAt(frame.t, mix);
+        const std::vector<MuscleActivation> muscles = field.amplitudes(mix);
+        frame.muscles = muscles;
+        if (face) {
+            field.net(mix, net);
+            const MouthMetrics mouth = face->measure(net);
+            frame.mouthOpen = mouth.open;
+            frame.mouthWidth = mouth.width;
+            frame.protrusion = mouth.protrusion;
+        }
+        writer->frame(frame);
+    }
+    writer->end();
+    return frames;
+}
+
+void BM_SayTrack(benchmark::State& state) {
+    const Workload& w = workload();
+    const TrackFormat format = state.range(0) == 0 ? TrackFormat::Json : TrackFormat::Csv;
+    const PoseField field(w.library);
+    std::size_t frames = 0;
+    for (auto _ : state) frames = runSay(w, w.text, format, field, nullptr);
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
+    state.counters["frames_per_second"] = benchmark::Counter(
+        static_cast<double>(frames * state.iterations()), benchmark::Counter::kIsRate);
+    state.SetLabel(w.label + ", " + std::to_string(frames) + " frames");
+}
+BENCHMARK(BM_SayTrack)
+    ->Name("BM_SayTrack")
+    ->ArgName("csv")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// Everything `say` does per frame, landmarks included, on the first 16 KiB of the text
+// (the whole megabyte would take minutes: the deformed net dominates, see BM_FrameFace).
+void BM_SayFull(benchmark::State& state) {
+    const Workload& w = workload();
+    std::size_t n = 16 * 1024;
+    while ((static_cast<unsigned char>(w.text[n]) & 0xC0) == 0x80) --n;  // a whole character
+    const std::string_view text = std::string_view(w.text).substr(0, n);
+    const PoseField field(w.library);
+    const MouthMeter meter(w.library.head);
+    std::size_t frames = 0;
+    for (auto _ : state) frames = runSay(w, text, TrackFormat::Json, field, &meter);
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+    state.counters["frames_per_second"] = benchmark::Counter(
+        static_cast<double>(frames * state.iterations()), benchmark::Counter::kIsRate);
+    state.SetLabel(w.label + ", " + std::to_string(frames) + " frames");
+}
+BENCHMARK(BM_SayFull)->Name("BM_SayFull/16KB")->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
