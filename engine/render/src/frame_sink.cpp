@@ -52,9 +52,11 @@ class FfmpegVideo : public FrameSink {
     FfmpegVideo(const std::string& output, int w, int h, double fps)
         : output_(output), width_(w), height_(h) {
         const auto path = std::filesystem::path(output);
-        temp_ = (path.parent_path() / ("." + path.stem().string() + ".partial-" +
-                                       std::to_string(getpid()) + path.extension().string()))
-                    .string();
+        // Built by append: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
+        std::string name = ".";
+        name.append(path.stem().string()).append(".partial-").append(std::to_string(getpid()));
+        name.append(path.extension().string());
+        temp_ = (path.parent_path() / name).string();
         char size[32], rate[32];
         std::snprintf(size, sizeof size, "%dx%d", w, h);
         std::snprintf(rate, sizeof rate, "%.6g", fps);
