@@ -1,0 +1,840 @@
+// The editor's frame: layout, menus, shortcuts, files, undo, modals, autosave, settings.
+#include "editor.hpp"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+
+#include "articula/frame_stats.hpp"
+#include "articula/pose_coverage.hpp"
+#include "widgets.hpp"
+
+namespace articula::editor {
+namespace {
+
+constexpr const char* kFontPaths[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                                      "/usr/share/fonts/dejavu/DejaVuSans.ttf"};
+constexpr float kBaseFontSize = 16.0f;
+constexpr std::size_t kFrameTimeWindow = 120;
+
+// Glyphs the editor shows: Latin, Cyrillic (the letters of the libraries), Greek (α β σ),
+// punctuation (• — …), arrows and a few symbols.
+const ImWchar* glyphRanges() {
+    static ImVector<ImWchar> ranges;
+    if (ranges.empty()) {
+        ImFontGlyphRangesBuilder builder;
+        builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesCyrillic());
+        static const ImWchar extra[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2190, 0x21FF, 0x2200,
+                                        0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
+        builder.AddRanges(extra);
+        builder.BuildRanges(&ranges);
+    }
+    return ranges.Data;
+}
+
+std::string fileName(const std::string& path) {
+    return std::filesystem::path(path).filename().string();
+}
+
+}  // namespace
+
+Editor::Editor(GLFWwindow* window, EditorOptions options)
+    : window_(window), options_(std::move(options)), uiMap_(options_.uiMap) {
+    setCurrentUiMap(&uiMap_);
+    frameTimes_.reserve(kFrameTimeWindow);
+
+    try {
+        settingsPath_ = editorSettingsPath();
+        EditorSettingsLoad loaded = loadEditorSettings(settingsPath_);
+        settings_ = std::move(loaded.settings);
+        if (!loaded.warnings.empty()) setStatus(loaded.warnings.front());
+    } catch (const std::exception& e) {
+        setStatus(std::string("settings are not kept: ") + e.what());
+    }
+    const WindowPlacement& w = settings_.window;
+    if (w.width != options_.width || w.height != options_.height)
+        glfwSetWindowSize(window_, w.width, w.height);
+    if (w.positioned) glfwSetWindowPos(window_, w.x, w.y);
+    if (w.maximized) glfwMaximizeWindow(window_);
+    if (!settings_.imguiLayout.empty())
+        ImGui::LoadIniSettingsFromMemory(settings_.imguiLayout.c_str(),
+                                         settings_.imguiLayout.size());
+    else
+        layoutReset_ = true;
+
+    float sx = 1.0f, sy = 1.0f;
+    glfwGetWindowContentScale(window_, &sx, &sy);
+    double scale = std::max(sx, sy);
+    if (settings_.uiScale > 0.0) scale = settings_.uiScale;
+    if (options_.uiScale) scale = *options_.uiScale;
+    scale_ = std::clamp(scale, kMinUiScale, kMaxUiScale);
+    applyScale(scale_);
+
+    // A crash last time: offer what the autosave kept, before anything else.
+    if (!options_.noRecovery) {
+        try {
+            recovery_ = findRecovery();
+            recoveryOpening_ = recovery_.has_value();
+        } catch (const std::exception& e) {
+            setStatus(std::string("cannot look for recovery files: ") + e.what());
+        }
+    }
+    if (!options_.library.empty()) openDocument(options_.library);
+    documentChanged();  // the selection for the document (opened, or new when that failed)
+    updateTitle();
+}
+
+Editor::~Editor() {
+    saveSettings();
+    // A clean quit leaves no recovery file behind (a dirty one was discarded by the user).
+    if (exit_ && !doc_.isDirty()) {
+        try {
+            discardRecovery(doc_);
+        } catch (const std::exception&) {
+        }
+    }
+    for (const BackgroundJob& job : jobs_)
+        if (!job.tempLibrary.empty()) std::remove(job.tempLibrary.c_str());
+    setCurrentUiMap(nullptr);
+}
+
+// ---- Frame -----------------------------------------------------------------------------------
+
+void Editor::beforeFrame() {
+    if (!pendingScale_) return;
+    const double s = *pendingScale_;
+    pendingScale_.reset();
+    applyScale(s);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    layoutReset_ = true;
+}
+
+void Editor::applyScale(double scale) {
+    scale_ = scale;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    ImFont* font = nullptr;
+    for (const char* path : kFontPaths)
+        if (std::filesystem::exists(path)) {
+            font = io.Fonts->AddFontFromFileTTF(path, std::round(kBaseFontSize * float(scale)),
+                                                nullptr, glyphRanges());
+            if (font) break;
+        }
+    if (!font) {
+        ImFontConfig config;
+        config.SizePixels = std::round(13.0f * float(scale));
+        io.Fonts->AddFontDefault(&config);
+        setStatus("DejaVu Sans not found (fonts-dejavu-core): Cyrillic text will not show");
+    }
+    io.Fonts->Build();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style = ImGuiStyle();
+    ImGui::StyleColorsDark(&style);
+    style.WindowRounding = 0.0f;
+    style.FrameRounding = 3.0f;
+    style.ScaleAllSizes(float(scale));
+}
+
+void Editor::frame(double dt) {
+    now_ = glfwGetTime();
+    uiMap_.beginFrame();
+    openModal_.clear();
+    pollJobs();
+
+    if (playing_ && timeline_) {
+        playhead_ += dt * speed_;
+        const double d = timeline_->duration();
+        if (playhead_ >= d) {
+            if (loop_ && d > 0.0) {
+                playhead_ = std::fmod(playhead_, d);
+            } else {
+                playhead_ = d;
+                playing_ = false;
+            }
+        }
+    }
+
+    drawMenuBar();
+    layoutWindows();
+    drawModals();
+    drawFileDialog();
+    handleShortcuts();
+    updateFace();
+    updateTitle();
+    uiMap_.setState(observableState());
+}
+
+bool Editor::animating() const {
+    return playing_ || !jobs_.empty() || pendingScale_ || dragging_ || recoveryOpening_ ||
+           confirmOpening_ || errorOpening_ || dialog_.opening;
+}
+
+void Editor::afterFrame(double now) {
+    autosave(now);
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    const std::string err = uiMap_.endFrame(now, w, h, title_);
+    if (!err.empty()) setStatus("ui-map: " + err);
+}
+
+void Editor::setFrameTime(double ms) {
+    if (frameTimes_.size() < kFrameTimeWindow)
+        frameTimes_.push_back(ms);
+    else
+        frameTimes_[frameTimeNext_] = ms;
+    frameTimeNext_ = (frameTimeNext_ + 1) % kFrameTimeWindow;
+}
+
+void Editor::onCloseRequest() {
+    guardUnsaved("quitting", [this] { exit_ = true; });
+}
+
+void Editor::startDemo(const std::string& text) {
+    text_ = text;
+    speak();
+    loop_ = true;
+    playing_ = true;
+}
+
+std::string Editor::tessellationInfo() const {
+    const int su = options_.samplesU, sv = options_.samplesV;
+    return std::to_string(su) + "x" + std::to_string(sv) + " (" +
+           std::to_string(2 * su * (sv - 1)) + " triangles)";
+}
+
+// ---- Layout ----------------------------------------------------------------------------------
+
+void Editor::layoutWindows() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float W = io.DisplaySize.x, H = io.DisplaySize.y, s = float(scale_);
+    const float menuH = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight();
+    const float leftW = std::round(std::min(290.0f * s, W * 0.3f));
+    const float rightW = std::round(std::min(340.0f * s, W * 0.3f));
+    const float timelineH = std::round(std::min(235.0f * s, H * 0.4f));
+    const float midH = std::max(50.0f, H - menuH - statusH - timelineH);
+    const ImGuiCond cond = layoutReset_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+    layoutReset_ = false;
+
+    ImGui::SetNextWindowPos({0, menuH}, cond);
+    ImGui::SetNextWindowSize({leftW, midH}, cond);
+    drawLibraryWindow();
+
+    ImGui::SetNextWindowPos({leftW, menuH}, cond);
+    ImGui::SetNextWindowSize({W - leftW - rightW, midH}, cond);
+    drawViewport();
+
+    ImGui::SetNextWindowPos({W - rightW, menuH}, cond);
+    ImGui::SetNextWindowSize({rightW, midH}, cond);
+    drawInspectorWindow();
+
+    ImGui::SetNextWindowPos({0, menuH + midH}, cond);
+    ImGui::SetNextWindowSize({W, timelineH}, cond);
+    drawTimelineWindow();
+
+    ImGui::SetNextWindowPos({0, H - statusH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({W, statusH}, ImGuiCond_Always);
+    drawStatusBar();
+}
+
+void Editor::drawLibraryWindow() {
+    if (ui::begin("Library", nullptr, ImGuiWindowFlags_NoCollapse)) {
+        if (ImGui::BeginTabBar("panels")) {
+            auto tab = [&](const char* label, Panel p, void (Editor::*draw)()) {
+                ImGuiTabItemFlags flags = 0;
+                if (panelRequest_ == p) flags |= ImGuiTabItemFlags_SetSelected;
+                const bool open = ImGui::BeginTabItem(label, nullptr, flags);
+                ui::record(label, "tab", open);
+                if (!open) return;
+                {
+                    ui::Scope scope(label);
+                    if (panel_ != p) {
+                        panel_ = p;
+                        if (p == Panel::Net)
+                            tool_ = Tool::Grid;
+                        else if (tool_ == Tool::Grid)
+                            tool_ = Tool::Orbit;
+                    }
+                    (this->*draw)();
+                }
+                ImGui::EndTabItem();
+            };
+            tab("Poses", Panel::Poses, &Editor::drawPosesList);
+            tab("Muscles", Panel::Muscles, &Editor::drawMusclesList);
+            tab("Net", Panel::Net, &Editor::drawNetList);
+            panelRequest_.reset();
+            ImGui::EndTabBar();
+        }
+    }
+    ui::end();
+}
+
+void Editor::drawInspectorWindow() {
+    if (ui::begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse)) {
+        switch (panel_) {
+            case Panel::Poses:
+                drawPoseInspector();
+                break;
+            case Panel::Muscles:
+                drawMuscleInspector();
+                break;
+            case Panel::Net:
+                drawNetInspector();
+                break;
+        }
+    }
+    ui::end();
+}
+
+void Editor::drawStatusBar() {
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f * float(scale_), 2.0f});
+    if (ui::begin("Status", nullptr, flags)) {
+        const bool fresh = now_ - statusTime_ < 10.0;
+        if (!status_.empty() && fresh)
+            ImGui::TextUnformatted(status_.c_str());
+        else
+            ImGui::TextDisabled("%s%s", doc_.isDirty() ? "unsaved changes · " : "",
+                                doc_.isUntitled() ? "untitled library" : doc_.path().c_str());
+        ui::record("status", "text", status_);
+        const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
+        char right[160];
+        std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
+                      ft.p95, ft.mean > 0 ? 1000.0 / ft.mean : 0.0, tessellationInfo().c_str(),
+                      coarse_ ? " · coarse while dragging" : "");
+        const float w = ImGui::CalcTextSize(right).x;
+        ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.0f * float(scale_),
+                                 ImGui::GetCursorPosX() + 20.0f));
+        ImGui::TextUnformatted(right);
+        ui::record("frame time", "text", ft.p50);
+    }
+    ui::end();
+    ImGui::PopStyleVar();
+}
+
+// ---- Menus and shortcuts ---------------------------------------------------------------------
+
+void Editor::drawMenuBar() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    drawMenus();
+    ImGui::EndMainMenuBar();
+}
+
+void Editor::drawMenus() {
+    ui::Scope scope("Menu");
+    if (ui::beginMenu("File")) {
+        if (ui::menuItem("New", "Ctrl+N"))
+            guardUnsaved("creating a new library", [this] { newDocument(); });
+        if (ui::menuItem("Open…", "Ctrl+O")) openFileDialog(FileDialogMode::Open);
+        if (ui::beginMenu("Open Recent", !settings_.recentFiles.empty())) {
+            const std::vector<std::string> recent = settings_.recentFiles;
+            for (const std::string& path : recent)
+                if (ui::menuItem(path.c_str()))
+                    guardUnsaved("opening " + fileName(path), [this, path] {
+                        if (!openDocument(path)) {
+                            settings_.removeRecentFile(path);
+                            saveSettings();
+                        }
+                    });
+            ui::endMenu();
+        }
+        if (ui::menuItem("Save", "Ctrl+S")) saveDocument();
+        if (ui::menuItem("Save As…", "Ctrl+Shift+S")) openFileDialog(FileDialogMode::SaveAs);
+        ImGui::Separator();
+        if (ui::menuItem("Quit", "Ctrl+Q")) onCloseRequest();
+        ui::endMenu();
+    }
+    if (ui::beginMenu("Edit")) {
+        const std::string u = doc_.canUndo() ? "Undo " + doc_.undoName() : "Undo";
+        const std::string r = doc_.canRedo() ? "Redo " + doc_.redoName() : "Redo";
+        if (ui::menuItem((u + "###Undo").c_str(), "Ctrl+Z", false, doc_.canUndo())) undo();
+        if (ui::menuItem((r + "###Redo").c_str(), "Ctrl+Shift+Z", false, doc_.canRedo())) redo();
+        ui::endMenu();
+    }
+    if (ui::beginMenu("View")) {
+        if (ui::menuItem("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
+        if (ui::menuItem("Three-quarter"))
+            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
+        if (ui::menuItem("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
+        if (ui::menuItem("Frame the face", "F")) frameFace();
+        ImGui::Separator();
+        if (ui::menuItem("Control net", nullptr, showNet_)) showNet_ = !showNet_;
+        if (ui::menuItem("Markers", nullptr, showMarkers_)) showMarkers_ = !showMarkers_;
+        if (ui::menuItem("Heat map", nullptr, showHeat_)) showHeat_ = !showHeat_;
+        ImGui::Separator();
+        if (ui::beginMenu("UI scale")) {
+            for (double s : {0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0}) {
+                char label[16];
+                std::snprintf(label, sizeof label, "%.0f%%", s * 100);
+                if (ui::menuItem(label, nullptr, std::abs(scale_ - s) < 1e-6)) {
+                    pendingScale_ = s;
+                    settings_.uiScale = s;
+                }
+            }
+            if (ui::menuItem("Follow the monitor", nullptr, settings_.uiScale == 0.0)) {
+                float sx = 1, sy = 1;
+                glfwGetWindowContentScale(window_, &sx, &sy);
+                settings_.uiScale = 0.0;
+                pendingScale_ = std::clamp(double(std::max(sx, sy)), kMinUiScale, kMaxUiScale);
+            }
+            ui::endMenu();
+        }
+        if (ui::menuItem("Reset layout")) layoutReset_ = true;
+        ui::endMenu();
+    }
+    if (ui::beginMenu("Export")) {
+        if (ui::menuItem("PNG of the view…")) openFileDialog(FileDialogMode::ExportPng);
+        const bool video = cliSupportsVideo();
+        if (ui::menuItem("Video of the phrase…", nullptr, false, video))
+            openFileDialog(FileDialogMode::ExportVideo);
+        if (!video && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("The articula CLI next to the editor cannot render video.");
+        if (ui::menuItem("Track (JSON)…")) openFileDialog(FileDialogMode::ExportJson);
+        if (ui::menuItem("Track (CSV)…")) openFileDialog(FileDialogMode::ExportCsv);
+        ui::endMenu();
+    }
+    if (ui::beginMenu("Help")) {
+        ImGui::TextDisabled("Space play/pause · ←/→ step a frame · F frame the face");
+        ImGui::TextDisabled("Ctrl+Z undo · Ctrl+Shift+Z redo · Ctrl+S save · Ctrl+O open");
+        ImGui::TextDisabled("Viewport: drag orbit · right/middle drag pan · wheel zoom");
+        ui::endMenu();
+    }
+}
+
+void Editor::handleShortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!openModal_.empty()) return;
+    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) onCloseRequest();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N, false))
+        guardUnsaved("creating a new library", [this] { newDocument(); });
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) openFileDialog(FileDialogMode::Open);
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+        if (shift)
+            openFileDialog(FileDialogMode::SaveAs);
+        else
+            saveDocument();
+    }
+    if (io.WantTextInput) return;  // the focused text field has the keys (and its own undo)
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) shift ? redo() : undo();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) redo();
+    if (ctrl) return;
+    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) {
+        if (!timeline_ || spokenText_ != text_) {
+            speak();
+        } else {
+            if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
+            playing_ = !playing_;
+            source_ = FaceSource::Timeline;
+        }
+    }
+    const double frameStep = 1.0 / 30.0;
+    if (timeline_ && (ImGui::IsKeyPressed(GLFW_KEY_LEFT) || ImGui::IsKeyPressed(GLFW_KEY_RIGHT))) {
+        const double dir = ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1.0 : 1.0;
+        playing_ = false;
+        source_ = FaceSource::Timeline;
+        playhead_ = std::clamp(std::round(playhead_ / frameStep + dir) * frameStep, 0.0,
+                               timeline_->duration());
+    }
+    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) playhead_ = 0.0;
+    if (timeline_ && ImGui::IsKeyPressed(GLFW_KEY_END, false)) playhead_ = timeline_->duration();
+    if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) frameFace();
+}
+
+// ---- Undo and edits --------------------------------------------------------------------------
+
+bool Editor::push(std::unique_ptr<Command> command) {
+    std::string why;
+    if (doc_.push(std::move(command), &why)) return true;
+    setStatus(why);
+    return false;
+}
+
+void Editor::continuousEdit(const std::string& name, bool changed,
+                            const std::function<std::unique_ptr<Command>()>& make) {
+    if (ImGui::IsItemActivated()) {
+        if (doc_.inGroup()) doc_.endGroup();
+        doc_.beginGroup(name);
+    }
+    if (changed) push(make());
+    if (ImGui::IsItemDeactivated() && doc_.inGroup()) doc_.endGroup();
+}
+
+void Editor::undo() {
+    if (doc_.inGroup()) return;
+    const std::string name = doc_.undoName();
+    if (doc_.undo()) setStatus("Undid " + name);
+}
+
+void Editor::redo() {
+    if (doc_.inGroup()) return;
+    const std::string name = doc_.redoName();
+    if (doc_.redo()) setStatus("Redid " + name);
+}
+
+// ---- Documents -------------------------------------------------------------------------------
+
+void Editor::updateTitle() {
+    const std::string t = doc_.title();
+    if (t != title_) {
+        title_ = t;
+        glfwSetWindowTitle(window_, title_.c_str());
+    }
+}
+
+void Editor::newDocument() {
+    adoptDocument(Document());
+    setStatus("New library");
+}
+
+bool Editor::openDocument(const std::string& path) {
+    try {
+        Document opened = Document::open(path);
+        const std::size_t warnings = opened.loadWarnings().size();
+        adoptDocument(std::move(opened));
+        settings_.addRecentFile(path);
+        saveSettings();
+        setStatus("Opened " + path +
+                  (warnings ? " (" + std::to_string(warnings) + " warnings)" : std::string()));
+        return true;
+    } catch (const LibraryLoadError& e) {
+        showError("Cannot open " + fileName(path), e.what());
+    } catch (const std::exception& e) {
+        showError("Cannot open " + fileName(path), e.what());
+    }
+    return false;
+}
+
+void Editor::adoptDocument(Document doc) {
+    doc_ = std::move(doc);
+    documentChanged();
+}
+
+void Editor::documentChanged() {
+    ++documentSerial_;
+    const PoseLibrary& lib = doc_.library();
+    selectedPose_ =
+        lib.findPose(kRestPoseKey) || lib.poses.empty() ? kRestPoseKey : lib.poses.front().key;
+    for (const Pose& p : lib.poses)
+        if (p.key != kRestPoseKey) {
+            selectedPose_ = p.key;
+            break;
+        }
+    selectedMuscle_ = lib.muscles.empty() ? -1 : 0;
+    selectedPoints_.clear();
+    compareKey_.clear();
+    compare_ = CompareMode::Off;
+    source_ = FaceSource::Pose;
+    timeline_.reset();
+    field_.reset();
+    playing_ = false;
+    playhead_ = 0.0;
+    autosavedRevision_ = ~0ull;
+    netRevision_ = ~0ull;
+    if (!spokenText_.empty()) rebuildTimeline();
+}
+
+bool Editor::saveDocument() {
+    if (doc_.isUntitled()) {
+        openFileDialog(FileDialogMode::SaveAs);
+        return false;
+    }
+    if (doc_.inGroup()) doc_.endGroup();
+    const std::string err = doc_.save();
+    if (!err.empty()) {
+        showError("Cannot save " + doc_.displayName(), err);
+        return false;
+    }
+    try {
+        discardRecovery(doc_);
+    } catch (const std::exception& e) {
+        setStatus(e.what());
+    }
+    autosavedRevision_ = ~0ull;
+    settings_.addRecentFile(doc_.path());
+    saveSettings();
+    setStatus("Saved " + doc_.path());
+    return true;
+}
+
+bool Editor::saveDocumentAs(const std::string& path) {
+    if (doc_.inGroup()) doc_.endGroup();
+    const std::string before = doc_.path();
+    const std::string err = doc_.saveAs(path);
+    if (!err.empty()) {
+        dialog_.error = err;
+        return false;
+    }
+    try {
+        discardRecovery(before);
+        discardRecovery(doc_);
+    } catch (const std::exception& e) {
+        setStatus(e.what());
+    }
+    autosavedRevision_ = ~0ull;
+    settings_.addRecentFile(doc_.path());
+    saveSettings();
+    setStatus("Saved " + doc_.path());
+    return true;
+}
+
+void Editor::guardUnsaved(const std::string& what, std::function<void()> action) {
+    if (!doc_.isDirty()) {
+        action();
+        return;
+    }
+    pendingWhat_ = what;
+    pendingAction_ = std::move(action);
+    confirmOpening_ = true;
+}
+
+void Editor::showError(const std::string& title, const std::string& message) {
+    errorTitle_ = title;
+    errorMessage_ = message;
+    errorOpening_ = true;
+    setStatus(title);
+}
+
+void Editor::setStatus(const std::string& message) {
+    status_ = message;
+    statusTime_ = glfwGetTime();
+}
+
+// ---- Modals ----------------------------------------------------------------------------------
+
+void Editor::drawModals() {
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    const float s = float(scale_);
+    drawRecordPopup();
+
+    if (recoveryOpening_ && !ImGui::IsPopupOpen("Recover unsaved work?")) {
+        ImGui::OpenPopup("Recover unsaved work?");
+        recoveryOpening_ = false;
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
+    if (ui::beginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        openModal_ = "Recover unsaved work?";
+        if (recovery_) {
+            const std::time_t t = std::time_t(recovery_->writtenAtMs / 1000);
+            char when[64];
+            std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+            ImGui::Text("The editor did not close cleanly last time. Autosaved work of");
+            ImGui::Text("  %s", recovery_->originalPath.empty() ? "an untitled library"
+                                                                : recovery_->originalPath.c_str());
+            ImGui::Text("from %s can be restored.", when);
+        }
+        if (ui::button("Restore", {120 * s, 0})) {
+            try {
+                adoptDocument(restoreRecovery(*recovery_));
+                setStatus("Restored the autosaved library (not saved yet)");
+            } catch (const std::exception& e) {
+                showError("Cannot restore the autosaved library", e.what());
+            }
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ui::button("Discard", {120 * s, 0})) {
+            try {
+                discardRecoveryFile(*recovery_);
+            } catch (const std::exception& e) {
+                setStatus(e.what());
+            }
+            recovery_.reset();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ui::button("Not now", {120 * s, 0})) ImGui::CloseCurrentPopup();
+        ui::endPopup();
+    }
+
+    if (confirmOpening_ && !ImGui::IsPopupOpen("Unsaved changes")) {
+        ImGui::OpenPopup("Unsaved changes");
+        confirmOpening_ = false;
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
+    if (ui::beginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        openModal_ = "Unsaved changes";
+        ImGui::Text("%s has unsaved changes.", doc_.displayName().c_str());
+        ImGui::Text("Save them before %s?", pendingWhat_.c_str());
+        if (ui::button("Save", {120 * s, 0})) {
+            ImGui::CloseCurrentPopup();
+            if (doc_.isUntitled()) {
+                runPendingAfterSave_ = true;
+                openFileDialog(FileDialogMode::SaveAs);
+            } else if (saveDocument() && pendingAction_) {
+                auto action = std::move(pendingAction_);
+                pendingAction_ = nullptr;
+                action();
+            }
+        }
+        ImGui::SameLine();
+        if (ui::button("Don't save", {120 * s, 0})) {
+            ImGui::CloseCurrentPopup();
+            try {
+                discardRecovery(doc_);
+            } catch (const std::exception&) {
+            }
+            autosavedRevision_ = ~0ull;
+            if (doc_.inGroup()) doc_.cancelGroup();
+            auto action = std::move(pendingAction_);
+            pendingAction_ = nullptr;
+            if (action) action();
+        }
+        ImGui::SameLine();
+        if (ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+            pendingAction_ = nullptr;
+            ImGui::CloseCurrentPopup();
+        }
+        ui::endPopup();
+    }
+
+    if (errorOpening_ && !ImGui::IsPopupOpen("Error")) {
+        ImGui::OpenPopup("Error");
+        errorOpening_ = false;
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
+    ImGui::SetNextWindowSizeConstraints({300 * s, 0}, {900 * s, 600 * s});
+    if (ui::beginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        openModal_ = "Error";
+        ImGui::TextUnformatted(errorTitle_.c_str());
+        ImGui::Separator();
+        ImGui::PushTextWrapPos(860 * s);
+        ImGui::TextUnformatted(errorMessage_.c_str());
+        ImGui::PopTextWrapPos();
+        ui::record("message", "text", errorMessage_);
+        if (ui::button("OK", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) ||
+            ImGui::IsKeyPressed(GLFW_KEY_ENTER))
+            ImGui::CloseCurrentPopup();
+        ui::endPopup();
+    }
+}
+
+// ---- Autosave and settings -------------------------------------------------------------------
+
+void Editor::autosave(double now) {
+    if (!doc_.isDirty()) {
+        // Undone back to the saved state: the recovery file holds nothing worth offering.
+        if (autosavedRevision_ != ~0ull) {
+            try {
+                discardRecovery(doc_);
+            } catch (const std::exception&) {
+            }
+            autosavedRevision_ = ~0ull;
+        }
+        return;
+    }
+    if (doc_.revision() == autosavedRevision_ || now - lastAutosave_ < kAutosaveSeconds) return;
+    lastAutosave_ = now;
+    try {
+        writeRecovery(doc_);
+        autosavedRevision_ = doc_.revision();
+    } catch (const std::exception& e) {
+        setStatus(std::string("autosave failed: ") + e.what());
+    }
+}
+
+void Editor::saveSettings() {
+    if (settingsPath_.empty()) return;
+    WindowPlacement& w = settings_.window;
+    w.maximized = glfwGetWindowAttrib(window_, GLFW_MAXIMIZED) != 0;
+    if (!w.maximized) {
+        glfwGetWindowSize(window_, &w.width, &w.height);
+        glfwGetWindowPos(window_, &w.x, &w.y);
+        w.positioned = true;
+    }
+    w.width = std::max(1, w.width);
+    w.height = std::max(1, w.height);
+    settings_.lastLibrary = doc_.path();
+    std::size_t size = 0;
+    const char* ini = ImGui::SaveIniSettingsToMemory(&size);
+    settings_.imguiLayout.assign(ini, size);
+    try {
+        saveEditorSettings(settings_, settingsPath_);
+    } catch (const std::exception& e) {
+        setStatus(e.what());
+    }
+}
+
+// ---- The ui-map's state ----------------------------------------------------------------------
+
+nlohmann::json Editor::observableState() const {
+    using nlohmann::json;
+    const PoseLibrary& lib = doc_.library();
+    json sounds = json::array();
+    int current = -1;
+    if (timeline_) {
+        for (const TimedSound& t : timeline_->sounds())
+            sounds.push_back({{"key", t.sound.key},
+                              {"text", t.sound.text},
+                              {"start", t.start},
+                              {"end", t.end},
+                              {"kind", t.sound.kind == Sound::Kind::Letter  ? "letter"
+                                       : t.sound.kind == Sound::Kind::Pause ? "pause"
+                                                                            : "rest"}});
+        current = int(timeline_->soundAt(playhead_));
+    }
+    json activations = json::object();
+    if (const Pose* p = selectedPose())
+        for (const auto& [name, a] : p->muscles) {
+            activations[name] = {{"alpha0", a.alpha0}, {"beta0", a.beta0}, {"r0", a.r0}};
+            if (a.sigma) activations[name]["sigma"] = *a.sigma;
+        }
+    const PoseCoverage coverage = poseCoverage(lib);
+    const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
+    const char* sourceName = source_ == FaceSource::Pose ? "pose" : "timeline";
+    const char* toolName = tool_ == Tool::Orbit         ? "orbit"
+                           : tool_ == Tool::PlaceMuscle ? "place muscle"
+                                                        : "grid";
+    return {{"title", title_},
+            {"path", doc_.path()},
+            {"dirty", doc_.isDirty()},
+            {"revision", doc_.revision()},
+            {"undo", doc_.undoName()},
+            {"redo", doc_.redoName()},
+            {"library",
+             {{"name", lib.name},
+              {"poses", lib.poses.size()},
+              {"muscles", lib.muscles.size()},
+              {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
+            {"selected_pose", selectedPose_},
+            {"selected_pose_muscles", activations},
+            {"selected_muscle", selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())
+                                    ? lib.muscles[selectedMuscle_].name
+                                    : ""},
+            {"selected_points", std::vector<int>(selectedPoints_.begin(), selectedPoints_.end())},
+            {"tool", toolName},
+            {"face_source", sourceName},
+            {"text", text_},
+            {"spoken_text", spokenText_},
+            {"sounds", sounds},
+            {"current_sound", current},
+            {"playhead", playhead_},
+            {"duration", timeline_ ? timeline_->duration() : 0.0},
+            {"playing", playing_},
+            {"loop", loop_},
+            {"speed", speed_},
+            {"blend", std::string(blendModeName(blend_))},
+            {"mouth",
+             {{"open", mouth_.open}, {"width", mouth_.width}, {"protrusion", mouth_.protrusion}}},
+            {"camera",
+             {{"yaw", camera_.yaw}, {"pitch", camera_.pitch}, {"distance", camera_.distance}}},
+            {"modal", openModal_},
+            {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
+            {"file_dialog_error", dialog_.error},
+            {"status", status_},
+            {"error", errorMessage_},
+            {"jobs", jobs_.size()},
+            {"scale", scale_},
+            {"tessellation", tessellationInfo()},
+            {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};
+}
+
+}  // namespace articula::editor

@@ -1,0 +1,294 @@
+#pragma once
+// The pose authoring editor: one open Document (a pose library), a viewport showing the head,
+// the poses / muscles / control-net panels, the text-to-speech timeline, files, undo,
+// autosave and export. Every change to the library is a Command pushed on the document
+// (library_commands.hpp); the editor itself holds only view state.
+//
+// The implementation is split by concept: editor.cpp (frame, layout, menus, files, undo,
+// autosave, settings), face.cpp (which face is shown), viewport.cpp, poses_panel.cpp,
+// muscles_panel.cpp, control_net_panel.cpp, timeline_panel.cpp, file_dialog.cpp, export.cpp.
+#include <imgui.h>
+#include <sys/types.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "articula/bspline_surface.hpp"
+#include "articula/document.hpp"
+#include "articula/editor_settings.hpp"
+#include "articula/mouth_metrics.hpp"
+#include "articula/muscle_field.hpp"
+#include "articula/recovery.hpp"
+#include "articula/render/camera.hpp"
+#include "articula/render/head_scene.hpp"
+#include "articula/surface_pick.hpp"
+#include "articula/timeline.hpp"
+#include "editor_options.hpp"
+#include "ui_map.hpp"
+
+struct GLFWwindow;
+
+namespace articula::editor {
+
+enum class FaceSource { Pose, Timeline };  // what the viewport shows
+enum class CompareMode { Off, AB, Onion };
+enum class Tool { Orbit, PlaceMuscle, Grid };
+enum class Panel { Poses, Muscles, Net };
+enum class FileDialogMode { None, Open, SaveAs, ExportPng, ExportVideo, ExportJson, ExportCsv };
+
+struct FileDialog {
+    FileDialogMode mode = FileDialogMode::None;
+    std::string directory;  // listed directory (absolute)
+    std::string path;       // the path field
+    std::string error;      // the engine's message after a failed open/save
+    struct Entry {
+        std::string name;
+        bool directory = false;
+    };
+    std::vector<Entry> entries;
+    bool opening = false;  // OpenPopup on the next frame
+};
+
+// A CLI process started for an export (video), polled every frame.
+struct BackgroundJob {
+    pid_t pid = -1;
+    std::string what;         // "video demo.mp4"
+    std::string logPath;      // its stderr
+    std::string tempLibrary;  // the library it reads (removed when it ends)
+};
+
+class Editor {
+  public:
+    // Needs the window's GL context current and ImGui initialised. Opens options.library
+    // (a load error leaves a new library open and shows the error).
+    Editor(GLFWwindow* window, EditorOptions options);
+    ~Editor();
+    Editor(const Editor&) = delete;
+    Editor& operator=(const Editor&) = delete;
+
+    void beforeFrame();                           // between frames: font/scale rebuilds
+    void frame(double dt);                        // between ImGui::NewFrame and Render
+    void renderScene(int fbWidth, int fbHeight);  // after ImGui::Render, before its draw
+    void afterFrame(double now);                  // after the swap: ui-map, autosave
+    bool animating() const;  // true while something moves without input (playback, jobs)
+    void onCloseRequest();   // the window manager's close button / Ctrl+Q
+    bool shouldExit() const { return exit_; }
+    void setFrameTime(double ms);
+    // Types `text` into the text field, speaks it and loops playback (--bench).
+    void startDemo(const std::string& text);
+    double uiScale() const { return scale_; }
+    std::string tessellationInfo() const;
+
+  private:
+    // ---- editor.cpp
+    void layoutWindows();
+    void handleShortcuts();
+    void drawMenuBar();
+    void drawMenus();
+    void drawStatusBar();
+    void drawModals();
+    void drawLibraryWindow();
+    void drawInspectorWindow();
+    void updateTitle();
+    void newDocument();
+    bool openDocument(const std::string& path);
+    void adoptDocument(Document doc);
+    void documentChanged();  // resets the selection and caches for doc_
+    bool saveDocument();
+    bool saveDocumentAs(const std::string& path);
+    // Runs `action` now when nothing would be lost, else asks (Save / Don't save / Cancel).
+    void guardUnsaved(const std::string& what, std::function<void()> action);
+    void autosave(double now);
+    void saveSettings();
+    void applyScale(double scale);
+    void showError(const std::string& title, const std::string& message);
+    void setStatus(const std::string& message);
+    nlohmann::json observableState() const;
+
+    // Editing through the document (errors go to the status line).
+    bool push(std::unique_ptr<Command> command);
+    // One continuous gesture (a slider drag) as one undo step: call right after the widget.
+    void continuousEdit(const std::string& name, bool changed,
+                        const std::function<std::unique_ptr<Command>()>& make);
+    void undo();
+    void redo();
+
+    // ---- face.cpp
+    void updateFace();
+    void ensureScene();
+    void ensureField();
+    void rebuildTimeline();
+    void speak();
+    const Pose* shownPose() const;  // the pose the viewport shows in Pose mode (A or B)
+    const Pose* selectedPose() const;
+    void selectPose(const std::string& key);
+    void updateOverlay();
+    std::vector<MuscleActivation> currentAmplitudes() const;  // per library muscle
+
+    // ---- viewport.cpp
+    void drawViewport();
+    void handleViewportInput(ImVec2 min, ImVec2 max);
+    Ray viewRay(ImVec2 mouse) const;
+    std::optional<GridPosition> pickGrid(ImVec2 mouse) const;
+    ImVec2 project(const glm::dvec3& p, bool* inFront = nullptr) const;
+    int nearestControlPoint(ImVec2 mouse, float radius) const;
+    void updateMarkers();
+    void frameFace();
+    void drawHead(int x, int y, int w, int h);
+
+    // ---- poses_panel.cpp
+    void drawPosesList();
+    void drawPoseInspector();
+    void drawRecordPopup();
+
+    // ---- muscles_panel.cpp
+    void drawMusclesList();
+    void drawMuscleInspector();
+
+    // ---- control_net_panel.cpp
+    void drawNetList();
+    void drawNetInspector();
+    void moveSelectedPoints(const glm::dvec3& worldDelta);
+
+    // ---- timeline_panel.cpp
+    void drawTimelineWindow();
+    void drawTimelineCanvas();
+    void drawCurves(ImVec2 min, ImVec2 max);
+
+    // ---- file_dialog.cpp
+    void openFileDialog(FileDialogMode mode);
+    void drawFileDialog();
+    void listDirectory();
+    void acceptFileDialog();
+
+    // ---- export.cpp
+    bool exportPng(const std::string& path);
+    bool exportTrack(const std::string& path, bool csv);
+    bool exportVideo(const std::string& path);
+    void pollJobs();
+    std::string cliPath() const;
+    bool cliSupportsVideo();
+
+    GLFWwindow* window_;
+    EditorOptions options_;
+    EditorSettings settings_;
+    std::string settingsPath_;
+    UiMap uiMap_;
+    bool exit_ = false;
+
+    Document doc_;
+    std::uint64_t documentSerial_ = 0;  // changes when another document is adopted
+    std::string title_;
+
+    // Scale (HiDPI) and layout.
+    double scale_ = 1.0;
+    std::optional<double> pendingScale_;
+    bool layoutReset_ = true;
+
+    // Selection and panels.
+    Panel panel_ = Panel::Poses;
+    std::optional<Panel> panelRequest_;
+    std::string selectedPose_ = kRestPoseKey;
+    int selectedMuscle_ = -1;
+    std::optional<std::map<std::string, MuscleActivation>> clipboard_;
+    std::string clipboardFrom_;
+    CompareMode compare_ = CompareMode::Off;
+    std::string compareKey_;
+    bool showB_ = false;
+
+    // The viewport.
+    render::Camera camera_ = render::Camera::preset(render::ViewPreset::Front);
+    std::unique_ptr<render::HeadScene> scene_, compareScene_;
+    std::uint64_t sceneSerial_ = ~0ull;
+    bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
+    Tool tool_ = Tool::Orbit;
+    ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
+    bool dragging_ = false;                 // a drag that coarsens the tessellation
+    bool coarse_ = false;
+    // Gestures in the viewport.
+    enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
+    Gesture gesture_ = Gesture::None;
+    ImVec2 gestureStart_{0, 0};
+    std::map<int, Spherical> moveStart_;  // rest points at the start of a move
+    glm::dvec3 moveAnchor_{};             // picked world point the move follows
+    double moveDepth_ = 0.0;
+
+    // The face shown.
+    FaceSource source_ = FaceSource::Pose;
+    std::vector<glm::dvec3> net_;  // displayed (deformed) net
+    std::vector<glm::dvec3> compareNet_;
+    std::uint64_t compareRevision_ = ~0ull;
+    std::string compareNetKey_;
+    std::optional<BSplineSurface> surface_;  // of net_, for picking and markers
+    std::uint64_t netRevision_ = ~0ull;
+    std::string netPoseKey_;
+    double netPlayhead_ = -1.0;
+    std::unique_ptr<PoseField> field_;
+    std::uint64_t fieldRevision_ = ~0ull;
+    std::unique_ptr<MouthMeter> meter_;
+    std::uint64_t meterRevision_ = ~0ull;
+    MouthMetrics mouth_;
+    std::vector<PoseWeight> state_;
+    std::string overlayKey_;  // what the heat map was computed for
+
+    // Grid mode.
+    std::set<int> selectedPoints_;
+    bool symmetric_ = true;
+
+    // Text and timeline.
+    std::string text_ = kDemoPhrase;
+    std::string spokenText_;
+    std::optional<Timeline> timeline_;
+    std::uint64_t timelineRevision_ = ~0ull;
+    std::vector<std::string> textReports_;
+    double playhead_ = 0.0;
+    bool playing_ = false, loop_ = false;
+    float speed_ = 1.0f;
+    BlendMode blend_ = BlendMode::Linear;
+    int retimeSound_ = -1;  // sound whose end is being dragged
+    bool scrubbing_ = false;
+    std::string recordKey_;
+    bool recordOpening_ = false;
+    // Curves of the selected muscle (cached per timeline revision and muscle).
+    std::vector<MuscleActivation> curve_;
+    std::string curveKey_;
+
+    // Files, modals and messages.
+    FileDialog dialog_;
+    std::function<void()> pendingAction_;
+    std::string pendingWhat_;
+    bool confirmOpening_ = false;
+    bool runPendingAfterSave_ = false;
+    std::optional<RecoveryFile> recovery_;
+    bool recoveryOpening_ = false;
+    std::string errorTitle_, errorMessage_;
+    bool errorOpening_ = false;
+    std::string status_;
+    double statusTime_ = 0.0;
+    std::string openModal_;  // name of the open modal ("" = none), for the ui-map
+    std::string renameBuffer_;
+    bool renameOpening_ = false;
+    std::string newPoseKey_;
+    bool newPoseOpening_ = false;
+
+    // Autosave.
+    double lastAutosave_ = 0.0;
+    std::uint64_t autosavedRevision_ = ~0ull;
+    static constexpr double kAutosaveSeconds = 3.0;
+
+    // Frame times (ms) for the status bar.
+    std::vector<double> frameTimes_;
+    std::size_t frameTimeNext_ = 0;
+    double now_ = 0.0;
+
+    std::vector<BackgroundJob> jobs_;
+    std::optional<bool> cliVideo_;
+};
+
+}  // namespace articula::editor

@@ -1,0 +1,23 @@
+#pragma once
+// Command-line options of articula-editor (parsed in main.cpp).
+#include <optional>
+#include <string>
+
+namespace articula::editor {
+
+struct EditorOptions {
+    std::string library;             // LIBRARY to open; "" = a new library (makeStarterLibrary)
+    std::string uiMap;               // --ui-map FILE
+    int benchFrames = 0;             // --bench N: play the demo phrase for N frames, print timings
+    std::string screenshot;          // --screenshot PATH: window contents as PNG (see main.cpp)
+    int quitAfterFrames = 0;         // --quit-after-frames N (0 = run until closed)
+    int width = 1280, height = 720;  // initial window size unless settings say otherwise
+    std::optional<double> uiScale;   // --scale S: overrides the settings and the monitor
+    int samplesU = 160, samplesV = 120;  // --tessellation UxV: the viewport's sampling
+    bool noRecovery = false;             // --no-recovery: do not offer a recovery file
+    std::string cli;                     // --cli PATH: the articula CLI (for video export)
+};
+
+inline constexpr const char* kDemoPhrase = "Мама мыла раму";
+
+}  // namespace articula::editor

@@ -1,0 +1,222 @@
+// Which face the viewport shows (the selected pose, its A/B partner, or the timeline at the
+// playhead), and the caches behind it: tessellated scene, pose field, timeline, heat map.
+#include <algorithm>
+#include <cmath>
+
+#include "articula/muscle_influence.hpp"
+#include "articula/text_to_sounds.hpp"
+#include "editor.hpp"
+
+namespace articula::editor {
+namespace {
+
+bool sameLandmarks(const HeadModel& a, const HeadModel& b) {
+    if (a.landmarks.size() != b.landmarks.size()) return false;
+    for (std::size_t k = 0; k < a.landmarks.size(); ++k)
+        if (a.landmarks[k].name != b.landmarks[k].name || a.landmarks[k].u != b.landmarks[k].u ||
+            a.landmarks[k].v != b.landmarks[k].v)
+            return false;
+    return true;
+}
+
+constexpr const char* kTimelineKey = "\x01timeline";
+
+}  // namespace
+
+const Pose* Editor::selectedPose() const {
+    return doc_.library().findPose(selectedPose_);
+}
+
+const Pose* Editor::shownPose() const {
+    if (compare_ == CompareMode::AB && showB_)
+        if (const Pose* b = doc_.library().findPose(compareKey_)) return b;
+    return selectedPose();
+}
+
+void Editor::selectPose(const std::string& key) {
+    selectedPose_ = key;
+    source_ = FaceSource::Pose;
+    playing_ = false;
+    showB_ = false;
+}
+
+void Editor::ensureScene() {
+    const HeadModel& head = doc_.library().head;
+    const bool stale =
+        !scene_ || !(scene_->head().spec == head.spec) || !sameLandmarks(scene_->head(), head);
+    if (stale) {
+        scene_ = std::make_unique<render::HeadScene>(head, options_.samplesU, options_.samplesV);
+        compareScene_.reset();
+        coarse_ = false;
+        overlayKey_.clear();
+        netRevision_ = ~0ull;
+    }
+    // A drag changes the face every frame: a coarser sampling keeps it interactive.
+    if (dragging_ != coarse_) {
+        coarse_ = dragging_;
+        const int su = coarse_ ? std::max(24, options_.samplesU / 2) : options_.samplesU;
+        const int sv = coarse_ ? std::max(16, options_.samplesV / 2) : options_.samplesV;
+        scene_->setSampling(su, sv);
+        if (compareScene_) compareScene_->setSampling(su, sv);
+        overlayKey_.clear();
+    }
+}
+
+void Editor::ensureField() {
+    if (field_ && fieldRevision_ == doc_.revision()) return;
+    try {
+        field_ = std::make_unique<PoseField>(doc_.library());
+        fieldRevision_ = doc_.revision();
+    } catch (const std::exception& e) {
+        field_.reset();
+        setStatus(e.what());
+    }
+}
+
+void Editor::rebuildTimeline() {
+    timelineRevision_ = doc_.revision();
+    curveKey_.clear();
+    if (spokenText_.empty()) {
+        timeline_.reset();
+        return;
+    }
+    try {
+        TextOptions textOptions;
+        textOptions.lenient = true;
+        SoundSequence seq = textToSounds(spokenText_, doc_.library(), textOptions);
+        textReports_.clear();
+        for (const TextReport& r : seq.reports) textReports_.push_back(r.message);
+        TimelineOptions o;
+        o.blend = blend_;
+        timeline_.emplace(doc_.library(), std::move(seq.sounds), o);
+        playhead_ = std::clamp(playhead_, 0.0, timeline_->duration());
+    } catch (const std::exception& e) {
+        timeline_.reset();
+        setStatus(e.what());
+    }
+}
+
+void Editor::speak() {
+    spokenText_ = text_;
+    playhead_ = 0.0;
+    rebuildTimeline();
+    if (!timeline_) return;
+    source_ = FaceSource::Timeline;
+    playing_ = true;
+    if (!textReports_.empty())
+        setStatus(std::to_string(textReports_.size()) +
+                  " characters have no pose: " + textReports_.front());
+    else
+        setStatus("Speaking " + std::to_string(timeline_->sounds().size()) + " sounds, " +
+                  std::to_string(timeline_->duration()).substr(0, 4) + " s");
+}
+
+std::vector<MuscleActivation> Editor::currentAmplitudes() const {
+    if (!field_) return {};
+    if (source_ == FaceSource::Timeline && timeline_) return field_->amplitudes(state_);
+    const int pose = doc_.library().poseIndex(shownPose() ? shownPose()->key : "");
+    if (pose < 0) return std::vector<MuscleActivation>(doc_.library().muscles.size());
+    const PoseWeight mix[] = {{pose, 1.0}};
+    return field_->amplitudes(mix);
+}
+
+void Editor::updateFace() {
+    // A slider or viewport drag in progress (an open undo group with the mouse held).
+    dragging_ = doc_.inGroup() && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    ensureScene();
+    if (!spokenText_.empty() && timelineRevision_ != doc_.revision()) rebuildTimeline();
+    const PoseLibrary& lib = doc_.library();
+    const std::uint64_t rev = doc_.revision();
+
+    bool changed = false;
+    if (source_ == FaceSource::Timeline && timeline_) {
+        ensureField();
+        if (field_ &&
+            (netRevision_ != rev || netPoseKey_ != kTimelineKey || netPlayhead_ != playhead_)) {
+            timeline_->stateAt(playhead_, state_);
+            field_->net(state_, net_);
+            netPoseKey_ = kTimelineKey;
+            netPlayhead_ = playhead_;
+            changed = true;
+        }
+    } else {
+        source_ = FaceSource::Pose;
+        const Pose* pose = shownPose();
+        const std::string key = pose ? pose->key : std::string();
+        if (netRevision_ != rev || netPoseKey_ != key) {
+            try {
+                net_ = pose ? deformedNet(lib, *pose) : toCartesian(lib.head.rest);
+            } catch (const std::exception& e) {
+                net_ = toCartesian(lib.head.rest);
+                setStatus(e.what());
+            }
+            netPoseKey_ = key;
+            changed = true;
+        }
+    }
+    if (changed || netRevision_ != rev) {
+        netRevision_ = rev;
+        scene_->setNet(net_);
+        try {
+            surface_.emplace(lib.head.spec, net_);
+        } catch (const std::exception&) {
+            surface_.reset();
+        }
+        if (!meter_ || meterRevision_ != rev) {
+            try {
+                meter_ = std::make_unique<MouthMeter>(lib.head);
+            } catch (const std::exception&) {
+                meter_.reset();
+            }
+            meterRevision_ = rev;
+        }
+        mouth_ = meter_ ? meter_->measure(net_) : MouthMetrics{};
+    }
+
+    // The onion skin: the compare pose, translucent over the shown face.
+    const Pose* ghost = compare_ == CompareMode::Onion ? lib.findPose(compareKey_) : nullptr;
+    if (ghost && ghost->key != netPoseKey_) {
+        if (!compareScene_) {
+            compareScene_ = std::make_unique<render::HeadScene>(
+                lib.head, scene_->tessellator().su(), scene_->tessellator().sv());
+            compareNetKey_.clear();
+        }
+        if (compareRevision_ != rev || compareNetKey_ != ghost->key) {
+            try {
+                compareNet_ = deformedNet(lib, *ghost);
+            } catch (const std::exception&) {
+                compareNet_ = toCartesian(lib.head.rest);
+            }
+            compareScene_->setNet(compareNet_);
+            compareRevision_ = rev;
+            compareNetKey_ = ghost->key;
+        }
+    } else {
+        compareNetKey_.clear();
+    }
+    updateOverlay();
+}
+
+void Editor::updateOverlay() {
+    const PoseLibrary& lib = doc_.library();
+    if (!showHeat_ || selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) return;
+    // The shown pose's sigma override of the muscle (a twin's comes from its source).
+    std::optional<double> sigma;
+    const Muscle& m = lib.muscles[selectedMuscle_];
+    const std::string& owner = m.mirrorOf.empty() ? m.name : m.mirrorOf;
+    if (const Pose* p = shownPose(); p && source_ == FaceSource::Pose)
+        if (auto it = p->muscles.find(owner); it != p->muscles.end()) sigma = it->second.sigma;
+    const std::string key = std::to_string(doc_.revision()) + "/" + m.name + "/" +
+                            std::to_string(scene_->tessellator().su()) + "/" +
+                            (sigma ? std::to_string(*sigma) : "-");
+    if (key == overlayKey_) return;
+    overlayKey_ = key;
+    try {
+        scene_->renderer().setOverlay(
+            muscleSurfaceInfluence(lib, selectedMuscle_, scene_->tessellator(), sigma));
+    } catch (const std::exception& e) {
+        setStatus(e.what());
+    }
+}
+
+}  // namespace articula::editor

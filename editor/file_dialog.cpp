@@ -1,0 +1,239 @@
+// The file dialog (Open, Save As and the exports): a path field and a list of the directory's
+// files. Errors (an invalid library, a write failure) are the engine's messages, shown in the
+// dialog; nothing changes until an operation succeeds.
+#define GLFW_INCLUDE_NONE
+#include <imgui.h>
+// imgui_stdlib.h needs imgui.h first.
+#include <GLFW/glfw3.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+#include "editor.hpp"
+#include "widgets.hpp"
+
+namespace articula::editor {
+namespace fs = std::filesystem;
+namespace {
+
+const char* titleOf(FileDialogMode mode) {
+    switch (mode) {
+        case FileDialogMode::Open:
+            return "Open library###file dialog";
+        case FileDialogMode::SaveAs:
+            return "Save library as###file dialog";
+        case FileDialogMode::ExportPng:
+            return "Export PNG of the view###file dialog";
+        case FileDialogMode::ExportVideo:
+            return "Export video of the phrase###file dialog";
+        case FileDialogMode::ExportJson:
+            return "Export track (JSON)###file dialog";
+        case FileDialogMode::ExportCsv:
+            return "Export track (CSV)###file dialog";
+        case FileDialogMode::None:
+            break;
+    }
+    return "###file dialog";
+}
+
+const char* extensionOf(FileDialogMode mode) {
+    switch (mode) {
+        case FileDialogMode::ExportPng:
+            return ".png";
+        case FileDialogMode::ExportVideo:
+            return ".mp4";
+        case FileDialogMode::ExportCsv:
+            return ".csv";
+        default:
+            return ".json";
+    }
+}
+
+std::string stem(const Document& doc) {
+    if (doc.isUntitled()) return "untitled";
+    return fs::path(doc.path()).stem().string();
+}
+
+}  // namespace
+
+void Editor::openFileDialog(FileDialogMode mode) {
+    dialog_.mode = mode;
+    dialog_.error.clear();
+    std::error_code ec;
+    const fs::path docPath = doc_.isUntitled() ? fs::path() : fs::absolute(doc_.path(), ec);
+    dialog_.directory =
+        docPath.empty() ? fs::current_path(ec).string() : docPath.parent_path().string();
+    const fs::path dir(dialog_.directory);
+    switch (mode) {
+        case FileDialogMode::Open:
+            dialog_.path = (dir / "").string();
+            break;
+        case FileDialogMode::SaveAs:
+            dialog_.path = docPath.empty() ? (dir / "untitled.json").string() : docPath.string();
+            break;
+        case FileDialogMode::ExportPng:
+        case FileDialogMode::ExportVideo:
+        case FileDialogMode::ExportJson:
+        case FileDialogMode::ExportCsv:
+            dialog_.path = (dir / (stem(doc_) + extensionOf(mode))).string();
+            break;
+        case FileDialogMode::None:
+            return;
+    }
+    listDirectory();
+    dialog_.opening = true;
+}
+
+void Editor::listDirectory() {
+    dialog_.entries.clear();
+    std::error_code ec;
+    const std::string ext = extensionOf(dialog_.mode);
+    for (fs::directory_iterator it(dialog_.directory, ec), end; !ec && it != end;
+         it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        std::error_code typeError;
+        const bool dir = it->is_directory(typeError);
+        if (!dir && it->path().extension() != ext) continue;
+        dialog_.entries.push_back({name, dir});
+    }
+    std::sort(dialog_.entries.begin(), dialog_.entries.end(), [](const auto& a, const auto& b) {
+        return a.directory != b.directory ? a.directory : a.name < b.name;
+    });
+    if (ec) dialog_.error = "cannot list " + dialog_.directory + ": " + ec.message();
+}
+
+void Editor::drawFileDialog() {
+    if (dialog_.mode == FileDialogMode::None) return;
+    const char* title = titleOf(dialog_.mode);
+    if (dialog_.opening) {
+        ImGui::OpenPopup(title);
+        dialog_.opening = false;
+    }
+    const float s = float(scale_);
+    ImGui::SetNextWindowSize({640 * s, 460 * s}, ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            {0.5f, 0.5f});
+    bool open = true;
+    if (!ui::beginPopupModal(title, &open)) {
+        if (!ImGui::IsPopupOpen(title)) dialog_.mode = FileDialogMode::None;
+        return;
+    }
+    openModal_ = "file dialog";
+    ImGui::TextUnformatted("Path");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    bool accept = ui::inputText("##path", &dialog_.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::TextDisabled("%s", dialog_.directory.c_str());
+
+    const float footer =
+        ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * 2;
+    ui::beginChild("files", {0, -footer}, true);
+    std::string navigate;
+    if (ui::selectable("../", false)) navigate = fs::path(dialog_.directory).parent_path().string();
+    for (const FileDialog::Entry& e : dialog_.entries) {
+        const std::string label = e.directory ? e.name + "/" : e.name;
+        const fs::path full = fs::path(dialog_.directory) / e.name;
+        const bool selected = !e.directory && full.string() == dialog_.path;
+        if (ui::selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+            if (e.directory) {
+                navigate = full.string();
+            } else {
+                dialog_.path = full.string();
+                if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) accept = true;
+            }
+        }
+    }
+    ui::endChild();
+    if (!navigate.empty()) {
+        const std::string file = fs::path(dialog_.path).filename().string();
+        dialog_.directory = navigate;
+        dialog_.path = (fs::path(navigate) / file).string();
+        listDirectory();
+    }
+
+    if (!dialog_.error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", dialog_.error.c_str());
+        ImGui::PopStyleColor();
+    }
+    ui::record("error", "text", dialog_.error);
+    const char* action = dialog_.mode == FileDialogMode::Open     ? "Open"
+                         : dialog_.mode == FileDialogMode::SaveAs ? "Save"
+                                                                  : "Export";
+    if (ui::button(action, {120 * s, 0})) accept = true;
+    ImGui::SameLine();
+    const bool cancel = ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+    if (accept) acceptFileDialog();
+    if (cancel || !open) {
+        dialog_.mode = FileDialogMode::None;
+        runPendingAfterSave_ = false;
+        pendingAction_ = nullptr;
+    }
+    if (dialog_.mode == FileDialogMode::None) ImGui::CloseCurrentPopup();
+    ui::endPopup();
+}
+
+void Editor::acceptFileDialog() {
+    const std::string path = dialog_.path;
+    std::error_code ec;
+    if (path.empty() || fs::is_directory(path, ec)) {
+        if (!path.empty()) {
+            dialog_.directory = fs::absolute(path, ec).string();
+            listDirectory();
+        } else {
+            dialog_.error = "Give a file name.";
+        }
+        return;
+    }
+    dialog_.error.clear();
+    switch (dialog_.mode) {
+        case FileDialogMode::Open: {
+            // Load first: an invalid library is reported here and nothing else changes.
+            try {
+                auto opened = std::make_shared<Document>(Document::open(path));
+                dialog_.mode = FileDialogMode::None;
+                guardUnsaved("opening " + fs::path(path).filename().string(), [this, opened, path] {
+                    const std::size_t warnings = opened->loadWarnings().size();
+                    adoptDocument(std::move(*opened));
+                    settings_.addRecentFile(path);
+                    saveSettings();
+                    setStatus("Opened " + path +
+                              (warnings ? " (" + std::to_string(warnings) + " warnings)" : ""));
+                });
+            } catch (const std::exception& e) {
+                dialog_.error = e.what();
+            }
+            return;
+        }
+        case FileDialogMode::SaveAs:
+            if (saveDocumentAs(path)) {
+                dialog_.mode = FileDialogMode::None;
+                if (runPendingAfterSave_ && pendingAction_) {
+                    auto action = std::move(pendingAction_);
+                    pendingAction_ = nullptr;
+                    runPendingAfterSave_ = false;
+                    action();
+                }
+            }
+            return;
+        case FileDialogMode::ExportPng:
+            if (exportPng(path)) dialog_.mode = FileDialogMode::None;
+            return;
+        case FileDialogMode::ExportVideo:
+            if (exportVideo(path)) dialog_.mode = FileDialogMode::None;
+            return;
+        case FileDialogMode::ExportJson:
+        case FileDialogMode::ExportCsv:
+            if (exportTrack(path, dialog_.mode == FileDialogMode::ExportCsv))
+                dialog_.mode = FileDialogMode::None;
+            return;
+        case FileDialogMode::None:
+            return;
+    }
+}
+
+}  // namespace articula::editor

@@ -1,0 +1,256 @@
+// articula-editor [LIBRARY]: the pose authoring editor (Dear ImGui + GLFW + OpenGL 3.3).
+// This file owns the window and the frame loop; editor.hpp is the editor itself.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <clocale>
+#include <csignal>
+#include <cstdio>
+#include <vector>
+
+#include "articula/frame_stats.hpp"
+#include "articula/render/gl.hpp"
+#include "articula/render/image.hpp"
+#include "editor.hpp"
+
+namespace {
+
+using namespace articula;
+using namespace articula::editor;
+
+std::atomic<bool> gInput{false};             // an input event arrived since the last frame
+volatile std::sig_atomic_t gScreenshot = 0;  // SIGUSR1: write the screenshot after this frame
+std::string gGlfwError;
+
+void onGlfwError(int code, const char* message) {
+    gGlfwError = message ? message : "error " + std::to_string(code);
+}
+
+// Input callbacks installed before ImGui's (which chain to them): they only note that
+// something happened, so an idle editor can sleep until then.
+void noteCursor(GLFWwindow*, double, double) {
+    gInput = true;
+}
+void noteButton(GLFWwindow*, int, int, int) {
+    gInput = true;
+}
+void noteScroll(GLFWwindow*, double, double) {
+    gInput = true;
+}
+void noteKey(GLFWwindow*, int, int, int, int) {
+    gInput = true;
+}
+void noteChar(GLFWwindow*, unsigned int) {
+    gInput = true;
+}
+void noteFocus(GLFWwindow*, int) {
+    gInput = true;
+}
+void noteEnter(GLFWwindow*, int) {
+    gInput = true;
+}
+void noteSize(GLFWwindow*, int, int) {
+    gInput = true;
+}
+
+void onScreenshotSignal(int) {
+    gScreenshot = 1;
+}
+
+bool writeScreenshot(const std::string& path, int width, int height) {
+    render::Image image(width, height);
+    std::vector<std::uint8_t> bottomUp(image.rgb.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottomUp.data());
+    const std::size_t row = std::size_t(width) * 3;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(&bottomUp[std::size_t(height - 1 - y) * row], row, &image.rgb[y * row]);
+    try {
+        render::writePng(path, image);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "articula-editor: %s\n", e.what());
+        return false;
+    }
+    std::fprintf(stderr, "articula-editor: wrote %s (%dx%d)\n", path.c_str(), width, height);
+    return true;
+}
+
+bool parseSize(const std::string& s, int& w, int& h, int lo, int hi) {
+    int a = 0, b = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &rest) != 3 || (x != 'x' && x != 'X'))
+        return false;
+    if (a < lo || b < lo || a > hi || b > hi) return false;
+    w = a;
+    h = b;
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::setlocale(LC_CTYPE, "");  // GLFW's text input (Cyrillic from X) needs the locale
+    EditorOptions o;
+    std::string size = "1280x720", tessellation = "160x120";
+    std::optional<double> scale;
+    int screenshotFrame = 0;
+    CLI::App app{"articula-editor: author pose libraries for the speaking B-spline face"};
+    app.add_option("LIBRARY", o.library, "pose library to open (default: a new library)");
+    app.add_option("--ui-map", o.uiMap,
+                   "keep FILE updated with every labelled widget's rectangle (JSON)");
+    app.add_option("--bench", o.benchFrames,
+                   "play the demo phrase for N frames and print frame-time percentiles")
+        ->check(CLI::Range(1, 1000000));
+    app.add_option("--screenshot", o.screenshot,
+                   "write the window as PNG: at --screenshot-frame, at the last frame of "
+                   "--quit-after-frames / --bench, and on SIGUSR1");
+    app.add_option("--screenshot-frame", screenshotFrame, "frame number of the screenshot")
+        ->check(CLI::Range(1, 100000000));
+    app.add_option("--quit-after-frames", o.quitAfterFrames, "quit after N frames")
+        ->check(CLI::Range(1, 100000000));
+    app.add_option("--size", size, "initial window size WxH")->capture_default_str();
+    app.add_option("--scale", scale, "UI scale (overrides the settings and the monitor)")
+        ->check(CLI::Range(kMinUiScale, kMaxUiScale));
+    app.add_option("--tessellation", tessellation, "viewport sampling UxV (u around, v up)")
+        ->capture_default_str();
+    app.add_flag("--no-recovery", o.noRecovery, "do not offer to restore autosaved work");
+    app.add_option("--cli", o.cli, "the articula CLI used for video export");
+    CLI11_PARSE(app, argc, argv);
+    o.uiScale = scale;
+    if (!parseSize(size, o.width, o.height, 64, 16384)) {
+        std::fprintf(stderr, "articula-editor: --size: expected WxH, got '%s'\n", size.c_str());
+        return 2;
+    }
+    if (!parseSize(tessellation, o.samplesU, o.samplesV, 3, 4096)) {
+        std::fprintf(stderr, "articula-editor: --tessellation: expected UxV (3..4096), got '%s'\n",
+                     tessellation.c_str());
+        return 2;
+    }
+    if (screenshotFrame == 0 && !o.screenshot.empty())
+        screenshotFrame = o.quitAfterFrames ? o.quitAfterFrames
+                          : o.benchFrames   ? -1  // the last measured frame
+                                            : 10;
+
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+        std::fprintf(stderr,
+                     "articula-editor: cannot open a window: %s\n(the editor needs an X display; "
+                     "headless, run it under xvfb-run, or use the articula CLI)\n",
+                     gGlfwError.c_str());
+        return 3;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(o.width, o.height, "articula", nullptr, nullptr);
+    if (!window) {
+        std::fprintf(stderr, "articula-editor: cannot create an OpenGL 3.3 window: %s\n",
+                     gGlfwError.c_str());
+        glfwTerminate();
+        return 3;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(o.benchFrames ? 0 : 1);
+    glfwSetCursorPosCallback(window, noteCursor);
+    glfwSetMouseButtonCallback(window, noteButton);
+    glfwSetScrollCallback(window, noteScroll);
+    glfwSetKeyCallback(window, noteKey);
+    glfwSetCharCallback(window, noteChar);
+    glfwSetWindowFocusCallback(window, noteFocus);
+    glfwSetCursorEnterCallback(window, noteEnter);
+    glfwSetFramebufferSizeCallback(window, noteSize);
+    std::signal(SIGUSR1, onScreenshotSignal);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout lives in the editor's settings file
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    int rc = 0;
+    try {
+        Editor editor(window, o);
+        std::vector<double> benchTimes;
+        constexpr int kBenchWarmup = 5;
+        int frame = 0, quiet = 0;
+        double last = glfwGetTime(), lastEnd = last;
+        for (;;) {
+            const bool scripted = o.benchFrames || o.quitAfterFrames;
+            if (!scripted && !editor.animating() && quiet > 3)
+                glfwWaitEventsTimeout(0.25);
+            else
+                glfwPollEvents();
+            quiet = gInput.exchange(false) ? 0 : quiet + 1;
+            if (glfwWindowShouldClose(window)) {
+                glfwSetWindowShouldClose(window, GLFW_FALSE);
+                editor.onCloseRequest();
+            }
+            const double start = glfwGetTime();
+            const double dt = std::min(start - last, 0.1);
+            last = start;
+
+            editor.beforeFrame();
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            editor.frame(dt);
+            ImGui::Render();
+            int fbw = 0, fbh = 0;
+            glfwGetFramebufferSize(window, &fbw, &fbh);
+            editor.renderScene(fbw, fbh);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ++frame;
+
+            const int measured = frame - kBenchWarmup - 1;
+            const bool benchDone = o.benchFrames && measured >= o.benchFrames;
+            if (!o.screenshot.empty() &&
+                (gScreenshot || frame == screenshotFrame || (screenshotFrame < 0 && benchDone))) {
+                gScreenshot = 0;
+                writeScreenshot(o.screenshot, fbw, fbh);
+            }
+            glfwSwapBuffers(window);
+            const double end = glfwGetTime();
+            editor.setFrameTime((end - start) * 1000.0);
+            if (o.benchFrames) {
+                if (frame == 1) editor.startDemo(kDemoPhrase);
+                if (measured > 0) benchTimes.push_back((end - lastEnd) * 1000.0);
+            }
+            lastEnd = end;
+            editor.afterFrame(end);
+
+            if (editor.shouldExit()) break;
+            if (o.quitAfterFrames && frame >= o.quitAfterFrames) break;
+            if (benchDone) {
+                const FrameTimeSummary s = summarizeFrameTimes(benchTimes);
+                std::printf(
+                    "articula-editor --bench: %zu frames of \"%s\" at %dx%d (framebuffer), "
+                    "tessellation %s, UI scale %.2f\n"
+                    "frame time: p50 %.2f ms, p95 %.2f ms, max %.2f ms (mean %.2f ms, %.1f fps; "
+                    "the first %d frames not counted)\n",
+                    s.count, kDemoPhrase, fbw, fbh, editor.tessellationInfo().c_str(),
+                    editor.uiScale(), s.p50, s.p95, s.max, s.mean,
+                    s.mean > 0 ? 1000.0 / s.mean : 0.0, kBenchWarmup + 1);
+                std::fflush(stdout);
+                break;
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "articula-editor: %s\n", e.what());
+        rc = 1;
+    }
+
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return rc;
+}

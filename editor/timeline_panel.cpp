@@ -1,0 +1,251 @@
+// The text field, Speak, playback controls and the timeline: one labelled segment per sound,
+// the source text with the current sound highlighted, a playhead to scrub, segment ends to
+// drag (retiming the letter's pose or the pause: an undoable library edit), and the curves
+// of the selected muscle's amplitudes.
+
+#include <imgui.h>
+// imgui_stdlib.h needs imgui.h first.
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "articula/sound_retime.hpp"
+#include "editor.hpp"
+#include "widgets.hpp"
+
+namespace articula::editor {
+namespace {
+
+constexpr float kHandleRadius = 5.0f;  // pixels either side of a segment end (times the scale)
+
+ImU32 segmentColour(const TimedSound& s, bool current) {
+    if (current) return IM_COL32(214, 150, 60, 255);
+    switch (s.sound.kind) {
+        case Sound::Kind::Letter:
+            return IM_COL32(70, 110, 160, 255);
+        case Sound::Kind::Pause:
+            return IM_COL32(70, 78, 90, 255);
+        case Sound::Kind::Rest:
+            break;
+    }
+    return IM_COL32(52, 56, 64, 255);
+}
+
+}  // namespace
+
+void Editor::drawTimelineWindow() {
+    if (!ui::begin("Timeline", nullptr,
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar)) {
+        ui::end();
+        return;
+    }
+    const float s = float(scale_);
+    ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 640.0f * s));
+    const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ui::button("Speak") || enter) speak();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!timeline_);
+    if (ui::button(playing_ ? "Pause###Play" : "Play###Play") && timeline_) {
+        if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
+        playing_ = !playing_;
+        source_ = FaceSource::Timeline;
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ui::checkbox("Loop", &loop_);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110.0f * s);
+    ui::sliderFloat("Speed", &speed_, 0.1f, 2.0f, "%.2f×");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110.0f * s);
+    const char* blends[] = {"linear", "eased", "hold", "dominance"};
+    int blend = int(blend_);
+    if (ui::combo("Blend", &blend, blends, 4)) {
+        blend_ = BlendMode(blend);
+        rebuildTimeline();
+    }
+    ImGui::SameLine();
+    if (ui::button("Record face as…")) {
+        recordKey_ = selectedPose_;
+        if (timeline_) {
+            const TimedSound& t = timeline_->sounds()[timeline_->soundAt(playhead_)];
+            if (t.sound.kind == Sound::Kind::Letter) recordKey_ = t.sound.key;
+        }
+        recordOpening_ = true;
+    }
+
+    if (!timeline_) {
+        ImGui::TextDisabled("Type a phrase and press Speak (or Enter, or Space).");
+        ui::end();
+        return;
+    }
+
+    // The spoken text, the sound at the playhead highlighted.
+    const std::size_t current = timeline_->soundAt(playhead_);
+    const Sound& cs = timeline_->sounds()[current].sound;
+    {
+        const std::size_t a = std::min(cs.offset, spokenText_.size());
+        const std::size_t b = std::min(cs.offset + cs.length, spokenText_.size());
+        ImGui::Text("%.2f / %.2f s", playhead_, timeline_->duration());
+        ImGui::SameLine(0, 16.0f * s);
+        const ImVec2 origin = ImGui::GetCursorScreenPos();
+        const char* text = spokenText_.c_str();
+        const float before = ImGui::CalcTextSize(text, text + a).x;
+        const float width = ImGui::CalcTextSize(text + a, text + b).x;
+        if (b > a)
+            ImGui::GetWindowDrawList()->AddRectFilled(
+                {origin.x + before - 1, origin.y},
+                {origin.x + before + width + 1, origin.y + ImGui::GetTextLineHeight()},
+                IM_COL32(214, 150, 60, 200), 2.0f);
+        ImGui::TextUnformatted(text, text + spokenText_.size());
+        ui::record("spoken text", "text", {{"text", spokenText_}, {"highlight", {a, b}}});
+    }
+    drawTimelineCanvas();
+    ui::end();
+}
+
+void Editor::drawTimelineCanvas() {
+    const float s = float(scale_);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    if (avail.x < 20 || avail.y < 20) return;
+    ui::invisibleButton("timeline", avail);
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    const bool activated = ImGui::IsItemActivated(), active = ImGui::IsItemActive(),
+               deactivated = ImGui::IsItemDeactivated(), hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(min, max, IM_COL32(30, 32, 36, 255));
+
+    const double duration = std::max(timeline_->duration(), 1e-6);
+    const float pad = 6.0f * s;
+    const float x0 = min.x + pad, x1 = max.x - pad;
+    auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
+    auto tOf = [&](float x) {
+        return std::clamp(double(x - x0) / (x1 - x0) * duration, 0.0, duration);
+    };
+    const float segTop = min.y + 4.0f * s;
+    const float segBottom = min.y + std::min(42.0f * s, (max.y - min.y) * 0.45f);
+
+    const auto& sounds = timeline_->sounds();
+    const std::size_t current = timeline_->soundAt(playhead_);
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    int hoveredEnd = -1;
+    for (std::size_t k = 0; k < sounds.size(); ++k) {
+        const TimedSound& t = sounds[k];
+        const ImVec2 a{xOf(t.start), segTop}, b{xOf(t.end), segBottom};
+        dl->AddRectFilled(a, b, segmentColour(t, k == current));
+        dl->AddLine({b.x, segTop}, {b.x, segBottom}, IM_COL32(20, 20, 24, 255), 1.0f);
+        const std::string label = t.sound.kind == Sound::Kind::Letter  ? t.sound.text
+                                  : t.sound.kind == Sound::Kind::Pause ? "·"
+                                                                       : "";
+        const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
+        if (!label.empty() && ts.x < b.x - a.x)
+            dl->AddText({(a.x + b.x - ts.x) * 0.5f, (segTop + segBottom - ts.y) * 0.5f},
+                        IM_COL32(240, 240, 240, 255), label.c_str());
+        ui::recordRect(
+            "segment " + std::to_string(k), t.sound.text.empty() ? t.sound.key : t.sound.text,
+            "segment", a, b,
+            {{"key", t.sound.key}, {"start", t.start}, {"end", t.end}, {"current", k == current}});
+        // The end of every sound but the last can be dragged (the rest padding cannot).
+        if (k + 1 < sounds.size() && t.sound.kind != Sound::Kind::Rest) {
+            const float r = kHandleRadius * s;
+            ui::recordRect("end " + std::to_string(k), "end of " + t.sound.text, "handle",
+                           {b.x - r, segTop}, {b.x + r, segBottom}, t.end);
+            if (hovered && std::abs(mouse.x - b.x) <= r && mouse.y >= segTop &&
+                mouse.y <= segBottom)
+                hoveredEnd = int(k);
+        }
+    }
+    if (hoveredEnd >= 0 || retimeSound_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+
+    if (activated) {
+        if (hoveredEnd >= 0) {
+            retimeSound_ = hoveredEnd;
+            if (doc_.inGroup()) doc_.endGroup();
+            doc_.beginGroup("Retime " + sounds[hoveredEnd].sound.text);
+        } else {
+            scrubbing_ = true;
+        }
+    }
+    if (active && retimeSound_ >= 0 && retimeSound_ < int(sounds.size())) {
+        const double newEnd = tOf(mouse.x);
+        if (std::abs(newEnd - sounds[retimeSound_].end) > 1e-4) {
+            Retime r = retimeSound(doc_.library(), *timeline_, std::size_t(retimeSound_), newEnd);
+            if (r.command)
+                push(std::move(r.command));
+            else
+                setStatus(r.whyNot);
+        }
+    }
+    if (active && scrubbing_) {
+        playhead_ = tOf(mouse.x);
+        playing_ = false;
+        source_ = FaceSource::Timeline;
+    }
+    if (deactivated) {
+        if (retimeSound_ >= 0 && doc_.inGroup()) doc_.endGroup();
+        retimeSound_ = -1;
+        scrubbing_ = false;
+    }
+
+    // Curves of the selected muscle under the segments.
+    drawCurves({x0, segBottom + 6.0f * s}, {x1, max.y - 4.0f * s});
+
+    const float px = xOf(playhead_);
+    dl->AddLine({px, min.y}, {px, max.y}, IM_COL32(255, 80, 70, 255), 2.0f * s);
+    dl->AddTriangleFilled({px - 5 * s, min.y}, {px + 5 * s, min.y}, {px, min.y + 7 * s},
+                          IM_COL32(255, 80, 70, 255));
+    ui::recordRect("playhead", "playhead", "playhead", {px - 3 * s, min.y}, {px + 3 * s, max.y},
+                   playhead_);
+}
+
+void Editor::drawCurves(ImVec2 min, ImVec2 max) {
+    const PoseLibrary& lib = doc_.library();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (max.y - min.y < 12) return;
+    if (selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
+        dl->AddText(min, IM_COL32(150, 150, 150, 255),
+                    "Select a muscle to see its amplitude curves");
+        return;
+    }
+    ensureField();
+    if (!field_) return;
+    const int samples = std::clamp(int((max.x - min.x) / 2), 2, 600);
+    const std::string key = std::to_string(doc_.revision()) + "/" +
+                            std::to_string(selectedMuscle_) + "/" + std::to_string(samples) + "/" +
+                            std::string(blendModeName(blend_)) + "/" +
+                            std::to_string(timeline_->duration());
+    if (key != curveKey_) {
+        curveKey_ = key;
+        curve_.assign(samples, {});
+        std::vector<PoseWeight> state;
+        for (int k = 0; k < samples; ++k) {
+            timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
+            curve_[k] = field_->amplitudes(state)[selectedMuscle_];
+        }
+    }
+    double peak = 1e-9;
+    for (const MuscleActivation& a : curve_)
+        peak = std::max({peak, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
+    const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
+    dl->AddLine({min.x, mid}, {max.x, mid}, IM_COL32(80, 80, 90, 255));
+    const ImU32 colours[] = {IM_COL32(240, 110, 100, 255), IM_COL32(120, 220, 120, 255),
+                             IM_COL32(110, 160, 255, 255)};
+    std::vector<ImVec2> points(curve_.size());
+    for (int c = 0; c < 3; ++c) {
+        for (std::size_t k = 0; k < curve_.size(); ++k) {
+            const double v = c == 0 ? curve_[k].alpha0 : c == 1 ? curve_[k].beta0 : curve_[k].r0;
+            points[k] = {min.x + (max.x - min.x) * float(k) / float(curve_.size() - 1),
+                         mid - float(v / peak) * half};
+        }
+        dl->AddPolyline(points.data(), int(points.size()), colours[c], 0, 1.5f * float(scale_));
+    }
+    char legend[160];
+    std::snprintf(legend, sizeof legend, "%s:  α0  β0  r0   (peak %.3f)",
+                  lib.muscles[selectedMuscle_].name.c_str(), peak);
+    dl->AddText({min.x + 2, min.y}, IM_COL32(200, 200, 200, 255), legend);
+}
+
+}  // namespace articula::editor

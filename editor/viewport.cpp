@@ -1,0 +1,348 @@
+// The viewport: the shaded head drawn straight into the window's framebuffer under the
+// "Viewport" window's canvas, camera gestures, picking on the face (muscle centres) and the
+// control-net grid mode (select, box-select, drag points).
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "articula/library_commands.hpp"
+#include "articula/render/gl.hpp"
+#include "editor.hpp"
+#include "widgets.hpp"
+
+namespace articula::editor {
+namespace {
+
+constexpr float kPickRadius = 10.0f;  // pixels (times the UI scale)
+const glm::vec3 kBackground{0.20f, 0.22f, 0.25f};
+
+}  // namespace
+
+void Editor::drawViewport() {
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
+                                   ImGuiWindowFlags_NoScrollWithMouse |
+                                   ImGuiWindowFlags_NoBackground;
+    viewMin_ = viewMax_ = {0, 0};
+    if (ui::begin("Viewport", nullptr, flags)) {
+        if (ui::button("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
+        ImGui::SameLine();
+        if (ui::button("Three-quarter"))
+            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
+        ImGui::SameLine();
+        if (ui::button("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
+        ImGui::SameLine();
+        if (ui::button("Frame")) frameFace();
+        ImGui::SameLine();
+        ui::checkbox("Net", &showNet_);
+        ImGui::SameLine();
+        ui::checkbox("Markers", &showMarkers_);
+        ImGui::SameLine();
+        ui::checkbox("Heat map", &showHeat_);
+        if (ui::radioButton("Orbit", tool_ == Tool::Orbit)) tool_ = Tool::Orbit;
+        ImGui::SameLine();
+        if (ui::radioButton("Place muscle", tool_ == Tool::PlaceMuscle)) {
+            tool_ = Tool::PlaceMuscle;
+            if (panel_ != Panel::Muscles) panelRequest_ = Panel::Muscles;
+        }
+        ImGui::SameLine();
+        if (ui::radioButton("Grid", tool_ == Tool::Grid)) {
+            tool_ = Tool::Grid;
+            panelRequest_ = Panel::Net;
+        }
+        if (compare_ == CompareMode::AB) {
+            ImGui::SameLine();
+            if (ui::button(showB_ ? "Showing B###AB" : "Showing A###AB")) {
+                showB_ = !showB_;
+                source_ = FaceSource::Pose;
+            }
+        }
+        const ImVec2 avail = ImGui::GetContentRegionAvail();
+        if (avail.x > 4 && avail.y > 4) {
+            ui::invisibleButton("viewport", avail,
+                                ImGuiButtonFlags_MouseButtonLeft |
+                                    ImGuiButtonFlags_MouseButtonRight |
+                                    ImGuiButtonFlags_MouseButtonMiddle);
+            viewMin_ = ImGui::GetItemRectMin();
+            viewMax_ = ImGui::GetItemRectMax();
+            handleViewportInput(viewMin_, viewMax_);
+
+            // What is shown, in the canvas's corner.
+            ImDrawList* dl = ImGui::GetWindowDrawList();
+            std::string caption;
+            if (source_ == FaceSource::Timeline && timeline_) {
+                const TimedSound& s = timeline_->sounds()[timeline_->soundAt(playhead_)];
+                char buf[96];
+                std::snprintf(buf, sizeof buf, "timeline %.2f s · %s", playhead_,
+                              s.sound.kind == Sound::Kind::Letter ? s.sound.text.c_str() : "—");
+                caption = buf;
+            } else if (const Pose* p = shownPose()) {
+                caption = "pose " + p->key + (compare_ == CompareMode::AB && showB_ ? " (B)" : "");
+                if (compare_ == CompareMode::Onion && !compareKey_.empty())
+                    caption += " · onion: " + compareKey_;
+            }
+            const float pad = 6.0f * float(scale_);
+            dl->AddText({viewMin_.x + pad, viewMin_.y + pad}, IM_COL32(235, 235, 235, 220),
+                        caption.c_str());
+            if (tool_ == Tool::PlaceMuscle)
+                dl->AddText({viewMin_.x + pad, viewMax_.y - ImGui::GetTextLineHeight() - pad},
+                            IM_COL32(255, 230, 120, 230),
+                            "Click or drag on the face to place the selected muscle's centre");
+            if (gesture_ == Gesture::BoxSelect) {
+                const ImVec2 m = ImGui::GetIO().MousePos;
+                dl->AddRectFilled(gestureStart_, m, IM_COL32(90, 160, 255, 40));
+                dl->AddRect(gestureStart_, m, IM_COL32(90, 160, 255, 200));
+            }
+        }
+    }
+    ui::end();
+}
+
+void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    const float h = std::max(1.0f, max.y - min.y);
+    const PoseLibrary& lib = doc_.library();
+    const bool muscleEditable = selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size()) &&
+                                lib.muscles[selectedMuscle_].mirrorOf.empty();
+
+    if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f)
+        camera_.zoom(std::pow(0.88f, io.MouseWheel));
+
+    if (ImGui::IsItemActivated()) {
+        gestureStart_ = mouse;
+        if (io.MouseClicked[ImGuiMouseButton_Right] || io.MouseClicked[ImGuiMouseButton_Middle] ||
+            (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt && io.KeyShift)) {
+            gesture_ = Gesture::Pan;
+        } else if (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt) {
+            gesture_ = Gesture::Orbit;
+        } else if (io.MouseClicked[ImGuiMouseButton_Left]) {
+            gesture_ = Gesture::Orbit;
+            if (tool_ == Tool::PlaceMuscle) {
+                if (muscleEditable)
+                    gesture_ = Gesture::PlaceCentre;
+                else
+                    setStatus(selectedMuscle_ < 0
+                                  ? "Select (or add) a muscle to place first."
+                                  : "A mirror twin follows its source: place the source instead.");
+            } else if (tool_ == Tool::Orbit && panel_ == Panel::Muscles && muscleEditable &&
+                       surface_) {
+                // Grabbing the selected muscle's centre marker moves it.
+                const Muscle& m = lib.muscles[selectedMuscle_];
+                const SurfaceParameter uv = surfaceParameterAt(lib.head.spec, m.centerI, m.centerJ);
+                bool front = false;
+                const ImVec2 p = project(surface_->evaluate(uv.u, uv.v).position, &front);
+                const float dx = p.x - mouse.x, dy = p.y - mouse.y;
+                if (front && dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
+                    gesture_ = Gesture::PlaceCentre;
+            } else if (tool_ == Tool::Grid) {
+                const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
+                if (idx < 0) {
+                    gesture_ = Gesture::BoxSelect;
+                } else if (io.KeyShift || io.KeyCtrl) {
+                    if (!selectedPoints_.erase(idx)) selectedPoints_.insert(idx);
+                    gesture_ = Gesture::None;
+                } else {
+                    if (!selectedPoints_.count(idx)) selectedPoints_ = {idx};
+                    gesture_ = Gesture::MovePoints;
+                    moveStart_.clear();
+                    for (int k : selectedPoints_) moveStart_[k] = lib.head.rest[k];
+                    moveAnchor_ = net_[idx];
+                    const glm::vec4 clip = camera_.view() * glm::vec4(glm::vec3(moveAnchor_), 1.0f);
+                    moveDepth_ = -clip.z;
+                    doc_.beginGroup(selectedPoints_.size() == 1 ? "Move a control point"
+                                                                : "Move control points");
+                }
+            }
+            if (gesture_ == Gesture::PlaceCentre) {
+                if (doc_.inGroup()) doc_.endGroup();
+                doc_.beginGroup("Place muscle " + lib.muscles[selectedMuscle_].name);
+            }
+        }
+    }
+
+    if (ImGui::IsItemActive()) {
+        const ImVec2 d = io.MouseDelta;
+        switch (gesture_) {
+            case Gesture::Orbit:
+                camera_.orbit(-d.x * 0.01f, d.y * 0.01f);
+                break;
+            case Gesture::Pan: {
+                const float k = 2.0f * std::tan(camera_.fovY * 0.5f) / h;
+                camera_.pan(-d.x * k, d.y * k);
+                break;
+            }
+            case Gesture::PlaceCentre:
+                if (muscleEditable)
+                    if (auto g = pickGrid(mouse))
+                        push(makeSetMuscleCentre(lib.muscles[selectedMuscle_].name, g->i, g->j));
+                break;
+            case Gesture::MovePoints:
+                if (d.x != 0.0f || d.y != 0.0f) {
+                    // Screen movement at the anchor's depth, as a world-space offset.
+                    const float k = 2.0f * float(moveDepth_) * std::tan(camera_.fovY * 0.5f) / h;
+                    const glm::mat4 inv = glm::inverse(camera_.view());
+                    const glm::vec3 right = glm::vec3(inv[0]), up = glm::vec3(inv[1]);
+                    const float tx = (mouse.x - gestureStart_.x) * k;
+                    const float ty = -(mouse.y - gestureStart_.y) * k;
+                    moveSelectedPoints(glm::dvec3(right * tx + up * ty));
+                }
+                break;
+            default:
+                break;
+        }
+    }
+
+    if (ImGui::IsItemDeactivated()) {
+        if (gesture_ == Gesture::BoxSelect) {
+            const float x0 = std::min(gestureStart_.x, mouse.x),
+                        x1 = std::max(gestureStart_.x, mouse.x);
+            const float y0 = std::min(gestureStart_.y, mouse.y),
+                        y1 = std::max(gestureStart_.y, mouse.y);
+            if (!io.KeyShift && !io.KeyCtrl) selectedPoints_.clear();
+            for (int k = 0; k < int(net_.size()); ++k) {
+                bool front = false;
+                const ImVec2 p = project(net_[k], &front);
+                if (front && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
+                    selectedPoints_.insert(k);
+            }
+        }
+        if ((gesture_ == Gesture::PlaceCentre || gesture_ == Gesture::MovePoints) && doc_.inGroup())
+            doc_.endGroup();
+        gesture_ = Gesture::None;
+    }
+}
+
+Ray Editor::viewRay(ImVec2 mouse) const {
+    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
+                h = std::max(1.0f, viewMax_.y - viewMin_.y);
+    const glm::dmat4 pv = glm::dmat4(camera_.projection(w / h) * camera_.view());
+    const glm::dmat4 inv = glm::inverse(pv);
+    const double x = 2.0 * (mouse.x - viewMin_.x) / w - 1.0;
+    const double y = 1.0 - 2.0 * (mouse.y - viewMin_.y) / h;
+    glm::dvec4 a = inv * glm::dvec4(x, y, -1.0, 1.0), b = inv * glm::dvec4(x, y, 1.0, 1.0);
+    a /= a.w;
+    b /= b.w;
+    return {glm::dvec3(a), glm::dvec3(b - a)};
+}
+
+std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
+    if (!surface_ || !scene_) return std::nullopt;
+    const auto hit =
+        pickSurface(*surface_, scene_->tessellator(), scene_->vertices(), viewRay(mouse));
+    if (!hit) return std::nullopt;
+    return gridPositionAt(doc_.library().head.spec, hit->u, hit->v);
+}
+
+ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
+    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
+                h = std::max(1.0f, viewMax_.y - viewMin_.y);
+    const glm::vec4 clip =
+        camera_.projection(w / h) * camera_.view() * glm::vec4(glm::vec3(p), 1.0f);
+    if (inFront) {
+        // In front of the camera and on the side of the head facing it (the head centre is the
+        // origin of the spherical coordinates).
+        const glm::dvec3 eye(camera_.eye());
+        *inFront = clip.w > 0.0f && glm::dot(p, eye - p) > 0.0;
+    }
+    if (clip.w <= 0.0f) return {-1e9f, -1e9f};
+    return {viewMin_.x + (clip.x / clip.w + 1.0f) * 0.5f * w,
+            viewMin_.y + (1.0f - clip.y / clip.w) * 0.5f * h};
+}
+
+int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
+    int best = -1;
+    float bestD = radius * radius;
+    for (int k = 0; k < int(net_.size()); ++k) {
+        bool front = false;
+        const ImVec2 p = project(net_[k], &front);
+        const float dx = p.x - mouse.x, dy = p.y - mouse.y, d = dx * dx + dy * dy;
+        if (front && d <= bestD) {
+            bestD = d;
+            best = k;
+        }
+    }
+    return best;
+}
+
+void Editor::frameFace() {
+    if (net_.empty()) return;
+    glm::dvec3 lo = net_.front(), hi = net_.front();
+    for (const auto& p : net_) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double radius = 0.5 * glm::length(hi - lo);
+    camera_.target = glm::vec3(centre);
+    camera_.distance =
+        std::clamp(float(radius / std::sin(camera_.fovY * 0.5f) * 0.85), 1.0f, 20.0f);
+}
+
+void Editor::updateMarkers() {
+    std::vector<render::Marker> markers;
+    const PoseLibrary& lib = doc_.library();
+    const float s = float(scale_);
+    if (showMarkers_ && surface_ && tool_ != Tool::Grid) {
+        const std::vector<Muscle> muscles = resolveMirrors(lib);
+        for (int k = 0; k < int(muscles.size()); ++k) {
+            const Muscle& m = muscles[k];
+            const SurfaceParameter uv = surfaceParameterAt(lib.head.spec, m.centerI, m.centerJ);
+            render::Marker marker;
+            marker.position = glm::vec3(surface_->evaluate(uv.u, uv.v).position);
+            const bool selected = k == selectedMuscle_;
+            marker.colour = selected             ? glm::vec3(1.0f, 0.9f, 0.1f)
+                            : m.mirrorOf.empty() ? glm::vec3(0.2f, 0.85f, 1.0f)
+                                                 : glm::vec3(0.95f, 0.4f, 0.95f);
+            marker.size = (selected ? 13.0f : 8.0f) * s;
+            markers.push_back(marker);
+        }
+    }
+    if (tool_ == Tool::Grid || panel_ == Panel::Net)
+        for (int k : selectedPoints_)
+            if (k >= 0 && k < int(net_.size()))
+                markers.push_back({glm::vec3(net_[k]), {1.0f, 0.55f, 0.1f}, 10.0f * s});
+    scene_->renderer().setMarkers(markers);
+}
+
+void Editor::drawHead(int x, int y, int w, int h) {
+    render::DrawOptions o;
+    o.controlNet = showNet_ || tool_ == Tool::Grid;
+    o.markers = true;
+    o.overlay = showHeat_ && selectedMuscle_ >= 0;
+    o.background = kBackground;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    glViewport(x, y, w, h);
+    scene_->renderer().draw(camera_, w, h, o);
+    if (compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty()) {
+        render::DrawOptions g;
+        g.clear = false;
+        g.markers = false;
+        g.surfaceAlpha = 0.35f;
+        compareScene_->renderer().draw(camera_, w, h, g);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void Editor::renderScene(int fbWidth, int fbHeight) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fbWidth, fbHeight);
+    glClearColor(0.09f, 0.09f, 0.10f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!scene_ || viewMax_.x - viewMin_.x < 2 || viewMax_.y - viewMin_.y < 2) return;
+    const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
+    const int x = int(std::floor(viewMin_.x * fs.x));
+    const int w = int(std::ceil(viewMax_.x * fs.x)) - x;
+    const int top = int(std::floor(viewMin_.y * fs.y));
+    const int h = int(std::ceil(viewMax_.y * fs.y)) - top;
+    updateMarkers();
+    drawHead(x, fbHeight - top - h, w, h);
+    glViewport(0, 0, fbWidth, fbHeight);
+}
+
+}  // namespace articula::editor
