@@ -99,7 +99,7 @@ std::string suggestion(const std::string& name, const Names& candidates) {
     std::size_t bestDistance = 3;
     for (const auto& c : candidates) {
         const std::string_view cv(c);
-        if (cv.size() > 64) continue;
+        if (cv.size() > name.size() + 2 || cv.size() + 2 < name.size()) continue;
         const std::size_t d = editDistance(name, cv);
         if (d < bestDistance) {
             bestDistance = d;
@@ -137,6 +137,8 @@ class Reader {
     void error(const std::string& ptr, const std::string& msg) { add(ptr, msg, false); }
     void warn(const std::string& ptr, const std::string& msg) { add(ptr, msg, true); }
     bool failed() const { return errors_ > 0; }
+    // False once the issue cap is reached: costly messages need not be built any more.
+    bool reporting() const { return issues_.size() < kMaxLibraryIssues; }
 
     // Checks that v is an object whose members are all in `known`; unknown members are
     // errors. Returns false (reported) when v is not an object.
@@ -540,7 +542,7 @@ class LibraryReader {
                               std::to_string(kMaxMuscles) + " are allowed");
             return;
         }
-        std::map<std::string, std::size_t> firstIndex;
+        std::map<std::string, std::size_t>& firstIndex = muscleIndex_;
         for (std::size_t k = 0; k < v.size(); ++k) {
             Muscle m;
             const std::string mptr = ptrAt(ptr, k);
@@ -561,12 +563,12 @@ class LibraryReader {
             const Muscle& m = lib_.muscles[k];
             if (m.mirrorOf.empty()) continue;
             const std::string mptr = musclePointers_[k] + "/mirror_of";
-            const int t = lib_.muscleIndex(m.mirrorOf);
+            const int t = muscleIndex(m.mirrorOf);
             if (m.mirrorOf == m.name)
                 r_.error(mptr, "a muscle cannot be its own mirror");
             else if (t < 0)
                 r_.error(mptr, "names no muscle: " + inQuotes(shortened(m.mirrorOf)) +
-                                   suggestion(m.mirrorOf, muscleNames()));
+                                   (r_.reporting() ? suggestion(m.mirrorOf, muscleNames()) : ""));
             else if (!lib_.muscles[t].mirrorOf.empty())
                 r_.error(mptr, inQuotes(m.mirrorOf) + " is itself a mirror (of " +
                                    inQuotes(lib_.muscles[t].mirrorOf) +
@@ -636,6 +638,12 @@ class LibraryReader {
         return a && b;
     }
 
+    // Index of a (uniquely named) muscle, -1 when there is none.
+    int muscleIndex(const std::string& name) const {
+        const auto it = muscleIndex_.find(name);
+        return it == muscleIndex_.end() ? -1 : static_cast<int>(it->second);
+    }
+
     std::vector<std::string> muscleNames() const {
         std::vector<std::string> names;
         for (const Muscle& m : lib_.muscles)
@@ -657,7 +665,7 @@ class LibraryReader {
             return;
         }
         posesRead_ = true;
-        std::map<std::string, std::size_t> firstIndex;
+        std::map<std::string, std::size_t>& firstIndex = poseIndex_;
         for (std::size_t k = 0; k < v.size(); ++k) {
             Pose p;
             const std::string pptr = ptrAt(ptr, k);
@@ -725,10 +733,10 @@ class LibraryReader {
         }
         for (const auto& [name, value] : v.items()) {
             const std::string aptr = ptrAt(ptr, name);
-            const int k = lib_.muscleIndex(name);
+            const int k = muscleIndex(name);
             if (k < 0 || name.empty()) {
                 r_.error(aptr, "unknown muscle " + inQuotes(shortened(name)) +
-                                   suggestion(name, muscleNames()));
+                                   (r_.reporting() ? suggestion(name, muscleNames()) : ""));
             } else if (!lib_.muscles[k].mirrorOf.empty()) {
                 r_.error(aptr, inQuotes(name) + " is the mirror of " +
                                    inQuotes(lib_.muscles[k].mirrorOf) + "; set " +
@@ -763,12 +771,12 @@ class LibraryReader {
                 r_.error(aptr, "an alias must not be empty");
                 continue;
             }
-            if (lib_.poseIndex(letter) >= 0) {
+            if (poseIndex_.count(letter)) {
                 r_.error(aptr, inQuotes(shortened(letter)) +
                                    " is a pose key itself; an alias would hide that pose");
                 continue;
             }
-            if (posesRead_ && lib_.poseIndex(key) < 0) {
+            if (posesRead_ && !poseIndex_.count(key)) {
                 r_.error(aptr, "names no pose: " + inQuotes(shortened(key)) + poseSuggestion(key));
                 continue;
             }
@@ -777,7 +785,7 @@ class LibraryReader {
     }
 
     void checkPolicy() {
-        if (posesRead_ && !lib_.fallbackPose.empty() && lib_.poseIndex(lib_.fallbackPose) < 0)
+        if (posesRead_ && !lib_.fallbackPose.empty() && !poseIndex_.count(lib_.fallbackPose))
             r_.error("/fallback_pose", "names no pose: " + inQuotes(shortened(lib_.fallbackPose)) +
                                            poseSuggestion(lib_.fallbackPose));
         if (lib_.unknown == UnknownPolicy::Fallback && lib_.fallbackPose.empty())
@@ -794,6 +802,9 @@ class LibraryReader {
     PoseLibrary& lib_;
     bool gridOk_ = false;
     bool posesRead_ = false;  // references to poses can be checked
+    // First index of each name / key (lookups stay O(log n) on libraries at the limits).
+    std::map<std::string, std::size_t> muscleIndex_;
+    std::map<std::string, std::size_t> poseIndex_;
     std::vector<std::string> musclePointers_;
 };
 

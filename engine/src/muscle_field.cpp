@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -10,12 +11,19 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Index of the twin a muscle mirrors, or -1 when it is not a (resolvable) mirror.
-int twinOf(const PoseLibrary& lib, const Muscle& m) {
-    if (m.mirrorOf.empty()) return -1;
-    const int t = lib.muscleIndex(m.mirrorOf);
-    if (t < 0 || !lib.muscles[t].mirrorOf.empty()) return -1;
-    return t;
+// Per muscle, the index of the twin it mirrors, or -1 when it is not a (resolvable) mirror.
+std::vector<int> twinIndices(const PoseLibrary& lib) {
+    std::map<std::string, int> byName;
+    for (std::size_t k = 0; k < lib.muscles.size(); ++k)
+        byName.emplace(lib.muscles[k].name, static_cast<int>(k));  // the first of a name
+    std::vector<int> twins(lib.muscles.size(), -1);
+    for (std::size_t k = 0; k < lib.muscles.size(); ++k) {
+        const Muscle& m = lib.muscles[k];
+        if (m.mirrorOf.empty()) continue;
+        const auto it = byName.find(m.mirrorOf);
+        if (it != byName.end() && lib.muscles[it->second].mirrorOf.empty()) twins[k] = it->second;
+    }
+    return twins;
 }
 
 bool inColumns(int i, const std::pair<int, int>& c) {
@@ -24,9 +32,10 @@ bool inColumns(int i, const std::pair<int, int>& c) {
 
 // The activation muscle k has in `pose`: its own entry, or for a mirror its twin's with
 // alpha0 negated. Returns false when the pose leaves the muscle at rest.
-bool activationOf(const PoseLibrary& lib, const Pose& pose, std::size_t k, MuscleActivation& out) {
+bool activationOf(const PoseLibrary& lib, const std::vector<int>& twins, const Pose& pose,
+                  std::size_t k, MuscleActivation& out) {
     const Muscle& m = lib.muscles[k];
-    const int twin = twinOf(lib, m);
+    const int twin = twins[k];
     if (!m.mirrorOf.empty() && twin < 0) return false;
     const std::string& name = twin < 0 ? m.name : lib.muscles[twin].name;
     const auto it = pose.muscles.find(name);
@@ -75,14 +84,15 @@ void addMuscle(const HeadModel& head, const Muscle& m, const MuscleActivation& a
 
 // poseDisplacement on muscles already resolved (mirror centres filled in).
 std::vector<Spherical> displacementResolved(const PoseLibrary& lib,
-                                            const std::vector<Muscle>& resolved, const Pose& pose) {
+                                            const std::vector<Muscle>& resolved,
+                                            const std::vector<int>& twins, const Pose& pose) {
     checkNetSize(lib.head);
     std::vector<Spherical> out(lib.head.rest.size());
     if (pose.keepsPrevious) return out;
     std::vector<double> fu, fv;
     for (std::size_t k = 0; k < resolved.size(); ++k) {
         MuscleActivation a;
-        if (!activationOf(lib, pose, k, a)) continue;
+        if (!activationOf(lib, twins, pose, k, a)) continue;
         addMuscle(lib.head, resolved[k], a, fu, fv, out);
     }
     return out;
@@ -108,8 +118,10 @@ std::vector<Muscle> resolveMirrors(const PoseLibrary& lib) {
     const int nu = lib.head.spec.nu;
     if (nu <= 0) return out;
     auto mirrorColumn = [nu](int x) { return ((nu - x) % nu + nu) % nu; };
-    for (Muscle& m : out) {
-        const int t = twinOf(lib, m);
+    const std::vector<int> twins = twinIndices(lib);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        Muscle& m = out[k];
+        const int t = twins[k];
         if (t < 0) continue;
         const Muscle& twin = lib.muscles[t];
         double ci = std::fmod(nu - twin.centerI, static_cast<double>(nu));
@@ -128,7 +140,7 @@ std::vector<Muscle> resolveMirrors(const PoseLibrary& lib) {
 }
 
 std::vector<Spherical> poseDisplacement(const PoseLibrary& lib, const Pose& pose) {
-    return displacementResolved(lib, resolveMirrors(lib), pose);
+    return displacementResolved(lib, resolveMirrors(lib), twinIndices(lib), pose);
 }
 
 std::vector<glm::dvec3> deformedNet(const PoseLibrary& lib, const Pose& pose) {
@@ -144,14 +156,15 @@ std::vector<glm::dvec3> deformedNet(const PoseLibrary& lib, const Pose& pose) {
 PoseField::PoseField(const PoseLibrary& library) : library_(library) {
     checkNetSize(library_.head);
     const std::vector<Muscle> resolved = resolveMirrors(library_);
+    const std::vector<int> twins = twinIndices(library_);
     displacements_.reserve(library_.poses.size());
     amplitudes_.reserve(library_.poses.size());
     for (const Pose& pose : library_.poses) {
-        displacements_.push_back(displacementResolved(library_, resolved, pose));
+        displacements_.push_back(displacementResolved(library_, resolved, twins, pose));
         std::vector<MuscleActivation> amps(library_.muscles.size());
         if (!pose.keepsPrevious)
             for (std::size_t k = 0; k < amps.size(); ++k)
-                if (activationOf(library_, pose, k, amps[k])) amps[k].sigma.reset();
+                if (activationOf(library_, twins, pose, k, amps[k])) amps[k].sigma.reset();
         amplitudes_.push_back(std::move(amps));
     }
 }
