@@ -50,14 +50,15 @@ done
 "$articula" validate --bogus "$data/small.json" >/dev/null 2>&1; rc=$?
 [ $rc = 2 ] || fail "unknown option: exit $rc, expected 2"
 
-# The shipped libraries validate.
-shipped=()
+# `articula validate poses/*.json` passes: the libraries are ok, the schema is skipped.
+"$articula" validate "$src"/poses/*.json >"$tmp/out" 2>"$tmp/err" || fail "shipped: $(cat "$tmp/err")"
+grep -qx "$src/poses/schema.json: skipped (a JSON Schema, not a pose library)" "$tmp/out" \
+  || fail "schema.json is skipped: $(cat "$tmp/out")"
+[ -s "$tmp/err" ] && fail "shipped libraries printed on stderr: $(cat "$tmp/err")"
 for f in "$src"/poses/*.json; do
-  [ -e "$f" ] && [ "$(basename "$f")" != schema.json ] && shipped+=("$f")
+  [ "$(basename "$f")" = schema.json ] && continue
+  grep -q "^$f: ok (" "$tmp/out" || fail "$(basename "$f") is not reported ok"
 done
-if [ ${#shipped[@]} -gt 0 ]; then
-  "$articula" validate "${shipped[@]}" >/dev/null 2>"$tmp/err" || fail "shipped: $(cat "$tmp/err")"
-fi
 
 # info: coverage of the alphabet, muscles, net.
 sed 's/"alphabet": "аоьы"/"alphabet": "аобьыв"/' "$data/small.json" >"$tmp/partial.json"
