@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <clocale>
 #include <csignal>
@@ -42,9 +43,6 @@ void noteButton(GLFWwindow*, int, int, int) {
 void noteScroll(GLFWwindow*, double, double) {
     gInput = true;
 }
-void noteKey(GLFWwindow*, int, int, int, int) {
-    gInput = true;
-}
 void noteChar(GLFWwindow*, unsigned int) {
     gInput = true;
 }
@@ -60,6 +58,36 @@ void noteSize(GLFWwindow*, int, int) {
 
 void onScreenshotSignal(int) {
     gScreenshot = 1;
+}
+
+// ImGui 1.86's GLFW backend keeps only the keys' current state, so a key pressed and released
+// between two frames (a quick tap while a frame takes 50 ms on llvmpipe, or xdotool) would be
+// lost. Once a key went down since the last frame, releases are held back until that frame
+// has seen it down.
+struct KeyEvent {
+    int key, scancode, mods;
+};
+std::vector<int> gPressedThisFrame;
+std::vector<KeyEvent> gDeferredReleases;
+
+void onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    gInput = true;
+    // A chord's keys come one by one (ctrl down, a down, ctrl up, a up), so once a key went
+    // down since the last frame every release waits, the modifiers' included.
+    if (action == GLFW_RELEASE && (!gPressedThisFrame.empty() || !gDeferredReleases.empty())) {
+        gDeferredReleases.push_back({key, scancode, mods});
+        return;
+    }
+    if (action == GLFW_PRESS) gPressedThisFrame.push_back(key);
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+}
+
+void releaseDeferredKeys(GLFWwindow* window) {
+    gPressedThisFrame.clear();
+    const std::vector<KeyEvent> releases = std::move(gDeferredReleases);
+    gDeferredReleases.clear();
+    for (const KeyEvent& e : releases)
+        ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, GLFW_RELEASE, e.mods);
 }
 
 bool writeScreenshot(const std::string& path, int width, int height) {
@@ -162,7 +190,6 @@ int main(int argc, char** argv) {
     glfwSetCursorPosCallback(window, noteCursor);
     glfwSetMouseButtonCallback(window, noteButton);
     glfwSetScrollCallback(window, noteScroll);
-    glfwSetKeyCallback(window, noteKey);
     glfwSetCharCallback(window, noteChar);
     glfwSetWindowFocusCallback(window, noteFocus);
     glfwSetCursorEnterCallback(window, noteEnter);
@@ -173,6 +200,7 @@ int main(int argc, char** argv) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // the layout lives in the editor's settings file
     ImGui_ImplGlfw_InitForOpenGL(window, true);
+    glfwSetKeyCallback(window, onKey);  // replaces the backend's, which onKey calls
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     int rc = 0;
@@ -225,6 +253,7 @@ int main(int argc, char** argv) {
             }
             lastEnd = end;
             editor.afterFrame(end);
+            releaseDeferredKeys(window);
 
             if (editor.shouldExit()) break;
             if (o.quitAfterFrames && frame >= o.quitAfterFrames) break;

@@ -133,7 +133,8 @@ void Editor::drawPosesList() {
         if (p.duration)
             info += (info.empty() ? "" : " · ") + std::to_string(*p.duration).substr(0, 4) + " s";
         if (!p.muscles.empty())
-            info += (info.empty() ? "" : " · ") + std::to_string(p.muscles.size()) + " muscles";
+            info += (info.empty() ? "" : " · ") + std::to_string(p.muscles.size()) +
+                    (p.muscles.size() == 1 ? " muscle" : " muscles");
         ImGui::TextDisabled("%s", info.c_str());
     }
     ui::endChild();

@@ -42,7 +42,7 @@ void Editor::drawTimelineWindow() {
         return;
     }
     const float s = float(scale_);
-    ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 640.0f * s));
+    ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 540.0f * s));
     const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ui::button("Speak") || enter) speak();
@@ -67,7 +67,6 @@ void Editor::drawTimelineWindow() {
         blend_ = BlendMode(blend);
         rebuildTimeline();
     }
-    ImGui::SameLine();
     if (ui::button("Record face as…")) {
         recordKey_ = selectedPose_;
         if (timeline_) {
@@ -77,6 +76,7 @@ void Editor::drawTimelineWindow() {
         recordOpening_ = true;
     }
 
+    ImGui::SameLine();
     if (!timeline_) {
         ImGui::TextDisabled("Type a phrase and press Speak (or Enter, or Space).");
         ui::end();
