@@ -9,11 +9,15 @@
 // (outer), 8 its contact edge, 9-11 the mouth cavity, 12 upper lip contact edge, 13 upper lip
 // (outer), 14 philtrum; column 20 is the midline, the mouth corners are near columns 20 +- 4.3.
 // Amplitudes are in MODEL.md units: a muscle's peak displacement is amplitude / (2 pi).
+// poses/ru.md explains the muscles and decisions; the CTest tools.ru_library_is_generated
+// fails when poses/ru.json or the table in poses/ru.md is not what this program makes.
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "articula/bspline_surface.hpp"
@@ -52,8 +56,8 @@ std::vector<Muscle> ruMuscles() {
                kMidline, 7.5, 2.0, std::pair{0, 10}),
         muscle("lower_lip_tuck",
                "The lower lip's contact edge drawn up and in under the upper lip (the upper teeth "
-               "line) for v and f: beta0 > 0 up, r0 < 0 in. Masked to rows 6-10.",
-               kMidline, 8.0, 2.6, std::pair{6, 10}),
+               "line) for v and f: beta0 > 0 up, r0 < 0 in. Masked to rows 0-10.",
+               kMidline, 8.0, 2.6, std::pair{0, 10}),
         muscle("upper_lip",
                "The upper lip on its own: beta0 > 0 raises it, < 0 lowers it onto the lower lip; "
                "r0 > 0 pushes it out (rounding, pressing). Masked to rows 11-20 so it cannot drag "
@@ -392,21 +396,6 @@ int run(int argc, char** argv) {
             return 1;
         }
         std::fputs(measuredTable(*r.library).c_str(), stdout);
-        return 0;
-    }
-    if (mode == "probe") {
-        const LoadResult r = loadLibrary(path);
-        const PoseLibrary& lib = *r.library;
-        for (const Pose& p : lib.poses) {
-            const BSplineSurface s(lib.head.spec, deformedNet(lib, p));
-            std::printf("%-6s", p.key.c_str());
-            for (const char* n : {"upper_lip", "upper_lip_inner", "lower_lip_inner", "lower_lip"}) {
-                const Landmark* l = lib.head.findLandmark(n);
-                const auto q = s.evaluate(l->u, l->v).position;
-                std::printf("  %s y%.4f z%.4f", n, q.y, q.z);
-            }
-            std::printf("\n");
-        }
         return 0;
     }
     return usage();
