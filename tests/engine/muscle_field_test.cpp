@@ -34,7 +34,7 @@ Muscle muscle(const std::string& name, double ci, double cj, double sigma) {
 
 Pose pose(std::map<std::string, MuscleActivation> muscles) {
     Pose p;
-    p.key = "p";
+    p.key = std::string(1, 'p');  // not = "p": GCC 12 warns falsely (-Wrestrict)
     p.muscles = std::move(muscles);
     return p;
 }
