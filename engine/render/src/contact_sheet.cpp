@@ -77,9 +77,11 @@ Image renderContactSheet(const PoseLibrary& lib, const ContactSheetOptions& o) {
         text.draw(sheet, x + keyW + 10, y + o.cellHeight + 8, label, 14.0f, grey);
         const MouthMetrics m = meter.measure(net);
         char figures[96];
-        std::snprintf(figures, sizeof figures, "open %.3f  width %.3f  prot %+.3f", m.open, m.width,
+        std::snprintf(figures, sizeof figures, "open %.3f width %.3f prot %+.3f", m.open, m.width,
                       m.protrusion);
-        text.draw(sheet, x + 2, y + o.cellHeight + 28, figures, 13.0f, grey);
+        float size = 13.0f;  // shrink to fit the cell rather than run into the next one
+        while (size > 8.0f && text.measure(figures, size) > o.cellWidth - 2) size -= 0.5f;
+        text.draw(sheet, x + 2, y + o.cellHeight + 28, figures, size, grey);
     }
     return sheet;
 }
