@@ -17,6 +17,11 @@ option(ARTICULA_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 set(ARTICULA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 at -O2/-O3 reports -Wrestrict inside std::string for plain `s = "x"` assignments
+# (GCC bug 105329, fixed in GCC 13): a false positive in libstdc++, not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(ARTICULA_SANITIZE)
   add_compile_options(-fsanitize=${ARTICULA_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${ARTICULA_SANITIZE})
