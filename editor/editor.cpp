@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // FindWindowByName: the tiles' sizes after a user resize
 
 #include <algorithm>
 #include <cmath>
@@ -211,32 +212,52 @@ std::string Editor::tessellationInfo() const {
 
 // ---- Layout ----------------------------------------------------------------------------------
 
+// The panels tile the window (menu bar, Library | Viewport | Inspector, Timeline, status bar)
+// and do not move; the user resizes them by their inner edges (the sizes are kept in the
+// ImGui layout of the settings). Tiles never overlap, so their backgrounds are not drawn:
+// renderScene() clears the framebuffer to the window colour, which costs llvmpipe far less
+// than blending a textured quad over the whole window.
 void Editor::layoutWindows() {
     const ImGuiIO& io = ImGui::GetIO();
     const float W = io.DisplaySize.x, H = io.DisplaySize.y, s = float(scale_);
     const float menuH = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight();
-    const float leftW = std::round(std::min(290.0f * s, W * 0.3f));
-    const float rightW = std::round(std::min(340.0f * s, W * 0.3f));
-    const float timelineH = std::round(std::min(235.0f * s, H * 0.4f));
-    const float midH = std::max(50.0f, H - menuH - statusH - timelineH);
-    const ImGuiCond cond = layoutReset_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-    layoutReset_ = false;
+    if (layoutReset_ || leftW_ <= 0.0f) {
+        leftW_ = std::round(290.0f * s);
+        rightW_ = std::round(340.0f * s);
+        timelineH_ = std::round(235.0f * s);
+    }
+    // The first frame takes the sizes the saved layout has (FirstUseEver), later frames ours.
+    const ImGuiCond sizeCond =
+        firstLayout_ && !layoutReset_ ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
+    firstLayout_ = layoutReset_ = false;
+    const float minW = 120.0f * s;
+    leftW_ = std::clamp(leftW_, minW, std::max(minW, W * 0.45f));
+    rightW_ = std::clamp(rightW_, minW, std::max(minW, W * 0.45f));
+    timelineH_ = std::clamp(timelineH_, 80.0f * s, std::max(80.0f * s, H * 0.6f));
+    const float midH = std::max(50.0f, H - menuH - statusH - timelineH_);
+    auto sizeOf = [](const char* name, ImVec2 fallback) {
+        const ImGuiWindow* w = ImGui::FindWindowByName(name);
+        return w ? w->Size : fallback;
+    };
 
-    ImGui::SetNextWindowPos({0, menuH}, cond);
-    ImGui::SetNextWindowSize({leftW, midH}, cond);
-    drawLibraryWindow();
-
-    ImGui::SetNextWindowPos({leftW, menuH}, cond);
-    ImGui::SetNextWindowSize({W - leftW - rightW, midH}, cond);
-    drawViewport();
-
-    ImGui::SetNextWindowPos({W - rightW, menuH}, cond);
-    ImGui::SetNextWindowSize({rightW, midH}, cond);
-    drawInspectorWindow();
-
-    ImGui::SetNextWindowPos({0, menuH + midH}, cond);
-    ImGui::SetNextWindowSize({W, timelineH}, cond);
+    ImGui::SetNextWindowPos({0, menuH + midH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({W, timelineH_}, sizeCond);
     drawTimelineWindow();
+    timelineH_ = sizeOf("Timeline", {W, timelineH_}).y;
+
+    ImGui::SetNextWindowPos({0, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({leftW_, midH}, sizeCond);
+    drawLibraryWindow();
+    leftW_ = sizeOf("Library", {leftW_, midH}).x;
+
+    ImGui::SetNextWindowPos({W - rightW_, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({rightW_, midH}, sizeCond);
+    drawInspectorWindow();
+    rightW_ = sizeOf("Inspector", {rightW_, midH}).x;
+
+    ImGui::SetNextWindowPos({leftW_, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({std::max(50.0f, W - leftW_ - rightW_), midH}, ImGuiCond_Always);
+    drawViewport();
 
     ImGui::SetNextWindowPos({0, H - statusH}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({W, statusH}, ImGuiCond_Always);
@@ -244,7 +265,7 @@ void Editor::layoutWindows() {
 }
 
 void Editor::drawLibraryWindow() {
-    if (ui::begin("Library", nullptr, ImGuiWindowFlags_NoCollapse)) {
+    if (ui::begin("Library", nullptr, kPanelFlags)) {
         if (ImGui::BeginTabBar("panels")) {
             auto tab = [&](const char* label, Panel p, void (Editor::*draw)()) {
                 ImGuiTabItemFlags flags = 0;
@@ -276,7 +297,7 @@ void Editor::drawLibraryWindow() {
 }
 
 void Editor::drawInspectorWindow() {
-    if (ui::begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse)) {
+    if (ui::begin("Inspector", nullptr, kPanelFlags)) {
         switch (panel_) {
             case Panel::Poses:
                 drawPoseInspector();
@@ -293,9 +314,9 @@ void Editor::drawInspectorWindow() {
 }
 
 void Editor::drawStatusBar() {
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    const ImGuiWindowFlags flags =
+        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+        ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f * float(scale_), 2.0f});
     if (ui::begin("Status", nullptr, flags)) {
         const bool fresh = now_ - statusTime_ < 10.0;

@@ -36,6 +36,10 @@ struct GLFWwindow;
 
 namespace articula::editor {
 
+// The tiled panels (see Editor::layoutWindows).
+inline constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBackground;
+
 enum class FaceSource { Pose, Timeline };  // what the viewport shows
 enum class CompareMode { Off, AB, Onion };
 enum class Tool { Orbit, PlaceMuscle, Grid };
@@ -189,7 +193,9 @@ class Editor {
     // Scale (HiDPI) and layout.
     double scale_ = 1.0;
     std::optional<double> pendingScale_;
-    bool layoutReset_ = true;
+    bool layoutReset_ = false;
+    bool firstLayout_ = true;
+    float leftW_ = 0.0f, rightW_ = 0.0f, timelineH_ = 0.0f;  // tile sizes (pixels)
 
     // Selection and panels.
     Panel panel_ = Panel::Poses;

@@ -207,6 +207,7 @@ int main(int argc, char** argv) {
     try {
         Editor editor(window, o);
         std::vector<double> benchTimes;
+        double phases[4] = {0, 0, 0, 0};  // seconds: UI + face, head GL, ImGui GL, swap
         constexpr int kBenchWarmup = 5;
         int frame = 0, quiet = 0;
         double last = glfwGetTime(), lastEnd = last;
@@ -225,16 +226,24 @@ int main(int argc, char** argv) {
             const double dt = std::min(start - last, 0.1);
             last = start;
 
+            // In --bench, each phase is timed (with glFinish, so GL work is counted where it
+            // is issued): building the UI, drawing the head, drawing ImGui, the swap.
+            const bool timing = o.benchFrames > 0;
             editor.beforeFrame();
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             editor.frame(dt);
+            const double tUi = glfwGetTime();
             ImGui::Render();
             int fbw = 0, fbh = 0;
             glfwGetFramebufferSize(window, &fbw, &fbh);
             editor.renderScene(fbw, fbh);
+            if (timing) glFinish();
+            const double tHead = glfwGetTime();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (timing) glFinish();
+            const double tImgui = glfwGetTime();
             ++frame;
 
             const int measured = frame - kBenchWarmup - 1;
@@ -249,7 +258,13 @@ int main(int argc, char** argv) {
             editor.setFrameTime((end - start) * 1000.0);
             if (o.benchFrames) {
                 if (frame == 1) editor.startDemo(kDemoPhrase);
-                if (measured > 0) benchTimes.push_back((end - lastEnd) * 1000.0);
+                if (measured > 0) {
+                    benchTimes.push_back((end - lastEnd) * 1000.0);
+                    phases[0] += tUi - start;
+                    phases[1] += tHead - tUi;
+                    phases[2] += tImgui - tHead;
+                    phases[3] += end - tImgui;
+                }
             }
             lastEnd = end;
             editor.afterFrame(end);
@@ -267,6 +282,11 @@ int main(int argc, char** argv) {
                     s.count, kDemoPhrase, fbw, fbh, editor.tessellationInfo().c_str(),
                     editor.uiScale(), s.p50, s.p95, s.max, s.mean,
                     s.mean > 0 ? 1000.0 / s.mean : 0.0, kBenchWarmup + 1);
+                const double n = std::max<double>(1, double(s.count)) / 1000.0;
+                std::printf(
+                    "mean per phase: UI and face %.2f ms, head %.2f ms, ImGui %.2f ms, "
+                    "swap %.2f ms\n",
+                    phases[0] / n, phases[1] / n, phases[2] / n, phases[3] / n);
                 std::fflush(stdout);
                 break;
             }

@@ -36,13 +36,12 @@ ImU32 segmentColour(const TimedSound& s, bool current) {
 }  // namespace
 
 void Editor::drawTimelineWindow() {
-    if (!ui::begin("Timeline", nullptr,
-                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar)) {
+    if (!ui::begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) {
         ui::end();
         return;
     }
     const float s = float(scale_);
-    ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 540.0f * s));
+    ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 610.0f * s));
     const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ui::button("Speak") || enter) speak();

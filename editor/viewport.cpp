@@ -24,9 +24,8 @@ const glm::vec3 kBackground{0.20f, 0.22f, 0.25f};
 }  // namespace
 
 void Editor::drawViewport() {
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
-                                   ImGuiWindowFlags_NoScrollWithMouse |
-                                   ImGuiWindowFlags_NoBackground;
+    const ImGuiWindowFlags flags = kPanelFlags | ImGuiWindowFlags_NoScrollbar |
+                                   ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoResize;
     viewMin_ = viewMax_ = {0, 0};
     if (ui::begin("Viewport", nullptr, flags)) {
         if (ui::button("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
@@ -332,7 +331,9 @@ void Editor::drawHead(int x, int y, int w, int h) {
 void Editor::renderScene(int fbWidth, int fbHeight) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbWidth, fbHeight);
-    glClearColor(0.09f, 0.09f, 0.10f, 1.0f);
+    // The panels' background (they draw none of their own: see Editor::layoutWindows).
+    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!scene_ || viewMax_.x - viewMin_.x < 2 || viewMax_.y - viewMin_.y < 2) return;
     const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
