@@ -47,7 +47,8 @@ def live(m):
     return m["state"]["selected_pose_muscles"].get(muscle, {}).get("beta0", 0.0)
 ed.drag(slider, 70, fx=0.3)
 m = ed.wait(lambda m: abs(live(m) - original) > 1e-3 and m["state"]["dirty"]
-            and m["state"]["title"].startswith("•"), "the slider drag to change β0")
+            and m["state"]["title"].startswith("•") and m["state"]["undo"] != "",
+            "the slider drag to change β0 (and its release to close the undo step)")
 dragged = live(m)
 undo_name = m["state"]["undo"]
 print("dragged β0 %.4f -> %.4f (%s)" % (original, dragged, undo_name))
@@ -65,15 +66,13 @@ if m["state"]["redo"] != undo_name:
 
 # The change to keep.
 ed.drag(slider, -60, fx=0.7)
-m = ed.wait(lambda m: abs(live(m) - original) > 1e-3, "the second drag")
+m = ed.wait(lambda m: abs(live(m) - original) > 1e-3 and m["state"]["undo"] != "",
+            "the second drag")
 kept = live(m)
 
 # Type a Cyrillic phrase and speak it.
-ed.click("Timeline/Text")
-ed.key("ctrl+a")
 phrase = "мама мыла"
-ed.type(phrase)
-ed.wait(lambda m: m["state"]["text"] == phrase, "the typed phrase")
+ed.type_into("Timeline/Text", phrase, lambda m: m["state"]["text"])
 ed.click("Timeline/Speak")
 m = ed.wait(lambda m: m["state"]["spoken_text"] == phrase and len(m["state"]["sounds"]) > 4,
             "Speak to build the timeline")
@@ -109,9 +108,7 @@ if skin < 0.3 * total:
 target = os.path.join(work, "out", "saved.json")
 ed.key("ctrl+shift+s")
 ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Save As dialog")
-ed.click("file dialog/##path")
-ed.key("ctrl+a")
-ed.type(target)
+ed.type_into("file dialog/##path", target, lambda m: m["widgets"]["file dialog/##path"]["value"])
 ed.key("Return")
 m = ed.wait(lambda m: m["state"]["path"] == target and not m["state"]["dirty"]
             and m["state"]["modal"] == "", "Save As to finish")

@@ -145,6 +145,21 @@ class Editor:
         self.xdo("type", "--delay", str(delay), text)
         time.sleep(0.4)
 
+    def type_into(self, key, text, value, attempts=3):
+        """Clicks the text field `key`, replaces its text with `text` typed from the keyboard
+        and waits until value(ui-map) equals it. xdotool occasionally loses a character whose
+        keycode it remapped before X delivered it (more often on a slow, busy machine), so a
+        mismatch is cleared and typed again, at most `attempts` times."""
+        for attempt in range(attempts):
+            self.click(key)
+            self.key("ctrl+a", "BackSpace")
+            self.type(text)
+            m = self.fresh()
+            if value(m) == text:
+                return m
+            print("typing attempt %d gave %r, retrying" % (attempt + 1, value(m)), file=sys.stderr)
+        fail("could not type %r into %s (got %r)" % (text, key, value(self.map)))
+
     # ---- the end
     def screenshot(self, path):
         if os.path.exists(path):
