@@ -26,6 +26,7 @@
 #include "articula/muscle_field.hpp"
 #include "articula/text_to_sounds.hpp"
 #include "articula/timeline.hpp"
+#include "articula/track_export.hpp"
 #include "articula/track_writer.hpp"
 
 namespace {
@@ -173,34 +174,8 @@ std::size_t runSay(const Workload& w, std::string_view text, TrackFormat format,
     NullBuffer sink;
     std::ostream out(&sink);
     const auto writer = makeTrackWriter(format, out);
-    TrackHeader header;
-    header.library = w.library.name;
-    header.fps = kFps;
-    header.duration = tl.duration();
-    for (const Muscle& m : w.library.muscles) header.muscles.push_back(m.name);
-    writer->begin(header, tl.sounds());
-    const std::size_t frames = frameCount(tl.duration(), kFps);
-    std::vector<PoseWeight> mix;
-    std::vector<glm::dvec3> net;
-    for (std::size_t k = 0; k < frames; ++k) {
-        TrackFrame frame;
-        frame.t = frameTime(k, kFps);
-        frame.sound = tl.soundAt(frame.t);
-        frame.key = tl.sounds()[frame.sound].sound.key;
-        tl.stateAt(frame.t, mix);
-        const std::vector<MuscleActivation> muscles = field.amplitudes(mix);
-        frame.muscles = muscles;
-        if (face) {
-            field.net(mix, net);
-            const MouthMetrics mouth = face->measure(net);
-            frame.mouthOpen = mouth.open;
-            frame.mouthWidth = mouth.width;
-            frame.protrusion = mouth.protrusion;
-        }
-        writer->frame(frame);
-    }
-    writer->end();
-    return frames;
+    return writeTrack(tl, field, face, makeTrackHeader(w.library, tl, kFps, w.library.name),
+                      *writer);
 }
 
 void BM_SayTrack(benchmark::State& state) {
