@@ -810,6 +810,13 @@ nlohmann::json Editor::observableState() const {
         }
     const PoseCoverage coverage = poseCoverage(lib);
     const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
+    json names = json::array();
+    for (const Muscle& m : lib.muscles) names.push_back(m.name);
+    json centre = nullptr;
+    if (selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())) {
+        const Muscle m = resolveMirrors(lib)[selectedMuscle_];
+        centre = {m.centerI, m.centerJ};
+    }
     const char* sourceName = source_ == FaceSource::Pose ? "pose" : "timeline";
     const char* toolName = tool_ == Tool::Orbit         ? "orbit"
                            : tool_ == Tool::PlaceMuscle ? "place muscle"
@@ -830,6 +837,8 @@ nlohmann::json Editor::observableState() const {
             {"selected_muscle", selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())
                                     ? lib.muscles[selectedMuscle_].name
                                     : ""},
+            {"selected_muscle_centre", centre},
+            {"muscle_names", names},
             {"selected_points", std::vector<int>(selectedPoints_.begin(), selectedPoints_.end())},
             {"tool", toolName},
             {"face_source", sourceName},

@@ -13,6 +13,7 @@
 #include "articula/library_commands.hpp"
 #include "articula/render/gl.hpp"
 #include "editor.hpp"
+#include "ui_map.hpp"
 #include "widgets.hpp"
 
 namespace articula::editor {
@@ -69,6 +70,20 @@ void Editor::drawViewport() {
             viewMin_ = ImGui::GetItemRectMin();
             viewMax_ = ImGui::GetItemRectMax();
             handleViewportInput(viewMin_, viewMax_);
+            // In grid mode the visible control points are widgets too (for scripted tests).
+            if (tool_ == Tool::Grid && currentUiMap() && currentUiMap()->enabled()) {
+                const int nu = doc_.library().head.spec.nu;
+                for (int k = 0; k < int(net_.size()); ++k) {
+                    bool front = false;
+                    const ImVec2 p = project(net_[k], &front);
+                    if (!front || p.x < viewMin_.x || p.y < viewMin_.y || p.x > viewMax_.x ||
+                        p.y > viewMax_.y)
+                        continue;
+                    const std::string name = "control point " + std::to_string(k);
+                    ui::recordRect(name, name, "point", {p.x - 3, p.y - 3}, {p.x + 3, p.y + 3},
+                                   {k % nu, k / nu});
+                }
+            }
 
             // What is shown, in the canvas's corner.
             ImDrawList* dl = ImGui::GetWindowDrawList();
