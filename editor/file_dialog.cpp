@@ -129,8 +129,15 @@ void Editor::drawFileDialog() {
     bool accept = ui::inputText("##path", &dialog_.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::TextDisabled("%s", dialog_.directory.c_str());
 
-    const float footer =
-        ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * 2;
+    // Room under the list for the (wrapped, possibly multi-line) error and the buttons.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float errorH = dialog_.error.empty()
+                             ? 0.0f
+                             : ImGui::CalcTextSize(dialog_.error.c_str(), nullptr, false,
+                                                   ImGui::GetContentRegionAvail().x)
+                                       .y +
+                                   style.ItemSpacing.y;
+    const float footer = ImGui::GetFrameHeightWithSpacing() + errorH + style.ItemSpacing.y;
     ui::beginChild("files", {0, -footer}, true);
     std::string navigate;
     if (ui::selectable("../", false)) navigate = fs::path(dialog_.directory).parent_path().string();

@@ -34,6 +34,7 @@ class Editor:
         self.proc = subprocess.Popen([editor, "--ui-map", self.ui_map] + args, env=env,
                                      stdout=self.log, stderr=self.log)
         self.map = None
+        self.acted = 0  # the ui-map frame at the last input: later lookups wait for newer ones
         self.wait(lambda m: m is not None, "the first ui-map")
         self.wid = None
         deadline = time.time() + TIMEOUT
@@ -96,7 +97,8 @@ class Editor:
                 return w[key]
             hits = [v for k, v in w.items() if v["label"] == key and v["visible"]]
             return hits[0] if len(hits) == 1 else None
-        m = self.wait(lambda m: find(m) is not None, "widget " + key)
+        # A map written two frames after the last input shows the layout that input left.
+        m = self.wait(lambda m: m["frame"] >= self.acted + 2 and find(m) is not None, "widget " + key)
         return find(m)
 
     def centre(self, key, fx=0.5, fy=0.5):
@@ -106,6 +108,9 @@ class Editor:
     # ---- input
     def xdo(self, *args):
         subprocess.run(["xdotool"] + list(args), check=True)
+        m = self.read()
+        if m is not None:
+            self.acted = m["frame"]
 
     def move(self, x, y):
         self.xdo("mousemove", "--window", self.wid, str(x), str(y))
