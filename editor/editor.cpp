@@ -842,6 +842,11 @@ nlohmann::json Editor::observableState() const {
             {"selected_points", std::vector<int>(selectedPoints_.begin(), selectedPoints_.end())},
             {"tool", toolName},
             {"face_source", sourceName},
+            {"shown_pose", shownPose() ? shownPose()->key : ""},
+            {"compare", {{"mode", compare_ == CompareMode::Off  ? "off"
+                                  : compare_ == CompareMode::AB ? "ab"
+                                                                : "onion"},
+                         {"with", compareKey_}}},
             {"text", text_},
             {"spoken_text", spokenText_},
             {"sounds", sounds},

@@ -186,7 +186,15 @@ bool Editor::exportVideo(const std::string& path) {
         dialog_.error = e.what();
         return false;
     }
-    std::vector<std::string> args = {cli, "render", text, "--library", job.tempLibrary, "-o", path};
+    std::vector<std::string> args = {cli,
+                                     "render",
+                                     text,
+                                     "--library",
+                                     job.tempLibrary,
+                                     "--blend",
+                                     std::string(blendModeName(blend_)),
+                                     "-o",
+                                     path};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

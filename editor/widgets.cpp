@@ -29,6 +29,22 @@ std::string shownPart(const char* label) {
     return hash == std::string::npos ? s : s.substr(0, hash);
 }
 
+// Popups are windows of their own: their paths start at the popup's name.
+std::vector<std::vector<std::string>>& saved() {
+    static std::vector<std::vector<std::string>> s;
+    return s;
+}
+
+void enterPopup(const char* name) {
+    saved().push_back(std::move(stack()));
+    stack() = {idPart(name)};
+}
+
+void leavePopup() {
+    stack() = std::move(saved().back());
+    saved().pop_back();
+}
+
 std::string windowName() {
     return stack().empty() ? std::string() : stack().front();
 }
@@ -85,18 +101,18 @@ void end() {
 
 bool beginPopupModal(const char* name, bool* open, ImGuiWindowFlags flags) {
     if (!ImGui::BeginPopupModal(name, open, flags)) return false;
-    stack().push_back(idPart(name));
+    enterPopup(name);
     return true;
 }
 
 bool beginPopup(const char* name, ImGuiWindowFlags flags) {
     if (!ImGui::BeginPopup(name, flags)) return false;
-    stack().push_back(idPart(name));
+    enterPopup(name);
     return true;
 }
 
 void endPopup() {
-    stack().pop_back();
+    leavePopup();
     ImGui::EndPopup();
 }
 
@@ -211,8 +227,24 @@ bool inputText(const char* label, std::string* text, ImGuiInputTextFlags flags) 
 }
 
 bool combo(const char* label, int* current, const char* const items[], int count) {
-    const bool changed = ImGui::Combo(label, current, items, count);
-    record(label, "combo", *current >= 0 && *current < count ? items[*current] : "");
+    const char* preview = *current >= 0 && *current < count ? items[*current] : "";
+    const bool open = ImGui::BeginCombo(label, preview);
+    record(label, "combo", preview);
+    bool changed = false;
+    if (open) {
+        // The items are widgets too: "<path>/<combo id>/<item>".
+        stack().push_back(idPart(label));
+        for (int k = 0; k < count; ++k) {
+            ImGui::PushID(k);
+            if (selectable(items[k], k == *current) && k != *current) {
+                *current = k;
+                changed = true;
+            }
+            ImGui::PopID();
+        }
+        stack().pop_back();
+        ImGui::EndCombo();
+    }
     return changed;
 }
 

@@ -76,8 +76,8 @@ ed.click("Library/Muscles/muscle list/" + name)
 ed.wait(lambda m: m["state"]["selected_muscle"] == name, "selecting the source again")
 ed.click("Library/Muscles/Rename…")
 ed.wait(lambda m: m["state"]["modal"] == "Rename muscle", "the rename popup")
-ed.key("ctrl+a", "BackSpace")
-ed.type("cheek_R")
+ed.type_into("Rename muscle/New name", "cheek_R",
+             lambda m: m["widgets"]["Rename muscle/New name"]["value"])
 ed.key("Return")
 m = ed.wait(lambda m: "cheek_R" in m["state"]["muscle_names"], "the rename")
 if name in m["state"]["muscle_names"]:
