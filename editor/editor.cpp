@@ -289,6 +289,7 @@ void Editor::drawLibraryWindow() {
             tab("Poses", Panel::Poses, &Editor::drawPosesList);
             tab("Muscles", Panel::Muscles, &Editor::drawMusclesList);
             tab("Net", Panel::Net, &Editor::drawNetList);
+            tab("Info", Panel::Info, &Editor::drawLibraryInfo);
             panelRequest_.reset();
             ImGui::EndTabBar();
         }
@@ -307,6 +308,9 @@ void Editor::drawInspectorWindow() {
                 break;
             case Panel::Net:
                 drawNetInspector();
+                break;
+            case Panel::Info:
+                drawPoseInspector();
                 break;
         }
     }
@@ -843,10 +847,11 @@ nlohmann::json Editor::observableState() const {
             {"tool", toolName},
             {"face_source", sourceName},
             {"shown_pose", shownPose() ? shownPose()->key : ""},
-            {"compare", {{"mode", compare_ == CompareMode::Off  ? "off"
-                                  : compare_ == CompareMode::AB ? "ab"
-                                                                : "onion"},
-                         {"with", compareKey_}}},
+            {"compare",
+             {{"mode", compare_ == CompareMode::Off  ? "off"
+                       : compare_ == CompareMode::AB ? "ab"
+                                                     : "onion"},
+              {"with", compareKey_}}},
             {"text", text_},
             {"spoken_text", spokenText_},
             {"sounds", sounds},

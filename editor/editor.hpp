@@ -43,7 +43,7 @@ inline constexpr ImGuiWindowFlags kPanelFlags =
 enum class FaceSource { Pose, Timeline };  // what the viewport shows
 enum class CompareMode { Off, AB, Onion };
 enum class Tool { Orbit, PlaceMuscle, Grid };
-enum class Panel { Poses, Muscles, Net };
+enum class Panel { Poses, Muscles, Net, Info };
 enum class FileDialogMode { None, Open, SaveAs, ExportPng, ExportVideo, ExportJson, ExportCsv };
 
 struct FileDialog {
@@ -154,6 +154,9 @@ class Editor {
     // ---- muscles_panel.cpp
     void drawMusclesList();
     void drawMuscleInspector();
+
+    // ---- library_panel.cpp
+    void drawLibraryInfo();
 
     // ---- control_net_panel.cpp
     void drawNetList();
@@ -281,6 +284,7 @@ class Editor {
     std::string renameBuffer_;
     bool renameOpening_ = false;
     std::string newPoseKey_;
+    std::string aliasLetter_, aliasPose_;
     bool newPoseOpening_ = false;
 
     // Autosave.

@@ -123,6 +123,13 @@ std::vector<MuscleActivation> Editor::currentAmplitudes() const {
 void Editor::updateFace() {
     // A slider or viewport drag in progress (an open undo group with the mouse held).
     dragging_ = doc_.inGroup() && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    // Selections that an undo (or another document) left pointing past the end.
+    const PoseLibrary& current = doc_.library();
+    if (selectedMuscle_ >= int(current.muscles.size()))
+        selectedMuscle_ = int(current.muscles.size()) - 1;
+    const int points = current.head.spec.nu * current.head.spec.nv;
+    while (!selectedPoints_.empty() && *selectedPoints_.rbegin() >= points)
+        selectedPoints_.erase(std::prev(selectedPoints_.end()));
     ensureScene();
     if (!spokenText_.empty() && timelineRevision_ != doc_.revision()) rebuildTimeline();
     const PoseLibrary& lib = doc_.library();

@@ -46,7 +46,7 @@ void Editor::drawPosesList() {
             }
         }
     } else {
-        ImGui::TextDisabled("The library names no alphabet (Library > alphabet).");
+        ImGui::TextDisabled("The library names no alphabet (set it in the Info tab).");
     }
     ImGui::Separator();
 

@@ -16,10 +16,10 @@
 // "Unsaved changes/Cancel", "file dialog/##path"), then every ID scope, then the widget's ID
 // (the label, or the part after "###"). Combo items follow their combo ("Timeline/Blend/hold");
 // the timeline's segments and segment ends are "Timeline/segment <k>" and "Timeline/end <k>",
-// and in grid mode the visible control points "Viewport/control point <index>". Rects are [x, y, w, h] in window (client) pixels, the coordinates
-// `xdotool mousemove --window` takes. "visible" is false for widgets scrolled or clipped out
-// of view. "value" is the widget's current value where it has one (slider numbers, text,
-// checkbox and selection state).
+// and in grid mode the visible control points "Viewport/control point <index>". Rects are [x, y, w,
+// h] in window (client) pixels, the coordinates `xdotool mousemove --window` takes. "visible" is
+// false for widgets scrolled or clipped out of view. "value" is the widget's current value where it
+// has one (slider numbers, text, checkbox and selection state).
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -166,7 +166,9 @@ class Editor:
         fail("could not type %r into %s (got %r)" % (text, key, value(self.map)))
 
     # ---- the end
-    def screenshot(self, path):
+    def screenshot(self, path, keep_as=None):
+        """Asks the editor (SIGUSR1) to write its --screenshot PATH and reads it back; keep_as
+        copies it."""
         if os.path.exists(path):
             os.remove(path)
         self.proc.send_signal(signal.SIGUSR1)
@@ -176,6 +178,9 @@ class Editor:
         time.sleep(0.3)
         if not os.path.exists(path):
             fail("no screenshot written to " + path)
+        if keep_as:
+            with open(path, "rb") as src, open(keep_as, "wb") as dst:
+                dst.write(src.read())
         return read_png(path)
 
     def wait_exit(self, timeout=TIMEOUT):
