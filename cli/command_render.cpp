@@ -4,7 +4,6 @@
 //   articula render TEXT -o out.mp4 | -o frames/%05d.png
 #include <cstdio>
 #include <memory>
-#include <regex>
 #include <stdexcept>
 
 #include "articula/library_io.hpp"
@@ -32,11 +31,14 @@ struct RenderOptions {
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
-    std::smatch m;
-    static const std::regex re("^([0-9]{1,5})x([0-9]{1,5})$");
-    if (!std::regex_match(s, m, re))
+    const std::size_t x = s.find('x');
+    auto digits = [](const std::string& d) {
+        return !d.empty() && d.size() <= 5 &&
+               d.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (x == std::string::npos || !digits(s.substr(0, x)) || !digits(s.substr(x + 1)))
         throw CLI::ValidationError("--size", "expected WxH, got '" + s + "'");
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+    const int w = std::stoi(s.substr(0, x)), h = std::stoi(s.substr(x + 1));
     if (w < 16 || h < 16 || w > 8192 || h > 8192)
         throw CLI::ValidationError("--size", "each side must be in 16..8192, got " + s);
     return {w, h};

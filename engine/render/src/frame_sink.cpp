@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <regex>
 #include <stdexcept>
 #include <vector>
 
@@ -18,9 +17,13 @@ extern char** environ;
 namespace articula::render {
 namespace {
 
-const std::regex& framePattern() {
-    static const std::regex re("^[^%]*%0?[0-9]*d[^%]*$");
-    return re;
+// One printf integer conversion (%d, %5d, %05d) and no other '%'.
+bool isFramePattern(const std::string& s) {
+    const std::size_t p = s.find('%');
+    if (p == std::string::npos) return false;
+    std::size_t k = p + 1;
+    while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k;
+    return k < s.size() && k - p <= 4 && s[k] == 'd' && s.find('%', k) == std::string::npos;
 }
 
 std::string extension(const std::string& path) {
@@ -127,8 +130,7 @@ class FfmpegVideo : public FrameSink {
 }  // namespace
 
 FrameSinkKind frameSinkKind(const std::string& output) {
-    if (std::regex_match(output, framePattern()) && extension(output) == ".png")
-        return FrameSinkKind::PngSequence;
+    if (isFramePattern(output) && extension(output) == ".png") return FrameSinkKind::PngSequence;
     const std::string ext = extension(output);
     if (output.find('%') == std::string::npos && (ext == ".mp4" || ext == ".mkv" || ext == ".mov"))
         return FrameSinkKind::Video;
