@@ -11,6 +11,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "atomic_paths.hpp"
+
 namespace articula {
 namespace {
 
@@ -23,27 +25,9 @@ std::function<void(const std::string&)>& faultHook() {
     throw std::runtime_error("cannot write " + path + ": " + step + ": " + std::strerror(err));
 }
 
-// The file a path names, following symbolic links so that saving through a link replaces
-// the link's target instead of the link.
-std::string resolveTarget(const std::string& path) {
-    struct stat st {};
-    if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
-    char buf[PATH_MAX];
-    if (::realpath(path.c_str(), buf) == nullptr) return path;  // dangling: replace the link
-    return buf;
-}
-
-std::string directoryOf(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    if (slash == 0) return "/";
-    return path.substr(0, slash);
-}
-
-std::string baseOf(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
+using detail::baseOf;
+using detail::directoryOf;
+using detail::resolveTarget;
 
 // Creates a fresh temporary file next to `target` (O_EXCL, retrying on name clashes).
 int createTemp(const std::string& target, const std::string& shownPath, std::string& tempPath) {

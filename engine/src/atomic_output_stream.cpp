@@ -13,6 +13,8 @@
 #include <streambuf>
 #include <vector>
 
+#include "atomic_paths.hpp"
+
 namespace articula {
 
 namespace {
@@ -21,25 +23,9 @@ std::string writeFailure(const std::string& path, const std::string& step, int e
     return "cannot write " + path + ": " + step + ": " + std::strerror(err);
 }
 
-std::string resolveTarget(const std::string& path) {
-    struct stat st {};
-    if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
-    char buf[PATH_MAX];
-    if (::realpath(path.c_str(), buf) == nullptr) return path;  // dangling: replace the link
-    return buf;
-}
-
-std::string directoryOf(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    if (slash == 0) return "/";
-    return path.substr(0, slash);
-}
-
-std::string baseOf(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
+using detail::baseOf;
+using detail::directoryOf;
+using detail::resolveTarget;
 
 }  // namespace
 
