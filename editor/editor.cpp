@@ -50,19 +50,25 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
     setCurrentUiMap(&uiMap_);
     frameTimes_.reserve(kFrameTimeWindow);
 
+    bool remembered = false;  // a settings file from an earlier run exists
     try {
         settingsPath_ = editorSettingsPath();
+        std::error_code ec;
+        remembered = std::filesystem::exists(settingsPath_, ec);
         EditorSettingsLoad loaded = loadEditorSettings(settingsPath_);
         settings_ = std::move(loaded.settings);
         if (!loaded.warnings.empty()) setStatus(loaded.warnings.front());
     } catch (const std::exception& e) {
         setStatus(std::string("settings are not kept: ") + e.what());
     }
+    // The window where it was last time, unless --size says otherwise.
     const WindowPlacement& w = settings_.window;
-    if (w.width != options_.width || w.height != options_.height)
-        glfwSetWindowSize(window_, w.width, w.height);
-    if (w.positioned) glfwSetWindowPos(window_, w.x, w.y);
-    if (w.maximized) glfwMaximizeWindow(window_);
+    if (remembered && !options_.sizeGiven) {
+        if (w.width != options_.width || w.height != options_.height)
+            glfwSetWindowSize(window_, w.width, w.height);
+        if (w.positioned) glfwSetWindowPos(window_, w.x, w.y);
+        if (w.maximized) glfwMaximizeWindow(window_);
+    }
     if (!settings_.imguiLayout.empty())
         ImGui::LoadIniSettingsFromMemory(settings_.imguiLayout.c_str(),
                                          settings_.imguiLayout.size());
@@ -169,7 +175,7 @@ void Editor::frame(double dt) {
     handleShortcuts();
     updateFace();
     updateTitle();
-    uiMap_.setState(observableState());
+    if (uiMap_.enabled()) uiMap_.setState(observableState());
 }
 
 bool Editor::animating() const {

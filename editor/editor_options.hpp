@@ -12,6 +12,7 @@ struct EditorOptions {
     std::string screenshot;          // --screenshot PATH: window contents as PNG (see main.cpp)
     int quitAfterFrames = 0;         // --quit-after-frames N (0 = run until closed)
     int width = 1280, height = 720;  // initial window size unless settings say otherwise
+    bool sizeGiven = false;          // --size given: it wins over the remembered size
     std::optional<double> uiScale;   // --scale S: overrides the settings and the monitor
     int samplesU = 160, samplesV = 120;  // --tessellation UxV: the viewport's sampling
     bool noRecovery = false;             // --no-recovery: do not offer a recovery file

@@ -142,7 +142,9 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 100000000));
     app.add_option("--quit-after-frames", o.quitAfterFrames, "quit after N frames")
         ->check(CLI::Range(1, 100000000));
-    app.add_option("--size", size, "initial window size WxH")->capture_default_str();
+    CLI::Option* sizeOption =
+        app.add_option("--size", size, "initial window size WxH (default: as last time)")
+            ->capture_default_str();
     app.add_option("--scale", scale, "UI scale (overrides the settings and the monitor)")
         ->check(CLI::Range(kMinUiScale, kMaxUiScale));
     app.add_option("--tessellation", tessellation, "viewport sampling UxV (u around, v up)")
@@ -151,6 +153,7 @@ int main(int argc, char** argv) {
     app.add_option("--cli", o.cli, "the articula CLI used for video export");
     CLI11_PARSE(app, argc, argv);
     o.uiScale = scale;
+    o.sizeGiven = sizeOption->count() > 0;
     if (!parseSize(size, o.width, o.height, 64, 16384)) {
         std::fprintf(stderr, "articula-editor: --size: expected WxH, got '%s'\n", size.c_str());
         return 2;

@@ -115,7 +115,8 @@ void Editor::drawTimelineCanvas() {
     const bool activated = ImGui::IsItemActivated(), active = ImGui::IsItemActive(),
                deactivated = ImGui::IsItemDeactivated(), hovered = ImGui::IsItemHovered();
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    dl->AddRectFilled(min, max, IM_COL32(30, 32, 36, 255));
+    // Only an outline: a filled background would cost llvmpipe a blended quad this size.
+    dl->AddRect(min, max, IM_COL32(60, 64, 72, 255));
 
     const double duration = std::max(timeline_->duration(), 1e-6);
     const float pad = 6.0f * s;
