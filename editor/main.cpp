@@ -136,8 +136,8 @@ int main(int argc, char** argv) {
                    "play the demo phrase for N frames and print frame-time percentiles")
         ->check(CLI::Range(1, 1000000));
     app.add_option("--screenshot", o.screenshot,
-                   "write the window as PNG: at --screenshot-frame, at the last frame of "
-                   "--quit-after-frames / --bench, and on SIGUSR1");
+                   "write the window as PNG at --screenshot-frame (default 10, or the last "
+                   "frame of --quit-after-frames / --bench) and on every SIGUSR1");
     app.add_option("--screenshot-frame", screenshotFrame, "frame number of the screenshot")
         ->check(CLI::Range(1, 100000000));
     app.add_option("--quit-after-frames", o.quitAfterFrames, "quit after N frames")

@@ -90,16 +90,17 @@ void Editor::drawTimelineWindow() {
         const std::size_t b = std::min(cs.offset + cs.length, spokenText_.size());
         ImGui::Text("%.2f / %.2f s", playhead_, timeline_->duration());
         ImGui::SameLine(0, 16.0f * s);
-        const ImVec2 origin = ImGui::GetCursorScreenPos();
         const char* text = spokenText_.c_str();
+        ImGui::TextUnformatted(text, text + spokenText_.size());
+        // Over the text as drawn (a line after buttons is offset by their frame padding).
+        const ImVec2 origin = ImGui::GetItemRectMin();
         const float before = ImGui::CalcTextSize(text, text + a).x;
         const float width = ImGui::CalcTextSize(text + a, text + b).x;
         if (b > a)
             ImGui::GetWindowDrawList()->AddRectFilled(
                 {origin.x + before - 1, origin.y},
-                {origin.x + before + width + 1, origin.y + ImGui::GetTextLineHeight()},
-                IM_COL32(214, 150, 60, 200), 2.0f);
-        ImGui::TextUnformatted(text, text + spokenText_.size());
+                {origin.x + before + width + 1, ImGui::GetItemRectMax().y},
+                IM_COL32(230, 150, 50, 120), 2.0f);
         ui::record("spoken text", "text", {{"text", spokenText_}, {"highlight", {a, b}}});
     }
     drawTimelineCanvas();
