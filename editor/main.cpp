@@ -12,6 +12,7 @@
 #include <clocale>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "articula/frame_stats.hpp"
@@ -211,6 +212,8 @@ int main(int argc, char** argv) {
         Editor editor(window, o);
         std::vector<double> benchTimes;
         double phases[4] = {0, 0, 0, 0};  // seconds: UI + face, head GL, ImGui GL, swap
+        const char* phasesEnv = std::getenv("ARTICULA_BENCH_PHASES");
+        const bool phasesTimed = o.benchFrames > 0 && phasesEnv && std::string(phasesEnv) == "1";
         constexpr int kBenchWarmup = 5;
         int frame = 0, quiet = 0;
         double last = glfwGetTime(), lastEnd = last;
@@ -229,9 +232,10 @@ int main(int argc, char** argv) {
             const double dt = std::min(start - last, 0.1);
             last = start;
 
-            // In --bench, each phase is timed (with glFinish, so GL work is counted where it
-            // is issued): building the UI, drawing the head, drawing ImGui, the swap.
-            const bool timing = o.benchFrames > 0;
+            // ARTICULA_BENCH_PHASES=1 with --bench times each phase (with glFinish, so GL work
+            // is counted where it is issued, which itself costs a few ms): building the UI,
+            // drawing the head, drawing ImGui, the swap.
+            const bool timing = phasesTimed;
             editor.beforeFrame();
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
@@ -286,10 +290,11 @@ int main(int argc, char** argv) {
                     editor.uiScale(), s.p50, s.p95, s.max, s.mean,
                     s.mean > 0 ? 1000.0 / s.mean : 0.0, kBenchWarmup + 1);
                 const double n = std::max<double>(1, double(s.count)) / 1000.0;
-                std::printf(
-                    "mean per phase: UI and face %.2f ms, head %.2f ms, ImGui %.2f ms, "
-                    "swap %.2f ms\n",
-                    phases[0] / n, phases[1] / n, phases[2] / n, phases[3] / n);
+                if (phasesTimed)
+                    std::printf(
+                        "mean per phase: UI and face %.2f ms, head %.2f ms, ImGui %.2f ms, "
+                        "swap %.2f ms\n",
+                        phases[0] / n, phases[1] / n, phases[2] / n, phases[3] / n);
                 std::fflush(stdout);
                 break;
             }

@@ -213,7 +213,9 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     }
     ensureField();
     if (!field_) return;
-    const int samples = std::clamp(int((max.x - min.x) / 2), 2, 600);
+    // One sample every 6 px, drawn as 1 px lines: every segment of a polyline is triangles
+    // llvmpipe sets up one by one (1.5 px lines at 2 px steps cost ~2 ms a frame).
+    const int samples = std::clamp(int((max.x - min.x) / 6), 2, 300);
     const std::string key = std::to_string(doc_.revision()) + "/" +
                             std::to_string(selectedMuscle_) + "/" + std::to_string(samples) + "/" +
                             std::string(blendModeName(blend_)) + "/" +
@@ -241,7 +243,7 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
             points[k] = {min.x + (max.x - min.x) * float(k) / float(curve_.size() - 1),
                          mid - float(v / peak) * half};
         }
-        dl->AddPolyline(points.data(), int(points.size()), colours[c], 0, 1.5f * float(scale_));
+        dl->AddPolyline(points.data(), int(points.size()), colours[c], 0, float(scale_));
     }
     char legend[160];
     std::snprintf(legend, sizeof legend, "%s:  α0  β0  r0   (peak %.3f)",

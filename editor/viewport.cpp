@@ -359,6 +359,9 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     updateMarkers();
     drawHead(x, fbHeight - top - h, w, h);
     glViewport(0, 0, fbWidth, fbHeight);
+    // llvmpipe rasterizes on its worker threads once commands are flushed: flushing the head
+    // now lets them draw it while this thread submits the UI (measured: ~28 -> ~17 ms a frame).
+    glFlush();
 }
 
 }  // namespace articula::editor
