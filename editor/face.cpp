@@ -58,6 +58,9 @@ void Editor::ensureScene() {
         const int sv = coarse_ ? std::max(16, options_.samplesV / 2) : options_.samplesV;
         scene_->setSampling(su, sv);
         if (compareScene_) compareScene_->setSampling(su, sv);
+        // The heat map's buffer has one weight per vertex of the old sampling: drop it (a
+        // draw must never read past its end); updateOverlay() makes a new one if shown.
+        scene_->renderer().setOverlay({});
         overlayKey_.clear();
     }
 }
@@ -122,7 +125,7 @@ std::vector<MuscleActivation> Editor::currentAmplitudes() const {
 
 void Editor::updateFace() {
     // A slider or viewport drag in progress (an open undo group with the mouse held).
-    dragging_ = doc_.inGroup() && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    dragging_ = doc_.inGroup() && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
     // Selections that an undo (or another document) left pointing past the end.
     const PoseLibrary& current = doc_.library();
     if (selectedMuscle_ >= int(current.muscles.size()))
@@ -206,7 +209,11 @@ void Editor::updateFace() {
 
 void Editor::updateOverlay() {
     const PoseLibrary& lib = doc_.library();
-    if (!showHeat_ || selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) return;
+    if (!showHeat_ || selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
+        if (!overlayKey_.empty()) scene_->renderer().setOverlay({});
+        overlayKey_.clear();
+        return;
+    }
     // The shown pose's sigma override of the muscle (a twin's comes from its source).
     std::optional<double> sigma;
     const Muscle& m = lib.muscles[selectedMuscle_];
