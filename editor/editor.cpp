@@ -180,7 +180,7 @@ void Editor::frame(double dt) {
 
 bool Editor::animating() const {
     return playing_ || !jobs_.empty() || pendingScale_ || dragging_ || recoveryOpening_ ||
-           confirmOpening_ || errorOpening_ || dialog_.opening;
+           confirmOpening_ || errorOpening_ || dialog_.opening || recordOpening_;
 }
 
 void Editor::afterFrame(double now) {
@@ -646,7 +646,10 @@ void Editor::drawModals() {
     const float s = float(scale_);
     drawRecordPopup();
 
-    if (recoveryOpening_ && !ImGui::IsPopupOpen("Recover unsaved work?")) {
+    // One modal at a time: a request waits while any popup is open (opening one at the same
+    // level would close the other).
+    const bool popupOpen = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    if (recoveryOpening_ && !popupOpen) {
         ImGui::OpenPopup("Recover unsaved work?");
         recoveryOpening_ = false;
     }
@@ -681,12 +684,11 @@ void Editor::drawModals() {
             recovery_.reset();
             ImGui::CloseCurrentPopup();
         }
-        ImGui::SameLine();
-        if (ui::button("Not now", {120 * s, 0})) ImGui::CloseCurrentPopup();
         ui::endPopup();
     }
 
-    if (confirmOpening_ && !ImGui::IsPopupOpen("Unsaved changes")) {
+    if (confirmOpening_ && !recoveryOpening_ &&
+        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Unsaved changes");
         confirmOpening_ = false;
     }
@@ -727,7 +729,8 @@ void Editor::drawModals() {
         ui::endPopup();
     }
 
-    if (errorOpening_ && !ImGui::IsPopupOpen("Error")) {
+    if (errorOpening_ && !recoveryOpening_ && !confirmOpening_ &&
+        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Error");
         errorOpening_ = false;
     }

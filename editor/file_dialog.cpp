@@ -108,7 +108,7 @@ void Editor::listDirectory() {
 void Editor::drawFileDialog() {
     if (dialog_.mode == FileDialogMode::None) return;
     const char* title = titleOf(dialog_.mode);
-    if (dialog_.opening) {
+    if (dialog_.opening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup(title);
         dialog_.opening = false;
     }
@@ -118,7 +118,8 @@ void Editor::drawFileDialog() {
                             {0.5f, 0.5f});
     bool open = true;
     if (!ui::beginPopupModal(title, &open)) {
-        if (!ImGui::IsPopupOpen(title)) dialog_.mode = FileDialogMode::None;
+        // Closed (Esc, the window's ×) — unless it is still waiting to open.
+        if (!dialog_.opening && !ImGui::IsPopupOpen(title)) dialog_.mode = FileDialogMode::None;
         return;
     }
     openModal_ = "file dialog";

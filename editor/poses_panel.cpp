@@ -179,7 +179,7 @@ void Editor::drawPosesList() {
 }
 
 void Editor::drawRecordPopup() {
-    if (recordOpening_) {
+    if (recordOpening_ && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Record face");
         recordOpening_ = false;
     }
