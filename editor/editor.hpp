@@ -31,6 +31,7 @@
 #include "articula/timeline.hpp"
 #include "editor_options.hpp"
 #include "ui_map.hpp"
+#include "view_cache.hpp"
 
 struct GLFWwindow;
 
@@ -214,6 +215,11 @@ class Editor {
     // The viewport.
     render::Camera camera_ = render::Camera::preset(render::ViewPreset::Front);
     std::unique_ptr<render::HeadScene> scene_, compareScene_;
+    // Bumped whenever what the scenes hold on the GPU changes (net, sampling, heat map,
+    // markers): part of the view cache's key.
+    std::uint64_t sceneVersion_ = 0;
+    std::vector<render::Marker> markers_;
+    ViewCache viewCache_;
     std::uint64_t sceneSerial_ = ~0ull;
     bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
     Tool tool_ = Tool::Orbit;

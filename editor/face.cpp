@@ -50,6 +50,8 @@ void Editor::ensureScene() {
         coarse_ = false;
         overlayKey_.clear();
         netRevision_ = ~0ull;
+        markers_.clear();
+        ++sceneVersion_;
     }
     // A drag changes the face every frame: a coarser sampling keeps it interactive.
     if (dragging_ != coarse_) {
@@ -62,6 +64,7 @@ void Editor::ensureScene() {
         // draw must never read past its end); updateOverlay() makes a new one if shown.
         scene_->renderer().setOverlay({});
         overlayKey_.clear();
+        ++sceneVersion_;
     }
 }
 
@@ -167,6 +170,7 @@ void Editor::updateFace() {
     if (changed || netRevision_ != rev) {
         netRevision_ = rev;
         scene_->setNet(net_);
+        ++sceneVersion_;
         try {
             surface_.emplace(lib.head.spec, net_);
         } catch (const std::exception&) {
@@ -198,6 +202,7 @@ void Editor::updateFace() {
                 compareNet_ = toCartesian(lib.head.rest);
             }
             compareScene_->setNet(compareNet_);
+            ++sceneVersion_;
             compareRevision_ = rev;
             compareNetKey_ = ghost->key;
         }
@@ -210,7 +215,10 @@ void Editor::updateFace() {
 void Editor::updateOverlay() {
     const PoseLibrary& lib = doc_.library();
     if (!showHeat_ || selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
-        if (!overlayKey_.empty()) scene_->renderer().setOverlay({});
+        if (!overlayKey_.empty()) {
+            scene_->renderer().setOverlay({});
+            ++sceneVersion_;
+        }
         overlayKey_.clear();
         return;
     }
@@ -228,6 +236,7 @@ void Editor::updateOverlay() {
     try {
         scene_->renderer().setOverlay(
             muscleSurfaceInfluence(lib, selectedMuscle_, scene_->tessellator(), sigma));
+        ++sceneVersion_;
     } catch (const std::exception& e) {
         setStatus(e.what());
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
@@ -320,7 +321,15 @@ void Editor::updateMarkers() {
         for (int k : selectedPoints_)
             if (k >= 0 && k < int(net_.size()))
                 markers.push_back({glm::vec3(net_[k]), {1.0f, 0.55f, 0.1f}, 10.0f * s});
-    scene_->renderer().setMarkers(markers);
+    const auto same = [](const render::Marker& a, const render::Marker& b) {
+        return a.position == b.position && a.colour == b.colour && a.size == b.size;
+    };
+    if (markers.size() == markers_.size() &&
+        std::equal(markers.begin(), markers.end(), markers_.begin(), same))
+        return;
+    markers_ = std::move(markers);
+    scene_->renderer().setMarkers(markers_);
+    ++sceneVersion_;
 }
 
 void Editor::drawHead(int x, int y, int w, int h) {
@@ -357,7 +366,27 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     const int top = int(std::floor(viewMin_.y * fs.y));
     const int h = int(std::ceil(viewMax_.y * fs.y)) - top;
     updateMarkers();
-    drawHead(x, fbHeight - top - h, w, h);
+    // Everything the image depends on; the same key means the cached image is still right.
+    const bool onion = compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty();
+    char key[256];
+    std::snprintf(key, sizeof key, "%llu %dx%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d%d%d%d",
+                  static_cast<unsigned long long>(sceneVersion_), w, h, camera_.target.x,
+                  camera_.target.y, camera_.target.z, camera_.yaw, camera_.pitch, camera_.distance,
+                  camera_.fovY, scale_, showNet_ || tool_ == Tool::Grid,
+                  showHeat_ && selectedMuscle_ >= 0, onion, int(tool_));
+    try {
+        if (viewCache_.resize(w, h) || viewCache_.key() != key) {
+            viewCache_.bind();
+            drawHead(0, 0, w, h);
+            viewCache_.setKey(key);
+        }
+        viewCache_.blitToWindow(x, fbHeight - top - h);
+    } catch (const std::exception& e) {
+        // No offscreen framebuffer: draw straight into the window.
+        setStatus(e.what());
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        drawHead(x, fbHeight - top - h, w, h);
+    }
     glViewport(0, 0, fbWidth, fbHeight);
     // llvmpipe rasterizes on its worker threads once commands are flushed: flushing the head
     // now lets them draw it while this thread submits the UI (measured: ~28 -> ~17 ms a frame).
