@@ -1,5 +1,5 @@
 // Export: a PNG of the view (rendered offscreen at the viewport's size), the parameter track of
-// the phrase (JSON or CSV, through the engine's track writers, as `articula say` writes it), and
+// the phrase (JSON or CSV, sampled by the engine's writeTrack, as `articula say` writes it), and
 // a video of the phrase through the articula CLI (`articula render TEXT -o out.mp4`) when the
 // CLI next to the editor can render video; the CLI runs in the background.
 #include <fcntl.h>
@@ -22,6 +22,7 @@
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
 #include "articula/text_to_sounds.hpp"
+#include "articula/track_export.hpp"
 #include "articula/track_writer.hpp"
 #include "editor.hpp"
 
@@ -96,35 +97,10 @@ bool Editor::exportTrack(const std::string& path, bool csv) {
         const Timeline timeline(lib, textToSounds(text, lib, textOptions).sounds, timelineOptions);
         const PoseField field(lib);
         const MouthMeter meter(lib.head);
-        TrackHeader header;
-        header.library = lib.name.empty() ? doc_.displayName() : lib.name;
-        header.fps = kTrackFps;
-        header.duration = timeline.duration();
-        header.blend = blend_;
-        for (const Muscle& m : lib.muscles) header.muscles.push_back(m.name);
-
+        const TrackHeader header = makeTrackHeader(lib, timeline, kTrackFps, doc_.displayName());
         std::ostringstream out;
         const auto writer = makeTrackWriter(csv ? TrackFormat::Csv : TrackFormat::Json, out);
-        writer->begin(header, timeline.sounds());
-        std::vector<PoseWeight> state;
-        std::vector<glm::dvec3> net;
-        const std::size_t frames = frameCount(timeline.duration(), kTrackFps);
-        for (std::size_t k = 0; k < frames; ++k) {
-            TrackFrame frame;
-            frame.t = frameTime(k, kTrackFps);
-            frame.sound = timeline.soundAt(frame.t);
-            frame.key = timeline.sounds()[frame.sound].sound.key;
-            timeline.stateAt(frame.t, state);
-            const std::vector<MuscleActivation> muscles = field.amplitudes(state);
-            frame.muscles = muscles;
-            field.net(state, net);
-            const MouthMetrics mouth = meter.measure(net);
-            frame.mouthOpen = mouth.open;
-            frame.mouthWidth = mouth.width;
-            frame.protrusion = mouth.protrusion;
-            writer->frame(frame);
-        }
-        writer->end();
+        const std::size_t frames = writeTrack(timeline, field, &meter, header, *writer);
         writeFileAtomically(path, out.str());
         setStatus("Wrote " + path + " (" + std::to_string(frames) + " frames)");
         return true;
