@@ -73,7 +73,7 @@ bool Editor::exportPng(const std::string& path) {
         o.controlNet = showNet_ || tool_ == Tool::Grid;
         o.overlay = showHeat_ && selectedMuscle_ >= 0;
         o.markers = showMarkers_;
-        scene_->renderer().draw(camera_, w, h, o);
+        scene_->draw(camera_, w, h, o);
         const render::Image image = fb.read();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         render::writePng(path, image);

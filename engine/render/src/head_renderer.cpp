@@ -1,5 +1,6 @@
 #include "articula/render/head_renderer.hpp"
 
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 #include <string>
@@ -15,44 +16,49 @@ layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec3 aAlbedo;
 layout(location = 3) in float aOverlay;
 uniform mat4 uView, uProj;
-out vec3 vPos, vNormal, vAlbedo;
+out vec3 vPos, vNormal, vAlbedo, vHeat;
 out float vOverlay;
+// The heat map's colour (linear), per vertex: the fragment shader only blends it.
+vec3 heat(float t) {
+    vec3 c = clamp(vec3(1.5 * t, 1.5 * t - 0.5, 0.6 - 1.2 * t) + vec3(0.0, 0.0, 0.3 * t), 0.0, 1.0);
+    return pow(c, vec3(2.2));
+}
 void main() {
     vec4 p = uView * vec4(aPos, 1.0);
     vPos = p.xyz;
     vNormal = mat3(uView) * aNormal;
     vAlbedo = aAlbedo;
     vOverlay = aOverlay;
+    vHeat = heat(aOverlay);
     gl_Position = uProj * p;
 })";
 
 // Skin: a warm key light from the upper left, a cool fill, a rim from behind, soft
-// specular; the mouth interior (dark albedo) gets no specular.
+// specular; the mouth interior (dark albedo) gets no specular. Albedo arrives linear (it is
+// converted once on upload: llvmpipe pays for every pow per pixel).
 const char* kSurfaceFs = R"(#version 330 core
-in vec3 vPos, vNormal, vAlbedo;
+in vec3 vPos, vNormal, vAlbedo, vHeat;
 in float vOverlay;
 uniform float uOverlayOn, uAlpha;
 out vec4 fragColour;
-vec3 heat(float t) {
-    return clamp(vec3(1.5 * t, 1.5 * t - 0.5, 0.6 - 1.2 * t) + vec3(0.0, 0.0, 0.3 * t), 0.0, 1.0);
-}
 void main() {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(-vPos);
-    vec3 albedo = pow(vAlbedo, vec3(2.2));
+    vec3 albedo = vAlbedo;
     vec3 keyDir = normalize(vec3(-0.5, 0.6, 0.65));
     vec3 fillDir = normalize(vec3(0.7, 0.1, 0.5));
     vec3 rimDir = normalize(vec3(0.0, 0.4, -1.0));
     float key = max(dot(n, keyDir), 0.0);
     float fill = max(dot(n, fillDir), 0.0);
-    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, rimDir) + 0.6, 0.0);
+    float facing = 1.0 - max(dot(n, v), 0.0);
+    float rim = facing * facing * facing * max(dot(n, rimDir) + 0.6, 0.0);
     float interior = 1.0 - smoothstep(0.02, 0.12, dot(albedo, vec3(0.33)));
     vec3 h = normalize(keyDir + v);
     float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.18 * (1.0 - interior);
     vec3 c = albedo * (0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0))
            + spec * vec3(1.0) + rim * 0.25 * vec3(0.9, 0.95, 1.0) * (1.0 - interior);
-    if (uOverlayOn > 0.5 && vOverlay > 0.002) c = mix(c, pow(heat(vOverlay), vec3(2.2)), 0.65);
+    if (uOverlayOn > 0.5 && vOverlay > 0.002) c = mix(c, vHeat, 0.65);
     fragColour = vec4(pow(c, vec3(1.0 / 2.2)), uAlpha);
 })";
 
@@ -137,7 +143,7 @@ HeadRenderer::HeadRenderer() {
     glGenBuffers(1, &albedoVbo_);
     glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
     glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttrib3f(2, 0.86f, 0.66f, 0.55f);
+    glVertexAttrib3f(2, 0.72f, 0.40f, 0.27f);  // (0.86, 0.66, 0.55) in sRGB
     glGenBuffers(1, &overlayVbo_);
     glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -189,9 +195,11 @@ void HeadRenderer::setVertices(std::span<const float> positionNormal) {
 }
 
 void HeadRenderer::setAlbedo(std::span<const float> rgb) {
+    std::vector<float> linear(rgb.size());
+    for (std::size_t k = 0; k < rgb.size(); ++k) linear[k] = std::pow(rgb[k], 2.2f);
     glBindVertexArray(vao_);
     glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
-    glBufferData(GL_ARRAY_BUFFER, rgb.size_bytes(), rgb.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, linear.size() * sizeof(float), linear.data(), GL_STATIC_DRAW);
     if (rgb.empty())
         glDisableVertexAttribArray(2);
     else
@@ -215,22 +223,26 @@ void HeadRenderer::setControlNet(std::span<const glm::dvec3> net, int nu, int nv
     vertices.reserve(net.size() * 7);
     for (const auto& p : net)
         vertices.insert(vertices.end(), {float(p.x), float(p.y), float(p.z), 0, 0, 0, 4.0f});
-    std::vector<std::uint32_t> lines;
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            const std::uint32_t k = i + nu * j;
-            lines.insert(lines.end(), {k, std::uint32_t((i + 1) % nu + nu * j)});
-            if (j + 1 < nv) lines.insert(lines.end(), {k, std::uint32_t(k + nu)});
-        }
     glBindVertexArray(netVao_);
     glBindBuffer(GL_ARRAY_BUFFER, netVbo_);
     glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(),
                  GL_DYNAMIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, netIbo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, lines.size() * sizeof(std::uint32_t), lines.data(),
-                 GL_DYNAMIC_DRAW);
+    if (nu != netNu_ || nv != netNv_) {  // the lines only change with the net's size
+        std::vector<std::uint32_t> lines;
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i) {
+                const std::uint32_t k = i + nu * j;
+                lines.insert(lines.end(), {k, std::uint32_t((i + 1) % nu + nu * j)});
+                if (j + 1 < nv) lines.insert(lines.end(), {k, std::uint32_t(k + nu)});
+            }
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, netIbo_);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, lines.size() * sizeof(std::uint32_t), lines.data(),
+                     GL_STATIC_DRAW);
+        netIndexCount_ = static_cast<int>(lines.size());
+        netNu_ = nu;
+        netNv_ = nv;
+    }
     glBindVertexArray(0);
-    netIndexCount_ = static_cast<int>(lines.size());
 }
 
 void HeadRenderer::setMarkers(std::span<const Marker> markers) {
@@ -252,9 +264,13 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    glDisable(GL_CULL_FACE);
     glEnable(GL_PROGRAM_POINT_SIZE);
     if (o.surface && indexCount_ > 0) {
+        if (o.cullBackFaces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            glFrontFace(GL_CCW);
+        }
         setMatrices(program_, camera, aspect);
         glUniform1f(glGetUniformLocation(program_, "uOverlayOn"), o.overlay ? 1.0f : 0.0f);
         glUniform1f(glGetUniformLocation(program_, "uAlpha"), o.surfaceAlpha);
@@ -265,6 +281,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
         }
         glBindVertexArray(vao_);
         glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
     }

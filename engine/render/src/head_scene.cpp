@@ -1,6 +1,7 @@
 #include "articula/render/head_scene.hpp"
 
 #include "articula/head_material.hpp"
+#include "articula/interior_visibility.hpp"
 
 namespace articula::render {
 
@@ -24,6 +25,11 @@ void HeadScene::setNet(std::span<const glm::dvec3> net) {
     tessellator_.evaluate(net_, vertices_);
     renderer_->setVertices(vertices_);
     renderer_->setControlNet(net_, head_.spec.nu, head_.spec.nv);
+}
+
+void HeadScene::draw(const Camera& camera, int width, int height, DrawOptions options) {
+    options.cullBackFaces = !interiorVisibleFrom(head_.spec, net_, glm::dvec3(camera.eye()));
+    renderer_->draw(camera, width, height, options);
 }
 
 }  // namespace articula::render

@@ -14,7 +14,7 @@ Image OffscreenRenderer::render(std::span<const glm::dvec3> net, const Camera& c
     context_->makeCurrent();
     scene_->setNet(net);
     framebuffer_->bind();
-    scene_->renderer().draw(camera, framebuffer_->width(), framebuffer_->height(), options);
+    scene_->draw(camera, framebuffer_->width(), framebuffer_->height(), options);
     return framebuffer_->read();
 }
 

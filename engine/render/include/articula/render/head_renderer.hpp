@@ -27,6 +27,9 @@ struct DrawOptions {
     glm::vec3 netColour{0.35f, 0.85f, 1.0f};
     float surfaceAlpha = 1.0f;  // < 1 draws the surface translucent (onion skin)
     bool clear = true;
+    // Skip the surface's back faces; right only when the inside cannot show (HeadScene::draw
+    // decides with interiorVisibleFrom). Halves the triangles llvmpipe sets up.
+    bool cullBackFaces = false;
 };
 
 class HeadRenderer {
@@ -38,7 +41,7 @@ class HeadRenderer {
 
     void setTopology(std::span<const std::uint32_t> indices, int vertexCount);
     void setVertices(std::span<const float> positionNormal);  // 6 floats per vertex
-    void setAlbedo(std::span<const float> rgb);               // 3 floats per vertex
+    void setAlbedo(std::span<const float> rgb);               // 3 floats per vertex, sRGB
     void setOverlay(std::span<const float> weights);          // 1 float per vertex, 0..1
     void setControlNet(std::span<const glm::dvec3> net, int nu, int nv);
     void setMarkers(std::span<const Marker> markers);
@@ -51,6 +54,7 @@ class HeadRenderer {
     unsigned netVao_ = 0, netVbo_ = 0, netIbo_ = 0;
     unsigned markerVao_ = 0, markerVbo_ = 0;
     int indexCount_ = 0, vertexCount_ = 0, netIndexCount_ = 0, markerCount_ = 0;
+    int netNu_ = 0, netNv_ = 0;  // the net whose line indices are uploaded
 };
 
 }  // namespace articula::render

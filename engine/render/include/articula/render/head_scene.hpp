@@ -21,6 +21,8 @@ class HeadScene {
     void setNet(std::span<const glm::dvec3> net);
     // Changes the sampling (e.g. coarser while dragging); keeps the last net.
     void setSampling(int su, int sv);
+    // Draws with the renderer, culling back faces whenever the camera cannot see inside.
+    void draw(const Camera& camera, int width, int height, DrawOptions options);
 
     HeadRenderer& renderer() { return *renderer_; }
     const Tessellator& tessellator() const { return tessellator_; }
