@@ -27,6 +27,7 @@
 #include "articula/recovery.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/head_scene.hpp"
+#include "articula/surface_occlusion.hpp"
 #include "articula/surface_pick.hpp"
 #include "articula/timeline.hpp"
 #include "editor_options.hpp"
@@ -141,7 +142,13 @@ class Editor {
     void handleViewportInput(ImVec2 min, ImVec2 max);
     Ray viewRay(ImVec2 mouse) const;
     std::optional<GridPosition> pickGrid(ImVec2 mouse) const;
+    // inFront: the point is in front of the camera (not whether the surface hides it).
     ImVec2 project(const glm::dvec3& p, bool* inFront = nullptr) const;
+    // Whether the surface hides world point p from the camera (as drawn, at its sampling).
+    bool hiddenBySurface(const glm::dvec3& p) const;
+    // Per control point: in front of the camera and not hidden by the surface (cached for
+    // the current image: what clicks, box-select and the ui-map may pick).
+    const std::vector<char>& controlPointsSeen() const;
     int nearestControlPoint(ImVec2 mouse, float radius) const;
     void updateMarkers();
     void frameFace();
@@ -219,6 +226,12 @@ class Editor {
     // markers): part of the view cache's key.
     std::uint64_t sceneVersion_ = 0;
     std::vector<render::Marker> markers_;
+    // Occlusion of the shown net's tessellation, and the control points seen, for a key of
+    // scene version and camera.
+    mutable std::optional<SurfaceOcclusion> occlusion_;
+    mutable std::string occlusionKey_, seenKey_;
+    mutable std::vector<char> seen_;
+    mutable double occlusionTolerance_ = 0.0;
     ViewCache viewCache_;
     std::uint64_t sceneSerial_ = ~0ull;
     bool showNet_ = false, showMarkers_ = true, showHeat_ = false;

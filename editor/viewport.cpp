@@ -74,10 +74,10 @@ void Editor::drawViewport() {
             // In grid mode the visible control points are widgets too (for scripted tests).
             if (tool_ == Tool::Grid && currentUiMap() && currentUiMap()->enabled()) {
                 const int nu = doc_.library().head.spec.nu;
+                const std::vector<char>& seen = controlPointsSeen();
                 for (int k = 0; k < int(net_.size()); ++k) {
-                    bool front = false;
-                    const ImVec2 p = project(net_[k], &front);
-                    if (!front || p.x < viewMin_.x || p.y < viewMin_.y || p.x > viewMax_.x ||
+                    const ImVec2 p = project(net_[k]);
+                    if (!seen[k] || p.x < viewMin_.x || p.y < viewMin_.y || p.x > viewMax_.x ||
                         p.y > viewMax_.y)
                         continue;
                     const std::string name = "control point " + std::to_string(k);
@@ -150,9 +150,11 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                 const Muscle& m = lib.muscles[selectedMuscle_];
                 const SurfaceParameter uv = surfaceParameterAt(lib.head.spec, m.centerI, m.centerJ);
                 bool front = false;
-                const ImVec2 p = project(surface_->evaluate(uv.u, uv.v).position, &front);
+                const glm::dvec3 centre = surface_->evaluate(uv.u, uv.v).position;
+                const ImVec2 p = project(centre, &front);
                 const float dx = p.x - mouse.x, dy = p.y - mouse.y;
-                if (front && dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
+                if (front && !hiddenBySurface(centre) &&
+                    dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
                     gesture_ = Gesture::PlaceCentre;
             } else if (tool_ == Tool::Grid) {
                 const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
@@ -219,10 +221,10 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
             const float y0 = std::min(gestureStart_.y, mouse.y),
                         y1 = std::max(gestureStart_.y, mouse.y);
             if (!io.KeyShift && !io.KeyCtrl) selectedPoints_.clear();
+            const std::vector<char>& seen = controlPointsSeen();
             for (int k = 0; k < int(net_.size()); ++k) {
-                bool front = false;
-                const ImVec2 p = project(net_[k], &front);
-                if (front && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
+                const ImVec2 p = project(net_[k]);
+                if (seen[k] && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
                     selectedPoints_.insert(k);
             }
         }
@@ -258,12 +260,7 @@ ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
                 h = std::max(1.0f, viewMax_.y - viewMin_.y);
     const glm::vec4 clip =
         camera_.projection(w / h) * camera_.view() * glm::vec4(glm::vec3(p), 1.0f);
-    if (inFront) {
-        // In front of the camera and on the side of the head facing it (the head centre is the
-        // origin of the spherical coordinates).
-        const glm::dvec3 eye(camera_.eye());
-        *inFront = clip.w > 0.0f && glm::dot(p, eye - p) > 0.0;
-    }
+    if (inFront) *inFront = clip.w > 0.0f;
     if (clip.w <= 0.0f) return {-1e9f, -1e9f};
     return {viewMin_.x + (clip.x / clip.w + 1.0f) * 0.5f * w,
             viewMin_.y + (1.0f - clip.y / clip.w) * 0.5f * h};
@@ -272,16 +269,50 @@ ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
 int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
     int best = -1;
     float bestD = radius * radius;
+    const std::vector<char>& seen = controlPointsSeen();
     for (int k = 0; k < int(net_.size()); ++k) {
-        bool front = false;
-        const ImVec2 p = project(net_[k], &front);
+        const ImVec2 p = project(net_[k]);
         const float dx = p.x - mouse.x, dy = p.y - mouse.y, d = dx * dx + dy * dy;
-        if (front && d <= bestD) {
+        if (seen[k] && d <= bestD) {
             bestD = d;
             best = k;
         }
     }
     return best;
+}
+
+bool Editor::hiddenBySurface(const glm::dvec3& p) const {
+    if (!scene_) return false;
+    const std::string key = std::to_string(sceneVersion_);
+    if (!occlusion_ || occlusionKey_ != key) {
+        occlusion_.emplace(scene_->tessellator(), scene_->vertices());
+        occlusionKey_ = key;
+        // A point on the surface or just above it is seen: 1% of the head's size, about what
+        // the net's lines are lifted by when drawn over the surface.
+        glm::dvec3 lo = net_.empty() ? p : net_.front(), hi = lo;
+        for (const auto& q : net_) {
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+        occlusionTolerance_ = 0.01 * glm::length(hi - lo);
+    }
+    return !occlusion_->visible(glm::dvec3(camera_.eye()), p, occlusionTolerance_);
+}
+
+const std::vector<char>& Editor::controlPointsSeen() const {
+    const glm::vec3 eye = camera_.eye();
+    char key[160];
+    std::snprintf(key, sizeof key, "%llu %.6g %.6g %.6g", (unsigned long long)sceneVersion_, eye.x,
+                  eye.y, eye.z);
+    if (seenKey_ == key && seen_.size() == net_.size()) return seen_;
+    seenKey_ = key;
+    seen_.assign(net_.size(), 0);
+    for (std::size_t k = 0; k < net_.size(); ++k) {
+        bool front = false;
+        project(net_[k], &front);
+        seen_[k] = front && !hiddenBySurface(net_[k]);
+    }
+    return seen_;
 }
 
 void Editor::frameFace() {
@@ -341,13 +372,13 @@ void Editor::drawHead(int x, int y, int w, int h) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);
-    scene_->renderer().draw(camera_, w, h, o);
+    scene_->draw(camera_, w, h, o);
     if (compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty()) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
         g.surfaceAlpha = 0.35f;
-        compareScene_->renderer().draw(camera_, w, h, g);
+        compareScene_->draw(camera_, w, h, g);
     }
     glDisable(GL_SCISSOR_TEST);
 }

@@ -8,31 +8,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "ray_triangle.hpp"
+
 namespace articula {
 namespace {
 
 double wrapUnit(double u) {
     u -= std::floor(u);
     return u >= 1.0 ? 0.0 : u;
-}
-
-// Moller-Trumbore; returns the ray parameter and the barycentric (b1, b2) of the hit.
-bool intersectTriangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& p0,
-                       const glm::dvec3& p1, const glm::dvec3& p2, double& t, double& b1,
-                       double& b2) {
-    const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
-    const glm::dvec3 p = glm::cross(d, e2);
-    const double det = glm::dot(e1, p);
-    if (std::abs(det) < 1e-18) return false;
-    const double inv = 1.0 / det;
-    const glm::dvec3 s = o - p0;
-    b1 = glm::dot(s, p) * inv;
-    if (b1 < 0.0 || b1 > 1.0) return false;
-    const glm::dvec3 q = glm::cross(s, e1);
-    b2 = glm::dot(d, q) * inv;
-    if (b2 < 0.0 || b1 + b2 > 1.0) return false;
-    t = glm::dot(e2, q) * inv;
-    return t > 0.0;
 }
 
 }  // namespace
@@ -60,13 +43,13 @@ std::optional<SurfaceHit> pickSurface(const BSplineSurface& surface, const Tesse
             const glm::dvec3 p00 = pos(a, b), p10 = pos(a + 1, b), p01 = pos(a, b + 1),
                              p11 = pos(a + 1, b + 1);
             double t, b1, b2;
-            if (intersectTriangle(ray.origin, ray.direction, p00, p10, p11, t, b1, b2) &&
+            if (detail::intersectTriangle(ray.origin, ray.direction, p00, p10, p11, t, b1, b2) &&
                 t < bestT) {
                 bestT = t;
                 bestU = u0 + b1 * (u1 - u0) + b2 * (u1 - u0);
                 bestV = v0 + b2 * (v1 - v0);
             }
-            if (intersectTriangle(ray.origin, ray.direction, p00, p11, p01, t, b1, b2) &&
+            if (detail::intersectTriangle(ray.origin, ray.direction, p00, p11, p01, t, b1, b2) &&
                 t < bestT) {
                 bestT = t;
                 bestU = u0 + b1 * (u1 - u0);

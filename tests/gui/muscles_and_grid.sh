@@ -132,6 +132,23 @@ ed.drag("Viewport/viewport", int(vw * 0.35), int(vh * 0.35), fx=0.02, fy=0.03)
 m = ed.wait(lambda m: len(m["state"]["selected_points"]) > 3, "the box selection")
 print("box selected", len(m["state"]["selected_points"]), "points")
 
+# From the front, a box over the whole viewport selects what the user sees: the forehead's
+# midline point, not the back of the head, nor the mouth cavity's deepest row (10, between
+# the corners), hidden behind the closed lips. (Rows 9 and 11 sit at the lips' contact line.)
+ed.click("Viewport/Front")
+ed.drag("Viewport/viewport", int(vw * 0.96), int(vh * 0.94), fx=0.02, fy=0.03)
+mid = nu // 2
+cavity = {i + nu * 10 for i in range(mid - 3, mid + 4)}
+def whole_face(m):
+    return mid + nu * 24 in m["state"]["selected_points"]
+m = ed.wait(whole_face, "the whole-view box selection")
+sel = set(m["state"]["selected_points"])
+print("whole-view box selected", len(sel), "of", nu * after["head"]["nv"], "points")
+if sel & cavity:
+    fail("box-select picked hidden mouth-cavity points %s" % sorted(sel & cavity))
+if nu * 15 in sel or len(sel) > nu * after["head"]["nv"] * 0.7:
+    fail("box-select picked points on the back of the head")
+
 # Undo everything back to the opened file: the document is clean again... relative to the
 # save, so undoing past it leaves it dirty; redo one step and it is back.
 ed.move(vx + 5, vy + 5)
