@@ -18,10 +18,10 @@ layout(location = 3) in float aOverlay;
 uniform mat4 uView, uProj;
 out vec3 vPos, vNormal, vAlbedo, vHeat;
 out float vOverlay;
-// The heat map's colour (linear), per vertex: the fragment shader only blends it.
+// The heat map's colour (linear, gamma 2), per vertex: the fragment shader only blends it.
 vec3 heat(float t) {
     vec3 c = clamp(vec3(1.5 * t, 1.5 * t - 0.5, 0.6 - 1.2 * t) + vec3(0.0, 0.0, 0.3 * t), 0.0, 1.0);
-    return pow(c, vec3(2.2));
+    return c * c;
 }
 void main() {
     vec4 p = uView * vec4(aPos, 1.0);
@@ -34,8 +34,9 @@ void main() {
 })";
 
 // Skin: a warm key light from the upper left, a cool fill, a rim from behind, soft
-// specular; the mouth interior (dark albedo) gets no specular. Albedo arrives linear (it is
-// converted once on upload: llvmpipe pays for every pow per pixel).
+// specular; the mouth interior (dark albedo) gets no specular. Shading is linear with a
+// gamma of 2 (albedo squared once on upload, sqrt on output) and the specular power is
+// repeated squaring: llvmpipe pays for every pow in every pixel (measured: ~2 ms a frame).
 const char* kSurfaceFs = R"(#version 330 core
 in vec3 vPos, vNormal, vAlbedo, vHeat;
 in float vOverlay;
@@ -55,11 +56,15 @@ void main() {
     float rim = facing * facing * facing * max(dot(n, rimDir) + 0.6, 0.0);
     float interior = 1.0 - smoothstep(0.02, 0.12, dot(albedo, vec3(0.33)));
     vec3 h = normalize(keyDir + v);
-    float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.18 * (1.0 - interior);
+    float s8 = max(dot(n, h), 0.0);
+    s8 *= s8;
+    s8 *= s8;
+    s8 *= s8;
+    float spec = s8 * s8 * s8 * s8 * s8 * 0.18 * (1.0 - interior);  // power 40
     vec3 c = albedo * (0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0))
            + spec * vec3(1.0) + rim * 0.25 * vec3(0.9, 0.95, 1.0) * (1.0 - interior);
     if (uOverlayOn > 0.5 && vOverlay > 0.002) c = mix(c, vHeat, 0.65);
-    fragColour = vec4(pow(c, vec3(1.0 / 2.2)), uAlpha);
+    fragColour = vec4(sqrt(c), uAlpha);
 })";
 
 const char* kLineVs = R"(#version 330 core
@@ -143,7 +148,7 @@ HeadRenderer::HeadRenderer() {
     glGenBuffers(1, &albedoVbo_);
     glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
     glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttrib3f(2, 0.72f, 0.40f, 0.27f);  // (0.86, 0.66, 0.55) in sRGB
+    glVertexAttrib3f(2, 0.7396f, 0.4356f, 0.3025f);  // (0.86, 0.66, 0.55) squared
     glGenBuffers(1, &overlayVbo_);
     glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -190,13 +195,20 @@ void HeadRenderer::setTopology(std::span<const std::uint32_t> indices, int verte
 
 void HeadRenderer::setVertices(std::span<const float> positionNormal) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, positionNormal.size_bytes(), positionNormal.data(),
-                 GL_STREAM_DRAW);
+    // Same size as before: overwrite in place. A new glBufferData every frame makes llvmpipe
+    // allocate (and page-fault in) a fresh buffer each time.
+    const auto bytes = static_cast<long>(positionNormal.size_bytes());
+    if (bytes == vertexBytes_) {
+        glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, positionNormal.data());
+    } else {
+        glBufferData(GL_ARRAY_BUFFER, bytes, positionNormal.data(), GL_DYNAMIC_DRAW);
+        vertexBytes_ = bytes;
+    }
 }
 
 void HeadRenderer::setAlbedo(std::span<const float> rgb) {
     std::vector<float> linear(rgb.size());
-    for (std::size_t k = 0; k < rgb.size(); ++k) linear[k] = std::pow(rgb[k], 2.2f);
+    for (std::size_t k = 0; k < rgb.size(); ++k) linear[k] = rgb[k] * rgb[k];
     glBindVertexArray(vao_);
     glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
     glBufferData(GL_ARRAY_BUFFER, linear.size() * sizeof(float), linear.data(), GL_STATIC_DRAW);

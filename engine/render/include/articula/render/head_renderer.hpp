@@ -41,8 +41,8 @@ class HeadRenderer {
 
     void setTopology(std::span<const std::uint32_t> indices, int vertexCount);
     void setVertices(std::span<const float> positionNormal);  // 6 floats per vertex
-    void setAlbedo(std::span<const float> rgb);               // 3 floats per vertex, sRGB
-    void setOverlay(std::span<const float> weights);          // 1 float per vertex, 0..1
+    void setAlbedo(std::span<const float> rgb);       // 3 floats per vertex, display (gamma) values
+    void setOverlay(std::span<const float> weights);  // 1 float per vertex, 0..1
     void setControlNet(std::span<const glm::dvec3> net, int nu, int nv);
     void setMarkers(std::span<const Marker> markers);
 
@@ -55,6 +55,7 @@ class HeadRenderer {
     unsigned markerVao_ = 0, markerVbo_ = 0;
     int indexCount_ = 0, vertexCount_ = 0, netIndexCount_ = 0, markerCount_ = 0;
     int netNu_ = 0, netNv_ = 0;  // the net whose line indices are uploaded
+    long vertexBytes_ = -1;      // the vertex buffer's size
 };
 
 }  // namespace articula::render
