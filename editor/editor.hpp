@@ -233,6 +233,8 @@ class Editor {
     mutable std::vector<char> seen_;
     mutable double occlusionTolerance_ = 0.0;
     ViewCache viewCache_;
+    std::string lastViewKey_;  // what the previous frame's viewport showed
+    bool viewCacheFailed_ = false;
     std::uint64_t sceneSerial_ = ~0ull;
     bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
     Tool tool_ = Tool::Orbit;

@@ -4,34 +4,30 @@
 // copies it into the window instead of drawing the head again — on llvmpipe that is ~0.5 ms
 // instead of ~10-15 ms, so the UI stays quick while the face stands still.
 // Needs the window's GL context current; owns its GL objects.
+#include <memory>
 #include <string>
+
+#include "articula/render/framebuffer.hpp"
 
 namespace articula::editor {
 
 class ViewCache {
   public:
-    ViewCache() = default;
-    ~ViewCache();
-    ViewCache(const ViewCache&) = delete;
-    ViewCache& operator=(const ViewCache&) = delete;
-
     // Holds a width x height image from now on; returns true when it had to be (re)made (its
     // content is then undefined and key() empty). Throws std::runtime_error when the
     // framebuffer cannot be made complete.
     bool resize(int width, int height);
     // Binds the cache as the draw target (viewport = its size).
-    void bind();
+    void bind() { image_->bind(); }
     // Copies the image to the window's framebuffer with its lower-left corner at (x, y).
-    void blitToWindow(int x, int y);
+    void blitToWindow(int x, int y) { image_->blitToWindow(x, y); }
 
     // What the image shows (set by whoever draws it; compared to decide whether to redraw).
     const std::string& key() const { return key_; }
     void setKey(std::string key) { key_ = std::move(key); }
 
   private:
-    void release();
-    unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
-    int width_ = 0, height_ = 0;
+    std::unique_ptr<render::Framebuffer> image_;  // single-sampled: the window is too
     std::string key_;
 };
 

@@ -405,16 +405,27 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
                   camera_.target.y, camera_.target.z, camera_.yaw, camera_.pitch, camera_.distance,
                   camera_.fovY, scale_, showNet_ || tool_ == Tool::Grid,
                   showHeat_ && selectedMuscle_ >= 0, onion, int(tool_));
-    try {
-        if (viewCache_.resize(w, h) || viewCache_.key() != key) {
-            viewCache_.bind();
-            drawHead(0, 0, w, h);
-            viewCache_.setKey(key);
+    // An image that changes every frame (playback, a drag) is drawn straight into the window:
+    // going through the cache would add a copy (~2.5 ms a frame on llvmpipe). Once it stands
+    // still for a frame, it is drawn into the cache, and later frames only copy it.
+    const bool moving = key != lastViewKey_;
+    lastViewKey_ = key;
+    bool drawn = false;
+    if (!moving && !viewCacheFailed_) {
+        try {
+            if (viewCache_.resize(w, h) || viewCache_.key() != key) {
+                viewCache_.bind();
+                drawHead(0, 0, w, h);
+                viewCache_.setKey(key);
+            }
+            viewCache_.blitToWindow(x, fbHeight - top - h);
+            drawn = true;
+        } catch (const std::exception& e) {
+            setStatus(e.what());  // no offscreen framebuffer: always draw into the window
+            viewCacheFailed_ = true;
         }
-        viewCache_.blitToWindow(x, fbHeight - top - h);
-    } catch (const std::exception& e) {
-        // No offscreen framebuffer: draw straight into the window.
-        setStatus(e.what());
+    }
+    if (!drawn) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         drawHead(x, fbHeight - top - h, w, h);
     }

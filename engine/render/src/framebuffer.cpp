@@ -7,53 +7,76 @@
 #include "articula/render/gl.hpp"
 
 namespace articula::render {
+namespace {
 
-Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), height_(height) {
+unsigned attach(unsigned attachment, unsigned format, int samples, int width, int height) {
+    unsigned buffer = 0;
+    glGenRenderbuffers(1, &buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    if (samples > 0)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+    else
+        glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+    return buffer;
+}
+
+}  // namespace
+
+Framebuffer::Framebuffer(int width, int height, int samples)
+    : width_(width), height_(height), samples_(std::max(0, samples)) {
     if (width < 1 || height < 1 || width > 8192 || height > 8192)
         throw std::invalid_argument("image size " + std::to_string(width) + "x" +
                                     std::to_string(height) + " is out of range (1..8192)");
-    glGenFramebuffers(1, &msFbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
-    glGenRenderbuffers(1, &msColour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msColour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColour_);
-    glGenRenderbuffers(1, &msDepth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              msDepth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("multisampled framebuffer is incomplete");
+    if (samples_ > 0) {
+        glGenFramebuffers(1, &msFbo_);
+        glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
+        msColour_ = attach(GL_COLOR_ATTACHMENT0, GL_RGBA8, samples_, width, height);
+        msDepth_ =
+            attach(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8, samples_, width, height);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            release();
+            throw std::runtime_error("multisampled framebuffer is incomplete");
+        }
+    }
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glGenRenderbuffers(1, &colour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("resolve framebuffer is incomplete");
+    colour_ = attach(GL_COLOR_ATTACHMENT0, GL_RGBA8, 0, width, height);
+    if (samples_ == 0)
+        depth_ = attach(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8, 0, width, height);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        release();
+        throw std::runtime_error(samples_ > 0 ? "resolve framebuffer is incomplete"
+                                              : "framebuffer is incomplete");
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 Framebuffer::~Framebuffer() {
-    glDeleteFramebuffers(1, &msFbo_);
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteRenderbuffers(1, &msColour_);
-    glDeleteRenderbuffers(1, &msDepth_);
-    glDeleteRenderbuffers(1, &colour_);
+    release();
+}
+
+void Framebuffer::release() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const unsigned fbos[] = {msFbo_, fbo_};
+    glDeleteFramebuffers(2, fbos);  // zeros are ignored
+    const unsigned buffers[] = {msColour_, msDepth_, colour_, depth_};
+    glDeleteRenderbuffers(4, buffers);
+    msFbo_ = msColour_ = msDepth_ = fbo_ = colour_ = depth_ = 0;
 }
 
 void Framebuffer::bind() {
-    glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, drawFbo());
     glViewport(0, 0, width_, height_);
 }
 
 Image Framebuffer::read() {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    if (samples_ > 0) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     Image image(width_, height_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -64,6 +87,14 @@ Image Framebuffer::read() {
         std::copy_n(&bottomUp[row * (height_ - 1 - y)], row, &image.rgb[row * y]);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;
+}
+
+void Framebuffer::blitToWindow(int x, int y) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 }  // namespace articula::render
