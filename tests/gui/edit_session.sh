@@ -5,20 +5,16 @@
 # a new file (which `articula validate`s and holds the change), then quit: with unsaved
 # changes the editor asks first (Cancel keeps it open, Don't save quits).
 set -euo pipefail
-editor=$1 cli=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/state" "$work/config" "$work/out"
+source "$(dirname "$0")/common.bash" "$@"
+mkdir -p "$work/out"
 if [ -f "$src/poses/ru.json" ]; then
   cp "$src/poses/ru.json" "$work/lib.json"
 else
   cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 fi
 
-export WORK=$work EDITOR_BIN=$editor CLI_BIN=$cli SRC=$src
-xvfb-run -a -s "-screen 0 1280x800x24" python3 - <<'EOF'
+drive <<'EOF'
 import json, os, subprocess, sys
-sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "gui"))
 from ui_driver import Editor, fail, pixel, is_skin
 
 work = os.environ["WORK"]

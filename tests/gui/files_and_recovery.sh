@@ -6,17 +6,12 @@
 #   offers it, Restore brings the change back (unsaved), Save makes it clean and removes it;
 # - recent files and the UI scale are remembered between runs.
 set -euo pipefail
-editor=$1 cli=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/state" "$work/config"
+source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 cp "$src/tests/data/libraries/broken/sigma_not_positive.json" "$work/broken.json"
 
-export WORK=$work EDITOR_BIN=$editor CLI_BIN=$cli SRC=$src
-xvfb-run -a -s "-screen 0 1280x800x24" python3 - <<'EOF'
+drive <<'EOF'
 import json, os, sys, time
-sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "gui"))
 from ui_driver import Editor, fail
 
 work = os.environ["WORK"]

@@ -4,16 +4,11 @@
 # then in grid mode select a control point, drag it (its mirror partner follows), box-select,
 # and check in the saved file that the rest net changed symmetrically. Undo takes it all back.
 set -euo pipefail
-editor=$1 cli=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/state" "$work/config"
+source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 
-export WORK=$work EDITOR_BIN=$editor CLI_BIN=$cli SRC=$src
-xvfb-run -a -s "-screen 0 1280x800x24" python3 - <<'EOF'
+drive <<'EOF'
 import json, math, os, subprocess, sys
-sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "gui"))
 from ui_driver import Editor, fail, pixel
 
 work = os.environ["WORK"]

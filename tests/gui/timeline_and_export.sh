@@ -5,16 +5,11 @@
 # recorded as a new letter, A/B compare swaps the shown pose; then the track (JSON and CSV),
 # a PNG of the view and (when the CLI renders video) a video of the phrase are exported.
 set -euo pipefail
-editor=$1 cli=$2 src=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/state" "$work/config"
+source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 
-export WORK=$work EDITOR_BIN=$editor CLI_BIN=$cli SRC=$src
-xvfb-run -a -s "-screen 0 1280x800x24" python3 - <<'EOF'
+drive <<'EOF'
 import csv, json, os, subprocess, sys, time
-sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "gui"))
 from ui_driver import Editor, fail, read_png, pixel, is_skin
 
 work = os.environ["WORK"]
