@@ -20,7 +20,7 @@ PoseLibrary loadLibraryOrThrow(const std::string& path) {
     if (!r.ok()) {
         std::string text = r.formatted();
         if (!text.empty() && text.back() == '\n') text.pop_back();
-        throw std::runtime_error("invalid pose library\n" + text);
+        throw LibraryLoadFailure(text);
     }
     // Warnings are printed but do not stop the command.
     for (const auto& issue : r.issues)

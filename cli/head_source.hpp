@@ -1,6 +1,7 @@
 #pragma once
 // What head a command draws: the default head, or a library's head in one of its poses.
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,19 @@ void addHeadSourceOptions(CLI::App& sub, HeadSourceOptions& options);
 // Throws std::runtime_error with the library's validation messages or "no pose KEY".
 LoadedHead loadHead(const HeadSourceOptions& options);
 
-// Loads a library; throws std::runtime_error carrying every validation message.
+// A library that does not load: what() is "invalid pose library" and the messages;
+// messages() the validation messages alone (file, JSON pointer, what is wrong), one a line.
+class LibraryLoadFailure : public std::runtime_error {
+  public:
+    explicit LibraryLoadFailure(const std::string& messages)
+        : std::runtime_error("invalid pose library\n" + messages), messages_(messages) {}
+    const std::string& messages() const { return messages_; }
+
+  private:
+    std::string messages_;
+};
+
+// Loads a library, printing its warnings to stderr; throws LibraryLoadFailure on errors.
 PoseLibrary loadLibraryOrThrow(const std::string& path);
 
 // Writes bytes to a file atomically, or to stdout for "-". Throws on failure.

@@ -9,6 +9,7 @@
 #include "articula/library_io.hpp"
 #include "articula/text_to_sounds.hpp"
 #include "articula/utf8.hpp"
+#include "head_source.hpp"
 
 namespace articula::cli {
 namespace {
@@ -94,14 +95,11 @@ Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {
     Phrase p;
     p.input = readInput(o);
     p.libraryPath = o.library.empty() ? defaultLibraryPath() : o.library;
-    LoadResult loaded = loadLibrary(p.libraryPath);
-    if (!loaded.ok()) {
-        std::string text = loaded.formatted();
-        if (!text.empty() && text.back() == '\n') text.pop_back();
-        throw PhraseError(1, text);
+    try {
+        p.library = loadLibraryOrThrow(p.libraryPath);
+    } catch (const LibraryLoadFailure& e) {
+        throw PhraseError(1, e.messages());
     }
-    if (!loaded.issues.empty()) std::fputs(loaded.formatted().c_str(), stderr);  // warnings
-    p.library = std::move(*loaded.library);
 
     TextOptions textOptions;
     textOptions.lenient = o.lenient;

@@ -584,8 +584,15 @@ bool Editor::saveDocument() {
         showError("Cannot save " + doc_.displayName(), err);
         return false;
     }
+    afterSave(doc_.path());
+    return true;
+}
+
+void Editor::afterSave(const std::string& previousPath) {
+    // The saved file holds the work now: its recovery files (under the old name too) go.
     try {
-        discardRecovery(doc_);
+        discardRecovery(previousPath);
+        if (previousPath != doc_.path()) discardRecovery(doc_);
     } catch (const std::exception& e) {
         setStatus(e.what());
     }
@@ -593,7 +600,6 @@ bool Editor::saveDocument() {
     settings_.addRecentFile(doc_.path());
     saveSettings();
     setStatus("Saved " + doc_.path());
-    return true;
 }
 
 bool Editor::saveDocumentAs(const std::string& path) {
@@ -604,16 +610,7 @@ bool Editor::saveDocumentAs(const std::string& path) {
         dialog_.error = err;
         return false;
     }
-    try {
-        discardRecovery(before);
-        discardRecovery(doc_);
-    } catch (const std::exception& e) {
-        setStatus(e.what());
-    }
-    autosavedRevision_ = ~0ull;
-    settings_.addRecentFile(doc_.path());
-    saveSettings();
-    setStatus("Saved " + doc_.path());
+    afterSave(before);
     return true;
 }
 

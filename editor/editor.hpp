@@ -108,6 +108,7 @@ class Editor {
     void documentChanged();  // resets the selection and caches for doc_
     bool saveDocument();
     bool saveDocumentAs(const std::string& path);
+    void afterSave(const std::string& previousPath);  // recovery, recent files, status
     // Runs `action` now when nothing would be lost, else asks (Save / Don't save / Cancel).
     void guardUnsaved(const std::string& what, std::function<void()> action);
     void autosave(double now);
