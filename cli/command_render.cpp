@@ -49,6 +49,20 @@ int usage(const std::string& message) {
     return 2;
 }
 
+// Inputs are loaded before this runs: what fails in here is the environment (no GL, an
+// unwritable output, ffmpeg), exit 3.
+template <class Render>
+int renderOrExit3(Render&& render) {
+    try {
+        return render();
+    } catch (const PhraseError&) {
+        throw;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "articula render: %s\n", e.what());
+        return 3;
+    }
+}
+
 int runRender(RenderOptions& o) {
     const auto view = *render::parseViewPreset(o.view);
     const bool motion = hasPhrase(o.phrase);
@@ -70,7 +84,8 @@ int runRender(RenderOptions& o) {
         m.caption = !o.noCaption;
         m.net = o.net;
         try {
-            return renderMotion(m);
+            // The phrase (text, library) fails as a PhraseError; anything else is the output.
+            return renderOrExit3([&] { return renderMotion(m); });
         } catch (const PhraseError& e) {
             std::fprintf(stderr, "articula render: %s\n", e.what());
             return e.code;
@@ -84,21 +99,25 @@ int runRender(RenderOptions& o) {
         sheet.columns = o.columns;
         sheet.view = view;
         if (!o.size.empty()) std::tie(sheet.cellWidth, sheet.cellHeight) = parseSize(o.size);
-        const render::Image image = render::renderContactSheet(library, sheet);
-        render::writePng(o.output, image);
-        std::fprintf(stderr, "articula render: wrote %s (%zu poses, %dx%d)\n", o.output.c_str(),
-                     library.poses.size(), image.width, image.height);
-        return 0;
+        return renderOrExit3([&] {
+            const render::Image image = render::renderContactSheet(library, sheet);
+            render::writePng(o.output, image);
+            std::fprintf(stderr, "articula render: wrote %s (%zu poses, %dx%d)\n", o.output.c_str(),
+                         library.poses.size(), image.width, image.height);
+            return 0;
+        });
     }
     const auto [w, h] = parseSize(o.size.empty() ? "800x800" : o.size);
     const LoadedHead head = loadHead(o.source);
-    render::OffscreenRenderer renderer(head.model, w, h);
-    render::DrawOptions draw;
-    draw.controlNet = o.net;
-    const render::Image image = renderer.render(head.net, render::Camera::preset(view), draw);
-    render::writePng(o.output, image);
-    std::fprintf(stderr, "articula render: wrote %s (%dx%d)\n", o.output.c_str(), w, h);
-    return 0;
+    return renderOrExit3([&] {
+        render::OffscreenRenderer renderer(head.model, w, h);
+        render::DrawOptions draw;
+        draw.controlNet = o.net;
+        const render::Image image = renderer.render(head.net, render::Camera::preset(view), draw);
+        render::writePng(o.output, image);
+        std::fprintf(stderr, "articula render: wrote %s (%dx%d)\n", o.output.c_str(), w, h);
+        return 0;
+    });
 }
 
 const bool registered = registerCommand(

@@ -27,6 +27,10 @@ head -c 8 "$tmp/front.png" | od -An -c | grep -q 'P   N   G' || fail "not a PNG"
 w=$(od -An -tu1 -j16 -N8 "$tmp/front.png" | awk '{print $3*256+$4, $7*256+$8}')
 [ "$w" = "64 48" ] || fail "PNG size is $w, expected 64 48"
 "$articula" render -o /nonexistent-dir/x.png --size 32x32 2>"$tmp/err"; rc=$?
-[ $rc -ne 0 ] || fail "writing into a missing directory must fail"
+[ $rc = 3 ] || fail "writing into a missing directory must exit 3 (cannot write), got $rc"
 grep -q "/nonexistent-dir/x.png" "$tmp/err" || fail "the write error names the path"
+"$articula" render --library /nonexistent.json -o "$tmp/y.png" --size 32x32 2>/dev/null; rc=$?
+[ $rc = 1 ] || fail "a missing library is bad input, exit 1, got $rc"
+"$articula" render "ма" -o /proc/articula-test/%05d.png 2>/dev/null; rc=$?
+[ $rc = 3 ] || fail "frames into an uncreatable directory exit 3 (cannot write), got $rc"
 echo "mesh/render CLI: ok"
