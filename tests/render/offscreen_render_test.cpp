@@ -78,11 +78,31 @@ TEST_F(OffscreenRender, ViewsAndWireframeChangeTheImage) {
     };
     EXPECT_GT(differing(front, side), 2000);
     EXPECT_GT(differing(front, wired), 500);
-    // The side view is the head's left profile: the nose points to the viewer's right... no,
-    // the camera sits on +x looking at -x, so the face (+z) is on the image's left.
+    // The side view (camera on +x looking at -x, the face on the image's left) is a profile
+    // about as wide as the front view.
     const Box b = foreground(side, DrawOptions{}.background);
     const Box f = foreground(front, DrawOptions{}.background);
     EXPECT_LT(b.x1 - b.x0, f.x1 - f.x0 + 60);
+}
+
+TEST_F(OffscreenRender, LookingUpTheNeckShowsTheInsideNotAHole) {
+    // From below, the open neck shows the inside of the head: back faces must be drawn there
+    // (the renderer culls them only where the inside cannot show).
+    const HeadModel head = makeDefaultHead();
+    OffscreenRenderer r(head, 160, 160, 80, 60);
+    const auto net = toCartesian(head.rest);
+    double neckY = 1e9;
+    for (int i = 0; i < head.spec.nu; ++i) neckY = std::min(neckY, net[i].y);
+    Camera below;
+    below.target = glm::vec3(0.0f, float(neckY), 0.0f);
+    below.pitch = -1.45f;  // from under the neck, looking up
+    below.distance = 3.0f;
+    const DrawOptions o;
+    const Image im = r.render(net, below, o);
+    int background = 0;
+    for (int y = 70; y < 90; ++y)
+        for (int x = 70; x < 90; ++x) background += isBackground(im.pixel(x, y), o.background);
+    EXPECT_EQ(background, 0) << "the neck's opening shows the background through the head";
 }
 
 TEST_F(OffscreenRender, PngEncodesTheImage) {
