@@ -25,6 +25,11 @@ endif()
 if(ARTICULA_SANITIZE)
   add_compile_options(-fsanitize=${ARTICULA_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${ARTICULA_SANITIZE})
+  # The instrumentation changes GCC's flow analysis: -Wmaybe-uninitialized then fires inside
+  # libstdc++'s std::regex (used by GoogleTest), false positives that the plain build lacks.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(nlohmann_json 3 REQUIRED)
