@@ -227,12 +227,11 @@ class Editor {
     // markers): part of the view cache's key.
     std::uint64_t sceneVersion_ = 0;
     std::vector<render::Marker> markers_;
-    // Occlusion of the shown net's tessellation, and the control points seen, for a key of
-    // scene version and camera.
+    // Occlusion by the shown net's tessellation (for a scene version), and the control points
+    // seen (for a scene version and camera).
     mutable std::optional<SurfaceOcclusion> occlusion_;
     mutable std::string occlusionKey_, seenKey_;
     mutable std::vector<char> seen_;
-    mutable double occlusionTolerance_ = 0.0;
     ViewCache viewCache_;
     std::string lastViewKey_;  // what the previous frame's viewport showed
     bool viewCacheFailed_ = false;

@@ -287,16 +287,18 @@ bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     if (!occlusion_ || occlusionKey_ != key) {
         occlusion_.emplace(scene_->tessellator(), scene_->vertices());
         occlusionKey_ = key;
-        // A point on the surface or just above it is seen: 1% of the head's size, about what
-        // the net's lines are lifted by when drawn over the surface.
-        glm::dvec3 lo = net_.empty() ? p : net_.front(), hi = lo;
-        for (const auto& q : net_) {
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-        }
-        occlusionTolerance_ = 0.01 * glm::length(hi - lo);
     }
-    return !occlusion_->visible(glm::dvec3(camera_.eye()), p, occlusionTolerance_);
+    // Seen as drawn: the net's lines are lifted by kNetDepthBias, so a point less than that
+    // behind the surface still shows its lines, and may be picked.
+    const glm::dvec3 eye(camera_.eye());
+    const glm::dvec3 forward = glm::normalize(glm::dvec3(camera_.target) - eye);
+    const double along = glm::length(p - eye);
+    const double depth = std::max(0.0, glm::dot(p - eye, forward));
+    // The allowance is in view depth; visible() measures along the line of sight.
+    const double cosine = along > 0.0 ? std::max(0.1, depth / along) : 1.0;
+    const double tolerance =
+        camera_.worldDepthOfNdcOffset(render::kNetDepthBias, float(depth)) / cosine;
+    return !occlusion_->visible(eye, p, std::max(1e-6, tolerance));
 }
 
 const std::vector<char>& Editor::controlPointsSeen() const {

@@ -39,7 +39,13 @@ glm::mat4 Camera::view() const {
 }
 
 glm::mat4 Camera::projection(float aspect) const {
-    return glm::perspective(fovY, aspect, 0.05f * distance, 10.0f * distance);
+    return glm::perspective(fovY, aspect, nearPlane(), farPlane());
+}
+
+float Camera::worldDepthOfNdcOffset(float ndcOffset, float viewDepth) const {
+    // z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) d), so dz_ndc / dd = 2 f n / ((f - n) d^2).
+    const float n = nearPlane(), f = farPlane();
+    return ndcOffset * (f - n) * viewDepth * viewDepth / (2.0f * f * n);
 }
 
 void Camera::orbit(float dYaw, float dPitch) {

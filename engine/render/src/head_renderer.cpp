@@ -72,11 +72,12 @@ layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aColour;
 layout(location = 2) in float aSize;
 uniform mat4 uView, uProj;
+uniform float uDepthBias;
 out vec3 vColour;
 void main() {
     vColour = aColour;
     gl_Position = uProj * uView * vec4(aPos, 1.0);
-    gl_Position.z -= 0.002 * gl_Position.w;  // draw over the surface it lies on
+    gl_Position.z -= uDepthBias * gl_Position.w;  // draw over the surface it lies on
     gl_PointSize = aSize;
 })";
 
@@ -300,6 +301,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
     if (o.controlNet && netIndexCount_ > 0) {
         setMatrices(lineProgram_, camera, aspect);
         glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 0.0f);
+        glUniform1f(glGetUniformLocation(lineProgram_, "uDepthBias"), kNetDepthBias);
         glVertexAttrib3f(1, o.netColour.r, o.netColour.g, o.netColour.b);
         glBindVertexArray(netVao_);
         glDisableVertexAttribArray(1);
@@ -310,6 +312,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
     if (o.markers && markerCount_ > 0) {
         setMatrices(lineProgram_, camera, aspect);
         glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 1.0f);
+        glUniform1f(glGetUniformLocation(lineProgram_, "uDepthBias"), kNetDepthBias);
         glDisable(GL_DEPTH_TEST);
         glBindVertexArray(markerVao_);
         glDrawArrays(GL_POINTS, 0, markerCount_);

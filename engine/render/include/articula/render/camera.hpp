@@ -22,7 +22,13 @@ struct Camera {
     static Camera preset(ViewPreset view);
     glm::vec3 eye() const;
     glm::mat4 view() const;
-    glm::mat4 projection(float aspect) const;
+    glm::mat4 projection(float aspect) const;  // perspective from nearPlane() to farPlane()
+    float nearPlane() const { return 0.05f * distance; }
+    float farPlane() const { return 10.0f * distance; }
+    // The world distance along the view axis that moves a point at viewDepth (its distance
+    // in front of the eye along the view axis) by ndcOffset in normalized depth: what a
+    // depth bias of ndcOffset amounts to there (it grows with the square of the depth).
+    float worldDepthOfNdcOffset(float ndcOffset, float viewDepth) const;
 
     void orbit(float dYaw, float dPitch);  // pitch clamped to +-1.5
     void zoom(float factor);               // distance *= factor, clamped to [1, 20]

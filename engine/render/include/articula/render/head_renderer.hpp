@@ -12,6 +12,10 @@
 
 namespace articula::render {
 
+// How far (in normalized depth) the control net's lines are lifted towards the viewer so
+// that they draw over the surface they lie on; picking uses the same allowance.
+inline constexpr float kNetDepthBias = 0.002f;
+
 struct Marker {
     glm::vec3 position{};
     glm::vec3 colour{1, 1, 0};
