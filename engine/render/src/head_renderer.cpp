@@ -1,6 +1,5 @@
 #include "articula/render/head_renderer.hpp"
 
-#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 #include <string>
@@ -302,9 +301,8 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
         setMatrices(lineProgram_, camera, aspect);
         glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 0.0f);
         glUniform1f(glGetUniformLocation(lineProgram_, "uDepthBias"), kNetDepthBias);
-        glVertexAttrib3f(1, o.netColour.r, o.netColour.g, o.netColour.b);
         glBindVertexArray(netVao_);
-        glDisableVertexAttribArray(1);
+        glDisableVertexAttribArray(1);  // one colour for every line: the constant attribute
         glVertexAttrib3f(1, o.netColour.r, o.netColour.g, o.netColour.b);
         glDrawElements(GL_LINES, netIndexCount_, GL_UNSIGNED_INT, nullptr);
         glEnableVertexAttribArray(1);
