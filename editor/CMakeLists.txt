@@ -6,4 +6,6 @@ if(EDITOR_SOURCES)
   add_executable(articula-editor ${EDITOR_SOURCES})
   target_link_libraries(articula-editor PRIVATE articula_render PkgConfig::IMGUI PkgConfig::GLFW
     CLI11::CLI11)
+  # -rdynamic: the crash report's backtrace can name the editor's own functions.
+  set_target_properties(articula-editor PROPERTIES ENABLE_EXPORTS ON)
 endif()

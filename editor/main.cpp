@@ -18,6 +18,7 @@
 #include "articula/frame_stats.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
+#include "crash_report.hpp"
 #include "editor.hpp"
 
 namespace {
@@ -169,6 +170,9 @@ int main(int argc, char** argv) {
                           : o.benchFrames   ? -1  // the last measured frame
                                             : 10;
 
+#ifndef __SANITIZE_ADDRESS__  // a sanitizer's own report says more
+    installCrashReport(recoveryDirectory());
+#endif
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) {
         std::fprintf(stderr,

@@ -14,8 +14,19 @@ import zlib
 TIMEOUT = float(os.environ.get("ARTICULA_GUI_TIMEOUT", "40"))
 
 
+_editor_logs = []  # every started editor's log: shown when a test fails
+
+
 def fail(message):
     print("FAIL: " + message, file=sys.stderr)
+    for path in dict.fromkeys(_editor_logs):
+        try:
+            with open(path, encoding="utf-8", errors="replace") as f:
+                tail = f.readlines()[-60:]
+        except OSError:
+            continue
+        print("--- the last lines of %s:" % path, file=sys.stderr)
+        sys.stderr.writelines(tail)
     sys.exit(1)
 
 
@@ -31,6 +42,7 @@ class Editor:
                     "ARTICULA_CONFIG_DIR": os.path.join(workdir, "config")})
         env.update(env_extra or {})
         self.log = open(os.path.join(workdir, "editor.log"), "ab")
+        _editor_logs.append(self.log.name)
         self.proc = subprocess.Popen([editor, "--ui-map", self.ui_map] + args, env=env,
                                      stdout=self.log, stderr=self.log)
         self.map = None
