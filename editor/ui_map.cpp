@@ -20,12 +20,13 @@ void UiMap::beginFrame() {
 
 void UiMap::add(const std::string& id, const std::string& label, const char* kind,
                 const std::string& window, float x, float y, float w, float h, bool visible,
-                nlohmann::json value) {
+                nlohmann::json value, bool active) {
     nlohmann::json entry = {{"label", label},
                             {"kind", kind},
                             {"window", window},
                             {"rect", {int(x + 0.5f), int(y + 0.5f), int(w + 0.5f), int(h + 0.5f)}},
-                            {"visible", visible}};
+                            {"visible", visible},
+                            {"active", active}};
     if (!value.is_null()) entry["value"] = std::move(value);
     // The same ID twice in a frame (ImGui would warn too): keep the first, number the rest.
     std::string key = id;

@@ -8,7 +8,7 @@
 //    "widgets": {
 //      "Library/Poses/pose list/а": {"label": "а", "kind": "selectable", "window": "Library",
 //                                    "rect": [12, 140, 280, 20], "visible": true,
-//                                    "value": false},
+//                                    "value": false, "active": false},
 //      ...},
 //    "state": {...}}                       (the editor's observable state: see editor.cpp)
 //
@@ -19,7 +19,8 @@
 // and in grid mode the visible control points "Viewport/control point <index>". Rects are [x, y, w,
 // h] in window (client) pixels, the coordinates `xdotool mousemove --window` takes. "visible" is
 // false for widgets scrolled or clipped out of view. "value" is the widget's current value where it
-// has one (slider numbers, text, checkbox and selection state).
+// has one (slider numbers, text, checkbox and selection state). "active" is true while the widget
+// is being used: a slider dragged, a text field holding the keyboard.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -35,7 +36,7 @@ class UiMap {
     void beginFrame();
     void add(const std::string& id, const std::string& label, const char* kind,
              const std::string& window, float x, float y, float w, float h, bool visible,
-             nlohmann::json value = nullptr);
+             nlohmann::json value = nullptr, bool active = false);
     void setState(nlohmann::json state) { state_ = std::move(state); }
     // Ends the frame; writes the file when at least `interval` seconds passed since the last
     // write (or force). Write failures are returned as a message ("" = fine or not due).

@@ -85,7 +85,8 @@ void record(const char* label, const char* kind, nlohmann::json value) {
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
     const std::string p = path(), id = idPart(label);
     map->add(p.empty() ? id : p + "/" + id, shownPart(label), kind, windowName(), min.x, min.y,
-             max.x - min.x, max.y - min.y, ImGui::IsItemVisible(), std::move(value));
+             max.x - min.x, max.y - min.y, ImGui::IsItemVisible(), std::move(value),
+             ImGui::IsItemActive());
 }
 
 bool begin(const char* name, bool* open, ImGuiWindowFlags flags) {

@@ -71,7 +71,8 @@ class Editor:
         except (OSError, ValueError):
             return None
 
-    def wait(self, cond, what, timeout=TIMEOUT):
+    def until(self, cond, what, timeout=TIMEOUT):
+        """The first ui-map (a new frame's) for which cond holds, or None after timeout seconds."""
         deadline = time.time() + timeout
         frame = -1
         while time.time() < deadline:
@@ -87,8 +88,14 @@ class Editor:
                 except (KeyError, IndexError, TypeError):
                     pass
             time.sleep(0.1)
-        state = self.map["state"] if self.map else None
-        fail("timed out waiting for %s; last state: %s" % (what, json.dumps(state, ensure_ascii=False)[:3000]))
+        return None
+
+    def wait(self, cond, what, timeout=TIMEOUT):
+        m = self.until(cond, what, timeout)
+        if m is None:
+            state = self.map["state"] if self.map else None
+            fail("timed out waiting for %s; last state: %s" % (what, json.dumps(state, ensure_ascii=False)[:3000]))
+        return m
 
     def state(self):
         return self.map["state"]
@@ -101,17 +108,21 @@ class Editor:
         f0 = first["frame"] if first else -1
         return self.wait(lambda m: m["frame"] > f0 + 1, "a fresh ui-map")
 
+    @staticmethod
+    def find(m, key):
+        """In ui-map m, a widget by exact ID path, or by shown label when that is unique among
+        visible ones; None when there is none."""
+        w = m["widgets"]
+        if key in w and w[key]["visible"]:
+            return w[key]
+        hits = [v for k, v in w.items() if v["label"] == key and v["visible"]]
+        return hits[0] if len(hits) == 1 else None
+
     def widget(self, key):
-        """A widget by exact ID path, or by shown label when that is unique among visible ones."""
-        def find(m):
-            w = m["widgets"]
-            if key in w and w[key]["visible"]:
-                return w[key]
-            hits = [v for k, v in w.items() if v["label"] == key and v["visible"]]
-            return hits[0] if len(hits) == 1 else None
         # A map written two frames after the last input shows the layout that input left.
-        m = self.wait(lambda m: m["frame"] >= self.acted + 2 and find(m) is not None, "widget " + key)
-        return find(m)
+        m = self.wait(lambda m: m["frame"] >= self.acted + 2 and self.find(m, key) is not None,
+                      "widget " + key)
+        return self.find(m, key)
 
     def centre(self, key, fx=0.5, fy=0.5):
         x, y, w, h = self.widget(key)["rect"]
@@ -164,17 +175,28 @@ class Editor:
 
     def type_into(self, key, text, value, attempts=3):
         """Clicks the text field `key`, replaces its text with `text` typed from the keyboard
-        and waits until value(ui-map) equals it. xdotool occasionally loses a character whose
-        keycode it remapped before X delivered it (more often on a slow, busy machine), so a
+        and waits until value(ui-map) equals it. Each step waits until the editor shows it (the
+        field holds the keyboard, then reads empty), so on slow frames (a busy machine, a
+        sanitizer or valgrind build) the click, the clearing and the typing never land in one
+        frame, where ImGui would take the characters before the select-all. xdotool
+        occasionally loses a character whose keycode it remapped before X delivered it, so a
         mismatch is cleared and typed again, at most `attempts` times."""
         for attempt in range(attempts):
             self.click(key)
+            frame_s = self.map["state"]["frame_ms"]["max"] / 1000.0
+            if self.until(lambda m: self.find(m, key)["active"], key + " to take the keyboard",
+                          max(2.0, 10 * frame_s)) is None:
+                print("typing attempt %d: the click left %s without the keyboard, retrying"
+                      % (attempt + 1, key), file=sys.stderr)
+                continue
             self.key("ctrl+a", "BackSpace")
+            self.wait(lambda m: value(m) == "", key + " to be cleared")
             self.type(text)
-            m = self.fresh()
-            if value(m) == text:
+            frame_s = self.map["state"]["frame_ms"]["max"] / 1000.0
+            m = self.until(lambda m: value(m) == text, "the typed text", max(2.0, 10 * frame_s))
+            if m is not None:
                 return m
-            print("typing attempt %d gave %r, retrying" % (attempt + 1, value(m)), file=sys.stderr)
+            print("typing attempt %d gave %r, retrying" % (attempt + 1, value(self.map)), file=sys.stderr)
         fail("could not type %r into %s (got %r)" % (text, key, value(self.map)))
 
     # ---- the end
