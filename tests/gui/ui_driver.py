@@ -190,7 +190,11 @@ class Editor:
                       % (attempt + 1, key), file=sys.stderr)
                 continue
             self.key("ctrl+a", "BackSpace")
-            self.wait(lambda m: value(m) == "", key + " to be cleared")
+            if self.until(lambda m: value(m) == "", key + " to be cleared",
+                          max(2.0, 10 * frame_s)) is None:
+                print("typing attempt %d: %s kept %r, retrying" % (attempt + 1, key, value(self.map)),
+                      file=sys.stderr)
+                continue
             self.type(text)
             frame_s = self.map["state"]["frame_ms"]["max"] / 1000.0
             m = self.until(lambda m: value(m) == text, "the typed text", max(2.0, 10 * frame_s))
