@@ -10,8 +10,8 @@
 namespace articula::editor {
 namespace {
 
-// The handler may only use async-signal-safe calls: no allocation, no stdio. The message is
-// composed here, at install time, into a fixed buffer.
+// The handler allocates nothing and uses no stdio (the state may be corrupt): the message is
+// composed at install time into a fixed buffer, and backtrace()'s unwinder is loaded then.
 char gRecoveryNote[1024] = "";
 
 void writeAll(const char* s) {

@@ -4,14 +4,15 @@
 #   naming the file and the JSON pointer, and changes nothing; a failing Save As likewise;
 # - while dirty the editor autosaves a recovery file; after a crash (kill -9) the next start
 #   offers it, Restore brings the change back (unsaved), Save makes it clean and removes it;
-# - recent files and the UI scale are remembered between runs.
+# - recent files and the UI scale are remembered between runs;
+# - a crash prints the signal, a backtrace and the recovery directory, and keeps its exit status.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 cp "$src/tests/data/libraries/broken/sigma_not_positive.json" "$work/broken.json"
 
 drive <<'EOF'
-import json, os, sys, time
+import json, os, signal, sys, time
 from ui_driver import Editor, fail
 
 work = os.environ["WORK"]
@@ -117,5 +118,17 @@ ed.wait(lambda m: m["state"]["path"] == lib, "opening the recent file")
 ed.key("ctrl+q")
 if ed.wait_exit() != 0:
     fail("the editor did not quit cleanly")
+
+# A crash says what happened and where the unsaved work is, and still dies of its signal.
+ed = Editor(os.environ["EDITOR_BIN"], [lib], work)
+ed.proc.send_signal(signal.SIGSEGV)
+if ed.wait_exit() != -signal.SIGSEGV:
+    fail("a SIGSEGV did not end the editor with that signal")
+with open(os.path.join(work, "editor.log"), encoding="utf-8", errors="replace") as f:
+    report = f.read().rsplit("articula-editor crashed:", 1)
+if len(report) != 2 or not report[1].startswith(" SEGV. Backtrace:") or "[0x" not in report[1] \
+        or recovery_dir not in report[1]:
+    fail("no crash report (signal, backtrace, recovery directory) on stderr")
+print("crash report:", report[1].strip().splitlines()[0])
 print("PASS")
 EOF
