@@ -39,10 +39,15 @@ void onCrash(int sig) {
 }  // namespace
 
 void installCrashReport(const std::string& recoveryDir) {
-    std::snprintf(gRecoveryNote, sizeof gRecoveryNote,
-                  "Unsaved work is autosaved every few seconds to %s; the next start offers "
-                  "to restore it.\n",
-                  recoveryDir.c_str());
+    if (recoveryDir.empty())
+        std::snprintf(gRecoveryNote, sizeof gRecoveryNote,
+                      "Unsaved work was not autosaved: there is no state directory (set "
+                      "ARTICULA_STATE_DIR, XDG_STATE_HOME or HOME).\n");
+    else
+        std::snprintf(gRecoveryNote, sizeof gRecoveryNote,
+                      "Unsaved work is autosaved every few seconds to %s; the next start offers "
+                      "to restore it.\n",
+                      recoveryDir.c_str());
     void* warmUp[1];
     ::backtrace(warmUp, 1);  // loads libgcc's unwinder now, not inside the handler
     struct sigaction action {};

@@ -8,7 +8,8 @@
 
 namespace articula::editor {
 
-// Installs the handlers. Safe to call more than once; the last recoveryDir wins.
+// Installs the handlers; recoveryDir is only quoted in the message ("" = there is none, so
+// nothing was autosaved). Safe to call more than once; the last recoveryDir wins.
 void installCrashReport(const std::string& recoveryDir);
 
 }  // namespace articula::editor

@@ -171,7 +171,11 @@ int main(int argc, char** argv) {
                                             : 10;
 
 #ifndef __SANITIZE_ADDRESS__  // a sanitizer's own report says more
-    installCrashReport(recoveryDirectory());
+    try {
+        installCrashReport(recoveryDirectory());
+    } catch (const std::exception&) {  // no state directory, so no autosave either
+        installCrashReport("");
+    }
 #endif
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) {
