@@ -42,9 +42,7 @@ set(ARTICULA_SOURCE_POSES "${CMAKE_SOURCE_DIR}/poses")
 
 add_subdirectory(engine)
 add_subdirectory(cli)
-if(ARTICULA_BUILD_EDITOR)
-  add_subdirectory(editor)
-endif()
+add_subdirectory(editor)  # the editor's window-free model always; the program when ON
 if(ARTICULA_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

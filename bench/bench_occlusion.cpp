@@ -4,8 +4,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "articula/head_model.hpp"
-#include "articula/surface_occlusion.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/surface_occlusion.hpp"
 
 namespace {
 

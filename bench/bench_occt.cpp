@@ -24,8 +24,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "articula/bspline_basis.hpp"
-#include "articula/tessellator.hpp"
+#include "articula/surface/bspline_basis.hpp"
+#include "articula/surface/tessellator.hpp"
 #include "head_workload.hpp"
 #include "per_sample_counter.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "articula/tessellator.hpp"
+#include "articula/surface/tessellator.hpp"
 #include "head_workload.hpp"
 #include "per_sample_counter.hpp"
 

@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
-#include "articula/bspline_surface.hpp"
-#include "articula/tessellator.hpp"
+#include "articula/surface/bspline_surface.hpp"
+#include "articula/surface/tessellator.hpp"
 #include "head_workload.hpp"
 #include "per_sample_counter.hpp"
 

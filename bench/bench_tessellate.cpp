@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "articula/tessellator.hpp"
+#include "articula/surface/tessellator.hpp"
 #include "head_workload.hpp"
 #include "per_sample_counter.hpp"
 

@@ -20,14 +20,14 @@
 #include <string>
 #include <string_view>
 
-#include "articula/head_model.hpp"
-#include "articula/library_io.hpp"
-#include "articula/mouth_metrics.hpp"
-#include "articula/muscle_field.hpp"
-#include "articula/text_to_sounds.hpp"
-#include "articula/timeline.hpp"
-#include "articula/track_export.hpp"
-#include "articula/track_writer.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/head/mouth_metrics.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/library/library_io.hpp"
+#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/timeline.hpp"
+#include "articula/speech/track_export.hpp"
+#include "articula/speech/track_writer.hpp"
 
 namespace {
 

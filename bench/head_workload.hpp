@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "articula/bspline_surface.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 namespace articula::bench {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "articula/library_io.hpp"
-#include "articula/utf8.hpp"
+#include "articula/io/utf8.hpp"
+#include "articula/library/library_io.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "articula/library_io.hpp"
-#include "articula/library_merge.hpp"
+#include "articula/library/library_io.hpp"
+#include "articula/library/library_merge.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {

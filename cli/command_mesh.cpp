@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "articula/head_model.hpp"
-#include "articula/tessellator.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/tessellator.hpp"
 #include "command_registry.hpp"
 #include "head_source.hpp"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 #include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"

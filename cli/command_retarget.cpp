@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "articula/library_io.hpp"
-#include "articula/library_merge.hpp"
+#include "articula/library/library_io.hpp"
+#include "articula/library/library_merge.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {

@@ -4,10 +4,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include "articula/atomic_output_stream.hpp"
-#include "articula/mouth_metrics.hpp"
-#include "articula/muscle_field.hpp"
-#include "articula/track_export.hpp"
+#include "articula/head/mouth_metrics.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/atomic_output_stream.hpp"
+#include "articula/speech/track_export.hpp"
 #include "command_registry.hpp"
 #include "phrase.hpp"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "articula/library_io.hpp"
-#include "articula/strict_json.hpp"
+#include "articula/io/strict_json.hpp"
+#include "articula/library/library_io.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "articula/atomic_file.hpp"
-#include "articula/library_io.hpp"
-#include "articula/muscle_field.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/atomic_file.hpp"
+#include "articula/library/library_io.hpp"
 
 namespace articula::cli {
 

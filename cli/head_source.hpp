@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "articula/head_model.hpp"
-#include "articula/pose_library.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/head/pose_library.hpp"
 
 namespace articula::cli {
 

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "articula/library_io.hpp"
-#include "articula/text_to_sounds.hpp"
-#include "articula/utf8.hpp"
+#include "articula/io/utf8.hpp"
+#include "articula/library/library_io.hpp"
+#include "articula/speech/text_to_sounds.hpp"
 #include "head_source.hpp"
 
 namespace articula::cli {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "articula/pose_library.hpp"
-#include "articula/timeline.hpp"
+#include "articula/head/pose_library.hpp"
+#include "articula/speech/timeline.hpp"
 
 namespace articula::cli {
 

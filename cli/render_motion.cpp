@@ -5,12 +5,12 @@
 #include <chrono>
 #include <cstdio>
 
-#include "articula/muscle_field.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/utf8.hpp"
 #include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
 #include "articula/render/text_raster.hpp"
-#include "articula/utf8.hpp"
 
 namespace articula::cli {
 namespace {

@@ -1,11 +1,19 @@
-file(GLOB EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(EDITOR_SOURCES)
+# The editor's model that needs no window (settings, frame statistics): a library of its own
+# so the unit tests (and the sanitizer build, which has no editor) can test it.
+add_library(articula_editor_model STATIC editor_settings.cpp frame_stats.cpp)
+target_include_directories(articula_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(articula_editor_model PUBLIC articula_engine)
+
+if(ARTICULA_BUILD_EDITOR)
+  file(GLOB EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  list(REMOVE_ITEM EDITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/editor_settings.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/frame_stats.cpp)
   find_package(CLI11 REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   add_executable(articula-editor ${EDITOR_SOURCES})
-  target_link_libraries(articula-editor PRIVATE articula_render PkgConfig::IMGUI PkgConfig::GLFW
-    CLI11::CLI11)
+  target_link_libraries(articula-editor PRIVATE articula_editor_model articula_render
+    PkgConfig::IMGUI PkgConfig::GLFW CLI11::CLI11)
   # -rdynamic: the crash report's backtrace can name the editor's own functions.
   set_target_properties(articula-editor PROPERTIES ENABLE_EXPORTS ON)
 endif()

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "articula/library_commands.hpp"
+#include "articula/editing/library_commands.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 

@@ -12,8 +12,8 @@
 #include <ctime>
 #include <filesystem>
 
-#include "articula/frame_stats.hpp"
-#include "articula/pose_coverage.hpp"
+#include "articula/library/pose_coverage.hpp"
+#include "frame_stats.hpp"
 #include "widgets.hpp"
 
 namespace articula::editor {

@@ -19,18 +19,18 @@
 #include <string>
 #include <vector>
 
-#include "articula/bspline_surface.hpp"
-#include "articula/document.hpp"
-#include "articula/editor_settings.hpp"
-#include "articula/mouth_metrics.hpp"
-#include "articula/muscle_field.hpp"
-#include "articula/recovery.hpp"
+#include "articula/editing/document.hpp"
+#include "articula/editing/recovery.hpp"
+#include "articula/head/mouth_metrics.hpp"
+#include "articula/head/muscle_field.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/head_scene.hpp"
-#include "articula/surface_occlusion.hpp"
-#include "articula/surface_pick.hpp"
-#include "articula/timeline.hpp"
+#include "articula/speech/timeline.hpp"
+#include "articula/surface/bspline_surface.hpp"
+#include "articula/surface/surface_occlusion.hpp"
+#include "articula/surface/surface_pick.hpp"
 #include "editor_options.hpp"
+#include "editor_settings.hpp"
 #include "ui_map.hpp"
 #include "view_cache.hpp"
 

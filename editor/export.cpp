@@ -16,14 +16,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "articula/atomic_file.hpp"
-#include "articula/library_io.hpp"
+#include "articula/io/atomic_file.hpp"
+#include "articula/library/library_io.hpp"
 #include "articula/render/framebuffer.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
-#include "articula/text_to_sounds.hpp"
-#include "articula/track_export.hpp"
-#include "articula/track_writer.hpp"
+#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/track_export.hpp"
+#include "articula/speech/track_writer.hpp"
 #include "editor.hpp"
 
 extern char** environ;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "articula/muscle_influence.hpp"
-#include "articula/text_to_sounds.hpp"
+#include "articula/head/muscle_influence.hpp"
+#include "articula/speech/text_to_sounds.hpp"
 #include "editor.hpp"
 
 namespace articula::editor {

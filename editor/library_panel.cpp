@@ -2,7 +2,7 @@
 // what unknown letters do) and its aliases, edited through makeSetLibraryMetadata / aliases.
 #include <imgui.h>
 
-#include "articula/library_commands.hpp"
+#include "articula/editing/library_commands.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 

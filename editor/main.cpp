@@ -15,11 +15,11 @@
 #include <cstdlib>
 #include <vector>
 
-#include "articula/frame_stats.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
 #include "crash_report.hpp"
 #include "editor.hpp"
+#include "frame_stats.hpp"
 
 namespace {
 

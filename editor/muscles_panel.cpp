@@ -2,7 +2,7 @@
 // sigma, masks and the peak displacement (MODEL.md §3), and placing the centre on the face.
 #include <cmath>
 
-#include "articula/library_commands.hpp"
+#include "articula/editing/library_commands.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 

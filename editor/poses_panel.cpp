@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "articula/library_commands.hpp"
-#include "articula/pose_coverage.hpp"
+#include "articula/editing/library_commands.hpp"
+#include "articula/library/pose_coverage.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 

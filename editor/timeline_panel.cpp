@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "articula/sound_retime.hpp"
+#include "articula/editing/sound_retime.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 

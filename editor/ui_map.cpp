@@ -1,6 +1,6 @@
 #include "ui_map.hpp"
 
-#include "articula/atomic_file.hpp"
+#include "articula/io/atomic_file.hpp"
 
 namespace articula::editor {
 namespace {

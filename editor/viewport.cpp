@@ -11,7 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "articula/library_commands.hpp"
+#include "articula/editing/library_commands.hpp"
 #include "articula/render/gl.hpp"
 #include "editor.hpp"
 #include "ui_map.hpp"

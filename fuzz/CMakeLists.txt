@@ -10,9 +10,10 @@ set(ENGINE_SRC ${CMAKE_SOURCE_DIR}/engine/src)
 
 # Pose library parsing: the JSON reader, its validation and the writer it round-trips through.
 add_library(articula_fuzz_library STATIC
-  ${ENGINE_SRC}/library_reader.cpp ${ENGINE_SRC}/library_writer.cpp
-  ${ENGINE_SRC}/strict_json.cpp ${ENGINE_SRC}/utf8.cpp ${ENGINE_SRC}/muscle_field.cpp
-  ${ENGINE_SRC}/spherical.cpp ${ENGINE_SRC}/pose_library.cpp ${ENGINE_SRC}/atomic_file.cpp)
+  ${ENGINE_SRC}/library/library_reader.cpp ${ENGINE_SRC}/library/library_writer.cpp
+  ${ENGINE_SRC}/io/strict_json.cpp ${ENGINE_SRC}/io/utf8.cpp ${ENGINE_SRC}/head/muscle_field.cpp
+  ${ENGINE_SRC}/surface/spherical.cpp ${ENGINE_SRC}/head/pose_library.cpp
+  ${ENGINE_SRC}/io/atomic_file.cpp)
 target_include_directories(articula_fuzz_library PUBLIC ${CMAKE_SOURCE_DIR}/engine/include)
 target_link_libraries(articula_fuzz_library PUBLIC nlohmann_json::nlohmann_json glm::glm)
 target_compile_options(articula_fuzz_library PRIVATE

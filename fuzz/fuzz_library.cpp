@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

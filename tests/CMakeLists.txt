@@ -1,10 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Tests mirror the source tree: tests/engine for the core, tests/render for the renderer.
-file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+# Tests mirror the source tree: tests/engine/<module> for the core's modules, tests/editor
+# for the editor's window-free model, tests/render for the renderer.
+file(GLOB_RECURSE ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
 add_executable(articula_engine_tests ${ENGINE_TESTS})
-target_link_libraries(articula_engine_tests PRIVATE articula_engine GTest::gtest_main)
+target_include_directories(articula_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine)
+target_link_libraries(articula_engine_tests PRIVATE articula_engine articula_editor_model
+  GTest::gtest_main)
 target_compile_definitions(articula_engine_tests PRIVATE
   ARTICULA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")
@@ -33,3 +37,8 @@ if(ARTICULA_BUILD_EDITOR)
     set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL ON)
   endforeach()
 endif()
+
+# The engine's modules and their one-way dependencies (docs/ARCHITECTURE.md).
+add_test(NAME layout.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/layering.sh
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(layout.layering PROPERTIES LABELS layout)

@@ -20,10 +20,10 @@
 #include <utility>
 #include <vector>
 
-#include "articula/bspline_surface.hpp"
-#include "articula/library_io.hpp"
-#include "articula/mouth_metrics.hpp"
-#include "articula/muscle_field.hpp"
+#include "articula/head/mouth_metrics.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/library/library_io.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 namespace articula {
 namespace {

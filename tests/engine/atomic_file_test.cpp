@@ -1,5 +1,5 @@
 // Atomic saves: the old file survives a crash between write and rename.
-#include "articula/atomic_file.hpp"
+#include "articula/io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 #include "library_test_support.hpp"
 
 namespace articula {

@@ -1,4 +1,4 @@
-#include "articula/atomic_output_stream.hpp"
+#include "articula/io/atomic_output_stream.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

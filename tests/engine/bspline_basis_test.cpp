@@ -1,6 +1,6 @@
 // The fast span evaluator against the textbook Cox-de Boor recursion, and the basis
 // properties every B-spline basis must have.
-#include "articula/bspline_basis.hpp"
+#include "articula/surface/bspline_basis.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The exact surface evaluator: seam continuity, clamped ends, normals, refusal of bad nets.
-#include "articula/bspline_surface.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <glm/geometric.hpp>
 #include <random>
 
-#include "articula/head_model.hpp"
-#include "articula/spherical.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/spherical.hpp"
 
 namespace articula {
 namespace {

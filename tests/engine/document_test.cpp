@@ -1,13 +1,13 @@
-#include "articula/document.hpp"
+#include "articula/editing/document.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "articula/atomic_file.hpp"
-#include "articula/library_commands.hpp"
-#include "articula/library_io.hpp"
+#include "articula/editing/library_commands.hpp"
+#include "articula/io/atomic_file.hpp"
+#include "articula/library/library_io.hpp"
 #include "editing_test_library.hpp"
 
 namespace articula {

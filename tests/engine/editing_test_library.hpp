@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "articula/library_io.hpp"
-#include "articula/pose_library.hpp"
+#include "articula/head/pose_library.hpp"
+#include "articula/library/library_io.hpp"
 
 namespace articula::testing {
 

@@ -1,6 +1,6 @@
 // When may the renderer cull back faces: the conservative test against ray casting the
 // tessellated head (a back face hit first means the inside shows).
-#include "articula/interior_visibility.hpp"
+#include "articula/surface/interior_visibility.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <glm/geometric.hpp>
 #include <optional>
 
-#include "articula/head_model.hpp"
-#include "articula/tessellator.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/tessellator.hpp"
 
 namespace articula {
 namespace {

@@ -1,4 +1,4 @@
-#include "articula/library_commands.hpp"
+#include "articula/editing/library_commands.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "articula/library_io.hpp"
-#include "articula/muscle_field.hpp"
-#include "articula/undo_stack.hpp"
+#include "articula/editing/undo_stack.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/library/library_io.hpp"
 #include "editing_test_library.hpp"
 
 namespace articula {

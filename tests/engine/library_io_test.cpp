@@ -1,5 +1,5 @@
 // Pose library files: round trips, deterministic bytes, limits and robustness.
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "articula/muscle_field.hpp"
-#include "articula/strict_json.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/strict_json.hpp"
 #include "library_test_support.hpp"
 
 namespace articula {

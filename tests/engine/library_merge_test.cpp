@@ -1,10 +1,10 @@
 // Sharing poses: merge with keep/replace, muscles brought along, retargeting onto a head.
-#include "articula/library_merge.hpp"
+#include "articula/library/library_merge.hpp"
 
 #include <gtest/gtest.h>
 
-#include "articula/library_io.hpp"
-#include "articula/muscle_field.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/library/library_io.hpp"
 #include "library_test_support.hpp"
 
 namespace articula {

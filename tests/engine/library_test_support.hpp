@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "articula/pose_library.hpp"
+#include "articula/head/pose_library.hpp"
 
 namespace articula::test {
 

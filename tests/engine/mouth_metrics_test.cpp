@@ -1,10 +1,10 @@
-#include "articula/mouth_metrics.hpp"
+#include "articula/head/mouth_metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
-#include "articula/bspline_surface.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 namespace articula {
 namespace {

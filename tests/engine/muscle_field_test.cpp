@@ -1,5 +1,5 @@
 // Muscle displacements against MODEL.md §3's formula, written out here independently.
-#include "articula/muscle_field.hpp"
+#include "articula/head/muscle_field.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The heat map's weights (muscle_influence.hpp) against the bell of MODEL.md §3.
-#include "articula/muscle_influence.hpp"
+#include "articula/head/muscle_influence.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Which letters of the alphabet have a pose (pose_coverage.hpp).
-#include "articula/pose_coverage.hpp"
+#include "articula/library/pose_coverage.hpp"
 
 #include <gtest/gtest.h>
 

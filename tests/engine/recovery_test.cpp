@@ -1,4 +1,4 @@
-#include "articula/recovery.hpp"
+#include "articula/editing/recovery.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <regex>
 #include <string>
 
-#include "articula/library_commands.hpp"
-#include "articula/library_io.hpp"
+#include "articula/editing/library_commands.hpp"
+#include "articula/library/library_io.hpp"
 #include "editing_test_library.hpp"
 
 namespace articula {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 
 namespace articula {
 namespace {

@@ -1,10 +1,10 @@
 // Dragging a sound's end on the timeline (sound_retime.hpp) is an undoable library edit.
-#include "articula/sound_retime.hpp"
+#include "articula/editing/sound_retime.hpp"
 
 #include <gtest/gtest.h>
 
-#include "articula/text_to_sounds.hpp"
-#include "articula/undo_stack.hpp"
+#include "articula/editing/undo_stack.hpp"
+#include "articula/speech/text_to_sounds.hpp"
 #include "editing_test_library.hpp"
 
 namespace articula {

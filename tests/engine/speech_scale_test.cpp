@@ -5,9 +5,9 @@
 
 #include <streambuf>
 
-#include "articula/head_model.hpp"
-#include "articula/muscle_field.hpp"
-#include "articula/track_writer.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/speech/track_writer.hpp"
 #include "speech_test_library.hpp"
 
 namespace articula {

@@ -4,7 +4,7 @@
 // text rules never look at it (tests that deform attach makeDefaultHead()).
 #include <string>
 
-#include "articula/pose_library.hpp"
+#include "articula/head/pose_library.hpp"
 
 namespace articula::test {
 

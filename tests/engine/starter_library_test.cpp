@@ -1,7 +1,7 @@
 // The editor's "New" library is a valid library on the default head.
 #include <gtest/gtest.h>
 
-#include "articula/library_io.hpp"
+#include "articula/library/library_io.hpp"
 
 namespace articula {
 namespace {

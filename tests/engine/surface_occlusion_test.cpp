@@ -1,14 +1,14 @@
 // Occlusion by the tessellated head: blocked segments against testing every triangle, and
 // what a user looking at the face can and cannot see.
-#include "articula/surface_occlusion.hpp"
+#include "articula/surface/surface_occlusion.hpp"
 
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 #include <random>
 
-#include "articula/bspline_surface.hpp"
-#include "articula/head_model.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 namespace articula {
 namespace {

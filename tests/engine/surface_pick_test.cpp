@@ -1,14 +1,14 @@
 // Picking on the head surface (surface_pick.hpp): mesh hit refined onto the exact surface,
 // and the (u, v) <-> control-grid position mapping used to place muscle centres.
-#include "articula/surface_pick.hpp"
+#include "articula/surface/surface_pick.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "articula/bspline_basis.hpp"
-#include "articula/head_model.hpp"
+#include "articula/head/head_model.hpp"
+#include "articula/surface/bspline_basis.hpp"
 
 namespace articula {
 namespace {

@@ -1,5 +1,5 @@
 // The fast float tessellator against the exact double evaluator; mesh layout and seam.
-#include "articula/tessellator.hpp"
+#include "articula/surface/tessellator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <random>
 
-#include "articula/head_model.hpp"
+#include "articula/head/head_model.hpp"
 
 namespace articula {
 namespace {

@@ -1,8 +1,8 @@
-#include "articula/text_to_sounds.hpp"
+#include "articula/speech/text_to_sounds.hpp"
 
 #include <gtest/gtest.h>
 
-#include "articula/utf8.hpp"
+#include "articula/io/utf8.hpp"
 #include "speech_test_library.hpp"
 
 namespace articula {

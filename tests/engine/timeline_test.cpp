@@ -1,4 +1,4 @@
-#include "articula/timeline.hpp"
+#include "articula/speech/timeline.hpp"
 
 #include <gtest/gtest.h>
 

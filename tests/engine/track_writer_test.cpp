@@ -1,4 +1,4 @@
-#include "articula/track_writer.hpp"
+#include "articula/speech/track_writer.hpp"
 
 #include <gtest/gtest.h>
 

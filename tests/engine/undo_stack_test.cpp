@@ -1,4 +1,4 @@
-#include "articula/undo_stack.hpp"
+#include "articula/editing/undo_stack.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "articula/utf8.hpp"
+#include "articula/io/utf8.hpp"
 
 #include <gtest/gtest.h>
 
-#include "articula/case_fold.hpp"
+#include "articula/io/case_fold.hpp"
 
 namespace articula {
 namespace {

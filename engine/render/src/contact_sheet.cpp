@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "articula/mouth_metrics.hpp"
-#include "articula/muscle_field.hpp"
+#include "articula/head/mouth_metrics.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/utf8.hpp"
 #include "articula/render/offscreen_renderer.hpp"
 #include "articula/render/text_raster.hpp"
-#include "articula/utf8.hpp"
 
 namespace articula::render {
 namespace {

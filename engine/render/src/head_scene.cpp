@@ -1,7 +1,7 @@
 #include "articula/render/head_scene.hpp"
 
-#include "articula/head_material.hpp"
-#include "articula/interior_visibility.hpp"
+#include "articula/head/head_material.hpp"
+#include "articula/surface/interior_visibility.hpp"
 
 namespace articula::render {
 

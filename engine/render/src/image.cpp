@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "articula/atomic_file.hpp"
+#include "articula/io/atomic_file.hpp"
 
 namespace articula::render {
 

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "articula/utf8.hpp"
+#include "articula/io/utf8.hpp"
 
 namespace articula::render {
 namespace {

@@ -5,7 +5,7 @@
 // the key, the label and the mouth figures (opening / width / protrusion).
 #include <string>
 
-#include "articula/pose_library.hpp"
+#include "articula/head/pose_library.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/image.hpp"
 

@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
-#include "articula/head_model.hpp"
+#include "articula/head/head_model.hpp"
 #include "articula/render/head_renderer.hpp"
-#include "articula/tessellator.hpp"
+#include "articula/surface/tessellator.hpp"
 
 namespace articula::render {
 

@@ -1,0 +1,892 @@
+// Loading and validating pose library files (library_io.hpp, poses/FORMAT.md).
+//
+// One pass over the parsed document fills a PoseLibrary and collects every problem with
+// its JSON pointer; references between parts (poses -> muscles, aliases -> poses) are
+// checked afterwards. Problems that would only repeat an earlier one (ranges of a grid
+// whose size is already wrong) are not reported.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+
+#include "articula/head/muscle_field.hpp"
+#include "articula/io/strict_json.hpp"
+#include "articula/library/library_io.hpp"
+
+namespace articula {
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+// Files store 9 significant digits, so +-pi/2 is written as +-1.57079633; latitudes that
+// close to a pole are read as the pole.
+constexpr double kPoleTolerance = 1e-8;
+constexpr double kMaxSeconds = 60.0;
+
+const char* const kRequiredLandmarks[] = {
+    landmark::kUpperLip,      landmark::kLowerLip,        landmark::kUpperLipInner,
+    landmark::kLowerLipInner, landmark::kMouthCornerLeft, landmark::kMouthCornerRight,
+    landmark::kChin,          landmark::kNoseTip,
+};
+
+std::string fmt(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+    return std::string(buf, r.ptr);
+}
+
+std::string inQuotes(const std::string& s) {
+    return "\"" + s + "\"";
+}
+
+// Cuts a string for a message without splitting a UTF-8 sequence.
+std::string shortened(const std::string& s, std::size_t max = 40) {
+    if (s.size() <= max) return s;
+    std::size_t cut = max;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    return s.substr(0, cut) + "...";
+}
+
+// What a value is, for "must be X, got Y" messages.
+std::string describe(const OrderedJson& v) {
+    switch (v.type()) {
+        case OrderedJson::value_t::null:
+            return "null";
+        case OrderedJson::value_t::boolean:
+            return v.get<bool>() ? "true" : "false";
+        case OrderedJson::value_t::number_integer:
+            return std::to_string(v.get<long long>());
+        case OrderedJson::value_t::number_unsigned:
+            return std::to_string(v.get<unsigned long long>());
+        case OrderedJson::value_t::number_float:
+            return fmt(v.get<double>());
+        case OrderedJson::value_t::string:
+            return inQuotes(shortened(v.get<std::string>()));
+        case OrderedJson::value_t::array:
+            return "an array";
+        case OrderedJson::value_t::object:
+            return "an object";
+        default:
+            return "an unsupported value";
+    }
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// " (did you mean "sigma"?)" when a candidate is within two edits, else "".
+template <class Names>
+std::string suggestion(const std::string& name, const Names& candidates) {
+    if (name.size() < 3 || name.size() > 64) return {};
+    std::string best;
+    std::size_t bestDistance = 3;
+    for (const auto& c : candidates) {
+        const std::string_view cv(c);
+        if (cv.size() > name.size() + 2 || cv.size() + 2 < name.size()) continue;
+        const std::size_t d = editDistance(name, cv);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = std::string(cv);
+        }
+    }
+    return best.empty() ? std::string() : " (did you mean " + inQuotes(best) + "?)";
+}
+
+std::string ptrAt(const std::string& base, std::string_view token) {
+    return base + "/" + jsonPointerEscape(token);
+}
+std::string ptrAt(const std::string& base, std::size_t index) {
+    return base + "/" + std::to_string(index);
+}
+
+// The known members of one JSON object, looked up by name.
+class Fields {
+  public:
+    const OrderedJson* get(std::string_view name) const {
+        for (const auto& [n, v] : found_)
+            if (n == name) return v;
+        return nullptr;
+    }
+    void set(std::string_view name, const OrderedJson* v) { found_.emplace_back(name, v); }
+
+  private:
+    std::vector<std::pair<std::string_view, const OrderedJson*>> found_;
+};
+
+class Reader {
+  public:
+    explicit Reader(std::vector<LibraryIssue>& issues) : issues_(issues) {}
+
+    void error(const std::string& ptr, const std::string& msg) { add(ptr, msg, false); }
+    void warn(const std::string& ptr, const std::string& msg) { add(ptr, msg, true); }
+    bool failed() const { return errors_ > 0; }
+    // False once the issue cap is reached: costly messages need not be built any more.
+    bool reporting() const { return issues_.size() < kMaxLibraryIssues; }
+
+    // Checks that v is an object whose members are all in `known`; unknown members are
+    // errors. Returns false (reported) when v is not an object.
+    bool object(const OrderedJson& v, const std::string& ptr,
+                std::initializer_list<const char*> known, Fields& out) {
+        if (!v.is_object()) {
+            error(ptr, "must be an object, got " + describe(v));
+            return false;
+        }
+        for (const auto& [k, member] : v.items()) {
+            bool isKnown = false;
+            for (const char* name : known)
+                if (k == name) {
+                    out.set(name, &member);
+                    isKnown = true;
+                    break;
+                }
+            if (!isKnown)
+                error(ptrAt(ptr, k),
+                      "unknown field " + inQuotes(shortened(k)) +
+                          suggestion(k, std::vector<std::string>(known.begin(), known.end())));
+        }
+        return true;
+    }
+
+    const OrderedJson* required(const Fields& f, const char* name, const std::string& ptr) {
+        const OrderedJson* v = f.get(name);
+        if (v == nullptr) error(ptrAt(ptr, name), "required field is missing");
+        return v;
+    }
+
+    bool number(const OrderedJson& v, const std::string& ptr, double& out) {
+        if (!v.is_number()) {
+            error(ptr, "must be a number, got " + describe(v));
+            return false;
+        }
+        out = v.get<double>();
+        if (!std::isfinite(out)) {  // cannot come from the parser; kept as a guard
+            error(ptr, "must be a finite number");
+            return false;
+        }
+        return true;
+    }
+
+    bool integer(const OrderedJson& v, const std::string& ptr, long long& out) {
+        if (v.is_number_integer() && !v.is_number_unsigned()) {
+            out = v.get<long long>();
+            return true;
+        }
+        if (v.is_number_unsigned()) {
+            const auto u = v.get<unsigned long long>();
+            if (u <= static_cast<unsigned long long>(1) << 62) {
+                out = static_cast<long long>(u);
+                return true;
+            }
+        } else if (v.is_number_float()) {
+            const double d = v.get<double>();
+            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 4e18) {
+                out = static_cast<long long>(d);
+                return true;
+            }
+        }
+        error(ptr, "must be an integer, got " + describe(v));
+        return false;
+    }
+
+    // An integer in [lo, hi]; `what` names the bound's meaning in the message.
+    bool integerIn(const OrderedJson& v, const std::string& ptr, long long lo, long long hi,
+                   int& out) {
+        long long x = 0;
+        if (!integer(v, ptr, x)) return false;
+        if (x < lo || x > hi) {
+            error(ptr, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
+                           std::to_string(x));
+            return false;
+        }
+        out = static_cast<int>(x);
+        return true;
+    }
+
+    bool string(const OrderedJson& v, const std::string& ptr, std::string& out) {
+        if (!v.is_string()) {
+            error(ptr, "must be a string, got " + describe(v));
+            return false;
+        }
+        out = v.get<std::string>();
+        return true;
+    }
+
+    bool boolean(const OrderedJson& v, const std::string& ptr, bool& out) {
+        if (!v.is_boolean()) {
+            error(ptr, "must be true or false, got " + describe(v));
+            return false;
+        }
+        out = v.get<bool>();
+        return true;
+    }
+
+    bool positive(const OrderedJson& v, const std::string& ptr, double& out) {
+        if (!number(v, ptr, out)) return false;
+        if (!(out > 0.0)) {
+            error(ptr, "must be > 0, got " + fmt(out));
+            return false;
+        }
+        return true;
+    }
+
+    // A time in seconds: > 0 (or >= 0 when zeroAllowed) and at most a minute.
+    bool seconds(const OrderedJson& v, const std::string& ptr, bool zeroAllowed, double& out) {
+        if (!number(v, ptr, out)) return false;
+        if (zeroAllowed ? out < 0.0 : !(out > 0.0)) {
+            error(ptr, std::string(zeroAllowed ? "must be >= 0" : "must be > 0") +
+                           " seconds, got " + fmt(out));
+            return false;
+        }
+        if (out > kMaxSeconds) {
+            error(ptr, "must be at most " + fmt(kMaxSeconds) + " seconds, got " + fmt(out));
+            return false;
+        }
+        return true;
+    }
+
+    // An array of exactly n elements (reported otherwise).
+    bool tuple(const OrderedJson& v, const std::string& ptr, std::size_t n, const char* shape) {
+        if (!v.is_array() || v.size() != n) {
+            error(ptr,
+                  std::string("must be ") + shape + ", got " +
+                      (v.is_array() ? "an array of " + std::to_string(v.size()) : describe(v)));
+            return false;
+        }
+        return true;
+    }
+
+  private:
+    void add(const std::string& ptr, const std::string& msg, bool warning) {
+        if (!warning) ++errors_;
+        if (issues_.size() > kMaxLibraryIssues) return;
+        if (issues_.size() == kMaxLibraryIssues) {
+            issues_.push_back(
+                {"",
+                 "too many problems; stopped reporting after " + std::to_string(kMaxLibraryIssues),
+                 false});
+            return;
+        }
+        issues_.push_back({ptr, msg, warning});
+    }
+
+    std::vector<LibraryIssue>& issues_;
+    std::size_t errors_ = 0;
+};
+
+bool isLanguageTag(const std::string& s) {
+    // BCP 47 shape only: a 2..8 letter primary subtag, then -subtags of 1..8 alphanumerics.
+    std::size_t pos = 0, n = 0;
+    while (pos < s.size() && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
+    if (n < 2 || n > 8) return false;
+    while (pos < s.size()) {
+        if (s[pos] != '-') return false;
+        ++pos;
+        n = 0;
+        while (pos < s.size() && std::isalnum(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
+        if (n < 1 || n > 8) return false;
+    }
+    return true;
+}
+
+// Reads one library document; `lib` is filled as far as the document allows.
+class LibraryReader {
+  public:
+    LibraryReader(Reader& r, PoseLibrary& lib) : r_(r), lib_(lib) {}
+
+    void read(const OrderedJson& doc) {
+        if (!doc.is_object()) {
+            r_.error("",
+                     "the document must be a JSON object (a pose library), got " + describe(doc));
+            return;
+        }
+        // The version first: a newer file may well have fields this reader does not know.
+        if (!readVersion(doc)) return;
+        Fields f;
+        r_.object(doc, "",
+                  {"format_version", "name", "author", "license", "language", "alphabet",
+                   "default_duration", "pauses", "unknown", "fallback_pose", "aliases", "head",
+                   "muscles", "poses"},
+                  f);
+
+        if (auto* v = f.get("name")) r_.string(*v, "/name", lib_.name);
+        if (auto* v = f.get("author")) r_.string(*v, "/author", lib_.author);
+        if (auto* v = f.get("license")) r_.string(*v, "/license", lib_.license);
+        if (auto* v = f.get("language"); v && r_.string(*v, "/language", lib_.language))
+            if (!lib_.language.empty() && !isLanguageTag(lib_.language))
+                r_.error("/language",
+                         "must be a BCP 47 language tag such as \"ru\" or "
+                         "\"en-GB\" (or empty), got " +
+                             inQuotes(shortened(lib_.language)));
+        if (auto* v = f.get("alphabet")) r_.string(*v, "/alphabet", lib_.alphabet);
+        if (auto* v = f.get("default_duration"))
+            r_.seconds(*v, "/default_duration", false, lib_.defaultDuration);
+        if (auto* v = f.get("pauses")) readPauses(*v);
+        if (auto* v = f.get("unknown")) readUnknown(*v);
+        if (auto* v = f.get("fallback_pose")) r_.string(*v, "/fallback_pose", lib_.fallbackPose);
+
+        if (auto* v = r_.required(f, "head", "")) readHead(*v);
+        if (auto* v = r_.required(f, "muscles", "")) readMuscles(*v);
+        if (auto* v = r_.required(f, "poses", "")) readPoses(*v);
+        if (auto* v = f.get("aliases")) readAliases(*v);
+        checkPolicy();
+    }
+
+  private:
+    bool readVersion(const OrderedJson& doc) {
+        const auto it = doc.find("format_version");
+        if (it == doc.end()) {
+            r_.error("/format_version", "required field is missing");
+            return true;  // the rest is still worth checking
+        }
+        const OrderedJson* v = &*it;
+        long long version = 0;
+        if (!r_.integer(*v, "/format_version", version)) return true;
+        if (version > kLibraryFormatVersion) {
+            r_.error("/format_version", "format version " + std::to_string(version) +
+                                            " is newer than this articula supports (" +
+                                            std::to_string(kLibraryFormatVersion) +
+                                            "); update articula");
+            return false;
+        }
+        if (version < 1) {
+            r_.error("/format_version", "must be >= 1, got " + std::to_string(version));
+            return false;
+        }
+        lib_.formatVersion = static_cast<int>(version);
+        return true;
+    }
+
+    void readPauses(const OrderedJson& v) {
+        Fields f;
+        if (!r_.object(v, "/pauses", {"word", "comma", "sentence"}, f)) return;
+        if (auto* x = f.get("word")) r_.seconds(*x, "/pauses/word", true, lib_.pauses.word);
+        if (auto* x = f.get("comma")) r_.seconds(*x, "/pauses/comma", true, lib_.pauses.comma);
+        if (auto* x = f.get("sentence"))
+            r_.seconds(*x, "/pauses/sentence", true, lib_.pauses.sentence);
+    }
+
+    void readUnknown(const OrderedJson& v) {
+        std::string s;
+        if (!r_.string(v, "/unknown", s)) return;
+        if (s == "skip")
+            lib_.unknown = UnknownPolicy::Skip;
+        else if (s == "fallback")
+            lib_.unknown = UnknownPolicy::Fallback;
+        else
+            r_.error("/unknown", "must be \"skip\" or \"fallback\", got " + inQuotes(shortened(s)));
+    }
+
+    // ---- head ----
+
+    void readHead(const OrderedJson& v) {
+        Fields f;
+        if (!r_.object(v, "/head", {"order", "nu", "nv", "net", "landmarks"}, f)) return;
+        SurfaceSpec& s = lib_.head.spec;
+        s = {};
+        bool nuOk = false, nvOk = false;
+        if (auto* x = r_.required(f, "nu", "/head"))
+            nuOk = readSize(*x, "/head/nu", "columns", s.nu);
+        if (auto* x = r_.required(f, "nv", "/head")) nvOk = readSize(*x, "/head/nv", "rows", s.nv);
+        if (auto* x = r_.required(f, "order", "/head");
+            x && r_.tuple(*x, "/head/order", 2, "[ku, kv]")) {
+            const bool uOk = r_.integerIn((*x)[0], "/head/order/0", kMinOrder, kMaxOrder, s.orderU);
+            const bool vOk = r_.integerIn((*x)[1], "/head/order/1", kMinOrder, kMaxOrder, s.orderV);
+            if (uOk && nuOk && s.orderU > s.nu)
+                r_.error("/head/order/0", "order in u (" + std::to_string(s.orderU) +
+                                              ") is larger than the " + std::to_string(s.nu) +
+                                              " control columns");
+            if (vOk && nvOk && s.orderV > s.nv)
+                r_.error("/head/order/1", "order in v (" + std::to_string(s.orderV) +
+                                              ") is larger than the " + std::to_string(s.nv) +
+                                              " control rows");
+        }
+        gridOk_ = nuOk && nvOk;
+        if (auto* x = r_.required(f, "net", "/head")) readNet(*x);
+        if (auto* x = r_.required(f, "landmarks", "/head")) readLandmarks(*x);
+    }
+
+    bool readSize(const OrderedJson& v, const std::string& ptr, const char* what, int& out) {
+        long long n = 0;
+        if (!r_.integer(v, ptr, n)) return false;
+        if (n < 1) {
+            r_.error(ptr, std::string("must be >= 1 (") + what + " of the control net), got " +
+                              std::to_string(n));
+            return false;
+        }
+        if (n > kMaxNetSize) {
+            r_.error(ptr, std::string("the control net may have at most ") +
+                              std::to_string(kMaxNetSize) + " " + what + ", got " +
+                              std::to_string(n));
+            return false;
+        }
+        out = static_cast<int>(n);
+        return true;
+    }
+
+    void readNet(const OrderedJson& v) {
+        const std::string ptr = "/head/net";
+        if (!v.is_array()) {
+            r_.error(ptr, "must be an array of rows (bottom to top), got " + describe(v));
+            return;
+        }
+        const int nu = lib_.head.spec.nu, nv = lib_.head.spec.nv;
+        bool shapeOk = gridOk_;
+        if (gridOk_ && v.size() != static_cast<std::size_t>(nv)) {
+            r_.error(ptr, "has " + std::to_string(v.size()) +
+                              " rows, expected nv = " + std::to_string(nv));
+            shapeOk = false;
+        }
+        if (shapeOk) lib_.head.rest.assign(static_cast<std::size_t>(nu) * nv, Spherical{});
+        for (std::size_t j = 0; j < v.size(); ++j) {
+            const OrderedJson& row = v[j];
+            const std::string rptr = ptrAt(ptr, j);
+            if (!row.is_array()) {
+                r_.error(rptr, "must be an array of [alpha, beta, r] points, got " + describe(row));
+                shapeOk = false;
+                continue;
+            }
+            if (gridOk_ && row.size() != static_cast<std::size_t>(nu)) {
+                r_.error(rptr, "has " + std::to_string(row.size()) +
+                                   " points, expected nu = " + std::to_string(nu));
+                shapeOk = false;
+            }
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                Spherical p;
+                if (!readPoint(row[i], ptrAt(rptr, i), p)) continue;
+                if (shapeOk && i < static_cast<std::size_t>(nu)) lib_.head.rest[i + nu * j] = p;
+            }
+        }
+        if (!shapeOk) lib_.head.rest.clear();
+    }
+
+    bool readPoint(const OrderedJson& v, const std::string& ptr, Spherical& p) {
+        if (!r_.tuple(v, ptr, 3, "[alpha, beta, r]")) return false;
+        bool ok = r_.number(v[0], ptr + "/0", p.alpha);
+        if (r_.number(v[1], ptr + "/1", p.beta)) {
+            if (std::fabs(p.beta) > kHalfPi + kPoleTolerance) {
+                r_.error(ptr + "/1",
+                         "beta (latitude) must be in [-pi/2, pi/2], got " + fmt(p.beta));
+                ok = false;
+            } else {
+                p.beta = std::clamp(p.beta, -kHalfPi, kHalfPi);
+            }
+        } else {
+            ok = false;
+        }
+        if (r_.number(v[2], ptr + "/2", p.r)) {
+            if (!(p.r > 0.0)) {
+                r_.error(ptr + "/2",
+                         "r (distance from the head centre) must be > 0, got " + fmt(p.r));
+                ok = false;
+            }
+        } else {
+            ok = false;
+        }
+        return ok;
+    }
+
+    void readLandmarks(const OrderedJson& v) {
+        const std::string ptr = "/head/landmarks";
+        if (!v.is_object()) {
+            r_.error(ptr, "must be an object {name: [u, v]}, got " + describe(v));
+            return;
+        }
+        for (const auto& [name, value] : v.items()) {
+            const std::string lptr = ptrAt(ptr, name);
+            Landmark l;
+            l.name = name;
+            if (name.empty()) r_.error(lptr, "a landmark name must not be empty");
+            if (!r_.tuple(value, lptr, 2, "[u, v]")) continue;
+            bool ok = true;
+            if (r_.number(value[0], lptr + "/0", l.u) && !(l.u >= 0.0 && l.u < 1.0)) {
+                r_.error(lptr + "/0", "u must be in [0, 1), got " + fmt(l.u));
+                ok = false;
+            }
+            if (r_.number(value[1], lptr + "/1", l.v) && !(l.v >= 0.0 && l.v <= 1.0)) {
+                r_.error(lptr + "/1", "v must be in [0, 1], got " + fmt(l.v));
+                ok = false;
+            }
+            if (ok) lib_.head.landmarks.push_back(l);
+        }
+        for (const char* name : kRequiredLandmarks)
+            if (!v.contains(name)) r_.error(ptrAt(ptr, name), "required landmark is missing");
+    }
+
+    // ---- muscles ----
+
+    void readMuscles(const OrderedJson& v) {
+        const std::string ptr = "/muscles";
+        if (!v.is_array()) {
+            r_.error(ptr, "must be an array of muscles, got " + describe(v));
+            return;
+        }
+        if (v.size() > static_cast<std::size_t>(kMaxMuscles)) {
+            r_.error(ptr, "has " + std::to_string(v.size()) + " muscles, at most " +
+                              std::to_string(kMaxMuscles) + " are allowed");
+            return;
+        }
+        std::map<std::string, std::size_t>& firstIndex = muscleIndex_;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            Muscle m;
+            const std::string mptr = ptrAt(ptr, k);
+            readMuscle(v[k], mptr, m);
+            if (!m.name.empty()) {
+                if (auto [it, fresh] = firstIndex.emplace(m.name, k); !fresh) {
+                    r_.error(mptr + "/name", "duplicate muscle name " + inQuotes(m.name) +
+                                                 " (first at /muscles/" +
+                                                 std::to_string(it->second) + ")");
+                    m.name.clear();  // not referable: which one would a pose mean?
+                }
+            }
+            lib_.muscles.push_back(std::move(m));
+            musclePointers_.push_back(mptr);
+        }
+        // Mirrors, now that every name is known.
+        for (std::size_t k = 0; k < lib_.muscles.size(); ++k) {
+            const Muscle& m = lib_.muscles[k];
+            if (m.mirrorOf.empty()) continue;
+            const std::string mptr = musclePointers_[k] + "/mirror_of";
+            const int t = muscleIndex(m.mirrorOf);
+            if (m.mirrorOf == m.name)
+                r_.error(mptr, "a muscle cannot be its own mirror");
+            else if (t < 0)
+                r_.error(mptr, "names no muscle: " + inQuotes(shortened(m.mirrorOf)) +
+                                   (r_.reporting() ? suggestion(m.mirrorOf, muscleNames()) : ""));
+            else if (!lib_.muscles[t].mirrorOf.empty())
+                r_.error(mptr, inQuotes(m.mirrorOf) + " is itself a mirror (of " +
+                                   inQuotes(lib_.muscles[t].mirrorOf) +
+                                   "); name the muscle it mirrors");
+        }
+    }
+
+    void readMuscle(const OrderedJson& v, const std::string& ptr, Muscle& m) {
+        Fields f;
+        if (!r_.object(v, ptr, {"name", "description", "center", "sigma", "mask", "mirror_of"}, f))
+            return;
+        if (auto* x = r_.required(f, "name", ptr); x && r_.string(*x, ptr + "/name", m.name))
+            if (m.name.empty()) r_.error(ptr + "/name", "must not be empty");
+        if (auto* x = f.get("description")) r_.string(*x, ptr + "/description", m.description);
+        if (auto* x = f.get("mirror_of")) {
+            if (r_.string(*x, ptr + "/mirror_of", m.mirrorOf) && m.mirrorOf.empty())
+                r_.error(ptr + "/mirror_of", "must not be empty (omit it for a muscle of its own)");
+            for (const char* derived : {"center", "sigma", "mask"})
+                if (f.get(derived))
+                    r_.error(ptrAt(ptr, derived),
+                             "not allowed on a mirror muscle (derived from its twin)");
+            return;
+        }
+        const int nu = lib_.head.spec.nu, nv = lib_.head.spec.nv;
+        if (auto* x = r_.required(f, "center", ptr);
+            x && r_.tuple(*x, ptr + "/center", 2, "[i, j]")) {
+            if (r_.number((*x)[0], ptr + "/center/0", m.centerI) && gridOk_ &&
+                !(m.centerI >= 0.0 && m.centerI < nu))
+                r_.error(ptr + "/center/0", "column i must be in [0, " + std::to_string(nu) +
+                                                "), got " + fmt(m.centerI));
+            if (r_.number((*x)[1], ptr + "/center/1", m.centerJ) && gridOk_ &&
+                !(m.centerJ >= 0.0 && m.centerJ <= nv - 1))
+                r_.error(ptr + "/center/1", "row j must be in [0, " + std::to_string(nv - 1) +
+                                                "], got " + fmt(m.centerJ));
+        }
+        if (auto* x = r_.required(f, "sigma", ptr)) r_.positive(*x, ptr + "/sigma", m.sigma);
+        if (auto* x = f.get("mask")) readMask(*x, ptr + "/mask", m.mask);
+    }
+
+    void readMask(const OrderedJson& v, const std::string& ptr, MuscleMask& mask) {
+        Fields f;
+        if (!r_.object(v, ptr, {"rows", "columns"}, f)) return;
+        const int nu = lib_.head.spec.nu, nv = lib_.head.spec.nv;
+        if (auto* x = f.get("rows")) {
+            std::pair<int, int> r;
+            if (readRange(*x, ptr + "/rows", gridOk_ ? nv - 1 : kMaxNetSize - 1, r)) {
+                if (r.first > r.second)
+                    r_.error(ptr + "/rows", "first row (" + std::to_string(r.first) +
+                                                ") is above the last (" + std::to_string(r.second) +
+                                                ")");
+                else
+                    mask.rows = r;
+            }
+        }
+        if (auto* x = f.get("columns")) {  // first > last wraps around the seam
+            std::pair<int, int> c;
+            if (readRange(*x, ptr + "/columns", gridOk_ ? nu - 1 : kMaxNetSize - 1, c))
+                mask.columns = c;
+        }
+    }
+
+    bool readRange(const OrderedJson& v, const std::string& ptr, int max,
+                   std::pair<int, int>& out) {
+        if (!r_.tuple(v, ptr, 2, "[first, last]")) return false;
+        const bool a = r_.integerIn(v[0], ptr + "/0", 0, max, out.first);
+        const bool b = r_.integerIn(v[1], ptr + "/1", 0, max, out.second);
+        return a && b;
+    }
+
+    // Index of a (uniquely named) muscle, -1 when there is none.
+    int muscleIndex(const std::string& name) const {
+        const auto it = muscleIndex_.find(name);
+        return it == muscleIndex_.end() ? -1 : static_cast<int>(it->second);
+    }
+
+    std::vector<std::string> muscleNames() const {
+        std::vector<std::string> names;
+        for (const Muscle& m : lib_.muscles)
+            if (!m.name.empty()) names.push_back(m.name);
+        return names;
+    }
+
+    // ---- poses ----
+
+    void readPoses(const OrderedJson& v) {
+        const std::string ptr = "/poses";
+        if (!v.is_array()) {
+            r_.error(ptr, "must be an array of poses, got " + describe(v));
+            return;
+        }
+        if (v.size() > static_cast<std::size_t>(kMaxPoses)) {
+            r_.error(ptr, "has " + std::to_string(v.size()) + " poses, at most " +
+                              std::to_string(kMaxPoses) + " are allowed");
+            return;
+        }
+        posesRead_ = true;
+        std::map<std::string, std::size_t>& firstIndex = poseIndex_;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            Pose p;
+            const std::string pptr = ptrAt(ptr, k);
+            readPose(v[k], pptr, p);
+            if (!p.key.empty())
+                if (auto [it, fresh] = firstIndex.emplace(p.key, k); !fresh)
+                    r_.error(pptr + "/key", "duplicate pose key " + inQuotes(p.key) +
+                                                " (first at /poses/" + std::to_string(it->second) +
+                                                ")");
+            lib_.poses.push_back(std::move(p));
+        }
+        if (!firstIndex.count(kRestPoseKey))
+            r_.error(ptr, "there is no \"rest\" pose (every library needs the face at rest)");
+    }
+
+    void readPose(const OrderedJson& v, const std::string& ptr, Pose& p) {
+        Fields f;
+        if (!r_.object(v, ptr,
+                       {"key", "label", "description", "duration", "min_hold", "dominance",
+                        "keeps_previous", "muscles"},
+                       f))
+            return;
+        if (auto* x = r_.required(f, "key", ptr); x && r_.string(*x, ptr + "/key", p.key))
+            if (p.key.empty()) r_.error(ptr + "/key", "must not be empty");
+        if (auto* x = f.get("label")) r_.string(*x, ptr + "/label", p.label);
+        if (auto* x = f.get("description")) r_.string(*x, ptr + "/description", p.description);
+        double d = 0.0;
+        if (auto* x = f.get("duration"); x && r_.seconds(*x, ptr + "/duration", false, d))
+            p.duration = d;
+        if (auto* x = f.get("min_hold"); x && r_.seconds(*x, ptr + "/min_hold", true, d))
+            p.minHold = d;
+        if (auto* x = f.get("dominance")) readDominance(*x, ptr + "/dominance", p);
+        if (auto* x = f.get("keeps_previous"))
+            r_.boolean(*x, ptr + "/keeps_previous", p.keepsPrevious);
+        if (auto* x = f.get("muscles")) readActivations(*x, ptr + "/muscles", p);
+        if (p.keepsPrevious && !p.muscles.empty())
+            r_.warn(ptr + "/muscles",
+                    "ignored: the pose keeps the previous shape "
+                    "(keeps_previous is true)");
+        if (p.key == kRestPoseKey && !p.keepsPrevious)
+            for (const auto& [name, a] : p.muscles)
+                if (a.alpha0 != 0.0 || a.beta0 != 0.0 || a.r0 != 0.0) {
+                    r_.warn(ptr + "/muscles",
+                            "the rest pose moves muscles, so the face at rest "
+                            "is not the head's rest net");
+                    break;
+                }
+    }
+
+    void readDominance(const OrderedJson& v, const std::string& ptr, Pose& p) {
+        Fields f;
+        if (!r_.object(v, ptr, {"strength", "rise", "decay"}, f)) return;
+        Dominance dom;
+        bool ok = true;
+        if (auto* x = f.get("strength")) ok &= r_.positive(*x, ptr + "/strength", dom.strength);
+        if (auto* x = f.get("rise")) ok &= r_.positive(*x, ptr + "/rise", dom.rise);
+        if (auto* x = f.get("decay")) ok &= r_.positive(*x, ptr + "/decay", dom.decay);
+        if (ok) p.dominance = dom;
+    }
+
+    void readActivations(const OrderedJson& v, const std::string& ptr, Pose& p) {
+        if (!v.is_object()) {
+            r_.error(ptr, "must be an object {muscle name: amplitudes}, got " + describe(v));
+            return;
+        }
+        for (const auto& [name, value] : v.items()) {
+            const std::string aptr = ptrAt(ptr, name);
+            const int k = muscleIndex(name);
+            if (k < 0 || name.empty()) {
+                r_.error(aptr, "unknown muscle " + inQuotes(shortened(name)) +
+                                   (r_.reporting() ? suggestion(name, muscleNames()) : ""));
+            } else if (!lib_.muscles[k].mirrorOf.empty()) {
+                r_.error(aptr, inQuotes(name) + " is the mirror of " +
+                                   inQuotes(lib_.muscles[k].mirrorOf) + "; set " +
+                                   inQuotes(lib_.muscles[k].mirrorOf) +
+                                   " instead (the mirror follows it)");
+            }
+            MuscleActivation a;
+            Fields f;
+            if (!r_.object(value, aptr, {"alpha0", "beta0", "r0", "sigma"}, f)) continue;
+            if (auto* x = f.get("alpha0")) r_.number(*x, aptr + "/alpha0", a.alpha0);
+            if (auto* x = f.get("beta0")) r_.number(*x, aptr + "/beta0", a.beta0);
+            if (auto* x = f.get("r0")) r_.number(*x, aptr + "/r0", a.r0);
+            double s = 0.0;
+            if (auto* x = f.get("sigma"); x && r_.positive(*x, aptr + "/sigma", s)) a.sigma = s;
+            p.muscles[name] = a;
+        }
+    }
+
+    // ---- cross references ----
+
+    void readAliases(const OrderedJson& v) {
+        const std::string ptr = "/aliases";
+        if (!v.is_object()) {
+            r_.error(ptr, "must be an object {letter: pose key}, got " + describe(v));
+            return;
+        }
+        for (const auto& [letter, value] : v.items()) {
+            const std::string aptr = ptrAt(ptr, letter);
+            std::string key;
+            if (!r_.string(value, aptr, key)) continue;
+            if (letter.empty()) {
+                r_.error(aptr, "an alias must not be empty");
+                continue;
+            }
+            if (poseIndex_.count(letter)) {
+                r_.error(aptr, inQuotes(shortened(letter)) +
+                                   " is a pose key itself; an alias would hide that pose");
+                continue;
+            }
+            if (posesRead_ && !poseIndex_.count(key)) {
+                r_.error(aptr, "names no pose: " + inQuotes(shortened(key)) + poseSuggestion(key));
+                continue;
+            }
+            lib_.aliases[letter] = key;
+        }
+    }
+
+    void checkPolicy() {
+        if (posesRead_ && !lib_.fallbackPose.empty() && !poseIndex_.count(lib_.fallbackPose))
+            r_.error("/fallback_pose", "names no pose: " + inQuotes(shortened(lib_.fallbackPose)) +
+                                           poseSuggestion(lib_.fallbackPose));
+        if (lib_.unknown == UnknownPolicy::Fallback && lib_.fallbackPose.empty())
+            r_.error("/fallback_pose", "required when unknown is \"fallback\"");
+    }
+
+    std::string poseSuggestion(const std::string& key) const {
+        std::vector<std::string> keys;
+        for (const Pose& p : lib_.poses) keys.push_back(p.key);
+        return suggestion(key, keys);
+    }
+
+    Reader& r_;
+    PoseLibrary& lib_;
+    bool gridOk_ = false;
+    bool posesRead_ = false;  // references to poses can be checked
+    // First index of each name / key (lookups stay O(log n) on libraries at the limits).
+    std::map<std::string, std::size_t> muscleIndex_;
+    std::map<std::string, std::size_t> poseIndex_;
+    std::vector<std::string> musclePointers_;
+};
+
+}  // namespace
+
+bool LoadResult::ok() const {
+    if (!library) return false;
+    for (const auto& i : issues)
+        if (!i.warning) return false;
+    return true;
+}
+
+std::string LoadResult::formatted() const {
+    std::string out;
+    for (const auto& i : issues) {
+        out += file;
+        if (i.line > 0) out += ":" + std::to_string(i.line) + ":" + std::to_string(i.column);
+        out += ": ";
+        if (i.warning) out += "warning: ";
+        if (!i.pointer.empty()) out += i.pointer + ": ";
+        out += i.message + "\n";
+    }
+    return out;
+}
+
+LoadResult parseLibrary(std::string_view json, const std::string& displayName) {
+    LoadResult result;
+    result.file = displayName;
+    if (json.size() > kMaxLibraryFileBytes) {
+        result.issues.push_back({"",
+                                 "the file is " + std::to_string(json.size()) +
+                                     " bytes, more than the " +
+                                     std::to_string(kMaxLibraryFileBytes / (1024 * 1024)) +
+                                     " MiB a pose library may have",
+                                 false});
+        return result;
+    }
+    StrictJson doc = parseStrictJson(json);
+    for (const JsonProblem& p : doc.problems)
+        result.issues.push_back(
+            {p.pointer, p.message, false, static_cast<int>(p.line), static_cast<int>(p.column)});
+    if (!doc.ok()) return result;
+
+    PoseLibrary lib;
+    Reader reader(result.issues);
+    LibraryReader(reader, lib).read(doc.value);
+    if (reader.failed() || !doc.problems.empty()) return result;
+    // Mirrors carry their derived centre, sigma and mask in memory (they are not stored).
+    lib.muscles = resolveMirrors(lib);
+    result.library = std::move(lib);
+    return result;
+}
+
+LoadResult loadLibrary(const std::string& path) {
+    LoadResult fail;
+    fail.file = path;
+    auto problem = [&](const std::string& msg) {
+        fail.issues.push_back({"", msg, false});
+        return fail;
+    };
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+        return problem(std::string("cannot open: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) return problem("is a directory, not a pose library file");
+    if (static_cast<unsigned long long>(st.st_size) > kMaxLibraryFileBytes)
+        return problem("the file is " + std::to_string(st.st_size) + " bytes, more than the " +
+                       std::to_string(kMaxLibraryFileBytes / (1024 * 1024)) +
+                       " MiB a pose library may have");
+    std::FILE* fp = std::fopen(path.c_str(), "rb");
+    if (fp == nullptr) return problem(std::string("cannot open: ") + std::strerror(errno));
+    std::string text;
+    char buf[65536];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, fp)) > 0) {
+        text.append(buf, n);
+        if (text.size() > kMaxLibraryFileBytes) break;  // grew while we read
+    }
+    const bool readError = std::ferror(fp) != 0;
+    const int err = errno;
+    std::fclose(fp);
+    if (readError) return problem(std::string("cannot read: ") + std::strerror(err));
+    return parseLibrary(text, path);
+}
+
+}  // namespace articula

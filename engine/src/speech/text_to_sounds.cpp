@@ -1,0 +1,350 @@
+#include "articula/speech/text_to_sounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include "articula/io/case_fold.hpp"
+#include "articula/io/utf8.hpp"
+
+namespace articula {
+
+namespace {
+
+enum class PauseKind { None, Word, Comma, Sentence };
+
+bool isWhitespace(char32_t c) {
+    return (c >= 0x09 && c <= 0x0D) || c == 0x20 || c == 0x85 || c == 0xA0 || c == 0x1680 ||
+           (c >= 0x2000 && c <= 0x200A) || c == 0x2028 || c == 0x2029 || c == 0x202F ||
+           c == 0x205F || c == 0x3000;
+}
+
+PauseKind punctuationPause(char32_t c) {
+    switch (c) {
+        case ',':
+        case ';':
+        case ':':
+        case 0x2012:
+        case 0x2013:
+        case 0x2014:
+        case 0x2015:  // ‒ – — ―
+            return PauseKind::Comma;
+        case '.':
+        case '!':
+        case '?':
+        case 0x2026:  // …
+            return PauseKind::Sentence;
+        default:
+            return PauseKind::None;
+    }
+}
+
+// Typography that is not pronounced (see the header for the list and why).
+bool isSilentMark(char32_t c) {
+    switch (c) {
+        case '"':
+        case '\'':
+        case '`':
+        case '(':
+        case ')':
+        case '[':
+        case ']':
+        case '{':
+        case '}':
+        case '<':
+        case '>':
+        case '-':
+        case '_':
+        case '*':
+        case '/':
+        case '\\':
+        case '|':
+        case '~':
+        case '^':
+        case 0xA1:
+        case 0xAB:
+        case 0xAD:
+        case 0xBB:
+        case 0xBF:  // ¡ « soft-hyphen » ¿
+        case 0x2010:
+        case 0x2011:  // ‐ ‑
+        case 0x2018:
+        case 0x2019:
+        case 0x201A:
+        case 0x201C:
+        case 0x201D:
+        case 0x201E:
+        case 0x2039:
+        case 0x203A:  // ‹ ›
+        case 0x200B:
+        case 0x200C:
+        case 0x200D:
+        case 0x2060:
+        case 0xFEFF:
+            return true;
+        default:
+            return c >= 0x300 && c <= 0x36F;  // combining diacritical marks
+    }
+}
+
+// One character of the text after case folding and composition; spans its source bytes.
+struct Unit {
+    std::size_t offset = 0;
+    char32_t value = 0;
+    std::uint32_t length = 0;
+    bool replaced = false;  // ill-formed bytes (lenient mode)
+};
+
+struct FoldedText {
+    std::vector<Unit> units;
+    std::vector<std::string> reasons;  // why, for each replaced unit in order
+};
+
+// Decodes, lower-cases and composes in one pass (no intermediate code point array).
+FoldedText foldText(std::string_view text, bool lenient) {
+    FoldedText out;
+    std::size_t leads = 0;
+    for (const unsigned char c : text) leads += (c & 0xC0) != 0x80;
+    out.units.reserve(leads);
+    std::vector<Unit>& units = out.units;
+    std::string reason;
+    for (std::size_t pos = 0; pos < text.size();) {
+        CodePoint cp;
+        const bool ok = decodeUtf8At(text, pos, cp, reason);
+        if (!ok && !lenient) throw Utf8Error(pos, reason);
+        const Unit u{pos, ok ? toLowerCase(cp.value) : kReplacementCharacter,
+                     static_cast<std::uint32_t>(cp.length), !ok};
+        pos += cp.length;
+        if (!ok) {
+            out.reasons.push_back(reason);
+            units.push_back(u);
+            continue;
+        }
+        if (!units.empty() && !units.back().replaced) {
+            Unit& prev = units.back();
+            // Decomposed й (и + combining breve) and ё (е + combining diaeresis).
+            const char32_t composed = (prev.value == 0x438 && u.value == 0x306)   ? 0x439
+                                      : (prev.value == 0x435 && u.value == 0x308) ? 0x451
+                                                                                  : 0;
+            if (composed != 0) {
+                prev.value = composed;
+                prev.length += u.length;
+                continue;
+            }
+            // Any other combining mark (a stress accent) belongs to the character before it.
+            if (u.value >= 0x300 && u.value <= 0x36F) {
+                prev.length += u.length;
+                continue;
+            }
+        }
+        units.push_back(u);
+    }
+    return out;
+}
+
+std::size_t codePointCount(std::string_view utf8) {
+    std::size_t n = 0;
+    for (unsigned char c : utf8) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+// The library's keys and aliases, case-folded, for longest-match lookup.
+class KeyMatcher {
+  public:
+    explicit KeyMatcher(const PoseLibrary& library) {
+        for (std::size_t p = 0; p < library.poses.size(); ++p) {
+            const std::string& key = library.poses[p].key;
+            if (key.empty() || key == kRestPoseKey) continue;
+            add(toLowerCase(key), static_cast<int>(p));
+        }
+        for (const auto& [alias, target] : library.aliases) {
+            const int p = library.poseIndex(target);
+            if (p < 0)
+                throw std::invalid_argument("alias '" + alias + "' -> '" + target +
+                                            "': the library has no pose '" + target + "'");
+            if (!alias.empty()) add(toLowerCase(alias), p);  // a pose key keeps precedence
+        }
+    }
+
+    // The pose whose key is the longest prefix of units[i..]; {pose, units used} or {-1, 0}.
+    std::pair<int, std::size_t> match(const std::vector<Unit>& units, std::size_t i) {
+        buffer_.clear();
+        ends_.clear();
+        for (std::size_t k = i; k < units.size() && k - i < maxLength_ && !units[k].replaced; ++k) {
+            appendUtf8(buffer_, units[k].value);
+            ends_.push_back(buffer_.size());
+        }
+        for (std::size_t len = ends_.size(); len > 0; --len) {
+            const auto it = keys_.find(std::string_view(buffer_).substr(0, ends_[len - 1]));
+            if (it != keys_.end()) return {it->second, len};
+        }
+        return {-1, 0};
+    }
+
+  private:
+    void add(std::string folded, int pose) {
+        maxLength_ = std::max(maxLength_, codePointCount(folded));
+        keys_.emplace(std::move(folded), pose);
+    }
+
+    std::map<std::string, int, std::less<>> keys_;
+    std::size_t maxLength_ = 0;
+    std::string buffer_;
+    std::vector<std::size_t> ends_;
+};
+
+double checkedPause(std::optional<double> override, double fromLibrary, const char* name) {
+    const double value = override.value_or(fromLibrary);
+    if (!std::isfinite(value) || value < 0)
+        throw std::invalid_argument(std::string(name) + " pause must be >= 0 seconds, got " +
+                                    std::to_string(value));
+    return value;
+}
+
+std::string quoted(const Unit& u) {
+    if (u.value < 0x20 || u.value == 0x7F || (u.value >= 0x80 && u.value < 0xA0))
+        return codePointName(u.value);
+    std::string s = "'";
+    appendUtf8(s, u.value);
+    return s + "' (" + codePointName(u.value) + ")";
+}
+
+}  // namespace
+
+SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
+                           const TextOptions& options) {
+    if (!std::isfinite(options.rate) || options.rate <= 0)
+        throw std::invalid_argument("rate must be > 0, got " + std::to_string(options.rate));
+    if (!std::isfinite(library.defaultDuration) || library.defaultDuration <= 0)
+        throw std::invalid_argument("the library's default duration must be > 0 seconds, got " +
+                                    std::to_string(library.defaultDuration));
+    for (const Pose& pose : library.poses)
+        if (pose.duration && (!std::isfinite(*pose.duration) || *pose.duration <= 0))
+            throw std::invalid_argument("pose '" + pose.key + "': duration must be > 0 seconds");
+    int fallback = -1;
+    if (library.unknown == UnknownPolicy::Fallback) {
+        fallback = library.poseIndex(library.fallbackPose);
+        if (fallback < 0)
+            throw std::invalid_argument("unknown letters fall back to pose '" +
+                                        library.fallbackPose + "', which the library lacks");
+    }
+    const double pauseLength[] = {
+        0.0,
+        checkedPause(options.wordPause, library.pauses.word, "word") / options.rate,
+        checkedPause(options.commaPause, library.pauses.comma, "comma") / options.rate,
+        checkedPause(options.sentencePause, library.pauses.sentence, "sentence") / options.rate,
+    };
+    const int restPose = library.poseIndex(kRestPoseKey);
+    KeyMatcher matcher(library);
+
+    const FoldedText folded = foldText(text, options.lenient);
+    const std::vector<Unit>& units = folded.units;
+
+    SoundSequence out;
+    out.sounds.reserve(units.size());  // at most one sound a character
+    // Units each sound covers, [first, last), to fill Sound::text at the end.
+    std::vector<std::pair<std::size_t, std::size_t>> spans;
+    spans.reserve(units.size());
+
+    const auto letterDuration = [&](int pose) {
+        return library.poses[pose].duration.value_or(library.defaultDuration) / options.rate;
+    };
+    const auto addLetter = [&](int pose, std::size_t first, std::size_t last) {
+        Sound s;
+        s.key = library.poses[pose].key;
+        s.kind = Sound::Kind::Letter;
+        s.duration = letterDuration(pose);
+        s.pose = pose;
+        out.sounds.push_back(std::move(s));
+        spans.emplace_back(first, last);
+    };
+    const auto addPause = [&](PauseKind kind, std::size_t unit) {
+        const double length = pauseLength[static_cast<int>(kind)];
+        if (length <= 0) return;
+        if (!out.sounds.empty() && out.sounds.back().kind == Sound::Kind::Pause) {
+            Sound& prev = out.sounds.back();
+            prev.duration = std::max(prev.duration, length);
+            spans.back().second = unit + 1;
+            return;
+        }
+        Sound s;
+        s.key = kRestPoseKey;
+        s.kind = Sound::Kind::Pause;
+        s.duration = length;
+        s.pose = restPose;
+        out.sounds.push_back(std::move(s));
+        spans.emplace_back(unit, unit + 1);
+    };
+    const auto unknown = [&](std::size_t i, TextReport::Kind kind, const std::string& what) {
+        const Unit& u = units[i];
+        TextReport r;
+        r.kind = kind;
+        r.offset = u.offset;
+        r.length = u.length;
+        appendUtf8(r.text, u.value);
+        r.spokenAsFallback = fallback >= 0;
+        r.message = "byte " + std::to_string(u.offset) + ": " + what +
+                    (fallback >= 0 ? "; spoken as the fallback pose '" + library.fallbackPose + "'"
+                                   : "; skipped");
+        out.reports.push_back(std::move(r));
+        if (fallback >= 0) addLetter(fallback, i, i + 1);
+    };
+    const auto spaceAt = [&](std::size_t i) {
+        return i >= units.size() || isWhitespace(units[i].value);
+    };
+
+    std::size_t replaced = 0;
+    for (std::size_t i = 0; i < units.size();) {
+        const Unit& u = units[i];
+        if (u.replaced) {
+            unknown(i, TextReport::Kind::InvalidUtf8,
+                    "invalid UTF-8: " + folded.reasons[replaced++]);
+            ++i;
+            continue;
+        }
+        if (isWhitespace(u.value)) {
+            addPause(PauseKind::Word, i++);
+            continue;
+        }
+        if (const auto [pose, used] = matcher.match(units, i); used > 0) {
+            addLetter(pose, i, i + used);
+            i += used;
+            continue;
+        }
+        PauseKind pause = punctuationPause(u.value);
+        if (u.value == '-' && (i == 0 || spaceAt(i - 1)) && spaceAt(i + 1))
+            pause = PauseKind::Comma;  // a spaced hyphen stands for a dash
+        if (pause != PauseKind::None) {
+            addPause(pause, i++);
+            continue;
+        }
+        if (!isSilentMark(u.value))
+            unknown(i, TextReport::Kind::UnknownCharacter, "no pose for " + quoted(u));
+        ++i;
+    }
+
+    for (std::size_t s = 0; s < out.sounds.size(); ++s) {
+        Sound& sound = out.sounds[s];
+        const auto [first, last] = spans[s];
+        sound.offset = units[first].offset;
+        sound.length = units[last - 1].offset + units[last - 1].length - sound.offset;
+        if (folded.reasons.empty()) {
+            sound.text.assign(text.substr(sound.offset, sound.length));
+        } else {
+            for (std::size_t k = first; k < last; ++k) {
+                if (units[k].replaced)
+                    appendUtf8(sound.text, kReplacementCharacter);
+                else
+                    sound.text.append(text.substr(units[k].offset, units[k].length));
+            }
+        }
+    }
+    if (out.sounds.capacity() > out.sounds.size() + out.sounds.size() / 4)
+        out.sounds.shrink_to_fit();
+    return out;
+}
+
+}  // namespace articula
