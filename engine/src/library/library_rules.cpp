@@ -1,0 +1,260 @@
+#include "articula/library/library_rules.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "articula/io/json_reader.hpp"
+#include "articula/io/utf8.hpp"
+
+namespace articula::rules {
+namespace {
+
+constexpr double kHalfPi = kPi / 2.0;
+constexpr const char* kNotFinite = "must be a finite number";
+
+std::string got(double x) {
+    return ", got " + jsonNumberText(x);
+}
+
+bool isValidUtf8(std::string_view s) {
+    CodePoint cp;
+    std::string reason;
+    for (std::size_t pos = 0; pos < s.size(); pos += cp.length)
+        if (!decodeUtf8At(s, pos, cp, reason)) return false;
+    return true;
+}
+
+std::string checkSeconds(double s, bool zeroAllowed) {
+    if (!std::isfinite(s)) return kNotFinite;
+    if (zeroAllowed ? s < 0.0 : !(s > 0.0))
+        return std::string(zeroAllowed ? "must be >= 0" : "must be > 0") + " seconds" + got(s);
+    if (s > kMaxSeconds)
+        return "must be at most " + jsonNumberText(kMaxSeconds) + " seconds" + got(s);
+    return {};
+}
+
+std::string checkSymmetric(double x, double limit, const char* peak) {
+    if (!std::isfinite(x)) return kNotFinite;
+    if (std::fabs(x) > limit)
+        return "must be in [" + jsonNumberText(-limit) + ", " + jsonNumberText(limit) +
+               "] (a peak displacement of at most " + peak + ")" + got(x);
+    return {};
+}
+
+std::string checkCount(std::size_t count, int max, const char* what) {
+    if (count > static_cast<std::size_t>(max))
+        return "has " + std::to_string(count) + " " + what + ", at most " + std::to_string(max) +
+               " are allowed";
+    return {};
+}
+
+}  // namespace
+
+std::string sentence(std::string_view subject, std::string_view problem) {
+    std::string out(subject);
+    out += ' ';
+    out += problem;
+    out += '.';
+    return out;
+}
+
+std::string checkDuration(double seconds) {
+    return checkSeconds(seconds, false);
+}
+
+std::string checkHoldOrPause(double seconds) {
+    return checkSeconds(seconds, true);
+}
+
+std::string checkAngularAmplitude(double amplitude) {
+    return checkSymmetric(amplitude, kMaxAngularAmplitude, "pi radians");
+}
+
+std::string checkRadialAmplitude(double amplitude) {
+    return checkSymmetric(amplitude, kMaxRadialAmplitude, "1 head unit");
+}
+
+std::string checkSigma(double sigma) {
+    if (!std::isfinite(sigma)) return kNotFinite;
+    if (!(sigma > 0.0)) return "must be > 0" + got(sigma);
+    if (sigma < kMinSigma)
+        return "must be at least " + jsonNumberText(kMinSigma) + " grid steps" + got(sigma);
+    if (sigma > kMaxSigma)
+        return "must be at most " + jsonNumberText(kMaxSigma) + " grid steps" + got(sigma);
+    return {};
+}
+
+std::string checkCentreColumn(double i, int nu) {
+    if (!std::isfinite(i)) return kNotFinite;
+    if (!(i >= 0.0 && i < nu)) return "must be in [0, " + std::to_string(nu) + ")" + got(i);
+    return {};
+}
+
+std::string checkCentreRow(double j, int nv) {
+    if (!std::isfinite(j)) return kNotFinite;
+    if (!(j >= 0.0 && j <= nv - 1))
+        return "must be in [0, " + std::to_string(nv - 1) + "]" + got(j);
+    return {};
+}
+
+std::string checkMaskIndex(long long index, int count) {
+    if (index < 0 || index > count - 1)
+        return "must be in 0.." + std::to_string(count - 1) + ", got " + std::to_string(index);
+    return {};
+}
+
+std::string checkMaskRowOrder(int first, int last) {
+    if (first > last)
+        return "first row (" + std::to_string(first) + ") is above the last (" +
+               std::to_string(last) + ")";
+    return {};
+}
+
+std::string checkName(std::string_view name) {
+    if (name.empty()) return "must not be empty";
+    if (!isValidUtf8(name)) return "must be valid UTF-8";
+    for (unsigned char c : name)
+        if (c < 0x20 || c == 0x7f) return "must not contain control characters";
+    if (name.front() == ' ' || name.back() == ' ')
+        return "must not start or end with a space, got " +
+               quoteForMessage(shortenForMessage(name));
+    if (name.size() > kMaxNameBytes)
+        return "must be at most " + std::to_string(kMaxNameBytes) + " bytes long, got " +
+               std::to_string(name.size());
+    return {};
+}
+
+bool isLanguageTag(std::string_view s) {
+    std::size_t pos = 0, n = 0;
+    while (pos < s.size() && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
+    if (n < 2 || n > 8) return false;
+    while (pos < s.size()) {
+        if (s[pos] != '-') return false;
+        ++pos;
+        n = 0;
+        while (pos < s.size() && std::isalnum(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
+        if (n < 1 || n > 8) return false;
+    }
+    return true;
+}
+
+std::string checkLanguage(std::string_view tag) {
+    if (tag.empty() || isLanguageTag(tag)) return {};
+    return "must be a BCP 47 language tag such as \"ru\" or \"en-GB\" (or empty), got " +
+           quoteForMessage(shortenForMessage(tag));
+}
+
+std::string checkDominanceValue(double value) {
+    if (!std::isfinite(value)) return kNotFinite;
+    if (!(value > 0.0)) return "must be > 0" + got(value);
+    return {};
+}
+
+std::string checkMuscleCount(std::size_t count) {
+    return checkCount(count, kMaxMuscles, "muscles");
+}
+
+std::string checkPoseCount(std::size_t count) {
+    return checkCount(count, kMaxPoses, "poses");
+}
+
+std::string checkNetSize(long long n, const char* what) {
+    if (n < 1)
+        return std::string("must be >= 1 (") + what + " of the control net), got " +
+               std::to_string(n);
+    if (n > kMaxNetSize)
+        return std::string("the control net may have at most ") + std::to_string(kMaxNetSize) +
+               " " + what + ", got " + std::to_string(n);
+    return {};
+}
+
+std::string checkOrder(long long order) {
+    if (order < kMinOrder || order > kMaxOrder)
+        return "must be in " + std::to_string(kMinOrder) + ".." + std::to_string(kMaxOrder) +
+               ", got " + std::to_string(order);
+    return {};
+}
+
+std::string checkLatitude(double beta) {
+    if (!std::isfinite(beta)) return kNotFinite;
+    if (std::fabs(beta) > kHalfPi + kPoleTolerance) return "must be in [-pi/2, pi/2]" + got(beta);
+    return {};
+}
+
+double clampLatitude(double beta) {
+    return std::clamp(beta, -kHalfPi, kHalfPi);
+}
+
+std::string checkLongitude(double alpha) {
+    return std::isfinite(alpha) ? std::string() : kNotFinite;
+}
+
+std::string checkRadius(double r) {
+    if (!std::isfinite(r)) return kNotFinite;
+    if (!(r > 0.0)) return "must be > 0" + got(r);
+    return {};
+}
+
+std::string checkLandmarkU(double u) {
+    if (!std::isfinite(u)) return kNotFinite;
+    if (!(u >= 0.0 && u < 1.0)) return "must be in [0, 1)" + got(u);
+    return {};
+}
+
+std::string checkLandmarkV(double v) {
+    if (!std::isfinite(v)) return kNotFinite;
+    if (!(v >= 0.0 && v <= 1.0)) return "must be in [0, 1]" + got(v);
+    return {};
+}
+
+SliderLimits sliderLimits(Parameter p) {
+    constexpr double kShortest = 0.001;  // seconds: the open bound of a duration, for sliders
+    switch (p) {
+        case Parameter::Alpha0:
+        case Parameter::Beta0:
+            return {{-kMaxAngularAmplitude, kMaxAngularAmplitude}, {-1.0, 1.0}};
+        case Parameter::R0:
+            return {{-kMaxRadialAmplitude, kMaxRadialAmplitude}, {-0.25, 0.25}};
+        case Parameter::Sigma:
+            return {{kMinSigma, kMaxSigma}, {0.2, 8.0}};
+        case Parameter::Duration:
+            return {{kShortest, kMaxSeconds}, {0.02, 1.0}};
+        case Parameter::MinHold:
+            return {{0.0, kMaxSeconds}, {0.0, 0.5}};
+        case Parameter::Pause:
+            return {{0.0, kMaxSeconds}, {0.0, 2.0}};
+    }
+    return {};
+}
+
+Range softRange(double value, Range soft, Range hard) {
+    Range r{std::clamp(soft.min, hard.min, hard.max), std::clamp(soft.max, hard.min, hard.max)};
+    if (std::isnan(value)) return r;
+    if (!hard.contains(value)) return hard;
+    const bool symmetric = soft.min == -soft.max;
+    // Widening a bound: doubled away from zero; a positive lower bound halved. A bound at 0
+    // cannot be scaled, so it jumps to the hard limit (a soft range ending at 0 on the far
+    // side of the value is unusual; sliders here start at 0 only where the hard limit does).
+    while (value > r.max) r.max = r.max > 0.0 ? std::min(r.max * 2.0, hard.max) : hard.max;
+    while (value < r.min) {
+        if (r.min > 0.0)
+            r.min = std::max(r.min / 2.0, hard.min);
+        else if (r.min < 0.0)
+            r.min = std::max(r.min * 2.0, hard.min);
+        else
+            r.min = hard.min;
+    }
+    if (symmetric) {
+        const double half = std::max(r.max, -r.min);
+        r = {std::max(-half, hard.min), std::min(half, hard.max)};
+    }
+    return r;
+}
+
+Range sliderRange(Parameter p, double value) {
+    const SliderLimits l = sliderLimits(p);
+    return softRange(value, l.soft, l.hard);
+}
+
+}  // namespace articula::rules
