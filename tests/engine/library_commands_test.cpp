@@ -85,7 +85,7 @@ TEST(SetActivation, Refusals) {
     EXPECT_EQ(refusal(lib, makeSetActivation("а", "jaw", act(NAN, 0, 0))),
               "alpha0 must be a finite number.");
     EXPECT_EQ(refusal(lib, makeSetActivation("а", "jaw", {0, 0, 0, -1.0})),
-              "The sigma override must be a finite number > 0, got -1.");
+              "The sigma override must be > 0, got -1.");
     EXPECT_NE(
         refusal(lib, makeSetActivation("ь", "jaw", act(0, 0.1, 0))).find("keeps the previous"),
         std::string::npos);
@@ -202,16 +202,16 @@ TEST(AddMuscle, Refusals) {
     EXPECT_EQ(add({"jaw", "", 1, 1, 1, {}, ""}), "A muscle named \"jaw\" already exists.");
     EXPECT_EQ(add({"", "", 1, 1, 1, {}, ""}), "A muscle name must not be empty.");
     EXPECT_EQ(add({" x", "", 1, 1, 1, {}, ""}),
-              "A muscle name must not start or end with a space: \" x\".");
+              "A muscle name must not start or end with a space, got \" x\".");
     EXPECT_EQ(add({"x", "", 8, 1, 1, {}, ""}), "The centre column must be in [0, 8), got 8.");
     EXPECT_EQ(add({"x", "", 1, 5.5, 1, {}, ""}), "The centre row must be in [0, 5], got 5.5.");
-    EXPECT_EQ(add({"x", "", 1, 1, 0, {}, ""}), "Sigma must be a finite number > 0, got 0.");
+    EXPECT_EQ(add({"x", "", 1, 1, 0, {}, ""}), "Sigma must be > 0, got 0.");
     Muscle badRows{"x", "", 1, 1, 1, {}, ""};
     badRows.mask.rows = {3, 2};
-    EXPECT_EQ(add(badRows), "The mask rows must satisfy 0 <= first <= last <= 5, got [3, 2].");
+    EXPECT_EQ(add(badRows), "The mask's first row (3) is above the last (2).");
     Muscle badColumns{"x", "", 1, 1, 1, {}, ""};
     badColumns.mask.columns = {0, 8};
-    EXPECT_EQ(add(badColumns), "The mask columns must lie in [0, 7], got [0, 8].");
+    EXPECT_EQ(add(badColumns), "The mask's last column must be in 0..7, got 8.");
     EXPECT_EQ(add({"x", "", 1, 1, 1, {}, "corner_L"}),
               "Muscle \"corner_L\" already has a mirror twin, \"corner_R\".");
     EXPECT_EQ(add({"x", "", 1, 1, 1, {}, "nose"}), "There is no muscle \"nose\" in the library.");
@@ -364,13 +364,12 @@ TEST(SetMuscleGeometry, CentreSigmaMaskDescription) {
               "\"corner_L\" instead.");
     EXPECT_EQ(refusal(lib, makeSetMuscleCentre("brow", -0.5, 1)),
               "The centre column must be in [0, 8), got -0.5.");
-    EXPECT_EQ(refusal(lib, makeSetMuscleSigma("brow", -1)),
-              "Sigma must be a finite number > 0, got -1.");
+    EXPECT_EQ(refusal(lib, makeSetMuscleSigma("brow", -1)), "Sigma must be > 0, got -1.");
     EXPECT_NE(refusal(lib, makeSetMuscleSigma("corner_R", 1)).find("which defines its sigma"),
               std::string::npos);
     mask.rows = {0, 6};
     EXPECT_EQ(refusal(lib, makeSetMuscleMask("jaw", mask)),
-              "The mask rows must satisfy 0 <= first <= last <= 5, got [0, 6].");
+              "The mask's last row must be in 0..5, got 6.");
 }
 
 TEST(SetMuscleCentre, DragCoalescesToOneCommand) {
@@ -426,8 +425,7 @@ TEST(AddPose, InsertsAtTheIndex) {
     EXPECT_NE(refusal(lib, makeAddPose(p)).find("mirrors"), std::string::npos);
     p.muscles.clear();
     p.duration = 0.0;
-    EXPECT_EQ(refusal(lib, makeAddPose(p)),
-              "The duration must be a number of seconds > 0 and at most 60, got 0.");
+    EXPECT_EQ(refusal(lib, makeAddPose(p)), "The duration must be > 0 seconds, got 0.");
 }
 
 TEST(DeletePose, RemovesItsAliases) {
@@ -484,13 +482,13 @@ TEST(PoseProperties, ApplyAndRevert) {
     EXPECT_EQ(dom->decay, 20);
 
     EXPECT_EQ(refusal(lib, makeSetPoseDuration("а", -1)),
-              "The duration must be a number of seconds > 0 and at most 60, got -1.");
+              "The duration must be > 0 seconds, got -1.");
     EXPECT_EQ(refusal(lib, makeSetPoseDuration("а", 61)),
-              "The duration must be a number of seconds > 0 and at most 60, got 61.");
+              "The duration must be at most 60 seconds, got 61.");
     EXPECT_EQ(refusal(lib, makeSetPoseMinHold("а", -0.1)),
-              "The minimum hold must be a number of seconds >= 0 and at most 60, got -0.1.");
+              "The minimum hold must be >= 0 seconds, got -0.1.");
     EXPECT_EQ(refusal(lib, makeSetPoseDominance("а", Dominance{1, 0, 1})),
-              "The dominance rise rate must be a finite number > 0, got 0.");
+              "The dominance rise rate must be > 0, got 0.");
     EXPECT_EQ(refusal(lib, makeSetPoseLabel("x", "")), "There is no pose \"x\" in the library.");
 }
 
@@ -541,8 +539,7 @@ TEST(SetControlPoints, Refusals) {
     EXPECT_EQ(set({{3, {0, 0, 1}}, {3, {0, 0, 1}}}), "Control point 3 is edited twice.");
     EXPECT_EQ(set({{3, {0, 2.0, 1}}}), "Control point 3: beta must be in [-pi/2, pi/2], got 2.");
     EXPECT_EQ(set({{3, {0, 0, 0}}}), "Control point 3: r must be > 0, got 0.");
-    EXPECT_EQ(set({{3, {NAN, 0, 1}}}),
-              "Control point 3: alpha, beta and r must be finite numbers.");
+    EXPECT_EQ(set({{3, {NAN, 0, 1}}}), "Control point 3: alpha must be a finite number.");
 }
 
 TEST(SetControlPoints, BoxDragCoalescesOnlyForTheSameSelection) {
@@ -626,12 +623,12 @@ TEST(LibraryMetadata, AppliesAndReverts) {
     LibraryMetadata bad = metadataOf(lib);
     bad.language = "russian language";
     EXPECT_EQ(refusal(lib, makeSetLibraryMetadata(bad)),
-              "The language must be a BCP 47 code such as \"ru\" or \"en-GB\", got \"russian "
-              "language\".");
+              "The language must be a BCP 47 language tag such as \"ru\" or \"en-GB\" (or "
+              "empty), got \"russian language\".");
     bad = metadataOf(lib);
     bad.defaultDuration = 0;
     EXPECT_EQ(refusal(lib, makeSetLibraryMetadata(bad)),
-              "The default duration must be a number of seconds > 0 and at most 60, got 0.");
+              "The default duration must be > 0 seconds, got 0.");
     bad = metadataOf(lib);
     bad.unknown = UnknownPolicy::Fallback;
     EXPECT_EQ(refusal(lib, makeSetLibraryMetadata(bad)),
@@ -642,7 +639,7 @@ TEST(LibraryMetadata, AppliesAndReverts) {
     bad = metadataOf(lib);
     bad.pauses.word = -1;
     EXPECT_EQ(refusal(lib, makeSetLibraryMetadata(bad)),
-              "The word pause must be a number of seconds >= 0 and at most 60, got -1.");
+              "The word pause must be >= 0 seconds, got -1.");
 }
 
 TEST(ReplaceLibrary, AppliesAndReverts) {

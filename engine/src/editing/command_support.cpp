@@ -1,9 +1,8 @@
 #include "command_support.hpp"
 
-#include <cmath>
-#include <cstdio>
-
 #include "articula/head/muscle_field.hpp"
+#include "articula/io/json_reader.hpp"
+#include "articula/library/library_rules.hpp"
 
 namespace articula::detail {
 
@@ -12,19 +11,16 @@ std::string quoted(const std::string& s) {
 }
 
 std::string number(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
+    return jsonNumberText(x);
+}
+
+bool checkRule(const std::string& what, const std::string& problem, std::string* why) {
+    if (problem.empty()) return true;
+    return cannotRun(why, rules::sentence(what, problem));
 }
 
 bool checkName(const std::string& what, const std::string& name, std::string* why) {
-    if (name.empty()) return cannotRun(why, what + " must not be empty.");
-    for (unsigned char c : name)
-        if (c < 0x20 || c == 0x7f)
-            return cannotRun(why, what + " must not contain control characters.");
-    if (name.front() == ' ' || name.back() == ' ')
-        return cannotRun(why, what + " must not start or end with a space: " + quoted(name) + ".");
-    return true;
+    return checkRule(what, rules::checkName(name), why);
 }
 
 const Muscle* findMuscle(const PoseLibrary& lib, const std::string& name) {
@@ -88,27 +84,29 @@ bool checkNewMuscleName(const PoseLibrary& lib, const std::string& name, std::st
     return true;
 }
 
-bool checkFinite(const std::string& what, double x, std::string* why) {
-    if (!std::isfinite(x)) return cannotRun(why, what + " must be a finite number.");
+bool checkRoomForMuscle(const PoseLibrary& lib, std::string* why) {
+    if (!rules::checkMuscleCount(lib.muscles.size() + 1).empty())
+        return cannotRun(why, "The library already has the maximum of " +
+                                  std::to_string(rules::kMaxMuscles) + " muscles.");
+    return true;
+}
+
+bool checkRoomForPose(const PoseLibrary& lib, std::string* why) {
+    if (!rules::checkPoseCount(lib.poses.size() + 1).empty())
+        return cannotRun(why, "The library already has the maximum of " +
+                                  std::to_string(rules::kMaxPoses) + " poses.");
     return true;
 }
 
 bool checkSeconds(const std::string& what, double s, bool zeroAllowed, std::string* why) {
-    if (!std::isfinite(s) || (zeroAllowed ? s < 0 : !(s > 0)) || s > kMaxSeconds)
-        return cannotRun(why, what + " must be a number of seconds " +
-                                  (zeroAllowed ? ">= 0" : "> 0") + " and at most " +
-                                  number(kMaxSeconds) + ", got " + number(s) + ".");
-    return true;
+    return checkRule(what, zeroAllowed ? rules::checkHoldOrPause(s) : rules::checkDuration(s), why);
 }
 
 bool checkActivation(const MuscleActivation& a, std::string* why) {
-    if (!checkFinite("alpha0", a.alpha0, why) || !checkFinite("beta0", a.beta0, why) ||
-        !checkFinite("r0", a.r0, why))
-        return false;
-    if (a.sigma && !(std::isfinite(*a.sigma) && *a.sigma > 0))
-        return cannotRun(
-            why, "The sigma override must be a finite number > 0, got " + number(*a.sigma) + ".");
-    return true;
+    return checkRule("alpha0", rules::checkAngularAmplitude(a.alpha0), why) &&
+           checkRule("beta0", rules::checkAngularAmplitude(a.beta0), why) &&
+           checkRule("r0", rules::checkRadialAmplitude(a.r0), why) &&
+           (!a.sigma || checkRule("The sigma override", rules::checkSigma(*a.sigma), why));
 }
 
 bool checkActivations(const PoseLibrary& lib,
@@ -126,36 +124,28 @@ bool checkActivations(const PoseLibrary& lib,
 bool checkCentre(const HeadModel& head, double i, double j, std::string* why) {
     const int nu = head.spec.nu, nv = head.spec.nv;
     if (nu <= 0 || nv <= 0) return cannotRun(why, "The head has no control net.");
-    if (!(std::isfinite(i) && i >= 0 && i < nu))
-        return cannotRun(why, "The centre column must be in [0, " + std::to_string(nu) + "), got " +
-                                  number(i) + ".");
-    if (!(std::isfinite(j) && j >= 0 && j <= nv - 1))
-        return cannotRun(why, "The centre row must be in [0, " + std::to_string(nv - 1) +
-                                  "], got " + number(j) + ".");
-    return true;
+    return checkRule("The centre column", rules::checkCentreColumn(i, nu), why) &&
+           checkRule("The centre row", rules::checkCentreRow(j, nv), why);
 }
 
 bool checkSigma(double sigma, std::string* why) {
-    if (!(std::isfinite(sigma) && sigma > 0))
-        return cannotRun(why, "Sigma must be a finite number > 0, got " + number(sigma) + ".");
-    return true;
+    return checkRule("Sigma", rules::checkSigma(sigma), why);
 }
 
 bool checkMask(const HeadModel& head, const MuscleMask& mask, std::string* why) {
     const int nu = head.spec.nu, nv = head.spec.nv;
     if (mask.rows) {
         const auto [a, b] = *mask.rows;
-        if (a < 0 || b > nv - 1 || a > b)
-            return cannotRun(
-                why, "The mask rows must satisfy 0 <= first <= last <= " + std::to_string(nv - 1) +
-                         ", got [" + std::to_string(a) + ", " + std::to_string(b) + "].");
+        if (!checkRule("The mask's first row", rules::checkMaskIndex(a, nv), why) ||
+            !checkRule("The mask's last row", rules::checkMaskIndex(b, nv), why) ||
+            !checkRule("The mask's", rules::checkMaskRowOrder(a, b), why))
+            return false;
     }
-    if (mask.columns) {
+    if (mask.columns) {  // first > last wraps around the seam
         const auto [a, b] = *mask.columns;
-        if (a < 0 || a > nu - 1 || b < 0 || b > nu - 1)
-            return cannotRun(why, "The mask columns must lie in [0, " + std::to_string(nu - 1) +
-                                      "], got [" + std::to_string(a) + ", " + std::to_string(b) +
-                                      "].");
+        if (!checkRule("The mask's first column", rules::checkMaskIndex(a, nu), why) ||
+            !checkRule("The mask's last column", rules::checkMaskIndex(b, nu), why))
+            return false;
     }
     return true;
 }

@@ -16,11 +16,13 @@ namespace articula::detail {
 
 // "\"name\"", for messages.
 std::string quoted(const std::string& s);
-// A number as a user reads it (%g).
+// A number as a user reads it (as the loader's messages show it: up to 9 digits).
 std::string number(double x);
 
-// Non-empty, no leading/trailing whitespace, no control characters. `what` is e.g.
-// "A muscle name", giving "A muscle name must not be empty."
+// Each check applies a rule of library_rules.hpp, the loader's, and on a refusal sets *why to
+// a sentence naming `what`, e.g. checkName("A muscle name", "", why): "A muscle name must not
+// be empty."
+bool checkRule(const std::string& what, const std::string& problem, std::string* why);
 bool checkName(const std::string& what, const std::string& name, std::string* whyNot);
 
 const Muscle* findMuscle(const PoseLibrary& lib, const std::string& name);
@@ -40,11 +42,14 @@ const Pose* requireShapedPose(const PoseLibrary& lib, const std::string& key, st
 bool checkNewPoseKey(const PoseLibrary& lib, const std::string& key, std::string* why);
 bool checkNewMuscleName(const PoseLibrary& lib, const std::string& name, std::string* why);
 
-bool checkFinite(const std::string& what, double x, std::string* why);
-// The loader's rule for times (library_io.hpp): finite, > 0 (>= 0 when zeroAllowed), <= 60 s.
+// Room for one more muscle / pose (library_rules.hpp's counts).
+bool checkRoomForMuscle(const PoseLibrary& lib, std::string* why);
+bool checkRoomForPose(const PoseLibrary& lib, std::string* why);
+
+// Times (rules::checkDuration, > 0, or rules::checkHoldOrPause, >= 0 when zeroAllowed).
 // `what` is e.g. "The duration".
-inline constexpr double kMaxSeconds = 60.0;
 bool checkSeconds(const std::string& what, double s, bool zeroAllowed, std::string* why);
+// alpha0, beta0, r0 and the sigma override.
 bool checkActivation(const MuscleActivation& a, std::string* why);
 // Every entry names an existing non-twin muscle and has valid values.
 bool checkActivations(const PoseLibrary& lib,

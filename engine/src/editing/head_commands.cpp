@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "articula/editing/library_commands.hpp"
+#include "articula/library/library_rules.hpp"
 #include "command_support.hpp"
 
 namespace articula {
@@ -40,13 +41,10 @@ class SetControlPoints final : public Command {
                 return cannotRun(why,
                                  at + " is outside the net of " + std::to_string(n) + " points.");
             const Spherical& s = e.value;
-            if (!std::isfinite(s.alpha) || !std::isfinite(s.beta) || !std::isfinite(s.r))
-                return cannotRun(why, at + ": alpha, beta and r must be finite numbers.");
-            if (s.beta < -kPi / 2 || s.beta > kPi / 2)
-                return cannotRun(why, at + ": beta must be in [-pi/2, pi/2], got " +
-                                          detail::number(s.beta) + ".");
-            if (!(s.r > 0))
-                return cannotRun(why, at + ": r must be > 0, got " + detail::number(s.r) + ".");
+            if (!detail::checkRule(at + ": alpha", rules::checkLongitude(s.alpha), why) ||
+                !detail::checkRule(at + ": beta", rules::checkLatitude(s.beta), why) ||
+                !detail::checkRule(at + ": r", rules::checkRadius(s.r), why))
+                return false;
         }
         return true;
     }
@@ -54,7 +52,8 @@ class SetControlPoints final : public Command {
         before_.clear();
         for (const auto& e : edits_) {
             before_.push_back({e.index, lib.head.rest[e.index]});
-            lib.head.rest[e.index] = e.value;
+            // As the loader reads it: a latitude a rounding beyond a pole is the pole.
+            lib.head.rest[e.index] = {e.value.alpha, rules::clampLatitude(e.value.beta), e.value.r};
         }
     }
     void revert(PoseLibrary& lib) override {

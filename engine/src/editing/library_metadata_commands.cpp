@@ -1,33 +1,12 @@
 // Commands that change the library as a whole: its metadata, or all of it (imports).
-#include <cctype>
-#include <cmath>
-
 #include "articula/editing/library_commands.hpp"
+#include "articula/library/library_rules.hpp"
 #include "command_support.hpp"
 
 namespace articula {
 namespace {
 
 using detail::quoted;
-
-// Empty, or BCP 47 in shape: a 2-8 letter primary subtag, then 1-8 letter/digit subtags.
-bool plausibleLanguageTag(const std::string& tag) {
-    if (tag.empty()) return true;
-    std::size_t start = 0;
-    bool first = true;
-    while (true) {
-        const std::size_t end = std::min(tag.find('-', start), tag.size());
-        const std::size_t len = end - start;
-        if (len < (first ? 2u : 1u) || len > 8) return false;
-        for (std::size_t k = start; k < end; ++k) {
-            const unsigned char c = tag[k];
-            if (first ? !std::isalpha(c) : !std::isalnum(c)) return false;
-        }
-        if (end == tag.size()) return true;
-        start = end + 1;
-        first = false;
-    }
-}
 
 bool checkPause(const char* what, double s, std::string* why) {
     return detail::checkSeconds(std::string("The ") + what + " pause", s, true, why);
@@ -39,11 +18,7 @@ class SetLibraryMetadata final : public Command {
     std::string name() const override { return "Set library properties"; }
     bool canRun(const PoseLibrary& lib, std::string* why) const override {
         const auto& m = value_;
-        if (!plausibleLanguageTag(m.language))
-            return cannotRun(why,
-                             "The language must be a BCP 47 code such as \"ru\" or "
-                             "\"en-GB\", got " +
-                                 quoted(m.language) + ".");
+        if (!detail::checkRule("The language", rules::checkLanguage(m.language), why)) return false;
         if (!detail::checkSeconds("The default duration", m.defaultDuration, false, why))
             return false;
         if (!checkPause("word", m.pauses.word, why) || !checkPause("comma", m.pauses.comma, why) ||

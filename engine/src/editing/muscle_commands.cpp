@@ -12,12 +12,7 @@ namespace {
 
 using detail::quoted;
 
-bool checkRoomForMuscle(const PoseLibrary& lib, std::string* why) {
-    if (lib.muscles.size() >= static_cast<std::size_t>(kMaxMuscles))
-        return cannotRun(why, "The library already has the maximum of " +
-                                  std::to_string(kMaxMuscles) + " muscles.");
-    return true;
-}
+using detail::checkRoomForMuscle;
 
 const Muscle* findTwinOf(const PoseLibrary& lib, const std::string& source) {
     for (const Muscle& m : lib.muscles)

@@ -109,10 +109,8 @@ class RecordFaceAsPose final : public Command {
         if (lib.findPose(key_)) {
             if (!detail::requireShapedPose(lib, key_, why)) return false;
         } else {
-            if (!detail::checkNewPoseKey(lib, key_, why)) return false;
-            if (lib.poses.size() >= static_cast<std::size_t>(kMaxPoses))
-                return cannotRun(why, "The library already has the maximum of " +
-                                          std::to_string(kMaxPoses) + " poses.");
+            if (!detail::checkNewPoseKey(lib, key_, why) || !detail::checkRoomForPose(lib, why))
+                return false;
         }
         for (const auto& [name, a] : amplitudes_) {
             if (!detail::requireMuscle(lib, name, why)) return false;

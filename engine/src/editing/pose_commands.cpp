@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "articula/editing/library_commands.hpp"
+#include "articula/library/library_rules.hpp"
 #include "command_support.hpp"
 
 namespace articula {
@@ -20,17 +21,11 @@ bool checkMinHold(const std::optional<double>& s, std::string* why) {
 }
 
 bool checkDominance(const std::optional<Dominance>& d, std::string* why) {
-    if (!d) return true;
-    if (!(std::isfinite(d->strength) && d->strength > 0))
-        return cannotRun(why, "The dominance strength must be a finite number > 0, got " +
-                                  detail::number(d->strength) + ".");
-    if (!(std::isfinite(d->rise) && d->rise > 0))
-        return cannotRun(why, "The dominance rise rate must be a finite number > 0, got " +
-                                  detail::number(d->rise) + ".");
-    if (!(std::isfinite(d->decay) && d->decay > 0))
-        return cannotRun(why, "The dominance decay rate must be a finite number > 0, got " +
-                                  detail::number(d->decay) + ".");
-    return true;
+    using detail::checkRule;
+    using rules::checkDominanceValue;
+    return !d || (checkRule("The dominance strength", checkDominanceValue(d->strength), why) &&
+                  checkRule("The dominance rise rate", checkDominanceValue(d->rise), why) &&
+                  checkRule("The dominance decay rate", checkDominanceValue(d->decay), why));
 }
 
 // The timeline starts and ends at the rest pose, so its key is fixed.
@@ -46,10 +41,8 @@ class AddPose final : public Command {
     AddPose(Pose pose, std::optional<std::size_t> index) : pose_(std::move(pose)), index_(index) {}
     std::string name() const override { return "Add pose " + pose_.key; }
     bool canRun(const PoseLibrary& lib, std::string* why) const override {
-        if (!detail::checkNewPoseKey(lib, pose_.key, why)) return false;
-        if (lib.poses.size() >= static_cast<std::size_t>(kMaxPoses))
-            return cannotRun(why, "The library already has the maximum of " +
-                                      std::to_string(kMaxPoses) + " poses.");
+        if (!detail::checkNewPoseKey(lib, pose_.key, why) || !detail::checkRoomForPose(lib, why))
+            return false;
         return detail::checkActivations(lib, pose_.muscles, why) &&
                checkDuration(pose_.duration, why) && checkMinHold(pose_.minHold, why) &&
                checkDominance(pose_.dominance, why);

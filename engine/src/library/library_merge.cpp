@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "articula/library/library_rules.hpp"
+
 namespace articula {
 namespace {
 
@@ -90,14 +92,14 @@ MergeReport mergePoses(PoseLibrary& into, const PoseLibrary& from, MergeConflict
             report.added.push_back(p.key);
         }
     }
-    if (result.muscles.size() > static_cast<std::size_t>(kMaxMuscles))
+    if (!rules::checkMuscleCount(result.muscles.size()).empty())
         report.errors.push_back("the merged library would have " +
                                 std::to_string(result.muscles.size()) + " muscles, more than " +
-                                std::to_string(kMaxMuscles));
-    if (result.poses.size() > static_cast<std::size_t>(kMaxPoses))
+                                std::to_string(rules::kMaxMuscles));
+    if (!rules::checkPoseCount(result.poses.size()).empty())
         report.errors.push_back("the merged library would have " +
                                 std::to_string(result.poses.size()) + " poses, more than " +
-                                std::to_string(kMaxPoses));
+                                std::to_string(rules::kMaxPoses));
     if (report.errors.empty()) {
         into = std::move(result);
     } else {  // nothing happened

@@ -7,26 +7,20 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
 
 #include "articula/head/muscle_field.hpp"
+#include "articula/io/json_reader.hpp"
 #include "articula/io/strict_json.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/library/library_rules.hpp"
 
 namespace articula {
 namespace {
-
-constexpr double kHalfPi = 1.57079632679489661923;
-// Files store 9 significant digits, so +-pi/2 is written as +-1.57079633; latitudes that
-// close to a pole are read as the pole.
-constexpr double kPoleTolerance = 1e-8;
-constexpr double kMaxSeconds = 60.0;
 
 const char* const kRequiredLandmarks[] = {
     landmark::kUpperLip,      landmark::kLowerLip,        landmark::kUpperLipInner,
@@ -34,275 +28,41 @@ const char* const kRequiredLandmarks[] = {
     landmark::kChin,          landmark::kNoseTip,
 };
 
-std::string fmt(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
-    return std::string(buf, r.ptr);
-}
-
+// The message pieces of io/json_reader.hpp under the short names this file uses.
+using Fields = JsonFields;
+using Reader = JsonReader;
 std::string inQuotes(const std::string& s) {
-    return "\"" + s + "\"";
+    return quoteForMessage(s);
 }
-
-// Cuts a string for a message without splitting a UTF-8 sequence.
-std::string shortened(const std::string& s, std::size_t max = 40) {
-    if (s.size() <= max) return s;
-    std::size_t cut = max;
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-    return s.substr(0, cut) + "...";
+std::string shortened(const std::string& s) {
+    return shortenForMessage(s);
 }
-
-// What a value is, for "must be X, got Y" messages.
 std::string describe(const OrderedJson& v) {
-    switch (v.type()) {
-        case OrderedJson::value_t::null:
-            return "null";
-        case OrderedJson::value_t::boolean:
-            return v.get<bool>() ? "true" : "false";
-        case OrderedJson::value_t::number_integer:
-            return std::to_string(v.get<long long>());
-        case OrderedJson::value_t::number_unsigned:
-            return std::to_string(v.get<unsigned long long>());
-        case OrderedJson::value_t::number_float:
-            return fmt(v.get<double>());
-        case OrderedJson::value_t::string:
-            return inQuotes(shortened(v.get<std::string>()));
-        case OrderedJson::value_t::array:
-            return "an array";
-        case OrderedJson::value_t::object:
-            return "an object";
-        default:
-            return "an unsupported value";
-    }
+    return describeJson(v);
 }
-
-std::size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-            diag = up;
-        }
-    }
-    return row[b.size()];
+std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) {
+    return didYouMean(name, candidates);
 }
-
-// " (did you mean "sigma"?)" when a candidate is within two edits, else "".
-template <class Names>
-std::string suggestion(const std::string& name, const Names& candidates) {
-    if (name.size() < 3 || name.size() > 64) return {};
-    std::string best;
-    std::size_t bestDistance = 3;
-    for (const auto& c : candidates) {
-        const std::string_view cv(c);
-        if (cv.size() > name.size() + 2 || cv.size() + 2 < name.size()) continue;
-        const std::size_t d = editDistance(name, cv);
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = std::string(cv);
-        }
-    }
-    return best.empty() ? std::string() : " (did you mean " + inQuotes(best) + "?)";
-}
-
 std::string ptrAt(const std::string& base, std::string_view token) {
-    return base + "/" + jsonPointerEscape(token);
+    return pointerAt(base, token);
 }
 std::string ptrAt(const std::string& base, std::size_t index) {
-    return base + "/" + std::to_string(index);
+    return pointerAt(base, index);
 }
 
-// The known members of one JSON object, looked up by name.
-class Fields {
-  public:
-    const OrderedJson* get(std::string_view name) const {
-        for (const auto& [n, v] : found_)
-            if (n == name) return v;
-        return nullptr;
-    }
-    void set(std::string_view name, const OrderedJson* v) { found_.emplace_back(name, v); }
-
-  private:
-    std::vector<std::pair<std::string_view, const OrderedJson*>> found_;
-};
-
-class Reader {
-  public:
-    explicit Reader(std::vector<LibraryIssue>& issues) : issues_(issues) {}
-
-    void error(const std::string& ptr, const std::string& msg) { add(ptr, msg, false); }
-    void warn(const std::string& ptr, const std::string& msg) { add(ptr, msg, true); }
-    bool failed() const { return errors_ > 0; }
-    // False once the issue cap is reached: costly messages need not be built any more.
-    bool reporting() const { return issues_.size() < kMaxLibraryIssues; }
-
-    // Checks that v is an object whose members are all in `known`; unknown members are
-    // errors. Returns false (reported) when v is not an object.
-    bool object(const OrderedJson& v, const std::string& ptr,
-                std::initializer_list<const char*> known, Fields& out) {
-        if (!v.is_object()) {
-            error(ptr, "must be an object, got " + describe(v));
-            return false;
-        }
-        for (const auto& [k, member] : v.items()) {
-            bool isKnown = false;
-            for (const char* name : known)
-                if (k == name) {
-                    out.set(name, &member);
-                    isKnown = true;
-                    break;
-                }
-            if (!isKnown)
-                error(ptrAt(ptr, k),
-                      "unknown field " + inQuotes(shortened(k)) +
-                          suggestion(k, std::vector<std::string>(known.begin(), known.end())));
-        }
-        return true;
-    }
-
-    const OrderedJson* required(const Fields& f, const char* name, const std::string& ptr) {
-        const OrderedJson* v = f.get(name);
-        if (v == nullptr) error(ptrAt(ptr, name), "required field is missing");
-        return v;
-    }
-
-    bool number(const OrderedJson& v, const std::string& ptr, double& out) {
-        if (!v.is_number()) {
-            error(ptr, "must be a number, got " + describe(v));
-            return false;
-        }
-        out = v.get<double>();
-        if (!std::isfinite(out)) {  // cannot come from the parser; kept as a guard
-            error(ptr, "must be a finite number");
-            return false;
-        }
-        return true;
-    }
-
-    bool integer(const OrderedJson& v, const std::string& ptr, long long& out) {
-        if (v.is_number_integer() && !v.is_number_unsigned()) {
-            out = v.get<long long>();
-            return true;
-        }
-        if (v.is_number_unsigned()) {
-            const auto u = v.get<unsigned long long>();
-            if (u <= static_cast<unsigned long long>(1) << 62) {
-                out = static_cast<long long>(u);
-                return true;
-            }
-        } else if (v.is_number_float()) {
-            const double d = v.get<double>();
-            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 4e18) {
-                out = static_cast<long long>(d);
-                return true;
-            }
-        }
-        error(ptr, "must be an integer, got " + describe(v));
-        return false;
-    }
-
-    // An integer in [lo, hi]; `what` names the bound's meaning in the message.
-    bool integerIn(const OrderedJson& v, const std::string& ptr, long long lo, long long hi,
-                   int& out) {
-        long long x = 0;
-        if (!integer(v, ptr, x)) return false;
-        if (x < lo || x > hi) {
-            error(ptr, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                           std::to_string(x));
-            return false;
-        }
-        out = static_cast<int>(x);
-        return true;
-    }
-
-    bool string(const OrderedJson& v, const std::string& ptr, std::string& out) {
-        if (!v.is_string()) {
-            error(ptr, "must be a string, got " + describe(v));
-            return false;
-        }
-        out = v.get<std::string>();
-        return true;
-    }
-
-    bool boolean(const OrderedJson& v, const std::string& ptr, bool& out) {
-        if (!v.is_boolean()) {
-            error(ptr, "must be true or false, got " + describe(v));
-            return false;
-        }
-        out = v.get<bool>();
-        return true;
-    }
-
-    bool positive(const OrderedJson& v, const std::string& ptr, double& out) {
-        if (!number(v, ptr, out)) return false;
-        if (!(out > 0.0)) {
-            error(ptr, "must be > 0, got " + fmt(out));
-            return false;
-        }
-        return true;
-    }
-
-    // A time in seconds: > 0 (or >= 0 when zeroAllowed) and at most a minute.
-    bool seconds(const OrderedJson& v, const std::string& ptr, bool zeroAllowed, double& out) {
-        if (!number(v, ptr, out)) return false;
-        if (zeroAllowed ? out < 0.0 : !(out > 0.0)) {
-            error(ptr, std::string(zeroAllowed ? "must be >= 0" : "must be > 0") +
-                           " seconds, got " + fmt(out));
-            return false;
-        }
-        if (out > kMaxSeconds) {
-            error(ptr, "must be at most " + fmt(kMaxSeconds) + " seconds, got " + fmt(out));
-            return false;
-        }
-        return true;
-    }
-
-    // An array of exactly n elements (reported otherwise).
-    bool tuple(const OrderedJson& v, const std::string& ptr, std::size_t n, const char* shape) {
-        if (!v.is_array() || v.size() != n) {
-            error(ptr,
-                  std::string("must be ") + shape + ", got " +
-                      (v.is_array() ? "an array of " + std::to_string(v.size()) : describe(v)));
-            return false;
-        }
-        return true;
-    }
-
-  private:
-    void add(const std::string& ptr, const std::string& msg, bool warning) {
-        if (!warning) ++errors_;
-        if (issues_.size() > kMaxLibraryIssues) return;
-        if (issues_.size() == kMaxLibraryIssues) {
-            issues_.push_back(
-                {"",
-                 "too many problems; stopped reporting after " + std::to_string(kMaxLibraryIssues),
-                 false});
-            return;
-        }
-        issues_.push_back({ptr, msg, warning});
-    }
-
-    std::vector<LibraryIssue>& issues_;
-    std::size_t errors_ = 0;
-};
-
-bool isLanguageTag(const std::string& s) {
-    // BCP 47 shape only: a 2..8 letter primary subtag, then -subtags of 1..8 alphanumerics.
-    std::size_t pos = 0, n = 0;
-    while (pos < s.size() && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
-    if (n < 2 || n > 8) return false;
-    while (pos < s.size()) {
-        if (s[pos] != '-') return false;
-        ++pos;
-        n = 0;
-        while (pos < s.size() && std::isalnum(static_cast<unsigned char>(s[pos]))) ++pos, ++n;
-        if (n < 1 || n > 8) return false;
-    }
+// An integer that `rule` (long long -> "" or a problem, library_rules.hpp) allows.
+template <class Rule>
+bool integerBy(Reader& r, const OrderedJson& v, const std::string& ptr, Rule rule, int& out) {
+    long long x = 0;
+    if (!r.integer(v, ptr, x) || !r.check(ptr, rule(x))) return false;
+    out = static_cast<int>(x);
     return true;
+}
+
+// A time in seconds (library_rules.hpp): a duration (> 0), or a hold or pause (>= 0).
+bool seconds(Reader& r, const OrderedJson& v, const std::string& ptr, bool zeroAllowed,
+             double& out) {
+    return r.numberBy(v, ptr, zeroAllowed ? rules::checkHoldOrPause : rules::checkDuration, out);
 }
 
 // Reads one library document; `lib` is filled as far as the document allows.
@@ -329,14 +89,10 @@ class LibraryReader {
         if (auto* v = f.get("author")) r_.string(*v, "/author", lib_.author);
         if (auto* v = f.get("license")) r_.string(*v, "/license", lib_.license);
         if (auto* v = f.get("language"); v && r_.string(*v, "/language", lib_.language))
-            if (!lib_.language.empty() && !isLanguageTag(lib_.language))
-                r_.error("/language",
-                         "must be a BCP 47 language tag such as \"ru\" or "
-                         "\"en-GB\" (or empty), got " +
-                             inQuotes(shortened(lib_.language)));
+            r_.check("/language", rules::checkLanguage(lib_.language));
         if (auto* v = f.get("alphabet")) r_.string(*v, "/alphabet", lib_.alphabet);
         if (auto* v = f.get("default_duration"))
-            r_.seconds(*v, "/default_duration", false, lib_.defaultDuration);
+            seconds(r_, *v, "/default_duration", false, lib_.defaultDuration);
         if (auto* v = f.get("pauses")) readPauses(*v);
         if (auto* v = f.get("unknown")) readUnknown(*v);
         if (auto* v = f.get("fallback_pose")) r_.string(*v, "/fallback_pose", lib_.fallbackPose);
@@ -376,10 +132,10 @@ class LibraryReader {
     void readPauses(const OrderedJson& v) {
         Fields f;
         if (!r_.object(v, "/pauses", {"word", "comma", "sentence"}, f)) return;
-        if (auto* x = f.get("word")) r_.seconds(*x, "/pauses/word", true, lib_.pauses.word);
-        if (auto* x = f.get("comma")) r_.seconds(*x, "/pauses/comma", true, lib_.pauses.comma);
+        if (auto* x = f.get("word")) seconds(r_, *x, "/pauses/word", true, lib_.pauses.word);
+        if (auto* x = f.get("comma")) seconds(r_, *x, "/pauses/comma", true, lib_.pauses.comma);
         if (auto* x = f.get("sentence"))
-            r_.seconds(*x, "/pauses/sentence", true, lib_.pauses.sentence);
+            seconds(r_, *x, "/pauses/sentence", true, lib_.pauses.sentence);
     }
 
     void readUnknown(const OrderedJson& v) {
@@ -406,8 +162,8 @@ class LibraryReader {
         if (auto* x = r_.required(f, "nv", "/head")) nvOk = readSize(*x, "/head/nv", "rows", s.nv);
         if (auto* x = r_.required(f, "order", "/head");
             x && r_.tuple(*x, "/head/order", 2, "[ku, kv]")) {
-            const bool uOk = r_.integerIn((*x)[0], "/head/order/0", kMinOrder, kMaxOrder, s.orderU);
-            const bool vOk = r_.integerIn((*x)[1], "/head/order/1", kMinOrder, kMaxOrder, s.orderV);
+            const bool uOk = integerBy(r_, (*x)[0], "/head/order/0", rules::checkOrder, s.orderU);
+            const bool vOk = integerBy(r_, (*x)[1], "/head/order/1", rules::checkOrder, s.orderV);
             if (uOk && nuOk && s.orderU > s.nu)
                 r_.error("/head/order/0", "order in u (" + std::to_string(s.orderU) +
                                               ") is larger than the " + std::to_string(s.nu) +
@@ -423,21 +179,8 @@ class LibraryReader {
     }
 
     bool readSize(const OrderedJson& v, const std::string& ptr, const char* what, int& out) {
-        long long n = 0;
-        if (!r_.integer(v, ptr, n)) return false;
-        if (n < 1) {
-            r_.error(ptr, std::string("must be >= 1 (") + what + " of the control net), got " +
-                              std::to_string(n));
-            return false;
-        }
-        if (n > kMaxNetSize) {
-            r_.error(ptr, std::string("the control net may have at most ") +
-                              std::to_string(kMaxNetSize) + " " + what + ", got " +
-                              std::to_string(n));
-            return false;
-        }
-        out = static_cast<int>(n);
-        return true;
+        return integerBy(
+            r_, v, ptr, [what](long long n) { return rules::checkNetSize(n, what); }, out);
     }
 
     void readNet(const OrderedJson& v) {
@@ -480,20 +223,18 @@ class LibraryReader {
         if (!r_.tuple(v, ptr, 3, "[alpha, beta, r]")) return false;
         bool ok = r_.number(v[0], ptr + "/0", p.alpha);
         if (r_.number(v[1], ptr + "/1", p.beta)) {
-            if (std::fabs(p.beta) > kHalfPi + kPoleTolerance) {
-                r_.error(ptr + "/1",
-                         "beta (latitude) must be in [-pi/2, pi/2], got " + fmt(p.beta));
+            if (const std::string why = rules::checkLatitude(p.beta); !why.empty()) {
+                r_.error(ptr + "/1", "beta (latitude) " + why);
                 ok = false;
             } else {
-                p.beta = std::clamp(p.beta, -kHalfPi, kHalfPi);
+                p.beta = rules::clampLatitude(p.beta);
             }
         } else {
             ok = false;
         }
         if (r_.number(v[2], ptr + "/2", p.r)) {
-            if (!(p.r > 0.0)) {
-                r_.error(ptr + "/2",
-                         "r (distance from the head centre) must be > 0, got " + fmt(p.r));
+            if (const std::string why = rules::checkRadius(p.r); !why.empty()) {
+                r_.error(ptr + "/2", "r (distance from the head centre) " + why);
                 ok = false;
             }
         } else {
@@ -515,14 +256,16 @@ class LibraryReader {
             if (name.empty()) r_.error(lptr, "a landmark name must not be empty");
             if (!r_.tuple(value, lptr, 2, "[u, v]")) continue;
             bool ok = true;
-            if (r_.number(value[0], lptr + "/0", l.u) && !(l.u >= 0.0 && l.u < 1.0)) {
-                r_.error(lptr + "/0", "u must be in [0, 1), got " + fmt(l.u));
-                ok = false;
-            }
-            if (r_.number(value[1], lptr + "/1", l.v) && !(l.v >= 0.0 && l.v <= 1.0)) {
-                r_.error(lptr + "/1", "v must be in [0, 1], got " + fmt(l.v));
-                ok = false;
-            }
+            if (r_.number(value[0], lptr + "/0", l.u))
+                if (const std::string why = rules::checkLandmarkU(l.u); !why.empty()) {
+                    r_.error(lptr + "/0", "u " + why);
+                    ok = false;
+                }
+            if (r_.number(value[1], lptr + "/1", l.v))
+                if (const std::string why = rules::checkLandmarkV(l.v); !why.empty()) {
+                    r_.error(lptr + "/1", "v " + why);
+                    ok = false;
+                }
             if (ok) lib_.head.landmarks.push_back(l);
         }
         for (const char* name : kRequiredLandmarks)
@@ -537,11 +280,7 @@ class LibraryReader {
             r_.error(ptr, "must be an array of muscles, got " + describe(v));
             return;
         }
-        if (v.size() > static_cast<std::size_t>(kMaxMuscles)) {
-            r_.error(ptr, "has " + std::to_string(v.size()) + " muscles, at most " +
-                              std::to_string(kMaxMuscles) + " are allowed");
-            return;
-        }
+        if (!r_.check(ptr, rules::checkMuscleCount(v.size()))) return;
         std::map<std::string, std::size_t>& firstIndex = muscleIndex_;
         for (std::size_t k = 0; k < v.size(); ++k) {
             Muscle m;
@@ -581,7 +320,7 @@ class LibraryReader {
         if (!r_.object(v, ptr, {"name", "description", "center", "sigma", "mask", "mirror_of"}, f))
             return;
         if (auto* x = r_.required(f, "name", ptr); x && r_.string(*x, ptr + "/name", m.name))
-            if (m.name.empty()) r_.error(ptr + "/name", "must not be empty");
+            r_.check(ptr + "/name", rules::checkName(m.name));
         if (auto* x = f.get("description")) r_.string(*x, ptr + "/description", m.description);
         if (auto* x = f.get("mirror_of")) {
             if (r_.string(*x, ptr + "/mirror_of", m.mirrorOf) && m.mirrorOf.empty())
@@ -595,16 +334,15 @@ class LibraryReader {
         const int nu = lib_.head.spec.nu, nv = lib_.head.spec.nv;
         if (auto* x = r_.required(f, "center", ptr);
             x && r_.tuple(*x, ptr + "/center", 2, "[i, j]")) {
-            if (r_.number((*x)[0], ptr + "/center/0", m.centerI) && gridOk_ &&
-                !(m.centerI >= 0.0 && m.centerI < nu))
-                r_.error(ptr + "/center/0", "column i must be in [0, " + std::to_string(nu) +
-                                                "), got " + fmt(m.centerI));
-            if (r_.number((*x)[1], ptr + "/center/1", m.centerJ) && gridOk_ &&
-                !(m.centerJ >= 0.0 && m.centerJ <= nv - 1))
-                r_.error(ptr + "/center/1", "row j must be in [0, " + std::to_string(nv - 1) +
-                                                "], got " + fmt(m.centerJ));
+            if (r_.number((*x)[0], ptr + "/center/0", m.centerI) && gridOk_)
+                if (const std::string why = rules::checkCentreColumn(m.centerI, nu); !why.empty())
+                    r_.error(ptr + "/center/0", "column i " + why);
+            if (r_.number((*x)[1], ptr + "/center/1", m.centerJ) && gridOk_)
+                if (const std::string why = rules::checkCentreRow(m.centerJ, nv); !why.empty())
+                    r_.error(ptr + "/center/1", "row j " + why);
         }
-        if (auto* x = r_.required(f, "sigma", ptr)) r_.positive(*x, ptr + "/sigma", m.sigma);
+        if (auto* x = r_.required(f, "sigma", ptr))
+            r_.numberBy(*x, ptr + "/sigma", rules::checkSigma, m.sigma);
         if (auto* x = f.get("mask")) readMask(*x, ptr + "/mask", m.mask);
     }
 
@@ -614,27 +352,24 @@ class LibraryReader {
         const int nu = lib_.head.spec.nu, nv = lib_.head.spec.nv;
         if (auto* x = f.get("rows")) {
             std::pair<int, int> r;
-            if (readRange(*x, ptr + "/rows", gridOk_ ? nv - 1 : kMaxNetSize - 1, r)) {
-                if (r.first > r.second)
-                    r_.error(ptr + "/rows", "first row (" + std::to_string(r.first) +
-                                                ") is above the last (" + std::to_string(r.second) +
-                                                ")");
-                else
-                    mask.rows = r;
-            }
+            if (readRange(*x, ptr + "/rows", gridOk_ ? nv : rules::kMaxNetSize, r) &&
+                r_.check(ptr + "/rows", rules::checkMaskRowOrder(r.first, r.second)))
+                mask.rows = r;
         }
         if (auto* x = f.get("columns")) {  // first > last wraps around the seam
             std::pair<int, int> c;
-            if (readRange(*x, ptr + "/columns", gridOk_ ? nu - 1 : kMaxNetSize - 1, c))
+            if (readRange(*x, ptr + "/columns", gridOk_ ? nu : rules::kMaxNetSize, c))
                 mask.columns = c;
         }
     }
 
-    bool readRange(const OrderedJson& v, const std::string& ptr, int max,
+    // A [first, last] pair of indices of `count` rows or columns.
+    bool readRange(const OrderedJson& v, const std::string& ptr, int count,
                    std::pair<int, int>& out) {
         if (!r_.tuple(v, ptr, 2, "[first, last]")) return false;
-        const bool a = r_.integerIn(v[0], ptr + "/0", 0, max, out.first);
-        const bool b = r_.integerIn(v[1], ptr + "/1", 0, max, out.second);
+        const auto index = [count](long long k) { return rules::checkMaskIndex(k, count); };
+        const bool a = integerBy(r_, v[0], ptr + "/0", index, out.first);
+        const bool b = integerBy(r_, v[1], ptr + "/1", index, out.second);
         return a && b;
     }
 
@@ -659,11 +394,7 @@ class LibraryReader {
             r_.error(ptr, "must be an array of poses, got " + describe(v));
             return;
         }
-        if (v.size() > static_cast<std::size_t>(kMaxPoses)) {
-            r_.error(ptr, "has " + std::to_string(v.size()) + " poses, at most " +
-                              std::to_string(kMaxPoses) + " are allowed");
-            return;
-        }
+        if (!r_.check(ptr, rules::checkPoseCount(v.size()))) return;
         posesRead_ = true;
         std::map<std::string, std::size_t>& firstIndex = poseIndex_;
         for (std::size_t k = 0; k < v.size(); ++k) {
@@ -689,13 +420,13 @@ class LibraryReader {
                        f))
             return;
         if (auto* x = r_.required(f, "key", ptr); x && r_.string(*x, ptr + "/key", p.key))
-            if (p.key.empty()) r_.error(ptr + "/key", "must not be empty");
+            r_.check(ptr + "/key", rules::checkName(p.key));
         if (auto* x = f.get("label")) r_.string(*x, ptr + "/label", p.label);
         if (auto* x = f.get("description")) r_.string(*x, ptr + "/description", p.description);
         double d = 0.0;
-        if (auto* x = f.get("duration"); x && r_.seconds(*x, ptr + "/duration", false, d))
+        if (auto* x = f.get("duration"); x && seconds(r_, *x, ptr + "/duration", false, d))
             p.duration = d;
-        if (auto* x = f.get("min_hold"); x && r_.seconds(*x, ptr + "/min_hold", true, d))
+        if (auto* x = f.get("min_hold"); x && seconds(r_, *x, ptr + "/min_hold", true, d))
             p.minHold = d;
         if (auto* x = f.get("dominance")) readDominance(*x, ptr + "/dominance", p);
         if (auto* x = f.get("keeps_previous"))
@@ -720,9 +451,13 @@ class LibraryReader {
         if (!r_.object(v, ptr, {"strength", "rise", "decay"}, f)) return;
         Dominance dom;
         bool ok = true;
-        if (auto* x = f.get("strength")) ok &= r_.positive(*x, ptr + "/strength", dom.strength);
-        if (auto* x = f.get("rise")) ok &= r_.positive(*x, ptr + "/rise", dom.rise);
-        if (auto* x = f.get("decay")) ok &= r_.positive(*x, ptr + "/decay", dom.decay);
+        const auto value = [&](const char* name, double& out) {
+            if (auto* x = f.get(name))
+                ok &= r_.numberBy(*x, ptrAt(ptr, name), rules::checkDominanceValue, out);
+        };
+        value("strength", dom.strength);
+        value("rise", dom.rise);
+        value("decay", dom.decay);
         if (ok) p.dominance = dom;
     }
 
@@ -746,11 +481,16 @@ class LibraryReader {
             MuscleActivation a;
             Fields f;
             if (!r_.object(value, aptr, {"alpha0", "beta0", "r0", "sigma"}, f)) continue;
-            if (auto* x = f.get("alpha0")) r_.number(*x, aptr + "/alpha0", a.alpha0);
-            if (auto* x = f.get("beta0")) r_.number(*x, aptr + "/beta0", a.beta0);
-            if (auto* x = f.get("r0")) r_.number(*x, aptr + "/r0", a.r0);
+            if (auto* x = f.get("alpha0"))
+                r_.numberBy(*x, aptr + "/alpha0", rules::checkAngularAmplitude, a.alpha0);
+            if (auto* x = f.get("beta0"))
+                r_.numberBy(*x, aptr + "/beta0", rules::checkAngularAmplitude, a.beta0);
+            if (auto* x = f.get("r0"))
+                r_.numberBy(*x, aptr + "/r0", rules::checkRadialAmplitude, a.r0);
             double s = 0.0;
-            if (auto* x = f.get("sigma"); x && r_.positive(*x, aptr + "/sigma", s)) a.sigma = s;
+            if (auto* x = f.get("sigma");
+                x && r_.numberBy(*x, aptr + "/sigma", rules::checkSigma, s))
+                a.sigma = s;
             p.muscles[name] = a;
         }
     }
@@ -767,8 +507,8 @@ class LibraryReader {
             const std::string aptr = ptrAt(ptr, letter);
             std::string key;
             if (!r_.string(value, aptr, key)) continue;
-            if (letter.empty()) {
-                r_.error(aptr, "an alias must not be empty");
+            if (const std::string why = rules::checkName(letter); !why.empty()) {
+                r_.error(aptr, "an alias " + why);
                 continue;
             }
             if (poseIndex_.count(letter)) {
@@ -849,8 +589,16 @@ LoadResult parseLibrary(std::string_view json, const std::string& displayName) {
     if (!doc.ok()) return result;
 
     PoseLibrary lib;
-    Reader reader(result.issues);
+    Reader reader(kMaxLibraryIssues);
+    // In a shared file every problem the parser saw is an error (a duplicate key too).
+    std::vector<JsonProblem> parseErrors = doc.problems;
+    for (JsonProblem& p : parseErrors) p.fatal = true;
+    reader.addParseProblems(parseErrors);
     LibraryReader(reader, lib).read(doc.value);
+    result.issues.clear();
+    for (const JsonProblem& p : reader.problems())
+        result.issues.push_back(
+            {p.pointer, p.message, !p.fatal, static_cast<int>(p.line), static_cast<int>(p.column)});
     if (reader.failed() || !doc.problems.empty()) return result;
     // Mirrors carry their derived centre, sigma and mask in memory (they are not stored).
     lib.muscles = resolveMirrors(lib);

@@ -34,11 +34,11 @@ std::string checkSeconds(double s, bool zeroAllowed) {
     return {};
 }
 
-std::string checkSymmetric(double x, double limit, const char* peak) {
+std::string checkSymmetric(double x, double limit) {
     if (!std::isfinite(x)) return kNotFinite;
     if (std::fabs(x) > limit)
-        return "must be in [" + jsonNumberText(-limit) + ", " + jsonNumberText(limit) +
-               "] (a peak displacement of at most " + peak + ")" + got(x);
+        return "must be in [" + jsonNumberText(-limit) + ", " + jsonNumberText(limit) + "]" +
+               got(x);
     return {};
 }
 
@@ -68,11 +68,11 @@ std::string checkHoldOrPause(double seconds) {
 }
 
 std::string checkAngularAmplitude(double amplitude) {
-    return checkSymmetric(amplitude, kMaxAngularAmplitude, "pi radians");
+    return checkSymmetric(amplitude, kMaxAngularAmplitude);
 }
 
 std::string checkRadialAmplitude(double amplitude) {
-    return checkSymmetric(amplitude, kMaxRadialAmplitude, "1 head unit");
+    return checkSymmetric(amplitude, kMaxRadialAmplitude);
 }
 
 std::string checkSigma(double sigma) {

@@ -9,14 +9,15 @@
 
 #include "articula/editing/command.hpp"
 #include "articula/head/pose_library.hpp"
+#include "articula/library/library_rules.hpp"
 #include "articula/speech/timeline.hpp"
 
 namespace articula {
 
 // Shortest duration a drag can give a sound (seconds, before the rate).
 inline constexpr double kMinRetimedDuration = 0.02;
-// Longest (the commands' limit).
-inline constexpr double kMaxRetimedDuration = 60.0;
+// Longest: the library's limit for times (library_rules.hpp).
+inline constexpr double kMaxRetimedDuration = rules::kMaxSeconds;
 
 struct Retime {
     std::unique_ptr<Command> command;  // null when the sound cannot be retimed (see whyNot)

@@ -33,11 +33,14 @@ std::string checkHoldOrPause(double seconds);
 
 // ---- Muscle amplitudes in a pose (MuscleActivation) -------------------------------------------
 // A muscle's peak displacement is amplitude / (2 pi) (MODEL.md §3). alpha0 and beta0 may move
-// a point by at most pi radians (half way round the head, pole to pole); r0 by at most one
-// head unit (the shipped heads have a radius of about 1). Shipped libraries stay far inside.
+// a point by about pi radians at most (half way round the head, pole to pole), r0 by about
+// one head unit (the shipped heads have a radius of about 1): far beyond any real pose (the
+// shipped ones stay within 1.25), but a typo (1e6) is caught and sums of a thousand muscles
+// stay finite. The limits are round numbers so that a value at the limit is written and read
+// back exactly (files store 9 significant digits).
 
-inline constexpr double kMaxAngularAmplitude = 2.0 * kPi * kPi;  // |alpha0|, |beta0|
-inline constexpr double kMaxRadialAmplitude = 2.0 * kPi;         // |r0|
+inline constexpr double kMaxAngularAmplitude = 20.0;  // |alpha0|, |beta0|: peak 3.18 rad
+inline constexpr double kMaxRadialAmplitude = 6.0;    // |r0|: peak 0.95 head units
 std::string checkAngularAmplitude(double amplitude);             // alpha0, beta0
 std::string checkRadialAmplitude(double amplitude);              // r0
 
