@@ -9,12 +9,13 @@
 #include <sstream>
 
 #include "articula/io/atomic_file.hpp"
+#include "articula/io/json_reader.hpp"
+#include "articula/io/strict_json.hpp"
 #include "articula/io/user_dirs.hpp"
 
 namespace articula {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using nlohmann::ordered_json;
 
 void EditorSettings::addRecentFile(const std::string& path) {
@@ -39,121 +40,116 @@ std::string editorSettingsPath() {
 
 namespace {
 
-// Reads fields into settings, leaving the default and adding a warning for each bad one.
+// Reads fields into settings, leaving the default for each bad one; every problem the JSON
+// reader reports (io/json_reader.hpp) becomes a warning naming the file and the JSON pointer.
 class SettingsReader {
   public:
-    SettingsReader(std::string file, EditorSettingsLoad& out) : file_(std::move(file)), out_(out) {}
+    explicit SettingsReader(EditorSettings& s) : s_(s) {}
 
-    void warn(const std::string& pointer, const std::string& what) {
-        out_.warnings.push_back(file_ + ": " + (pointer.empty() ? "" : pointer + ": ") + what);
-    }
-
-    void read(const json& doc) {
+    void read(const OrderedJson& doc) {
         if (!doc.is_object()) {
-            warn("", "must be a JSON object; using the default settings");
+            r_.error("", "must be a JSON object; using the default settings");
             return;
         }
-        auto& s = out_.settings;
-        if (auto it = doc.find("version");
-            it != doc.end() && (!it->is_number_integer() || it->get<int>() < 1))
-            warn("/version", "must be an integer >= 1");
-        if (auto it = doc.find("recent_files"); it != doc.end()) {
-            if (!it->is_array()) {
-                warn("/recent_files", "must be an array of paths");
-            } else {
-                for (std::size_t k = 0; k < it->size(); ++k) {
-                    const json& p = (*it)[k];
-                    if (!p.is_string() || p.get<std::string>().empty()) {
-                        warn("/recent_files/" + std::to_string(k), "must be a non-empty path");
-                    }
-                }
-                // Oldest first through addRecentFile keeps the order, uniqueness and the cap.
-                for (std::size_t k = it->size(); k-- > 0;)
-                    if ((*it)[k].is_string()) s.addRecentFile((*it)[k].get<std::string>());
-            }
-        }
-        if (auto it = doc.find("window"); it != doc.end()) readWindow(*it);
-        if (auto it = doc.find("last_library"); it != doc.end()) {
-            if (it->is_string())
-                s.lastLibrary = it->get<std::string>();
+        JsonFields f;
+        // Unknown fields are ignored: a newer editor may have written them.
+        r_.object(doc, "",
+                  {"version", "recent_files", "window", "last_library", "ui_scale", "imgui_layout"},
+                  f, JsonReader::Unknown::Ignore);
+        long long version = 0;
+        if (auto* v = f.get("version"); v && r_.integer(*v, "/version", version) && version < 1)
+            r_.error("/version", "must be >= 1, got " + std::to_string(version));
+        if (auto* v = f.get("recent_files")) readRecentFiles(*v);
+        if (auto* v = f.get("window")) readWindow(*v);
+        if (auto* v = f.get("last_library")) r_.string(*v, "/last_library", s_.lastLibrary);
+        double scale = 0.0;
+        if (auto* v = f.get("ui_scale"); v && r_.number(*v, "/ui_scale", scale)) {
+            if (scale == 0.0 || (scale >= kMinUiScale && scale <= kMaxUiScale))
+                s_.uiScale = scale;
             else
-                warn("/last_library", "must be a path (a string)");
+                r_.error("/ui_scale", "must be 0 (automatic) or a number in [" +
+                                          jsonNumberText(kMinUiScale) + ", " +
+                                          jsonNumberText(kMaxUiScale) + "], got " +
+                                          jsonNumberText(scale));
         }
-        if (auto it = doc.find("ui_scale"); it != doc.end()) {
-            const bool ok =
-                it->is_number() && (it->get<double>() == 0.0 || (it->get<double>() >= kMinUiScale &&
-                                                                 it->get<double>() <= kMaxUiScale));
-            if (ok)
-                s.uiScale = it->get<double>();
-            else
-                warn("/ui_scale",
-                     "must be 0 (automatic) or a number in [0.5, 4], got " + it->dump());
-        }
-        if (auto it = doc.find("imgui_layout"); it != doc.end()) {
-            if (it->is_string())
-                s.imguiLayout = it->get<std::string>();
-            else
-                warn("/imgui_layout", "must be a string");
-        }
+        if (auto* v = f.get("imgui_layout")) r_.string(*v, "/imgui_layout", s_.imguiLayout);
     }
+
+    JsonReader& reader() { return r_; }
 
   private:
-    bool integer(const json& w, const char* key, int lo, int hi, int& out) {
-        auto it = w.find(key);
-        if (it == w.end()) return false;
-        if (!it->is_number_integer() || it->get<long long>() < lo || it->get<long long>() > hi) {
-            warn(std::string("/window/") + key, "must be an integer in [" + std::to_string(lo) +
-                                                    ", " + std::to_string(hi) + "], got " +
-                                                    it->dump());
-            return false;
-        }
-        out = it->get<int>();
-        return true;
-    }
-
-    void readWindow(const json& w) {
-        if (!w.is_object()) {
-            warn("/window", "must be an object");
+    void readRecentFiles(const OrderedJson& v) {
+        if (!v.is_array()) {
+            r_.error("/recent_files", "must be an array of paths, got " + describeJson(v));
             return;
         }
-        WindowPlacement& p = out_.settings.window;
+        std::vector<std::string> paths;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const std::string ptr = pointerAt("/recent_files", k);
+            std::string path;
+            if (!r_.string(v[k], ptr, path)) continue;
+            if (path.empty())
+                r_.error(ptr, "must be a path, got \"\"");
+            else
+                paths.push_back(path);
+        }
+        // Oldest first through addRecentFile keeps the order, uniqueness and the cap.
+        for (auto it = paths.rbegin(); it != paths.rend(); ++it) s_.addRecentFile(*it);
+    }
+
+    void readWindow(const OrderedJson& v) {
+        JsonFields f;
+        if (!r_.object(v, "/window", {"x", "y", "width", "height", "maximized"}, f,
+                       JsonReader::Unknown::Ignore))
+            return;
+        WindowPlacement& p = s_.window;
         constexpr int kFar = 1 << 20;  // any plausible screen coordinate
+        auto integer = [&](const char* name, int lo, int hi, int& out) {
+            const OrderedJson* x = f.get(name);
+            return x && r_.integerIn(*x, pointerAt("/window", name), lo, hi, out);
+        };
         int x = 0, y = 0;
-        const bool hasX = integer(w, "x", -kFar, kFar, x);
-        const bool hasY = integer(w, "y", -kFar, kFar, y);
+        const bool hasX = integer("x", -kFar, kFar, x);
+        const bool hasY = integer("y", -kFar, kFar, y);
         if (hasX && hasY) {
             p.x = x;
             p.y = y;
             p.positioned = true;
         }
-        integer(w, "width", 1, kFar, p.width);
-        integer(w, "height", 1, kFar, p.height);
-        if (auto it = w.find("maximized"); it != w.end()) {
-            if (it->is_boolean())
-                p.maximized = it->get<bool>();
-            else
-                warn("/window/maximized", "must be true or false");
-        }
+        integer("width", 1, kFar, p.width);
+        integer("height", 1, kFar, p.height);
+        if (auto* m = f.get("maximized")) r_.boolean(*m, "/window/maximized", p.maximized);
     }
 
-    std::string file_;
-    EditorSettingsLoad& out_;
+    EditorSettings& s_;
+    JsonReader r_;
 };
+
+// "<file>: <pointer>: <message>", or "<file>:<line>:<column>: <message>" for syntax errors.
+std::string located(const std::string& file, const JsonProblem& p) {
+    std::string out = file;
+    if (p.line > 0) out += ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
+    out += ": ";
+    if (!p.pointer.empty()) out += p.pointer + ": ";
+    return out + p.message;
+}
 
 }  // namespace
 
 EditorSettingsLoad parseEditorSettings(const std::string& text, const std::string& displayName) {
     EditorSettingsLoad out;
-    SettingsReader reader(displayName, out);
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        reader.warn("",
-                    std::string("not valid JSON (") + e.what() + "); using the default settings");
+    const StrictJson doc = parseStrictJson(text);
+    if (!doc.ok()) {  // nothing of the file is usable
+        for (const JsonProblem& p : doc.problems)
+            if (p.fatal)
+                out.warnings.push_back(located(displayName, p) + "; using the default settings");
         return out;
     }
-    reader.read(doc);
+    SettingsReader reader(out.settings);
+    reader.reader().addParseProblems(doc.problems);  // duplicate keys: the last one is used
+    reader.read(doc.value);
+    for (const JsonProblem& p : reader.reader().problems())
+        out.warnings.push_back(located(displayName, p));
     return out;
 }
 

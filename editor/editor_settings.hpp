@@ -11,8 +11,12 @@
 // The file is the editor's own, not a shared artefact, so loading is forgiving: a missing
 // file gives the defaults silently; an unreadable or malformed file, or a field of the wrong
 // type or out of range, gives the default for what is wrong plus a warning naming the file
-// and the JSON pointer ("editor.json: /ui_scale: must be a number in [0.5, 4], got 9"), and
-// unknown fields are ignored (a newer editor may have written them).
+// and the place, read with the pose libraries' strict JSON reader (io/json_reader.hpp):
+//   editor.json: /ui_scale: must be 0 (automatic) or a number in [0.5, 4], got 9
+//   editor.json: /window/width: must be in 1..1048576, got -5
+//   editor.json:3:14: syntax error: unexpected '}'; expected '[', '{', or a literal; using
+//   the default settings
+// Unknown fields are ignored (a newer editor may have written them).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -47,7 +51,7 @@ struct EditorSettings {
 
 struct EditorSettingsLoad {
     EditorSettings settings;
-    std::vector<std::string> warnings;  // each "<file>: <pointer>: <what is wrong>"
+    std::vector<std::string> warnings;  // "<file>: <pointer>: <what is wrong>" (or <file>:<l>:<c>:)
 };
 
 // Throws std::runtime_error when no directory can be found (see above).

@@ -81,7 +81,9 @@ TEST(EditorSettings, MissingFileGivesDefaultsSilently) {
 TEST(EditorSettings, BadContentGivesDefaultsWithWarnings) {
     auto loaded = parseEditorSettings("{ \"ui_scale\": ", "editor.json");
     ASSERT_EQ(loaded.warnings.size(), 1u);
-    EXPECT_EQ(loaded.warnings[0].rfind("editor.json: not valid JSON", 0), 0u) << loaded.warnings[0];
+    EXPECT_EQ(loaded.warnings[0],
+              "editor.json:1:15: syntax error: unexpected end of input; expected '[', '{', or a "
+              "literal; using the default settings");
     expectSameSettings(loaded.settings, EditorSettings{});
 
     loaded = parseEditorSettings(R"({"version": 1, "ui_scale": 9, "recent_files": ["/a.json", 3],
@@ -89,9 +91,8 @@ TEST(EditorSettings, BadContentGivesDefaultsWithWarnings) {
         "future_field": {"x": 1}})",
                                  "editor.json");
     ASSERT_EQ(loaded.warnings.size(), 3u);
-    EXPECT_EQ(loaded.warnings[0], "editor.json: /recent_files/1: must be a non-empty path");
-    EXPECT_EQ(loaded.warnings[1],
-              "editor.json: /window/width: must be an integer in [1, 1048576], got -5");
+    EXPECT_EQ(loaded.warnings[0], "editor.json: /recent_files/1: must be a string, got 3");
+    EXPECT_EQ(loaded.warnings[1], "editor.json: /window/width: must be in 1..1048576, got -5");
     EXPECT_EQ(loaded.warnings[2],
               "editor.json: /ui_scale: must be 0 (automatic) or a number in "
               "[0.5, 4], got 9");
@@ -106,6 +107,56 @@ TEST(EditorSettings, BadContentGivesDefaultsWithWarnings) {
     loaded = parseEditorSettings("[1, 2]", "editor.json");
     ASSERT_EQ(loaded.warnings.size(), 1u);
     EXPECT_EQ(loaded.warnings[0], "editor.json: must be a JSON object; using the default settings");
+}
+
+// The settings are read with the pose libraries' strict reader: every bad value is named by
+// the file and its JSON pointer (syntax errors by line:column), and what is valid is kept.
+TEST(EditorSettings, BadFilesGiveLocatedWarnings) {
+    auto loaded = parseEditorSettings(
+        "{\n  \"version\": 1,\n  \"window\": {\"width\": 800,\n    \"height\": 600 600}\n}",
+        "/cfg/editor.json");
+    ASSERT_EQ(loaded.warnings.size(), 1u);
+    EXPECT_EQ(loaded.warnings[0],
+              "/cfg/editor.json:4:19: syntax error: unexpected number literal; expected '}'; "
+              "using the default settings");
+    expectSameSettings(loaded.settings, EditorSettings{});
+
+    loaded = parseEditorSettings(R"({"version": "one", "recent_files": {"a": 1},
+        "window": {"x": 1.5, "y": 2, "height": "tall", "maximized": 1, "tiling": true},
+        "last_library": ["/a.json"], "ui_scale": "big", "imgui_layout": null,
+        "ui_scale": 2})",
+                                 "editor.json");
+    const std::vector<std::string> expected = {
+        "editor.json: /ui_scale: duplicate key \"ui_scale\" (the last one is used)",
+        "editor.json: /version: must be an integer, got \"one\"",
+        "editor.json: /recent_files: must be an array of paths, got an object",
+        "editor.json: /window/x: must be an integer, got 1.5",
+        "editor.json: /window/height: must be an integer, got \"tall\"",
+        "editor.json: /window/maximized: must be true or false, got 1",
+        "editor.json: /last_library: must be a string, got an array",
+        "editor.json: /imgui_layout: must be a string, got null",
+    };
+    EXPECT_EQ(loaded.warnings, expected);
+    EXPECT_EQ(loaded.settings.uiScale, 2.0);          // the last of the duplicates, and valid
+    EXPECT_FALSE(loaded.settings.window.positioned);  // y without a valid x
+    EXPECT_EQ(loaded.settings.window.height, 720);
+
+    loaded = parseEditorSettings(R"({"version": 0, "recent_files": ["", "/b.json"]})", "e.json");
+    const std::vector<std::string> expected2 = {
+        "e.json: /version: must be >= 1, got 0",
+        "e.json: /recent_files/0: must be a path, got \"\""};
+    EXPECT_EQ(loaded.warnings, expected2);
+    EXPECT_EQ(loaded.settings.recentFiles, std::vector<std::string>{"/b.json"});
+}
+
+TEST(EditorSettings, BadFileOnDiskIsNamedByItsPath) {
+    TempDir dir;
+    const std::string path = dir.file("editor.json");
+    writeText(path, "{\"ui_scale\": 9}");
+    const auto loaded = loadEditorSettings(path);
+    ASSERT_EQ(loaded.warnings.size(), 1u);
+    EXPECT_EQ(loaded.warnings[0],
+              path + ": /ui_scale: must be 0 (automatic) or a number in [0.5, 4], got 9");
 }
 
 TEST(EditorSettings, PathFollowsTheOverride) {

@@ -30,7 +30,8 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
     bool key(string_t& k) override {
         Frame& f = stack_.back();
         f.key = k;
-        if (!f.keys.insert(std::move(k)).second)
+        f.duplicate = !f.keys.insert(std::move(k)).second;
+        if (f.duplicate)
             problems_.push_back(
                 {"duplicate key \"" + f.key + "\" (the last one is used)", pointer(), 0, 0, false});
         return true;
@@ -70,6 +71,7 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
     struct Frame {
         OrderedJson* node;
         std::string key;                       // the member being read (objects)
+        bool duplicate = false;                // key was seen before: replace that member
         std::unordered_set<std::string> keys;  // seen so far (objects)
     };
 
@@ -139,6 +141,12 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
             auto& obj = f.node->get_ref<OrderedJson::object_t&>();
             using Base = std::vector<OrderedJson::object_t::value_type>;
             Base& members = static_cast<Base&>(obj);
+            if (f.duplicate)  // the last one is used (rare: a linear search is fine)
+                for (auto& member : members)
+                    if (member.first == f.key) {
+                        member.second = std::move(v);
+                        return &member.second;
+                    }
             members.emplace_back(f.key, std::move(v));
             return &members.back().second;
         }
@@ -157,7 +165,7 @@ class Builder : public nlohmann::json_sax<OrderedJson> {
             return limit("nested deeper than " + std::to_string(limits_.maxDepth) + " levels");
         OrderedJson* node = insert(std::move(container));
         if (node == nullptr) return false;
-        stack_.push_back({node, {}, {}});
+        stack_.push_back({node, {}, false, {}});
         return true;
     }
 
