@@ -119,9 +119,13 @@ std::string checkName(std::string_view name) {
     if (name.front() == ' ' || name.back() == ' ')
         return "must not start or end with a space, got " +
                quoteForMessage(shortenForMessage(name));
-    if (name.size() > kMaxNameBytes)
-        return "must be at most " + std::to_string(kMaxNameBytes) + " bytes long, got " +
-               std::to_string(name.size());
+    const auto length =
+        static_cast<std::size_t>(std::count_if(name.begin(), name.end(), [](char c) {
+            return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+        }));
+    if (length > kMaxNameLength)
+        return "must be at most " + std::to_string(kMaxNameLength) + " characters long, got " +
+               std::to_string(length);
     return {};
 }
 

@@ -320,16 +320,16 @@ std::vector<std::string> names() {
             std::string("a\x7f", 2),
             "\xff",
             "\xd0",  // a cut two-byte sequence
-            std::string(rules::kMaxNameBytes, 'k'),
-            std::string(rules::kMaxNameBytes + 1, 'k'),
-            [] {  // 64 two-byte letters: exactly the limit
+            std::string(rules::kMaxNameLength, 'k'),
+            std::string(rules::kMaxNameLength + 1, 'k'),
+            [] {  // two-byte letters: the limit counts characters, not bytes
                 std::string s;
-                for (std::size_t k = 0; k < rules::kMaxNameBytes / 2; ++k) s += "ж";
+                for (std::size_t k = 0; k < rules::kMaxNameLength; ++k) s += "ж";
                 return s;
             }(),
             [] {
                 std::string s;
-                for (std::size_t k = 0; k <= rules::kMaxNameBytes / 2; ++k) s += "ж";
+                for (std::size_t k = 0; k <= rules::kMaxNameLength; ++k) s += "ж";
                 return s;
             }()};
 }
@@ -441,7 +441,8 @@ TEST(LibraryRules, LimitsAreWhereTheFormatSays) {
     EXPECT_EQ(rules::checkCentreColumn(8, 8), "must be in [0, 8), got 8");
     EXPECT_EQ(rules::checkCentreRow(4.5, 5), "must be in [0, 4], got 4.5");
     EXPECT_EQ(rules::checkName(" x"), "must not start or end with a space, got \" x\"");
-    EXPECT_EQ(rules::checkName(std::string(129, 'k')), "must be at most 128 bytes long, got 129");
+    EXPECT_EQ(rules::checkName(std::string(129, 'k')),
+              "must be at most 128 characters long, got 129");
     EXPECT_EQ(rules::checkName("\xff"), "must be valid UTF-8");
     EXPECT_EQ(rules::checkMuscleCount(1001), "has 1001 muscles, at most 1000 are allowed");
     EXPECT_EQ(rules::checkLatitude(rules::kPi / 2 + 2e-8),

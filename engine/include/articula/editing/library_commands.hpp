@@ -9,12 +9,14 @@
 // a refusal never changes anything and always says why, e.g.
 //     There is no muscle "jaw" in the library.
 //     A muscle named "jaw_open" already exists.
-//     Sigma must be a finite number > 0, got -1.
-// Names and keys must be non-empty, without leading/trailing spaces or control characters.
-// Numbers must be finite. Muscle centres lie in i in [0, nu), j in [0, nv - 1]; masks within
-// the net (a columns range may wrap: first > last); sigma > 0; times in seconds <= 60,
-// durations > 0, minHold and pauses >= 0. These are the loader's rules (library_io.hpp), so
-// a library edited only through commands stays valid and saves and loads back.
+//     Sigma must be > 0, got -1.
+// Values follow the loader's rules, library_rules.hpp (the same functions check both), so a
+// library edited only through commands stays valid and saves and loads back: names and keys
+// 1..128 characters without control characters or edge spaces; numbers finite; amplitudes
+// |alpha0|, |beta0| <= 20, |r0| <= 6; sigma in [0.01, 256]; muscle centres i in [0, nu),
+// j in [0, nv - 1]; masks within the net (a columns range may wrap: first > last); times in
+// seconds <= 60, durations > 0, minHold and pauses >= 0. A refusal is the rule's message as a
+// sentence: "The duration must be > 0 seconds, got 0."
 //
 // Mirror twins (Muscle::mirrorOf) take their geometry and amplitudes from their source
 // (muscle_field.hpp), so commands that would set a twin's centre, sigma, mask or pose
@@ -37,7 +39,7 @@ namespace articula {
 // ---- Pose activations ----------------------------------------------------------------------
 
 // Sets muscle's activation (alpha0, beta0, r0 and the optional sigma override) in the pose.
-// Coalesces (same pose and muscle). Refuses a mirror twin, a non-finite value, sigma <= 0,
+// Coalesces (same pose and muscle). Refuses a mirror twin, values the rules refuse (above),
 // and a pose that keeps the previous shape (keepsPrevious: its muscles are ignored; so do
 // makePastePose and makeRecordFaceAsPose).
 std::unique_ptr<Command> makeSetActivation(std::string poseKey, std::string muscle,

@@ -44,12 +44,12 @@ struct LoadResult {
 };
 
 // Parses and validates a library held in memory; displayName is what issues are reported
-// under (a file name). Checks: JSON syntax, types, unknown fields (errors), ranges (orders
-// 2..6 and <= the net size, net <= 256x256, r > 0, beta in [-pi/2, pi/2], muscle centres
-// inside the grid, sigma > 0, masks inside the grid, durations > 0), <= 1000 muscles and
-// <= 10,000 poses, unique pose keys and muscle names, references (pose -> muscle, mirror ->
-// twin, alias -> pose, fallback pose), the `rest` pose, the required landmarks and the
-// format version (newer than kLibraryFormatVersion is refused).
+// under (a file name). Checks: JSON syntax, types, unknown fields (errors), every bound of
+// library_rules.hpp (orders, net size, r and beta, names, times, amplitudes, sigma, centres
+// and masks inside the grid, dominance, counts: the commands' rules too), unique pose keys
+// and muscle names, references (pose -> muscle, mirror -> twin, alias -> pose, fallback
+// pose), the `rest` pose, the required landmarks and the format version (newer than
+// kLibraryFormatVersion is refused).
 LoadResult parseLibrary(std::string_view json, const std::string& displayName);
 
 // Reads and parses the file at `path` (reported under `path` as given). A missing or

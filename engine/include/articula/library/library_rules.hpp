@@ -41,8 +41,8 @@ std::string checkHoldOrPause(double seconds);
 
 inline constexpr double kMaxAngularAmplitude = 20.0;  // |alpha0|, |beta0|: peak 3.18 rad
 inline constexpr double kMaxRadialAmplitude = 6.0;    // |r0|: peak 0.95 head units
-std::string checkAngularAmplitude(double amplitude);             // alpha0, beta0
-std::string checkRadialAmplitude(double amplitude);              // r0
+std::string checkAngularAmplitude(double amplitude);  // alpha0, beta0
+std::string checkRadialAmplitude(double amplitude);   // r0
 
 // ---- Muscle geometry --------------------------------------------------------------------------
 
@@ -62,8 +62,8 @@ std::string checkMaskRowOrder(int first, int last);  // "first row (3) is above 
 // ---- Names and keys ---------------------------------------------------------------------------
 
 // A muscle name, a pose key or an alias letter: non-empty, valid UTF-8, no control
-// characters, no leading or trailing space, at most kMaxNameBytes bytes.
-inline constexpr std::size_t kMaxNameBytes = 128;
+// characters, no leading or trailing space, at most kMaxNameLength characters (code points).
+inline constexpr std::size_t kMaxNameLength = 128;
 std::string checkName(std::string_view name);
 
 // A language: empty, or BCP 47 in shape (a 2..8 letter primary subtag, then -subtags of 1..8
