@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include "articula/io/json_reader.hpp"
@@ -13,8 +14,16 @@ namespace {
 constexpr double kHalfPi = kPi / 2.0;
 constexpr const char* kNotFinite = "must be a finite number";
 
-std::string got(double x) {
-    return ", got " + jsonNumberText(x);
+// ", got x" with up to 9 digits, or all the digits it takes when 9 would show x as the
+// bound it breaks ("at most 60 seconds, got 60.00000000000001", not "got 60").
+std::string got(double x, double bound) {
+    std::string text = jsonNumberText(x);
+    if (x != bound && text == jsonNumberText(bound)) {
+        char buf[64];
+        const auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest exact form
+        text.assign(buf, r.ptr);
+    }
+    return ", got " + text;
 }
 
 bool isValidUtf8(std::string_view s) {
@@ -28,9 +37,9 @@ bool isValidUtf8(std::string_view s) {
 std::string checkSeconds(double s, bool zeroAllowed) {
     if (!std::isfinite(s)) return kNotFinite;
     if (zeroAllowed ? s < 0.0 : !(s > 0.0))
-        return std::string(zeroAllowed ? "must be >= 0" : "must be > 0") + " seconds" + got(s);
+        return std::string(zeroAllowed ? "must be >= 0" : "must be > 0") + " seconds" + got(s, 0.0);
     if (s > kMaxSeconds)
-        return "must be at most " + jsonNumberText(kMaxSeconds) + " seconds" + got(s);
+        return "must be at most " + jsonNumberText(kMaxSeconds) + " seconds" + got(s, kMaxSeconds);
     return {};
 }
 
@@ -38,7 +47,7 @@ std::string checkSymmetric(double x, double limit) {
     if (!std::isfinite(x)) return kNotFinite;
     if (std::fabs(x) > limit)
         return "must be in [" + jsonNumberText(-limit) + ", " + jsonNumberText(limit) + "]" +
-               got(x);
+               got(x, std::copysign(limit, x));
     return {};
 }
 
@@ -77,24 +86,27 @@ std::string checkRadialAmplitude(double amplitude) {
 
 std::string checkSigma(double sigma) {
     if (!std::isfinite(sigma)) return kNotFinite;
-    if (!(sigma > 0.0)) return "must be > 0" + got(sigma);
+    if (!(sigma > 0.0)) return "must be > 0" + got(sigma, 0.0);
     if (sigma < kMinSigma)
-        return "must be at least " + jsonNumberText(kMinSigma) + " grid steps" + got(sigma);
+        return "must be at least " + jsonNumberText(kMinSigma) + " grid steps" +
+               got(sigma, kMinSigma);
     if (sigma > kMaxSigma)
-        return "must be at most " + jsonNumberText(kMaxSigma) + " grid steps" + got(sigma);
+        return "must be at most " + jsonNumberText(kMaxSigma) + " grid steps" +
+               got(sigma, kMaxSigma);
     return {};
 }
 
 std::string checkCentreColumn(double i, int nu) {
     if (!std::isfinite(i)) return kNotFinite;
-    if (!(i >= 0.0 && i < nu)) return "must be in [0, " + std::to_string(nu) + ")" + got(i);
+    if (!(i >= 0.0 && i < nu))
+        return "must be in [0, " + std::to_string(nu) + ")" + got(i, i < 0.0 ? 0.0 : nu);
     return {};
 }
 
 std::string checkCentreRow(double j, int nv) {
     if (!std::isfinite(j)) return kNotFinite;
     if (!(j >= 0.0 && j <= nv - 1))
-        return "must be in [0, " + std::to_string(nv - 1) + "]" + got(j);
+        return "must be in [0, " + std::to_string(nv - 1) + "]" + got(j, j < 0.0 ? 0.0 : nv - 1);
     return {};
 }
 
@@ -151,7 +163,7 @@ std::string checkLanguage(std::string_view tag) {
 
 std::string checkDominanceValue(double value) {
     if (!std::isfinite(value)) return kNotFinite;
-    if (!(value > 0.0)) return "must be > 0" + got(value);
+    if (!(value > 0.0)) return "must be > 0" + got(value, 0.0);
     return {};
 }
 
@@ -182,7 +194,9 @@ std::string checkOrder(long long order) {
 
 std::string checkLatitude(double beta) {
     if (!std::isfinite(beta)) return kNotFinite;
-    if (std::fabs(beta) > kHalfPi + kPoleTolerance) return "must be in [-pi/2, pi/2]" + got(beta);
+    if (std::fabs(beta) > kHalfPi + kPoleTolerance)
+        return "must be in [-pi/2, pi/2]" +
+               got(beta, std::copysign(kHalfPi + kPoleTolerance, beta));
     return {};
 }
 
@@ -196,19 +210,19 @@ std::string checkLongitude(double alpha) {
 
 std::string checkRadius(double r) {
     if (!std::isfinite(r)) return kNotFinite;
-    if (!(r > 0.0)) return "must be > 0" + got(r);
+    if (!(r > 0.0)) return "must be > 0" + got(r, 0.0);
     return {};
 }
 
 std::string checkLandmarkU(double u) {
     if (!std::isfinite(u)) return kNotFinite;
-    if (!(u >= 0.0 && u < 1.0)) return "must be in [0, 1)" + got(u);
+    if (!(u >= 0.0 && u < 1.0)) return "must be in [0, 1)" + got(u, u < 0.0 ? 0.0 : 1.0);
     return {};
 }
 
 std::string checkLandmarkV(double v) {
     if (!std::isfinite(v)) return kNotFinite;
-    if (!(v >= 0.0 && v <= 1.0)) return "must be in [0, 1]" + got(v);
+    if (!(v >= 0.0 && v <= 1.0)) return "must be in [0, 1]" + got(v, v < 0.0 ? 0.0 : 1.0);
     return {};
 }
 

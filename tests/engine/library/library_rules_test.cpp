@@ -425,7 +425,11 @@ TEST(LibraryRules, CountsAgree) {
 TEST(LibraryRules, LimitsAreWhereTheFormatSays) {
     EXPECT_EQ(rules::checkDuration(60), "");
     EXPECT_EQ(rules::checkDuration(std::nextafter(60.0, kInf)),
-              "must be at most 60 seconds, got 60");
+              "must be at most 60 seconds, got 60.00000000000001");  // not "got 60"
+    EXPECT_EQ(rules::checkCentreColumn(std::nextafter(-0.0, -kInf), 8),
+              "must be in [0, 8), got -4.94065646e-324");
+    EXPECT_EQ(rules::checkSigma(std::nextafter(256.0, kInf)),
+              "must be at most 256 grid steps, got 256.00000000000006");
     EXPECT_EQ(rules::checkDuration(0), "must be > 0 seconds, got 0");
     EXPECT_EQ(rules::checkDuration(5e-324), "");
     EXPECT_EQ(rules::checkHoldOrPause(0), "");
