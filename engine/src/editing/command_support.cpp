@@ -23,6 +23,10 @@ bool checkName(const std::string& what, const std::string& name, std::string* wh
     return checkRule(what, rules::checkName(name), why);
 }
 
+bool checkText(const std::string& what, const std::string& text, std::string* why) {
+    return checkRule(what, rules::checkText(text), why);
+}
+
 const Muscle* findMuscle(const PoseLibrary& lib, const std::string& name) {
     const int i = lib.muscleIndex(name);
     return i < 0 ? nullptr : &lib.muscles[i];

@@ -24,6 +24,7 @@ std::string number(double x);
 // be empty."
 bool checkRule(const std::string& what, const std::string& problem, std::string* why);
 bool checkName(const std::string& what, const std::string& name, std::string* whyNot);
+bool checkText(const std::string& what, const std::string& text, std::string* whyNot);
 
 const Muscle* findMuscle(const PoseLibrary& lib, const std::string& name);
 Muscle* findMuscle(PoseLibrary& lib, const std::string& name);

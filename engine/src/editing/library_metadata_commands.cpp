@@ -18,7 +18,12 @@ class SetLibraryMetadata final : public Command {
     std::string name() const override { return "Set library properties"; }
     bool canRun(const PoseLibrary& lib, std::string* why) const override {
         const auto& m = value_;
-        if (!detail::checkRule("The language", rules::checkLanguage(m.language), why)) return false;
+        if (!detail::checkText("The name", m.name, why) ||
+            !detail::checkText("The author", m.author, why) ||
+            !detail::checkText("The licence", m.license, why) ||
+            !detail::checkText("The alphabet", m.alphabet, why) ||
+            !detail::checkRule("The language", rules::checkLanguage(m.language), why))
+            return false;
         if (!detail::checkSeconds("The default duration", m.defaultDuration, false, why))
             return false;
         if (!checkPause("word", m.pauses.word, why) || !checkPause("comma", m.pauses.comma, why) ||

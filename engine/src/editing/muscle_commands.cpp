@@ -53,7 +53,8 @@ class AddMuscle final : public Command {
         if (!detail::checkNewMuscleName(lib, muscle_.name, why) || !checkRoomForMuscle(lib, why) ||
             !detail::checkCentre(lib.head, muscle_.centerI, muscle_.centerJ, why) ||
             !detail::checkSigma(muscle_.sigma, why) ||
-            !detail::checkMask(lib.head, muscle_.mask, why))
+            !detail::checkMask(lib.head, muscle_.mask, why) ||
+            !detail::checkText("The description", muscle_.description, why))
             return false;
         return muscle_.mirrorOf.empty() || checkMirrorSource(lib, muscle_.mirrorOf, {}, why);
     }
@@ -299,8 +300,9 @@ std::unique_ptr<Command> makeSetMuscleMask(std::string name, MuscleMask mask) {
 }
 
 std::unique_ptr<Command> makeSetMuscleDescription(std::string name, std::string description) {
-    auto check = [name](const PoseLibrary& lib, const std::string&, std::string* why) {
-        return detail::requireMuscle(lib, name, why) != nullptr;
+    auto check = [name](const PoseLibrary& lib, const std::string& text, std::string* why) {
+        return detail::requireMuscle(lib, name, why) != nullptr &&
+               detail::checkText("The description", text, why);
     };
     return detail::makeSetField<std::string>(
         "Set description of " + name, "muscle-description:" + name,

@@ -43,7 +43,9 @@ class AddPose final : public Command {
     bool canRun(const PoseLibrary& lib, std::string* why) const override {
         if (!detail::checkNewPoseKey(lib, pose_.key, why) || !detail::checkRoomForPose(lib, why))
             return false;
-        return detail::checkActivations(lib, pose_.muscles, why) &&
+        return detail::checkText("The label", pose_.label, why) &&
+               detail::checkText("The description", pose_.description, why) &&
+               detail::checkActivations(lib, pose_.muscles, why) &&
                checkDuration(pose_.duration, why) && checkMinHold(pose_.minHold, why) &&
                checkDominance(pose_.dominance, why);
     }
@@ -193,12 +195,16 @@ std::unique_ptr<Command> makeRenamePose(std::string from, std::string to) {
 
 std::unique_ptr<Command> makeSetPoseLabel(std::string key, std::string label) {
     return setPoseField("label", std::move(key), &Pose::label, std::move(label), true,
-                        [](const std::string&, std::string*) { return true; });
+                        [](const std::string& s, std::string* why) {
+                            return detail::checkText("The label", s, why);
+                        });
 }
 
 std::unique_ptr<Command> makeSetPoseDescription(std::string key, std::string description) {
     return setPoseField("description", std::move(key), &Pose::description, std::move(description),
-                        true, [](const std::string&, std::string*) { return true; });
+                        true, [](const std::string& s, std::string* why) {
+                            return detail::checkText("The description", s, why);
+                        });
 }
 
 std::unique_ptr<Command> makeSetPoseDuration(std::string key, std::optional<double> seconds) {

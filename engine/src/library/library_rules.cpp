@@ -141,6 +141,10 @@ std::string checkName(std::string_view name) {
     return {};
 }
 
+std::string checkText(std::string_view text) {
+    return isValidUtf8(text) ? std::string() : "must be valid UTF-8";
+}
+
 bool isLanguageTag(std::string_view s) {
     std::size_t pos = 0, n = 0;
     while (pos < s.size() && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos, ++n;

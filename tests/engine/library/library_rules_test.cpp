@@ -391,6 +391,27 @@ TEST(LibraryRules, LanguagesAgree) {
     }
 }
 
+TEST(LibraryRules, TextsAgree) {
+    // Free text takes anything a file can hold: valid UTF-8.
+    for (const std::string text : {"", "open \"a\"", "ж\tж\n", "\xff", "ok\xd0"}) {
+        const PoseLibrary lib = base();
+        expectAgreement(
+            verdicts(rules::checkText(text), fileWith(lib, "/poses/2/label", stringLiteral(text)),
+                     lib, makeSetPoseLabel("о", text)),
+            "label " + printable(text));
+        expectAgreement(verdicts(rules::checkText(text),
+                                 fileWith(lib, "/muscles/0/description", stringLiteral(text)), lib,
+                                 makeSetMuscleDescription("jaw", text)),
+                        "description " + printable(text));
+        LibraryMetadata m = metadataOf(lib);
+        m.author = text;
+        expectAgreement(
+            verdicts(rules::checkText(text), fileWith(lib, "/author", stringLiteral(text)), lib,
+                     makeSetLibraryMetadata(m)),
+            "author " + printable(text));
+    }
+}
+
 TEST(LibraryRules, CountsAgree) {
     // n muscles in a file; adding the n-th muscle to a library of n - 1.
     for (int n : {rules::kMaxMuscles - 1, rules::kMaxMuscles, rules::kMaxMuscles + 1}) {

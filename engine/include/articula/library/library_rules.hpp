@@ -66,6 +66,10 @@ std::string checkMaskRowOrder(int first, int last);  // "first row (3) is above 
 inline constexpr std::size_t kMaxNameLength = 128;
 std::string checkName(std::string_view name);
 
+// Free text (a label, a description, the library's name, author, licence, alphabet): any
+// valid UTF-8 (a file cannot hold anything else).
+std::string checkText(std::string_view text);
+
 // A language: empty, or BCP 47 in shape (a 2..8 letter primary subtag, then -subtags of 1..8
 // letters or digits), e.g. "ru", "en-GB".
 bool isLanguageTag(std::string_view tag);
