@@ -14,8 +14,8 @@
 // and the place, read with the pose libraries' strict JSON reader (io/json_reader.hpp):
 //   editor.json: /ui_scale: must be 0 (automatic) or a number in [0.5, 4], got 9
 //   editor.json: /window/width: must be in 1..1048576, got -5
-//   editor.json:3:14: syntax error: unexpected '}'; expected '[', '{', or a literal; using
-//   the default settings
+//   editor.json:1:15: syntax error: unexpected end of input; expected '[', '{', or a
+//   literal; using the default settings
 // Unknown fields are ignored (a newer editor may have written them).
 #include <cstddef>
 #include <string>
