@@ -10,3 +10,13 @@ if(ARTICULA_BENCH_OCCT)
   target_link_libraries(articula-bench PRIVATE ${OpenCASCADE_FoundationClasses_LIBRARIES}
     TKG3d TKGeomBase)
 endif()
+
+# The phrase video renderer beside ffmpeg's own encode rate (RESULTS.md, "Video rendering"):
+#   cmake --build build --target bench-render
+if(TARGET articula_render)
+  add_executable(articula-render-bench render/render_video_bench.cpp)
+  target_link_libraries(articula-render-bench PRIVATE articula_engine articula_render)
+  add_custom_target(bench-render
+    COMMAND articula-render-bench ${CMAKE_SOURCE_DIR}/poses/ru.json --size 640x480
+    DEPENDS articula-render-bench USES_TERMINAL)
+endif()

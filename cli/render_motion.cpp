@@ -4,54 +4,25 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include "articula/head/muscle_field.hpp"
-#include "articula/io/utf8.hpp"
-#include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
-#include "articula/render/offscreen_renderer.hpp"
-#include "articula/render/text_raster.hpp"
+#include "articula/render/video_render.hpp"
 
 namespace articula::cli {
 namespace {
 
-// The phrase along the bottom with the sound being spoken in amber: what a subtitle for
-// lip-sync review looks like. Long texts show a window around the current sound.
-void drawCaption(render::Image& frame, const render::TextRasterizer& text,
-                 const std::string& source, const Sound& sound) {
-    const float size = std::max(14.0f, frame.height / 22.0f);
-    const int y = frame.height - int(size * 1.6f);
-    for (int yy = y - 6; yy < frame.height; ++yy)
-        for (int x = 0; x < frame.width; ++x) {
-            std::uint8_t* p = frame.pixel(x, yy);
-            for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(p[c] / 3);
-        }
-    std::size_t from = 0, to = source.size();
-    const std::size_t window = 120;  // bytes each side (~60 Cyrillic letters)
-    if (source.size() > 2 * window) {
-        from = sound.offset > window ? sound.offset - window : 0;
-        to = std::min(source.size(), sound.offset + window);
-        while (from > 0 && (source[from] & 0xC0) == 0x80) --from;  // whole code points
-        while (to < source.size() && (source[to] & 0xC0) == 0x80) ++to;
-    }
-    auto clean = [](std::string s) {
-        for (char& c : s)
-            if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-        return s;
-    };
-    const std::size_t hs = std::clamp(sound.offset, from, to);
-    const std::size_t he = std::clamp(sound.offset + sound.length, hs, to);
-    const std::string before = clean(source.substr(from, hs - from));
-    const std::string spoken = clean(source.substr(hs, he - hs));
-    const std::string after = clean(source.substr(he, to - he));
-    const int total = text.measure(before + spoken + after, size);
-    int x = std::max(8, (frame.width - total) / 2);
-    const unsigned char dim[3] = {200, 200, 200}, amber[3] = {255, 190, 60};
-    text.draw(frame, x, y, before, size, dim);
-    x += text.measure(before, size);
-    text.draw(frame, x, y, spoken, size, amber);
-    x += text.measure(spoken, size);
-    text.draw(frame, x, y, after, size, dim);
+// The face at frame k: the timeline's state at t = k / fps, its net, the sound spoken.
+// (The one place that turns a frame number into what the renderer draws.)
+void sampleFrame(const Timeline& timeline, const PoseField& field, double fps, std::size_t k,
+                 std::vector<PoseWeight>& state, render::VideoFrameContent& out) {
+    const double t = frameTime(k, fps);
+    timeline.stateAt(t, state);
+    field.net(state, out.net);
+    const Sound& sound = timeline.sounds()[timeline.soundAt(t)].sound;
+    out.captionOffset = sound.offset;
+    out.captionLength = sound.length;
 }
 
 void drawProgress(std::size_t done, std::size_t total, double elapsed) {
@@ -70,39 +41,50 @@ int renderMotion(const MotionOptions& o) {
     Phrase phrase = preparePhrase(o.phrase, "render");
     const Timeline& timeline = *phrase.timeline;
     const PoseField field(phrase.library);
-    render::OffscreenRenderer renderer(phrase.library.head, o.width, o.height);
-    std::unique_ptr<render::TextRasterizer> text;
-    if (o.caption) text = std::make_unique<render::TextRasterizer>();
     auto sink = render::openFrameSink(o.output, o.width, o.height, o.fps);
 
-    render::Camera camera = render::Camera::preset(o.view);
-    camera.target = {0.0f, -0.1f, 0.1f};
-    camera.distance = 3.6f;
-    render::DrawOptions draw;
-    draw.controlNet = o.net;
+    render::VideoSettings settings;
+    settings.width = o.width;
+    settings.height = o.height;
+    settings.view = o.view;
+    settings.controlNet = o.net;
+    settings.caption = o.caption;
+    settings.captionText = phrase.input.bytes;
     const std::size_t frames = frameCount(timeline.duration(), o.fps);
     const bool tty = o.progress && isatty(STDERR_FILENO);
     const auto start = std::chrono::steady_clock::now();
     std::vector<PoseWeight> state;
-    std::vector<glm::dvec3> net;
-    for (std::size_t k = 0; k < frames; ++k) {
-        const double t = frameTime(k, o.fps);
-        timeline.stateAt(t, state);
-        field.net(state, net);
-        render::Image frame = renderer.render(net, camera, draw);
-        if (text)
-            drawCaption(frame, *text, phrase.input.bytes,
-                        timeline.sounds()[timeline.soundAt(t)].sound);
-        sink->write(frame);
-        if (tty && (k % 5 == 0 || k + 1 == frames))
-            drawProgress(
-                k + 1, frames,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    sink->finish();
+    // ARTICULA_RENDER_PHASES=1 prints where the time went (with a glFinish a frame).
+    const char* phasesEnv = std::getenv("ARTICULA_RENDER_PHASES");
+    const bool phases = phasesEnv && std::string(phasesEnv) == "1";
+    render::VideoTimes times;
+    render::renderVideo(
+        phrase.library.head, settings, frames,
+        [&](std::size_t k, render::VideoFrameContent& c) {
+            sampleFrame(timeline, field, o.fps, k, state, c);
+        },
+        *sink,
+        [&](std::size_t done, std::size_t total) {
+            if (tty && (done % 5 == 0 || done == total))
+                drawProgress(done, total,
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                                 .count());
+            return true;
+        },
+        phases ? &times : nullptr);
     if (tty) std::fputc('\n', stderr);
     std::fprintf(stderr, "articula render: wrote %s (%zu frames, %.2f s at %g fps, %dx%d)\n",
                  o.output.c_str(), frames, timeline.duration(), o.fps, o.width, o.height);
+    if (phases) {
+        const double n = frames ? double(frames) / 1000.0 : 1.0;
+        std::fprintf(stderr,
+                     "articula render: %zu frames in %.2f s (%.1f fps), tessellation %dx%d; ms a "
+                     "frame: sample %.2f, draw %.2f, read-back %.2f, caption %.2f, waiting for "
+                     "the writer %.2f; finishing %.2f s\n",
+                     frames, times.total, times.total > 0 ? frames / times.total : 0.0,
+                     times.sampling.su, times.sampling.sv, times.sample / n, times.draw / n,
+                     times.readBack / n, times.caption / n, times.queueWait / n, times.finish);
+    }
     return 0;
 }
 

@@ -17,7 +17,10 @@ gtest_discover_tests(articula_engine_tests DISCOVERY_TIMEOUT 60)
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 if(RENDER_TESTS)
   add_executable(articula_render_tests ${RENDER_TESTS})
-  target_link_libraries(articula_render_tests PRIVATE articula_render GTest::gtest_main)
+  target_link_libraries(articula_render_tests PRIVATE articula_render articula_library
+    GTest::gtest_main)
+  target_compile_definitions(articula_render_tests PRIVATE
+    ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")
   gtest_discover_tests(articula_render_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -79,12 +79,20 @@ Image Framebuffer::read() {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     Image image(width_, height_);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> bottomUp(image.rgb.size());
-    glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottomUp.data());
-    const std::size_t row = std::size_t(width_) * 3;
-    for (int y = 0; y < height_; ++y)
-        std::copy_n(&bottomUp[row * (height_ - 1 - y)], row, &image.rgb[row * y]);
+    // RGBA is the buffer's own layout, which Mesa copies as is; asking for RGB sends every
+    // pixel through its format conversion (several ms a frame at 640x480 on llvmpipe).
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    rgba_.resize(std::size_t(width_) * height_ * 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+    for (int y = 0; y < height_; ++y) {
+        const std::uint8_t* src = &rgba_[std::size_t(height_ - 1 - y) * width_ * 4];
+        std::uint8_t* dst = &image.rgb[std::size_t(y) * width_ * 3];
+        for (int x = 0; x < width_; ++x, src += 4, dst += 3) {
+            dst[0] = src[0];
+            dst[1] = src[1];
+            dst[2] = src[2];
+        }
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;
 }

@@ -1,9 +1,12 @@
 #include "articula/render/head_renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "articula/head/head_material.hpp"
 #include "articula/render/gl.hpp"
 
 namespace articula::render {
@@ -12,10 +15,12 @@ namespace {
 const char* kSurfaceVs = R"(#version 330 core
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec3 aAlbedo;
 layout(location = 3) in float aOverlay;
 uniform mat4 uView, uProj;
-out vec3 vPos, vNormal, vAlbedo, vHeat;
+uniform int uSu, uSv;  // the sampling: vertex a + su*b is at u = a/su, v = b/(sv-1)
+out vec3 vPos, vNormal, vHeat;
+out vec2 vUV;       // (u, v) of the surface
+out float vUShift;  // fract(u + 0.5): continuous across the seam where u jumps 1 -> 0
 out float vOverlay;
 // The heat map's colour (linear, gamma 2), per vertex: the fragment shader only blends it.
 vec3 heat(float t) {
@@ -26,7 +31,9 @@ void main() {
     vec4 p = uView * vec4(aPos, 1.0);
     vPos = p.xyz;
     vNormal = mat3(uView) * aNormal;
-    vAlbedo = aAlbedo;
+    int a = gl_VertexID % uSu, b = gl_VertexID / uSu;
+    vUV = vec2(float(a) / float(uSu), float(b) / float(max(uSv - 1, 1)));
+    vUShift = fract(vUV.x + 0.5);
     vOverlay = aOverlay;
     vHeat = heat(aOverlay);
     gl_Position = uProj * p;
@@ -36,16 +43,24 @@ void main() {
 // specular; the mouth interior (dark albedo) gets no specular. Shading is linear with a
 // gamma of 2 (albedo squared once on upload, sqrt on output) and the specular power is
 // repeated squaring: llvmpipe pays for every pow in every pixel (measured: ~2 ms a frame).
+// The albedo is a texture over (u, v), finer than any tessellation, so that the eyes and lips
+// keep their shape however coarse the mesh: u is taken from whichever of u and u + 1/2 varies
+// less across the pixel (the other jumps by 1 at its seam; the texture repeats in u).
 const char* kSurfaceFs = R"(#version 330 core
-in vec3 vPos, vNormal, vAlbedo, vHeat;
-in float vOverlay;
+in vec3 vPos, vNormal, vHeat;
+in vec2 vUV;
+in float vUShift, vOverlay;
 uniform float uOverlayOn, uAlpha;
+uniform sampler2D uAlbedo;
+uniform vec2 uAlbedoScale, uAlbedoOffset;  // (u, v) -> texture coordinates of texel centres
 out vec4 fragColour;
 void main() {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(-vPos);
-    vec3 albedo = vAlbedo;
+    float u = fwidth(vUV.x) <= fwidth(vUShift) ? vUV.x : vUShift - 0.5;
+    vec3 display = texture(uAlbedo, vec2(u, vUV.y) * uAlbedoScale + uAlbedoOffset).rgb;
+    vec3 albedo = display * display;
     vec3 keyDir = normalize(vec3(-0.5, 0.6, 0.65));
     vec3 fillDir = normalize(vec3(0.7, 0.1, 0.5));
     vec3 rimDir = normalize(vec3(0.0, 0.4, -1.0));
@@ -145,10 +160,9 @@ HeadRenderer::HeadRenderer() {
                           reinterpret_cast<void*>(3 * sizeof(float)));
     glEnableVertexAttribArray(0);
     glEnableVertexAttribArray(1);
-    glGenBuffers(1, &albedoVbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttrib3f(2, 0.7396f, 0.4356f, 0.3025f);  // (0.86, 0.66, 0.55) squared
+    glGenTextures(1, &albedoTexture_);
+    const HeadColours skin;
+    setAlbedo(skin.skin, 1, 1);  // all skin until a head's colours come
     glGenBuffers(1, &overlayVbo_);
     glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -176,21 +190,24 @@ HeadRenderer::HeadRenderer() {
 }
 
 HeadRenderer::~HeadRenderer() {
-    const unsigned buffers[] = {vbo_, albedoVbo_, overlayVbo_, ibo_, netVbo_, netIbo_, markerVbo_};
-    glDeleteBuffers(7, buffers);
+    const unsigned buffers[] = {vbo_, overlayVbo_, ibo_, netVbo_, netIbo_, markerVbo_};
+    glDeleteBuffers(6, buffers);
+    glDeleteTextures(1, &albedoTexture_);
     const unsigned arrays[] = {vao_, netVao_, markerVao_};
     glDeleteVertexArrays(3, arrays);
     glDeleteProgram(program_);
     glDeleteProgram(lineProgram_);
 }
 
-void HeadRenderer::setTopology(std::span<const std::uint32_t> indices, int vertexCount) {
+void HeadRenderer::setTopology(std::span<const std::uint32_t> indices, int su, int sv) {
     glBindVertexArray(vao_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size_bytes(), indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
     indexCount_ = static_cast<int>(indices.size());
-    vertexCount_ = vertexCount;
+    vertexCount_ = su * sv;
+    su_ = su;
+    sv_ = sv;
 }
 
 void HeadRenderer::setVertices(std::span<const float> positionNormal) {
@@ -206,17 +223,29 @@ void HeadRenderer::setVertices(std::span<const float> positionNormal) {
     }
 }
 
-void HeadRenderer::setAlbedo(std::span<const float> rgb) {
-    std::vector<float> linear(rgb.size());
-    for (std::size_t k = 0; k < rgb.size(); ++k) linear[k] = rgb[k] * rgb[k];
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, albedoVbo_);
-    glBufferData(GL_ARRAY_BUFFER, linear.size() * sizeof(float), linear.data(), GL_STATIC_DRAW);
-    if (rgb.empty())
-        glDisableVertexAttribArray(2);
-    else
-        glEnableVertexAttribArray(2);
-    glBindVertexArray(0);
+void HeadRenderer::setAlbedo(std::span<const float> rgb, int width, int height) {
+    if (width < 1 || height < 1 || rgb.size() != std::size_t(width) * height * 3)
+        throw std::invalid_argument("albedo texture: " + std::to_string(rgb.size()) +
+                                    " floats for " + std::to_string(width) + "x" +
+                                    std::to_string(height) + " texels");
+    std::vector<std::uint8_t> bytes(rgb.size());
+    for (std::size_t k = 0; k < rgb.size(); ++k)
+        bytes[k] = std::uint8_t(std::lround(std::clamp(rgb[k], 0.0f, 1.0f) * 255.0f));
+    glBindTexture(GL_TEXTURE_2D, albedoTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 bytes.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    // Texel (a, b) holds the colour at u = a/width, v = b/(height-1) (a Tessellator's samples):
+    // its centre is at ((a + 0.5)/width, (b + 0.5)/height).
+    albedoScale_[0] = 1.0f;
+    albedoOffset_[0] = 0.5f / float(width);
+    albedoScale_[1] = height > 1 ? float(height - 1) / float(height) : 0.0f;
+    albedoOffset_[1] = 0.5f / float(height);
 }
 
 void HeadRenderer::setOverlay(std::span<const float> weights) {
@@ -286,6 +315,13 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
         setMatrices(program_, camera, aspect);
         glUniform1f(glGetUniformLocation(program_, "uOverlayOn"), o.overlay ? 1.0f : 0.0f);
         glUniform1f(glGetUniformLocation(program_, "uAlpha"), o.surfaceAlpha);
+        glUniform1i(glGetUniformLocation(program_, "uSu"), su_);
+        glUniform1i(glGetUniformLocation(program_, "uSv"), sv_);
+        glUniform1i(glGetUniformLocation(program_, "uAlbedo"), 0);
+        glUniform2fv(glGetUniformLocation(program_, "uAlbedoScale"), 1, albedoScale_);
+        glUniform2fv(glGetUniformLocation(program_, "uAlbedoOffset"), 1, albedoOffset_);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, albedoTexture_);
         if (o.surfaceAlpha < 1.0f) {
             glEnable(GL_BLEND);
             glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

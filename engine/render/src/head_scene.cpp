@@ -7,6 +7,9 @@ namespace articula::render {
 
 HeadScene::HeadScene(const HeadModel& head, int su, int sv)
     : head_(head), tessellator_(head.spec, su, sv), renderer_(std::make_unique<HeadRenderer>()) {
+    // The colours once, finer than any sampling the scene will draw with.
+    const Tessellator texels(head_.spec, kAlbedoTexelsU, kAlbedoTexelsV);
+    renderer_->setAlbedo(headAlbedo(head_, texels), kAlbedoTexelsU, kAlbedoTexelsV);
     setSampling(su, sv);
     setNet(toCartesian(head.rest));
 }
@@ -14,8 +17,7 @@ HeadScene::HeadScene(const HeadModel& head, int su, int sv)
 void HeadScene::setSampling(int su, int sv) {
     tessellator_ = Tessellator(head_.spec, su, sv);
     const auto indices = tessellator_.triangleIndices();
-    renderer_->setTopology(indices, tessellator_.vertexCount());
-    renderer_->setAlbedo(headAlbedo(head_, tessellator_));
+    renderer_->setTopology(indices, su, sv);
     vertices_.assign(std::size_t(kFloatsPerVertex) * tessellator_.vertexCount(), 0.0f);
     if (!net_.empty()) setNet(std::vector<glm::dvec3>(net_));
 }

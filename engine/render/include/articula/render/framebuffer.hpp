@@ -1,6 +1,9 @@
 #pragma once
 // An offscreen render target with colour and depth: multisampled (resolved on read-back) or,
 // with samples = 0, a plain one (the editor's cached viewport image).
+#include <cstdint>
+#include <vector>
+
 #include "articula/render/image.hpp"
 
 namespace articula::render {
@@ -29,6 +32,7 @@ class Framebuffer {
     int width_, height_, samples_;
     unsigned msFbo_ = 0, msColour_ = 0, msDepth_ = 0;  // only when multisampled
     unsigned fbo_ = 0, colour_ = 0, depth_ = 0;        // depth only when not
+    std::vector<std::uint8_t> rgba_;                   // read-back scratch
 };
 
 }  // namespace articula::render

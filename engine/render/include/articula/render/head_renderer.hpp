@@ -43,9 +43,13 @@ class HeadRenderer {
     HeadRenderer(const HeadRenderer&) = delete;
     HeadRenderer& operator=(const HeadRenderer&) = delete;
 
-    void setTopology(std::span<const std::uint32_t> indices, int vertexCount);
+    // The triangles of a Tessellator's su x sv sampling (vertex a + su*b).
+    void setTopology(std::span<const std::uint32_t> indices, int su, int sv);
     void setVertices(std::span<const float> positionNormal);  // 6 floats per vertex
-    void setAlbedo(std::span<const float> rgb);       // 3 floats per vertex, display (gamma) values
+    // The surface colour as a width x height texture over (u, v): texel (a, b) is the colour
+    // at u = a/width, v = b/(height-1), 3 floats each, display (gamma) values in 0..1.
+    // Throws std::invalid_argument when the sizes do not match.
+    void setAlbedo(std::span<const float> rgb, int width, int height);
     void setOverlay(std::span<const float> weights);  // 1 float per vertex, 0..1
     void setControlNet(std::span<const glm::dvec3> net, int nu, int nv);
     void setMarkers(std::span<const Marker> markers);
@@ -54,7 +58,9 @@ class HeadRenderer {
 
   private:
     unsigned program_ = 0, lineProgram_ = 0;
-    unsigned vao_ = 0, vbo_ = 0, albedoVbo_ = 0, overlayVbo_ = 0, ibo_ = 0;
+    unsigned vao_ = 0, vbo_ = 0, overlayVbo_ = 0, ibo_ = 0, albedoTexture_ = 0;
+    float albedoScale_[2] = {1, 0}, albedoOffset_[2] = {0.5f, 0.5f};
+    int su_ = 1, sv_ = 1;
     unsigned netVao_ = 0, netVbo_ = 0, netIbo_ = 0;
     unsigned markerVao_ = 0, markerVbo_ = 0;
     int indexCount_ = 0, vertexCount_ = 0, netIndexCount_ = 0, markerCount_ = 0;

@@ -1,6 +1,6 @@
 #pragma once
-// A head ready to draw: its tessellation (fixed sampling), per-vertex colours and the GL
-// renderer, re-tessellated whenever the control net changes. Needs a current GL context.
+// A head ready to draw: its tessellation, its colours (a texture over (u, v), made once) and
+// the GL renderer, re-tessellated whenever the control net changes. Needs a current GL context.
 #include <memory>
 #include <span>
 #include <vector>
@@ -13,6 +13,10 @@ namespace articula::render {
 
 inline constexpr int kDefaultSamplesU = 320;
 inline constexpr int kDefaultSamplesV = 240;
+// The colour texture's texels over (u, v): the eyes' and lips' edges stay sharp at any
+// tessellation (the face is at most ~700 px across in a video frame; u wraps all around).
+inline constexpr int kAlbedoTexelsU = 1280;
+inline constexpr int kAlbedoTexelsV = 960;
 
 class HeadScene {
   public:

@@ -14,9 +14,13 @@ class OffscreenRenderer {
     // Throws std::runtime_error when no GL context can be made, std::invalid_argument for
     // a bad size.
     OffscreenRenderer(const HeadModel& head, int width, int height, int su = kDefaultSamplesU,
-                      int sv = kDefaultSamplesV);
+                      int sv = kDefaultSamplesV, int multisamples = 4);
+    // draw() then read().
     Image render(std::span<const glm::dvec3> net, const Camera& camera,
                  const DrawOptions& options = {});
+    void draw(std::span<const glm::dvec3> net, const Camera& camera,
+              const DrawOptions& options = {});
+    Image read();
     HeadScene& scene() { return *scene_; }
     int width() const { return framebuffer_->width(); }
     int height() const { return framebuffer_->height(); }
