@@ -14,6 +14,7 @@
 
 #include "articula/library/pose_coverage.hpp"
 #include "frame_stats.hpp"
+#include "video_job.hpp"
 #include "widgets.hpp"
 
 namespace articula::editor {
@@ -106,8 +107,6 @@ Editor::~Editor() {
         } catch (const std::exception&) {
         }
     }
-    for (const BackgroundJob& job : jobs_)
-        if (!job.tempLibrary.empty()) std::remove(job.tempLibrary.c_str());
     setCurrentUiMap(nullptr);
 }
 
@@ -153,7 +152,7 @@ void Editor::frame(double dt) {
     now_ = glfwGetTime();
     uiMap_.beginFrame();
     openModal_.clear();
-    pollJobs();
+    pollVideoJob();
 
     if (playing_ && timeline_) {
         playhead_ += dt * speed_;
@@ -171,6 +170,7 @@ void Editor::frame(double dt) {
     drawMenuBar();
     layoutWindows();
     drawModals();
+    drawVideoProgress();
     drawFileDialog();
     handleShortcuts();
     updateFace();
@@ -179,7 +179,7 @@ void Editor::frame(double dt) {
 }
 
 bool Editor::animating() const {
-    return playing_ || !jobs_.empty() || pendingScale_ || dragging_ || recoveryOpening_ ||
+    return playing_ || videoJob_ || pendingScale_ || dragging_ || recoveryOpening_ ||
            confirmOpening_ || errorOpening_ || dialog_.opening || recordOpening_;
 }
 
@@ -423,11 +423,8 @@ void Editor::drawMenus() {
     }
     if (ui::beginMenu("Export")) {
         if (ui::menuItem("PNG of the view…")) openFileDialog(FileDialogMode::ExportPng);
-        const bool video = cliSupportsVideo();
-        if (ui::menuItem("Video of the phrase…", nullptr, false, video))
+        if (ui::menuItem("Video of the phrase…", nullptr, false, !videoJob_))
             openFileDialog(FileDialogMode::ExportVideo);
-        if (!video && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("The articula CLI next to the editor cannot render video.");
         if (ui::menuItem("Track (JSON)…")) openFileDialog(FileDialogMode::ExportJson);
         if (ui::menuItem("Track (CSV)…")) openFileDialog(FileDialogMode::ExportCsv);
         ui::endMenu();
@@ -877,7 +874,7 @@ nlohmann::json Editor::observableState() const {
             {"file_dialog_error", dialog_.error},
             {"status", status_},
             {"error", errorMessage_},
-            {"jobs", jobs_.size()},
+            {"jobs", videoJob_ ? 1 : 0},
             {"scale", scale_},
             {"tessellation", tessellationInfo()},
             {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};

@@ -37,6 +37,10 @@
 struct GLFWwindow;
 
 namespace articula::editor {
+class VideoJob;
+}
+
+namespace articula::editor {
 
 // The tiled panels (see Editor::layoutWindows).
 inline constexpr ImGuiWindowFlags kPanelFlags =
@@ -59,14 +63,6 @@ struct FileDialog {
     };
     std::vector<Entry> entries;
     bool opening = false;  // OpenPopup on the next frame
-};
-
-// A CLI process started for an export (video), polled every frame.
-struct BackgroundJob {
-    pid_t pid = -1;
-    std::string what;         // "video demo.mp4"
-    std::string logPath;      // its stderr
-    std::string tempLibrary;  // the library it reads (removed when it ends)
 };
 
 class Editor {
@@ -186,10 +182,9 @@ class Editor {
     // ---- export.cpp
     bool exportPng(const std::string& path);
     bool exportTrack(const std::string& path, bool csv);
-    bool exportVideo(const std::string& path);
-    void pollJobs();
-    std::string cliPath() const;
-    bool cliSupportsVideo();
+    bool exportVideo(const std::string& path);  // starts videoJob_
+    void pollVideoJob();                        // reports a finished job
+    void drawVideoProgress();                   // its progress bar and Cancel
 
     GLFWwindow* window_;
     EditorOptions options_;
@@ -318,8 +313,7 @@ class Editor {
     std::size_t frameTimeNext_ = 0;
     double now_ = 0.0;
 
-    std::vector<BackgroundJob> jobs_;
-    std::optional<bool> cliVideo_;
+    std::unique_ptr<VideoJob> videoJob_;  // the video being exported
 };
 
 }  // namespace articula::editor

@@ -16,7 +16,6 @@ struct EditorOptions {
     std::optional<double> uiScale;   // --scale S: overrides the settings and the monitor
     int samplesU = 160, samplesV = 120;  // --tessellation UxV: the viewport's sampling
     bool noRecovery = false;             // --no-recovery: do not offer a recovery file
-    std::string cli;                     // --cli PATH: the articula CLI (for video export)
 };
 
 inline constexpr const char* kDemoPhrase = "Мама мыла раму";

@@ -1,23 +1,16 @@
 // Export: a PNG of the view (rendered offscreen at the viewport's size), the parameter track of
 // the phrase (JSON or CSV, sampled by the engine's writeTrack, as `articula say` writes it), and
-// a video of the phrase through the articula CLI (`articula render TEXT -o out.mp4`) when the
-// CLI next to the editor can render video; the CLI runs in the background.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+// a video of the phrase, rendered in this process on a worker thread (video_job.hpp) with a
+// progress window and Cancel.
+#include <imgui_internal.h>  // BringWindowToDisplayFront
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "articula/io/atomic_file.hpp"
-#include "articula/library/library_io.hpp"
+#include "articula/render/frame_sink.hpp"
 #include "articula/render/framebuffer.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
@@ -25,39 +18,13 @@
 #include "articula/speech/track_export.hpp"
 #include "articula/speech/track_writer.hpp"
 #include "editor.hpp"
-
-extern char** environ;
+#include "video_job.hpp"
+#include "widgets.hpp"
 
 namespace articula::editor {
-namespace fs = std::filesystem;
 namespace {
 
 constexpr double kTrackFps = 30.0;
-
-std::string executableDirectory() {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string() : self.parent_path().string();
-}
-
-bool executable(const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-std::string shellQuote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::string tail(const std::string& path, std::size_t maxBytes = 2000) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string s = ss.str();
-    return s.size() > maxBytes ? "…" + s.substr(s.size() - maxBytes) : s;
-}
 
 }  // namespace
 
@@ -110,103 +77,58 @@ bool Editor::exportTrack(const std::string& path, bool csv) {
     }
 }
 
-std::string Editor::cliPath() const {
-    if (!options_.cli.empty()) return options_.cli;
-    const fs::path dir = executableDirectory();
-    for (const fs::path& p : {dir / "articula", dir / ".." / "cli" / "articula"})
-        if (executable(p)) return fs::weakly_canonical(p).string();
-    if (const char* envPath = std::getenv("PATH")) {
-        std::stringstream ss(envPath);
-        std::string item;
-        while (std::getline(ss, item, ':'))
-            if (!item.empty() && executable(fs::path(item) / "articula"))
-                return (fs::path(item) / "articula").string();
-    }
-    return {};
-}
-
-bool Editor::cliSupportsVideo() {
-    if (cliVideo_) return *cliVideo_;
-    cliVideo_ = false;
-    const std::string cli = cliPath();
-    if (cli.empty()) return false;
-    FILE* p = ::popen((shellQuote(cli) + " render --help 2>&1").c_str(), "r");
-    if (!p) return false;
-    std::string help;
-    char buf[512];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) help.append(buf, n);
-    ::pclose(p);
-    cliVideo_ = help.find("TEXT") != std::string::npos;
-    return *cliVideo_;
-}
-
 bool Editor::exportVideo(const std::string& path) {
-    const std::string cli = cliPath();
-    if (cli.empty() || !cliSupportsVideo()) {
-        dialog_.error = "The articula CLI next to the editor cannot render video.";
+    if (videoJob_) {
+        dialog_.error = "A video is being exported already: wait for it or cancel it.";
         return false;
     }
-    const std::string text = spokenText_.empty() ? text_ : spokenText_;
-    // The CLI reads the library as it is now (unsaved edits included) from a temporary copy.
-    std::error_code ec;
-    const fs::path tmpDir = fs::temp_directory_path(ec);
-    const std::string stamp = std::to_string(::getpid()) + "-" + std::to_string(jobs_.size()) +
-                              "-" + std::to_string(long(now_ * 1000));
-    BackgroundJob job;
-    job.what = "video " + path;
-    job.tempLibrary = (tmpDir / ("articula-editor-" + stamp + ".json")).string();
-    job.logPath = (tmpDir / ("articula-editor-" + stamp + ".log")).string();
-    try {
-        writeFileAtomically(job.tempLibrary, serializeLibrary(doc_.library()));
-    } catch (const std::exception& e) {
-        dialog_.error = e.what();
+    if (render::frameSinkKind(path) != render::FrameSinkKind::Video) {
+        dialog_.error = "'" + path + "' is not a video: use .mp4, .mkv or .mov";
         return false;
     }
-    std::vector<std::string> args = {cli,
-                                     "render",
-                                     text,
-                                     "--library",
-                                     job.tempLibrary,
-                                     "--blend",
-                                     std::string(blendModeName(blend_)),
-                                     "-o",
-                                     path};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, job.logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0600);
-    const int rc = posix_spawn(&job.pid, cli.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-        std::remove(job.tempLibrary.c_str());
-        dialog_.error = "cannot start " + cli + ": " + std::strerror(rc);
-        return false;
-    }
-    setStatus("Rendering " + path + " in the background…");
-    jobs_.push_back(std::move(job));
+    VideoJobInput input;
+    input.library = doc_.library();  // the library as it is now, unsaved edits included
+    input.text = spokenText_.empty() ? text_ : spokenText_;
+    input.blend = blend_;
+    input.output = path;
+    videoJob_ = std::make_unique<VideoJob>(std::move(input));
+    setStatus("Rendering " + path + "…");
     return true;
 }
 
-void Editor::pollJobs() {
-    for (auto it = jobs_.begin(); it != jobs_.end();) {
-        int status = 0;
-        const pid_t r = ::waitpid(it->pid, &status, WNOHANG);
-        if (r == 0) {
-            ++it;
-            continue;
-        }
-        if (r == it->pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-            setStatus("Wrote " + it->what.substr(it->what.find(' ') + 1));
-        else
-            showError("Export of the " + it->what + " failed", tail(it->logPath));
-        std::remove(it->tempLibrary.c_str());
-        std::remove(it->logPath.c_str());
-        it = jobs_.erase(it);
+void Editor::pollVideoJob() {
+    if (!videoJob_ || !videoJob_->finished()) return;
+    const std::unique_ptr<VideoJob> job = std::move(videoJob_);
+    if (!job->error().empty())
+        showError("Export of the video " + job->output() + " failed", job->error());
+    else if (job->cancelled())
+        setStatus("Cancelled the video " + job->output() + " (nothing written)");
+    else
+        setStatus("Wrote " + job->output() + " (" + std::to_string(job->framesTotal()) +
+                  " frames)");
+}
+
+void Editor::drawVideoProgress() {
+    if (!videoJob_) return;
+    const float s = float(scale_);
+    const ImGuiViewport* view = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos({view->Pos.x + view->Size.x * 0.5f, view->Pos.y + 60.0f * s},
+                            ImGuiCond_Always, {0.5f, 0.0f});
+    ImGui::SetNextWindowSize({420.0f * s, 0.0f});
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
+    if (ui::begin("Export video", nullptr, flags)) {
+        ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());  // over the tiles
+        const std::size_t done = videoJob_->framesDone(), total = videoJob_->framesTotal();
+        const float fraction = total ? float(done) / float(total) : 0.0f;
+        ImGui::TextUnformatted(videoJob_->output().c_str());
+        char overlay[64];
+        std::snprintf(overlay, sizeof overlay, "frame %zu / %zu", done, total);
+        ImGui::ProgressBar(fraction, {-1.0f, 0.0f}, overlay);
+        ui::record("progress", "progress", {{"done", done}, {"total", total}});
+        if (ui::button("Cancel")) videoJob_->cancel();
     }
+    ui::end();
 }
 
 }  // namespace articula::editor

@@ -152,7 +152,6 @@ int main(int argc, char** argv) {
     app.add_option("--tessellation", tessellation, "viewport sampling UxV (u around, v up)")
         ->capture_default_str();
     app.add_flag("--no-recovery", o.noRecovery, "do not offer to restore autosaved work");
-    app.add_option("--cli", o.cli, "the articula CLI used for video export");
     CLI11_PARSE(app, argc, argv);
     o.uiScale = scale;
     o.sizeGiven = sizeOption->count() > 0;

@@ -3,7 +3,8 @@
 # plays and pauses, the arrow steps one frame, dragging a segment's end retimes the letter
 # (every occurrence, one undo step), the blend mode changes, the face at the playhead is
 # recorded as a new letter, A/B compare swaps the shown pose; then the track (JSON and CSV),
-# a PNG of the view and (when the CLI renders video) a video of the phrase are exported.
+# a PNG of the view and a video of the phrase are exported (in the editor's process, with a
+# progress bar), and a long video's export is cancelled (no file left).
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
@@ -14,7 +15,7 @@ from ui_driver import Editor, fail, read_png, pixel, is_skin
 
 work = os.environ["WORK"]
 lib = os.path.join(work, "lib.json")
-ed = Editor(os.environ["EDITOR_BIN"], [lib, "--cli", os.environ["CLI_BIN"]], work)
+ed = Editor(os.environ["EDITOR_BIN"], [lib], work)
 ed.wait(lambda m: m["state"]["path"] == lib, "the library")
 
 # Speak with Enter in the text field.
@@ -130,18 +131,43 @@ print("view.png %dx%d, %.0f%% skin in the centre" % (w, h, 100.0 * skin / total)
 if skin < 0.3 * total:
     fail("the PNG of the view does not show the head")
 
-# Video through the CLI, when it can render one.
-help_text = subprocess.run([os.environ["CLI_BIN"], "render", "--help"], capture_output=True, text=True).stdout
-if "TEXT" in help_text:
-    video = os.path.join(work, "phrase.mp4")
-    export("Video of the phrase…", video)
-    ed.wait(lambda m: m["state"]["jobs"] == 0 and m["state"]["modal"] != "Error", "the video render",
-            timeout=300)
-    if not os.path.exists(video) or os.path.getsize(video) < 1000:
-        fail("no video written")
-    print("video: %d bytes" % os.path.getsize(video))
-else:
-    print("the CLI renders no video: skipped")
+# Video, rendered in the editor: the progress window counts frames, the file decodes.
+video = os.path.join(work, "phrase.mp4")
+export("Video of the phrase…", video)
+m = ed.wait(lambda m: m["state"]["jobs"] == 1 and
+            m["widgets"].get("Export video/progress", {}).get("value", {}).get("total", 0) > 0,
+            "the progress window")
+p = m["widgets"]["Export video/progress"]["value"]
+print("progress:", p)
+if p["total"] != len(t["frames"]):
+    fail("the progress counts %d frames, the track has %d" % (p["total"], len(t["frames"])))
+m = ed.wait(lambda m: m["state"]["jobs"] == 0, "the video render", timeout=300)
+if m["state"]["modal"] == "Error":
+    fail("the video export failed: " + m["state"]["error"])
+probe = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                        "-show_entries", "stream=nb_read_frames,codec_name", "-of", "csv=p=0",
+                        video], capture_output=True, text=True).stdout.strip()
+print("video: %d bytes, %s" % (os.path.getsize(video), probe))
+if probe != "h264,%d" % len(t["frames"]):
+    fail("the video is '%s', expected %d H.264 frames" % (probe, len(t["frames"])))
+
+# A long phrase's video, cancelled while it renders: no video, no temporary file.
+ed.type_into("Timeline/Text", "мама " * 40, lambda m: m["state"]["text"])
+ed.key("Return")
+ed.wait(lambda m: m["state"]["duration"] > 20, "the long phrase")
+long_video = os.path.join(work, "long.mp4")
+export("Video of the phrase…", long_video)
+m = ed.wait(lambda m: m["state"]["jobs"] == 1 and
+            m["widgets"].get("Export video/progress", {}).get("value", {}).get("done", 0) > 0,
+            "the long video to start")
+ed.click("Export video/Cancel")
+m = ed.wait(lambda m: m["state"]["jobs"] == 0, "the cancel")
+print("cancelled:", m["state"]["status"])
+if "Cancelled" not in m["state"]["status"]:
+    fail("the status does not say the video was cancelled: " + m["state"]["status"])
+left = [f for f in os.listdir(work) if f.startswith("long") or f.startswith(".long")]
+if left:
+    fail("a cancelled video left files: %s" % left)
 ed.kill()
 print("PASS")
 EOF
