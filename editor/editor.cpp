@@ -211,9 +211,12 @@ void Editor::startDemo(const std::string& text) {
 }
 
 std::string Editor::tessellationInfo() const {
-    const int su = options_.samplesU, sv = options_.samplesV;
+    // What the viewport draws now (from its size on screen), and the most it may draw.
+    const int su = scene_ ? scene_->tessellator().su() : options_.samplesU;
+    const int sv = scene_ ? scene_->tessellator().sv() : options_.samplesV;
     return std::to_string(su) + "x" + std::to_string(sv) + " (" +
-           std::to_string(2 * su * (sv - 1)) + " triangles)";
+           std::to_string(2 * su * (sv - 1)) + " triangles, at most " +
+           std::to_string(options_.samplesU) + "x" + std::to_string(options_.samplesV) + ")";
 }
 
 // ---- Layout ----------------------------------------------------------------------------------

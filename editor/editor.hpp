@@ -25,6 +25,7 @@
 #include "articula/head/muscle_field.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/head_scene.hpp"
+#include "articula/render/screen_sampling.hpp"
 #include "articula/speech/timeline.hpp"
 #include "articula/surface/bspline_surface.hpp"
 #include "articula/surface/surface_occlusion.hpp"
@@ -150,6 +151,9 @@ class Editor {
     void updateMarkers();
     void frameFace();
     void drawHead(int x, int y, int w, int h);
+    // The tessellation for the viewport's size in pixels and the camera (at most
+    // --tessellation; half that while dragging).
+    render::Sampling viewSampling();
 
     // ---- poses_panel.cpp
     void drawPosesList();
@@ -236,6 +240,7 @@ class Editor {
     ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
     bool dragging_ = false;                 // a drag that coarsens the tessellation
     bool coarse_ = false;
+    render::Sampling viewSampling_;  // what viewSampling() last chose
     // Gestures in the viewport.
     enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
     Gesture gesture_ = Gesture::None;
@@ -280,8 +285,9 @@ class Editor {
     bool scrubbing_ = false;
     std::string recordKey_;
     bool recordOpening_ = false;
-    // Curves of the selected muscle (cached per timeline revision and muscle).
-    std::vector<MuscleActivation> curve_;
+    // Curves of the selected muscle (cached per timeline revision, muscle and canvas).
+    std::vector<ImVec2> curve_;  // α0, β0, r0 polylines, in window pixels
+    double curvePeak_ = 1e-9;
     std::string curveKey_;
 
     // Files, modals and messages.

@@ -53,13 +53,14 @@ void Editor::ensureScene() {
         markers_.clear();
         ++sceneVersion_;
     }
-    // A drag changes the face every frame: a coarser sampling keeps it interactive.
-    if (dragging_ != coarse_) {
-        coarse_ = dragging_;
-        const int su = coarse_ ? std::max(24, options_.samplesU / 2) : options_.samplesU;
-        const int sv = coarse_ ? std::max(16, options_.samplesV / 2) : options_.samplesV;
-        scene_->setSampling(su, sv);
-        if (compareScene_) compareScene_->setSampling(su, sv);
+    // The sampling the viewport needs (viewport.cpp: from its size in pixels, coarser while
+    // a drag changes the face every frame).
+    coarse_ = dragging_;
+    const render::Sampling want = viewSampling();
+    const Tessellator& t = scene_->tessellator();
+    if (t.su() != want.su || t.sv() != want.sv) {
+        scene_->setSampling(want.su, want.sv);
+        if (compareScene_) compareScene_->setSampling(want.su, want.sv);
         // The heat map's buffer has one weight per vertex of the old sampling: drop it (a
         // draw must never read past its end); updateOverlay() makes a new one if shown.
         scene_->renderer().setOverlay({});

@@ -189,6 +189,7 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // no multisampling: llvmpipe pays for every sample
     GLFWwindow* window = glfwCreateWindow(o.width, o.height, "articula", nullptr, nullptr);
     if (!window) {
         std::fprintf(stderr, "articula-editor: cannot create an OpenGL 3.3 window: %s\n",

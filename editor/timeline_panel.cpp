@@ -216,35 +216,41 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     // One sample every 6 px, drawn as 1 px lines: every segment of a polyline is triangles
     // llvmpipe sets up one by one (1.5 px lines at 2 px steps cost ~2 ms a frame).
     const int samples = std::clamp(int((max.x - min.x) / 6), 2, 300);
-    const std::string key = std::to_string(doc_.revision()) + "/" +
-                            std::to_string(selectedMuscle_) + "/" + std::to_string(samples) + "/" +
-                            std::string(blendModeName(blend_)) + "/" +
-                            std::to_string(timeline_->duration());
+    // The polylines are kept (in window pixels) until the timeline, the muscle or the canvas
+    // changes: playback redraws them from the cache, with no sampling or layout a frame.
+    char key[200];
+    std::snprintf(key, sizeof key, "%llu/%d/%d/%s/%.9g/%.1f,%.1f,%.1f,%.1f",
+                  static_cast<unsigned long long>(doc_.revision()), selectedMuscle_, samples,
+                  blendModeName(blend_).data(), timeline_->duration(), min.x, min.y, max.x, max.y);
     if (key != curveKey_) {
         curveKey_ = key;
-        curve_.assign(samples, {});
+        std::vector<MuscleActivation> curve(samples);
         std::vector<PoseWeight> state;
         for (int k = 0; k < samples; ++k) {
             timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
-            curve_[k] = field_->amplitudes(state)[selectedMuscle_];
+            curve[k] = field_->amplitudes(state)[selectedMuscle_];
         }
+        curvePeak_ = 1e-9;
+        for (const MuscleActivation& a : curve)
+            curvePeak_ =
+                std::max({curvePeak_, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
+        const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
+        curve_.assign(3 * std::size_t(samples), {});
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < samples; ++k) {
+                const double v = c == 0 ? curve[k].alpha0 : c == 1 ? curve[k].beta0 : curve[k].r0;
+                curve_[std::size_t(c) * samples + k] = {
+                    min.x + (max.x - min.x) * float(k) / float(samples - 1),
+                    mid - float(v / curvePeak_) * half};
+            }
     }
-    double peak = 1e-9;
-    for (const MuscleActivation& a : curve_)
-        peak = std::max({peak, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
-    const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
+    const double peak = curvePeak_;
+    const float mid = (min.y + max.y) * 0.5f;
     dl->AddLine({min.x, mid}, {max.x, mid}, IM_COL32(80, 80, 90, 255));
     const ImU32 colours[] = {IM_COL32(240, 110, 100, 255), IM_COL32(120, 220, 120, 255),
                              IM_COL32(110, 160, 255, 255)};
-    std::vector<ImVec2> points(curve_.size());
-    for (int c = 0; c < 3; ++c) {
-        for (std::size_t k = 0; k < curve_.size(); ++k) {
-            const double v = c == 0 ? curve_[k].alpha0 : c == 1 ? curve_[k].beta0 : curve_[k].r0;
-            points[k] = {min.x + (max.x - min.x) * float(k) / float(curve_.size() - 1),
-                         mid - float(v / peak) * half};
-        }
-        dl->AddPolyline(points.data(), int(points.size()), colours[c], 0, float(scale_));
-    }
+    for (int c = 0; c < 3; ++c)
+        dl->AddPolyline(&curve_[std::size_t(c) * samples], samples, colours[c], 0, float(scale_));
     char legend[160];
     std::snprintf(legend, sizeof legend, "%s:  α0  β0  r0   (peak %.3f)",
                   lib.muscles[selectedMuscle_].name.c_str(), peak);

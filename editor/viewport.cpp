@@ -365,6 +365,30 @@ void Editor::updateMarkers() {
     ++sceneVersion_;
 }
 
+render::Sampling Editor::viewSampling() {
+    const render::Sampling finest{options_.samplesU, options_.samplesV};
+    const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
+    const int w = int((viewMax_.x - viewMin_.x) * fs.x), h = int((viewMax_.y - viewMin_.y) * fs.y);
+    render::Sampling want = viewSampling_.su > 0 ? viewSampling_ : finest;
+    if (w >= 16 && h >= 16 && !net_.empty()) {
+        // Samples ~6 px apart on screen: the colours are a texture, so only the silhouette and
+        // the shading follow the mesh, and both look the same as at the finest sampling
+        // (tests/render/video_quality_test.cpp).
+        want = render::samplingForScreen(doc_.library().head.spec, net_, camera_, w, h, finest);
+        // Zooming changes the face's size a little every frame: keep the sampling until it
+        // is 1/8 off (a new one re-uploads the topology).
+        const render::Sampling& last = viewSampling_;
+        if (last.su > 0 && std::abs(want.su - last.su) <= last.su / 8 &&
+            std::abs(want.sv - last.sv) <= last.sv / 8 && last.su <= finest.su &&
+            last.sv <= finest.sv)
+            want = last;
+        viewSampling_ = want;
+    }
+    if (!coarse_) return want;
+    return {std::min(want.su, std::max(24, want.su / 2)),
+            std::min(want.sv, std::max(16, want.sv / 2))};
+}
+
 void Editor::drawHead(int x, int y, int w, int h) {
     render::DrawOptions o;
     o.controlNet = showNet_ || tool_ == Tool::Grid;
