@@ -6,6 +6,7 @@
 //   render + encode        the whole export, frames rendered while the writer thread encodes
 // each for the settings of today and for the old ones (320x240 samples, 4x MSAA, no writer
 // thread). Wall-clock times: the machine is shared; run it a few times.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -41,6 +42,14 @@ double cpuSeconds() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// CPU time of the children that ended (ffmpeg).
+double childCpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return s(u.ru_utime) + s(u.ru_stime);
 }
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -145,11 +154,16 @@ int main(int argc, char** argv) {
     }
     {
         const auto start = std::chrono::steady_clock::now();
+        const double child0 = childCpuSeconds();
         auto sink = render::openFrameSink(video, width, height, fps);
         for (const render::Image& f : kept.frames) sink->write(f);
         sink->finish();
-        rows.push_back({"ffmpeg only (the same frames)", frames / seconds(start),
-                        "libx264 veryfast, yuv420p, from raw RGB on a pipe"});
+        const double fpsWall = frames / seconds(start);
+        char detail[160];
+        std::snprintf(detail, sizeof detail,
+                      "ffmpeg's CPU %.1f ms a frame; libx264 veryfast, yuv420p, raw RGB on a pipe",
+                      (childCpuSeconds() - child0) * 1000.0 / double(frames));
+        rows.push_back({"ffmpeg only (the same frames)", fpsWall, detail});
     }
     for (const auto* settings : {&before, &now}) {
         const std::string name = settings == &now ? "today" : "before";
