@@ -168,12 +168,21 @@ int main(int argc, char** argv) {
     for (const auto* settings : {&before, &now}) {
         const std::string name = settings == &now ? "today" : "before";
         const auto start = std::chrono::steady_clock::now();
-        auto sink = render::openFrameSink(video, width, height, fps);
-        render::renderVideo(lib.head, *settings, frames, sampler, *sink);
-        rows.push_back({"render + encode (" + name + ")", frames / seconds(start),
-                        settings->queueDepth
-                            ? "writer thread, queue of " + std::to_string(settings->queueDepth)
-                            : "frames written on the render thread"});
+        const double cpu0 = cpuSeconds() + childCpuSeconds();
+        {
+            auto sink = render::openFrameSink(video, width, height, fps);
+            render::renderVideo(lib.head, *settings, frames, sampler, *sink);
+        }
+        const double fpsWall = frames / seconds(start);
+        const double cpu = (cpuSeconds() + childCpuSeconds() - cpu0) * 1000.0 / double(frames);
+        char detail[200];
+        std::snprintf(
+            detail, sizeof detail,
+            "CPU %.1f ms a frame with ffmpeg's (at most %.0f frames/s on 2 idle "
+            "cores); %s",
+            cpu, 2000.0 / cpu,
+            settings->queueDepth ? "writer thread" : "frames written on the render thread");
+        rows.push_back({"render + encode (" + name + ")", fpsWall, detail});
     }
     std::filesystem::remove(video);
 
