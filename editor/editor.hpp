@@ -25,6 +25,7 @@
 #include "articula/head/muscle_field.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/head_scene.hpp"
+#include "articula/render/screen_sampling.hpp"
 #include "articula/speech/timeline.hpp"
 #include "articula/surface/bspline_surface.hpp"
 #include "articula/surface/surface_occlusion.hpp"
@@ -35,6 +36,10 @@
 #include "view_cache.hpp"
 
 struct GLFWwindow;
+
+namespace articula::editor {
+class VideoJob;
+}
 
 namespace articula::editor {
 
@@ -59,14 +64,6 @@ struct FileDialog {
     };
     std::vector<Entry> entries;
     bool opening = false;  // OpenPopup on the next frame
-};
-
-// A CLI process started for an export (video), polled every frame.
-struct BackgroundJob {
-    pid_t pid = -1;
-    std::string what;         // "video demo.mp4"
-    std::string logPath;      // its stderr
-    std::string tempLibrary;  // the library it reads (removed when it ends)
 };
 
 class Editor {
@@ -154,6 +151,9 @@ class Editor {
     void updateMarkers();
     void frameFace();
     void drawHead(int x, int y, int w, int h);
+    // The tessellation for the viewport's size in pixels and the camera (at most
+    // --tessellation; half that while dragging).
+    render::Sampling viewSampling();
 
     // ---- poses_panel.cpp
     void drawPosesList();
@@ -186,10 +186,9 @@ class Editor {
     // ---- export.cpp
     bool exportPng(const std::string& path);
     bool exportTrack(const std::string& path, bool csv);
-    bool exportVideo(const std::string& path);
-    void pollJobs();
-    std::string cliPath() const;
-    bool cliSupportsVideo();
+    bool exportVideo(const std::string& path);  // starts videoJob_
+    void pollVideoJob();                        // reports a finished job
+    void drawVideoProgress();                   // its progress bar and Cancel
 
     GLFWwindow* window_;
     EditorOptions options_;
@@ -241,6 +240,7 @@ class Editor {
     ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
     bool dragging_ = false;                 // a drag that coarsens the tessellation
     bool coarse_ = false;
+    render::Sampling viewSampling_;  // what viewSampling() last chose
     // Gestures in the viewport.
     enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
     Gesture gesture_ = Gesture::None;
@@ -285,8 +285,9 @@ class Editor {
     bool scrubbing_ = false;
     std::string recordKey_;
     bool recordOpening_ = false;
-    // Curves of the selected muscle (cached per timeline revision and muscle).
-    std::vector<MuscleActivation> curve_;
+    // Curves of the selected muscle (cached per timeline revision, muscle and canvas).
+    std::vector<ImVec2> curve_;  // α0, β0, r0 polylines, in window pixels
+    double curvePeak_ = 1e-9;
     std::string curveKey_;
 
     // Files, modals and messages.
@@ -318,8 +319,7 @@ class Editor {
     std::size_t frameTimeNext_ = 0;
     double now_ = 0.0;
 
-    std::vector<BackgroundJob> jobs_;
-    std::optional<bool> cliVideo_;
+    std::unique_ptr<VideoJob> videoJob_;  // the video being exported
 };
 
 }  // namespace articula::editor

@@ -152,7 +152,6 @@ int main(int argc, char** argv) {
     app.add_option("--tessellation", tessellation, "viewport sampling UxV (u around, v up)")
         ->capture_default_str();
     app.add_flag("--no-recovery", o.noRecovery, "do not offer to restore autosaved work");
-    app.add_option("--cli", o.cli, "the articula CLI used for video export");
     CLI11_PARSE(app, argc, argv);
     o.uiScale = scale;
     o.sizeGiven = sizeOption->count() > 0;
@@ -190,6 +189,7 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // no multisampling: llvmpipe pays for every sample
     GLFWwindow* window = glfwCreateWindow(o.width, o.height, "articula", nullptr, nullptr);
     if (!window) {
         std::fprintf(stderr, "articula-editor: cannot create an OpenGL 3.3 window: %s\n",
