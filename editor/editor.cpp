@@ -49,6 +49,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
     : window_(window), options_(std::move(options)), uiMap_(options_.uiMap) {
     setCurrentUiMap(&uiMap_);
     frameTimes_.reserve(kFrameTimeWindow);
+    buildActions();
 
     bool remembered = false;  // a settings file from an earlier run exists
     try {
@@ -168,9 +169,11 @@ void Editor::frame(double dt) {
         }
     }
 
+    cancelDragOnEscape();
     drawMenuBar();
     layoutWindows();
     drawModals();
+    drawHelpWindow();
     drawFileDialog();
     handleShortcuts();
     updateFace();
@@ -283,9 +286,12 @@ void Editor::drawLibraryWindow() {
                     ui::Scope scope(label);
                     if (panel_ != p) {
                         panel_ = p;
+                        // Each tab's tool is armed only on it: leaving the Muscles tab
+                        // disarms Place muscle, leaving Net the grid tool.
                         if (p == Panel::Net)
                             tool_ = Tool::Grid;
-                        else if (tool_ == Tool::Grid)
+                        else if (tool_ == Tool::Grid ||
+                                 (tool_ == Tool::PlaceMuscle && p != Panel::Muscles))
                             tool_ = Tool::Orbit;
                     }
                     (this->*draw)();
@@ -351,7 +357,7 @@ void Editor::drawStatusBar() {
     ImGui::PopStyleVar();
 }
 
-// ---- Menus and shortcuts ---------------------------------------------------------------------
+// ---- Menus (drawn from the action table: editor_actions.cpp) ---------------------------------
 
 void Editor::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
@@ -359,125 +365,21 @@ void Editor::drawMenuBar() {
     ImGui::EndMainMenuBar();
 }
 
-void Editor::drawMenus() {
-    ui::Scope scope("Menu");
-    if (ui::beginMenu("File")) {
-        if (ui::menuItem("New", "Ctrl+N"))
-            guardUnsaved("creating a new library", [this] { newDocument(); });
-        if (ui::menuItem("Open…", "Ctrl+O")) openFileDialog(FileDialogMode::Open);
-        if (ui::beginMenu("Open Recent", !settings_.recentFiles.empty())) {
-            const std::vector<std::string> recent = settings_.recentFiles;
-            for (const std::string& path : recent)
-                if (ui::menuItem(path.c_str()))
-                    guardUnsaved("opening " + fileName(path), [this, path] {
-                        if (!openDocument(path)) {
-                            settings_.removeRecentFile(path);
-                            saveSettings();
-                        }
-                    });
-            ui::endMenu();
-        }
-        if (ui::menuItem("Save", "Ctrl+S")) saveDocument();
-        if (ui::menuItem("Save As…", "Ctrl+Shift+S")) openFileDialog(FileDialogMode::SaveAs);
-        ImGui::Separator();
-        if (ui::menuItem("Quit", "Ctrl+Q")) onCloseRequest();
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Edit")) {
-        const std::string u = doc_.canUndo() ? "Undo " + doc_.undoName() : "Undo";
-        const std::string r = doc_.canRedo() ? "Redo " + doc_.redoName() : "Redo";
-        if (ui::menuItem((u + "###Undo").c_str(), "Ctrl+Z", false, doc_.canUndo())) undo();
-        if (ui::menuItem((r + "###Redo").c_str(), "Ctrl+Shift+Z", false, doc_.canRedo())) redo();
-        ui::endMenu();
-    }
-    if (ui::beginMenu("View")) {
-        if (ui::menuItem("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
-        if (ui::menuItem("Three-quarter"))
-            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
-        if (ui::menuItem("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
-        if (ui::menuItem("Frame the face", "F")) frameFace();
-        ImGui::Separator();
-        if (ui::menuItem("Control net", nullptr, showNet_)) showNet_ = !showNet_;
-        if (ui::menuItem("Markers", nullptr, showMarkers_)) showMarkers_ = !showMarkers_;
-        if (ui::menuItem("Heat map", nullptr, showHeat_)) showHeat_ = !showHeat_;
-        ImGui::Separator();
-        if (ui::beginMenu("UI scale")) {
-            for (double s : {0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0}) {
-                char label[16];
-                std::snprintf(label, sizeof label, "%.0f%%", s * 100);
-                if (ui::menuItem(label, nullptr, std::abs(scale_ - s) < 1e-6)) {
-                    pendingScale_ = s;
-                    settings_.uiScale = s;
-                }
-            }
-            if (ui::menuItem("Follow the monitor", nullptr, settings_.uiScale == 0.0)) {
-                float sx = 1, sy = 1;
-                glfwGetWindowContentScale(window_, &sx, &sy);
-                settings_.uiScale = 0.0;
-                pendingScale_ = std::clamp(double(std::max(sx, sy)), kMinUiScale, kMaxUiScale);
-            }
-            ui::endMenu();
-        }
-        if (ui::menuItem("Reset layout")) layoutReset_ = true;
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Export")) {
-        if (ui::menuItem("PNG of the view…")) openFileDialog(FileDialogMode::ExportPng);
-        const bool video = cliSupportsVideo();
-        if (ui::menuItem("Video of the phrase…", nullptr, false, video))
-            openFileDialog(FileDialogMode::ExportVideo);
-        if (!video && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("The articula CLI next to the editor cannot render video.");
-        if (ui::menuItem("Track (JSON)…")) openFileDialog(FileDialogMode::ExportJson);
-        if (ui::menuItem("Track (CSV)…")) openFileDialog(FileDialogMode::ExportCsv);
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Help")) {
-        ImGui::TextDisabled("Space play/pause · ←/→ step a frame · F frame the face");
-        ImGui::TextDisabled("Ctrl+Z undo · Ctrl+Shift+Z redo · Ctrl+S save · Ctrl+O open");
-        ImGui::TextDisabled("Viewport: drag orbit · right/middle drag pan · wheel zoom");
-        ui::endMenu();
-    }
-}
+// ---- Esc --------------------------------------------------------------------------------------
 
-void Editor::handleShortcuts() {
+void Editor::cancelDragOnEscape() {
     const ImGuiIO& io = ImGui::GetIO();
-    if (!openModal_.empty()) return;
-    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) onCloseRequest();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N, false))
-        guardUnsaved("creating a new library", [this] { newDocument(); });
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) openFileDialog(FileDialogMode::Open);
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-        if (shift)
-            openFileDialog(FileDialogMode::SaveAs);
-        else
-            saveDocument();
-    }
-    if (io.WantTextInput) return;  // the focused text field has the keys (and its own undo)
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) shift ? redo() : undo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) redo();
-    if (ctrl) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) {
-        if (!timeline_ || spokenText_ != text_) {
-            speak();
-        } else {
-            if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
-            playing_ = !playing_;
-            source_ = FaceSource::Timeline;
-        }
-    }
-    const double frameStep = 1.0 / 30.0;
-    if (timeline_ && (ImGui::IsKeyPressed(GLFW_KEY_LEFT) || ImGui::IsKeyPressed(GLFW_KEY_RIGHT))) {
-        const double dir = ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1.0 : 1.0;
-        playing_ = false;
-        source_ = FaceSource::Timeline;
-        playhead_ = std::clamp(std::round(playhead_ / frameStep + dir) * frameStep, 0.0,
-                               timeline_->duration());
-    }
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) playhead_ = 0.0;
-    if (timeline_ && ImGui::IsKeyPressed(GLFW_KEY_END, false)) playhead_ = timeline_->duration();
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) frameFace();
+    // A text field (a slider typed into with Ctrl+click too) reverts on Esc by itself.
+    if (!ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || io.WantTextInput) return;
+    if (ImGui::GetActiveID() == 0 || !ImGui::IsAnyMouseDown()) return;
+    if (doc_.inGroup()) doc_.cancelGroup();
+    if (gesture_ == Gesture::Orbit || gesture_ == Gesture::Pan) camera_ = gestureCamera_;
+    if (scrubbing_) playhead_ = scrubStart_;
+    gesture_ = Gesture::None;
+    retime_ = {};
+    scrubbing_ = false;
+    ImGui::ClearActiveID();
+    setStatus("Drag cancelled");
 }
 
 // ---- Undo and edits --------------------------------------------------------------------------

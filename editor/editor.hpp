@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "actions.hpp"
 #include "articula/editing/document.hpp"
 #include "articula/editing/recovery.hpp"
 #include "articula/head/mouth_metrics.hpp"
@@ -31,6 +32,7 @@
 #include "articula/surface/surface_pick.hpp"
 #include "editor_options.hpp"
 #include "editor_settings.hpp"
+#include "name_prompt.hpp"
 #include "ui_map.hpp"
 #include "view_cache.hpp"
 
@@ -94,9 +96,10 @@ class Editor {
   private:
     // ---- editor.cpp
     void layoutWindows();
-    void handleShortcuts();
+    // Esc while the mouse drags a widget: the drag is undone (its open undo group cancelled,
+    // the camera or playhead put back) and the widget let go until the button is released.
+    void cancelDragOnEscape();
     void drawMenuBar();
-    void drawMenus();
     void drawStatusBar();
     void drawModals();
     void drawLibraryWindow();
@@ -126,6 +129,15 @@ class Editor {
     void undo();
     void redo();
 
+    // ---- editor_actions.cpp
+    void buildActions();
+    void drawMenus();  // from the action table
+    void handleShortcuts();
+    // A button for action `id` (label: its name), greyed out when the action cannot run (with
+    // why, or its keys, as the tooltip); runs it when clicked. Returns whether it ran.
+    bool actionButton(const char* id, const char* label = nullptr, bool small = false);
+    void drawHelpWindow();  // every action with its keys (Help > Keys and actions…, F1)
+
     // ---- face.cpp
     void updateFace();
     void ensureScene();
@@ -141,6 +153,7 @@ class Editor {
     // ---- viewport.cpp
     void drawViewport();
     void handleViewportInput(ImVec2 min, ImVec2 max);
+    render::ViewportRect viewportRect() const;  // the canvas, for the camera's maths
     Ray viewRay(ImVec2 mouse) const;
     std::optional<GridPosition> pickGrid(ImVec2 mouse) const;
     // inFront: the point is in front of the camera (not whether the surface hides it).
@@ -197,6 +210,8 @@ class Editor {
     std::string settingsPath_;
     UiMap uiMap_;
     bool exit_ = false;
+    ActionTable actions_;
+    bool showHelp_ = false;
 
     Document doc_;
     std::uint64_t documentSerial_ = 0;  // changes when another document is adopted
@@ -245,6 +260,7 @@ class Editor {
     enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
     Gesture gesture_ = Gesture::None;
     ImVec2 gestureStart_{0, 0};
+    render::Camera gestureCamera_;        // the camera when the gesture began
     std::map<int, Spherical> moveStart_;  // rest points at the start of a move
     glm::dvec3 moveAnchor_{};             // picked world point the move follows
     double moveDepth_ = 0.0;
@@ -281,10 +297,23 @@ class Editor {
     bool playing_ = false, loop_ = false;
     float speed_ = 1.0f;
     BlendMode blend_ = BlendMode::Linear;
-    int retimeSound_ = -1;  // sound whose end is being dragged
+    // A segment end being dragged. The time scale and the sound's duration are taken when the
+    // drag starts, so the end follows the mouse and holding still changes nothing (the
+    // timeline's length changes under the drag when the letter occurs more than once).
+    struct RetimeDrag {
+        int sound = -1;                // whose end (-1: none)
+        float mouseX = 0.0f;           // where the drag started
+        double secondsPerPixel = 0.0;  // the canvas's scale then
+        double canvasDuration = 0.0;   // the time the canvas spans during the drag
+        double startDuration = 0.0;    // the sound's duration then
+        double asked = -1.0;           // the last duration pushed
+    };
+    RetimeDrag retime_;
     bool scrubbing_ = false;
+    double scrubStart_ = 0.0;  // the playhead when the scrub began (Esc goes back to it)
     std::string recordKey_;
     bool recordOpening_ = false;
+    std::string recordReplacing_;  // the existing pose the Record popup asks to replace
     // Curves of the selected muscle (cached per timeline revision and muscle).
     std::vector<MuscleActivation> curve_;
     std::string curveKey_;
@@ -302,11 +331,10 @@ class Editor {
     std::string status_;
     double statusTime_ = 0.0;
     std::string openModal_;  // name of the open modal ("" = none), for the ui-map
-    std::string renameBuffer_;
-    bool renameOpening_ = false;
-    std::string newPoseKey_;
+    NamePrompt newPosePrompt_{"New pose", "Key (a letter, a phoneme or a name):", "Key", "Add"};
+    NamePrompt renamePosePrompt_{"Rename pose", "", "New key", "Rename"};
+    NamePrompt renameMusclePrompt_{"Rename muscle", "", "New name", "Rename"};
     std::string aliasLetter_, aliasPose_;
-    bool newPoseOpening_ = false;
 
     // Autosave.
     double lastAutosave_ = 0.0;

@@ -24,17 +24,18 @@ void Editor::drawLibraryInfo() {
     field("Licence", &m.license);
     field("Language", &m.language);
     field("Alphabet", &m.alphabet);
-    auto seconds = [&](const char* label, double* value, float lo, float hi) {
+    auto seconds = [&](const char* label, double* value, SliderParameter p, double softMax) {
         float v = float(*value);
-        const bool changed = ui::sliderFloat(label, &v, lo, hi, "%.3f s");
+        const bool changed =
+            ui::sliderWidening(label, &v, {softRange(p).min, softMax}, hardLimit(p), "%.3f s");
         if (changed) *value = v;
         continuousEdit(std::string("Change ") + label, changed,
                        [&] { return makeSetLibraryMetadata(m); });
     };
-    seconds("Sound", &m.defaultDuration, 0.02f, 1.0f);
-    seconds("Word pause", &m.pauses.word, 0.0f, 1.0f);
-    seconds("Comma pause", &m.pauses.comma, 0.0f, 2.0f);
-    seconds("Sentence pause", &m.pauses.sentence, 0.0f, 2.0f);
+    seconds("Sound", &m.defaultDuration, SliderParameter::PoseDuration, 1.0);
+    seconds("Word pause", &m.pauses.word, SliderParameter::Pause, 1.0);
+    seconds("Comma pause", &m.pauses.comma, SliderParameter::Pause, 2.0);
+    seconds("Sentence pause", &m.pauses.sentence, SliderParameter::Pause, 2.0);
     ImGui::PopItemWidth();
 
     ImGui::TextUnformatted("Letters without a pose:");

@@ -18,47 +18,15 @@ void Editor::drawMusclesList() {
     const bool valid = selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size());
     const std::string name = valid ? lib.muscles[selectedMuscle_].name : std::string();
 
-    if (ui::button("Add")) {
-        Muscle m;
-        m.name = uniqueMuscleName(lib, "muscle");
-        m.centerI = lib.head.midlineColumn();
-        m.centerJ = (lib.head.spec.nv - 1) / 2.0;
-        m.sigma = 1.5;
-        if (push(makeAddMuscle(m))) {
-            selectedMuscle_ = int(doc_.library().muscles.size()) - 1;
-            tool_ = Tool::PlaceMuscle;
-            setStatus("Click the face to place " + m.name);
-        }
-    }
+    // The buttons are the Muscle actions (editor_actions.cpp): greyed out by the action's check.
+    actionButton("muscle.add", "Add");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!valid);
-    if (ui::button("Duplicate")) {
-        if (push(makeDuplicateMuscle(name, uniqueMuscleName(lib, name + ".copy"))))
-            ++selectedMuscle_;
-    }
+    actionButton("muscle.duplicate", "Duplicate");
     ImGui::SameLine();
-    {
-        const std::string twin = valid ? uniqueMuscleName(lib, mirrorMuscleName(name)) : "";
-        std::string why;
-        const bool can = valid && doc_.canRun(*makeCreateMirror(name, twin), &why);
-        ImGui::BeginDisabled(!can);
-        if (ui::button("Mirror")) {
-            if (push(makeCreateMirror(name, twin))) ++selectedMuscle_;
-        }
-        ImGui::EndDisabled();
-        if (!can && valid && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("%s", why.c_str());
-    }
-    if (ui::button("Rename…")) {
-        renameBuffer_ = name;
-        renameOpening_ = true;
-    }
+    actionButton("muscle.mirror", "Mirror");
+    actionButton("muscle.rename", "Rename…");
     ImGui::SameLine();
-    if (ui::button("Delete")) {
-        if (push(makeDeleteMuscle(name)))
-            selectedMuscle_ = std::min(selectedMuscle_, int(doc_.library().muscles.size()) - 1);
-    }
-    ImGui::EndDisabled();
+    actionButton("muscle.delete", "Delete");
     ui::checkbox("Heat map", &showHeat_);
     ImGui::SameLine();
     bool placing = tool_ == Tool::PlaceMuscle;
@@ -77,20 +45,9 @@ void Editor::drawMusclesList() {
     if (lib.muscles.empty()) ImGui::TextDisabled("No muscles yet: Add places one on the face.");
     ui::endChild();
 
-    if (renameOpening_) {
-        ImGui::OpenPopup("Rename muscle");
-        renameOpening_ = false;
-    }
-    if (ui::beginPopup("Rename muscle")) {
-        openModal_ = "Rename muscle";
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter =
-            ui::inputText("New name", &renameBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ui::button("Rename") || enter) {
-            if (push(makeRenameMuscle(name, renameBuffer_))) ImGui::CloseCurrentPopup();
-        }
-        ui::endPopup();
-    }
+    renameMusclePrompt_.draw(
+        [this, name](const std::string& to) { return push(makeRenameMuscle(name, to)); },
+        &openModal_);
 }
 
 void Editor::drawMuscleInspector() {
@@ -128,7 +85,7 @@ void Editor::drawMuscleInspector() {
         changed = ui::dragFloat("Centre j", &cj, 0.02f, 0.0f, float(nv - 1), "%.3f");
         continuousEdit("Move " + name, changed,
                        [&] { return makeSetMuscleCentre(name, m.centerI, cj); });
-        changed = ui::sliderFloat("σ (grid steps)", &sigma, 0.2f, 8.0f, "%.2f");
+        changed = ui::sliderParameter("σ (grid steps)", &sigma, SliderParameter::Sigma, "%.2f");
         continuousEdit("Change σ of " + name, changed,
                        [&] { return makeSetMuscleSigma(name, sigma); });
 

@@ -17,10 +17,6 @@ namespace articula::editor {
 namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
-// Slider ranges (Ctrl+click a slider to type any value).
-constexpr float kAngleRange = 1.0f;    // α0, β0 in radians
-constexpr float kRadialRange = 0.25f;  // r0 in head units
-constexpr float kSigmaMin = 0.2f, kSigmaMax = 8.0f;
 
 }  // namespace
 
@@ -50,53 +46,17 @@ void Editor::drawPosesList() {
     }
     ImGui::Separator();
 
-    const Pose* sel = selectedPose();
-    if (ui::button("New…")) {
-        newPoseKey_.clear();
-        newPoseOpening_ = true;
-    }
+    // The buttons are the Pose actions (editor_actions.cpp): greyed out by the action's check.
+    actionButton("pose.new", "New…");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!sel);
-    if (ui::button("Rename…")) {
-        renameBuffer_ = selectedPose_;
-        renameOpening_ = true;
-    }
+    actionButton("pose.rename", "Rename…");
     ImGui::SameLine();
-    if (ui::button("Delete")) {
-        const int index = lib.poseIndex(selectedPose_);
-        if (push(makeDeletePose(selectedPose_))) {
-            const PoseLibrary& after = doc_.library();
-            if (!after.poses.empty())
-                selectPose(after
-                               .poses[std::min<std::size_t>(std::max(0, index - 1),
-                                                            after.poses.size() - 1)]
-                               .key);
-        }
-    }
-    ImGui::EndDisabled();
-    ImGui::BeginDisabled(!sel);
-    if (ui::button("Copy")) {
-        clipboard_ = sel->muscles;
-        clipboardFrom_ = sel->key;
-        setStatus("Copied pose " + sel->key);
-    }
+    actionButton("pose.delete", "Delete");
+    actionButton("pose.copy", "Copy");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!clipboard_);
-    if (ui::button("Paste") && clipboard_) {
-        if (push(makePastePose(selectedPose_, *clipboard_)))
-            setStatus("Pasted pose " + clipboardFrom_ + " onto " + selectedPose_);
-    }
-    ImGui::EndDisabled();
-    ImGui::EndDisabled();
+    actionButton("pose.paste", "Paste");
     ImGui::SameLine();
-    if (ui::button("Record face as…")) {
-        recordKey_ = selectedPose_;
-        if (source_ == FaceSource::Timeline && timeline_) {
-            const TimedSound& t = timeline_->sounds()[timeline_->soundAt(playhead_)];
-            if (t.sound.kind == Sound::Kind::Letter) recordKey_ = t.sound.key;
-        }
-        recordOpening_ = true;
-    }
+    actionButton("pose.record");
 
     // Compare: A/B toggle or onion skin against another pose.
     {
@@ -140,56 +100,56 @@ void Editor::drawPosesList() {
     ui::endChild();
 
     // Popups of this panel.
-    if (newPoseOpening_) {
-        ImGui::OpenPopup("New pose");
-        newPoseOpening_ = false;
-    }
-    if (ui::beginPopup("New pose")) {
-        openModal_ = "New pose";
-        ImGui::TextUnformatted("Key (a letter, a phoneme or a name):");
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter = ui::inputText("Key", &newPoseKey_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ui::button("Add") || enter) {
+    newPosePrompt_.draw(
+        [this](const std::string& key) {
             Pose p;
-            p.key = newPoseKey_;
-            if (push(makeAddPose(p))) {
-                selectPose(p.key);
-                ImGui::CloseCurrentPopup();
-            }
-        }
-        ui::endPopup();
-    }
-    if (renameOpening_) {
-        ImGui::OpenPopup("Rename pose");
-        renameOpening_ = false;
-    }
-    if (ui::beginPopup("Rename pose")) {
-        openModal_ = "Rename pose";
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter =
-            ui::inputText("New key", &renameBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ui::button("Rename") || enter) {
-            if (push(makeRenamePose(selectedPose_, renameBuffer_))) {
-                selectedPose_ = renameBuffer_;
-                ImGui::CloseCurrentPopup();
-            }
-        }
-        ui::endPopup();
-    }
+            p.key = key;
+            if (!push(makeAddPose(p))) return false;
+            selectPose(key);
+            return true;
+        },
+        &openModal_);
+    renamePosePrompt_.draw(
+        [this](const std::string& key) {
+            if (!push(makeRenamePose(selectedPose_, key))) return false;
+            selectedPose_ = key;
+            return true;
+        },
+        &openModal_);
 }
 
 void Editor::drawRecordPopup() {
     if (recordOpening_ && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Record face");
         recordOpening_ = false;
+        recordReplacing_.clear();
     }
     if (!ui::beginPopup("Record face")) return;
     openModal_ = "Record face";
     ImGui::TextUnformatted("Assign the face as it stands now to the letter:");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ui::inputText("Letter", &recordKey_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ui::button("Record") || enter) {
-        const PoseLibrary& lib = doc_.library();
+    bool record = ui::inputText("Letter", &recordKey_, ImGuiInputTextFlags_EnterReturnsTrue);
+    record |= ui::button("Record");
+    const PoseLibrary& lib = doc_.library();
+    // Onto a letter that has a pose: ask first (the replacement is one undo step).
+    if (!recordReplacing_.empty() && recordReplacing_ != recordKey_) recordReplacing_.clear();
+    if (record && lib.findPose(recordKey_) && recordReplacing_ != recordKey_) {
+        recordReplacing_ = recordKey_;
+        record = false;
+    }
+    if (!recordReplacing_.empty()) {
+        ImGui::Separator();
+        ImGui::Text("%s already has a pose. Replace it with this face?", recordReplacing_.c_str());
+        ImGui::TextDisabled("(Edit > Undo brings the old pose back.)");
+        ui::record("replace question", "text", recordReplacing_);
+        if (ui::button("Replace")) record = true;
+        ImGui::SameLine();
+        if (ui::button("Cancel")) {
+            recordReplacing_.clear();
+            ImGui::CloseCurrentPopup();
+        }
+    }
+    if (record) {
         std::unique_ptr<Command> command;
         if (source_ == FaceSource::Timeline && timeline_) {
             ensureField();
@@ -200,6 +160,7 @@ void Editor::drawRecordPopup() {
         if (command && push(std::move(command))) {
             setStatus("Recorded the face as " + recordKey_);
             selectPose(recordKey_);
+            recordReplacing_.clear();
             ImGui::CloseCurrentPopup();
         }
     }
@@ -228,7 +189,7 @@ void Editor::drawPoseInspector() {
             key, ownDuration ? std::optional<double>(lib.defaultDuration) : std::nullopt));
     if (pose->duration) {
         float d = float(*pose->duration);
-        changed = ui::sliderFloat("Duration", &d, 0.02f, 1.0f, "%.3f s");
+        changed = ui::sliderParameter("Duration", &d, SliderParameter::PoseDuration, "%.3f s");
         continuousEdit("Change duration of " + key, changed,
                        [&] { return makeSetPoseDuration(key, double(d)); });
     }
@@ -281,17 +242,17 @@ void Editor::drawPoseInspector() {
             return makeSetActivation(key, m.name, v);
         };
         ImGui::PushItemWidth(-70.0f * float(scale_));
-        changed = ui::sliderFloat("α0", &a, -kAngleRange, kAngleRange, "%.3f");
+        changed = ui::sliderParameter("α0", &a, SliderParameter::Alpha0, "%.3f");
         continuousEdit("Change " + what + " α0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.alpha0 = a; }); });
-        changed = ui::sliderFloat("β0", &b, -kAngleRange, kAngleRange, "%.3f");
+        changed = ui::sliderParameter("β0", &b, SliderParameter::Beta0, "%.3f");
         continuousEdit("Change " + what + " β0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.beta0 = b; }); });
-        changed = ui::sliderFloat("r0", &r, -kRadialRange, kRadialRange, "%.4f");
+        changed = ui::sliderParameter("r0", &r, SliderParameter::R0, "%.4f");
         continuousEdit("Change " + what + " r0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.r0 = r; }); });
-        changed = ui::sliderFloat("σ", &sigma, kSigmaMin, kSigmaMax,
-                                  current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
+        changed = ui::sliderParameter("σ", &sigma, SliderParameter::Sigma,
+                                      current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
         continuousEdit("Change " + what + " σ", changed,
                        [&] { return set([&](MuscleActivation& v) { v.sigma = sigma; }); });
         ImGui::PopItemWidth();

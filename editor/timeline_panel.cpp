@@ -44,15 +44,9 @@ void Editor::drawTimelineWindow() {
     ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 610.0f * s));
     const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ui::button("Speak") || enter) speak();
+    if (!actionButton("play.speak") && enter) actions_.run("play.speak");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!timeline_);
-    if (ui::button(playing_ ? "Pause###Play" : "Play###Play") && timeline_) {
-        if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
-        playing_ = !playing_;
-        source_ = FaceSource::Timeline;
-    }
-    ImGui::EndDisabled();
+    actionButton("play.toggle", playing_ ? "Pause###Play" : "Play###Play");
     ImGui::SameLine();
     ui::checkbox("Loop", &loop_);
     ImGui::SameLine();
@@ -66,14 +60,7 @@ void Editor::drawTimelineWindow() {
         blend_ = BlendMode(blend);
         rebuildTimeline();
     }
-    if (ui::button("Record face as…")) {
-        recordKey_ = selectedPose_;
-        if (timeline_) {
-            const TimedSound& t = timeline_->sounds()[timeline_->soundAt(playhead_)];
-            if (t.sound.kind == Sound::Kind::Letter) recordKey_ = t.sound.key;
-        }
-        recordOpening_ = true;
-    }
+    actionButton("pose.record");
 
     ImGui::SameLine();
     if (!timeline_) {
@@ -119,13 +106,17 @@ void Editor::drawTimelineCanvas() {
     // Only an outline: a filled background would cost llvmpipe a blended quad this size.
     dl->AddRect(min, max, IM_COL32(60, 64, 72, 255));
 
-    const double duration = std::max(timeline_->duration(), 1e-6);
+    // While an end is dragged the canvas keeps the time scale the drag started with.
+    const double duration =
+        retime_.sound >= 0 ? retime_.canvasDuration : std::max(timeline_->duration(), 1e-6);
     const float pad = 6.0f * s;
     const float x0 = min.x + pad, x1 = max.x - pad;
     auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
     auto tOf = [&](float x) {
         return std::clamp(double(x - x0) / (x1 - x0) * duration, 0.0, duration);
     };
+    // A timeline that grew under a drag runs past the canvas: clip it there.
+    dl->PushClipRect(min, max, true);
     const float segTop = min.y + 4.0f * s;
     const float segBottom = min.y + std::min(42.0f * s, (max.y - min.y) * 0.45f);
 
@@ -159,25 +150,38 @@ void Editor::drawTimelineCanvas() {
                 hoveredEnd = int(k);
         }
     }
-    if (hoveredEnd >= 0 || retimeSound_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (hoveredEnd >= 0 || retime_.sound >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
 
     if (activated) {
         if (hoveredEnd >= 0) {
-            retimeSound_ = hoveredEnd;
+            const TimedSound& t = sounds[hoveredEnd];
+            retime_ = {};
+            retime_.sound = hoveredEnd;
+            retime_.mouseX = mouse.x;
+            retime_.canvasDuration = duration;
+            retime_.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
+            retime_.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
-            doc_.beginGroup("Retime " + sounds[hoveredEnd].sound.text);
+            doc_.beginGroup("Retime " + t.sound.text);
         } else {
             scrubbing_ = true;
+            scrubStart_ = playhead_;
         }
     }
-    if (active && retimeSound_ >= 0 && retimeSound_ < int(sounds.size())) {
-        const double newEnd = tOf(mouse.x);
-        if (std::abs(newEnd - sounds[retimeSound_].end) > 1e-4) {
-            Retime r = retimeSound(doc_.library(), *timeline_, std::size_t(retimeSound_), newEnd);
-            if (r.command)
-                push(std::move(r.command));
-            else
+    if (active && retime_.sound >= 0 && retime_.sound < int(sounds.size())) {
+        // The duration the mouse asks for, at the drag's own scale: the sound's start may move
+        // (an earlier occurrence of the same letter), its length follows the mouse.
+        const double wanted =
+            retime_.startDuration + double(mouse.x - retime_.mouseX) * retime_.secondsPerPixel;
+        if (wanted != retime_.asked) {
+            retime_.asked = wanted;
+            const TimedSound& t = sounds[retime_.sound];
+            Retime r = retimeSound(doc_.library(), *timeline_, std::size_t(retime_.sound),
+                                   t.start + wanted);
+            if (!r.command)
                 setStatus(r.whyNot);
+            else if (std::abs(r.seconds - (t.end - t.start)) > 1e-9)
+                push(std::move(r.command));
         }
     }
     if (active && scrubbing_) {
@@ -186,8 +190,8 @@ void Editor::drawTimelineCanvas() {
         source_ = FaceSource::Timeline;
     }
     if (deactivated) {
-        if (retimeSound_ >= 0 && doc_.inGroup()) doc_.endGroup();
-        retimeSound_ = -1;
+        if (retime_.sound >= 0 && doc_.inGroup()) doc_.endGroup();
+        retime_ = {};
         scrubbing_ = false;
     }
 
@@ -200,6 +204,7 @@ void Editor::drawTimelineCanvas() {
                           IM_COL32(255, 80, 70, 255));
     ui::recordRect("playhead", "playhead", "playhead", {px - 3 * s, min.y}, {px + 3 * s, max.y},
                    playhead_);
+    dl->PopClipRect();
 }
 
 void Editor::drawCurves(ImVec2 min, ImVec2 max) {

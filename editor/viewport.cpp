@@ -30,14 +30,13 @@ void Editor::drawViewport() {
                                    ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoResize;
     viewMin_ = viewMax_ = {0, 0};
     if (ui::begin("Viewport", nullptr, flags)) {
-        if (ui::button("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
+        actionButton("view.front");
         ImGui::SameLine();
-        if (ui::button("Three-quarter"))
-            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
+        actionButton("view.threeQuarter");
         ImGui::SameLine();
-        if (ui::button("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
+        actionButton("view.side");
         ImGui::SameLine();
-        if (ui::button("Frame")) frameFace();
+        actionButton("view.frame", "Frame");
         ImGui::SameLine();
         ui::checkbox("Net", &showNet_);
         ImGui::SameLine();
@@ -130,6 +129,7 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
 
     if (ImGui::IsItemActivated()) {
         gestureStart_ = mouse;
+        gestureCamera_ = camera_;
         if (io.MouseClicked[ImGuiMouseButton_Right] || io.MouseClicked[ImGuiMouseButton_Middle] ||
             (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt && io.KeyShift)) {
             gesture_ = Gesture::Pan;
@@ -169,8 +169,7 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                     moveStart_.clear();
                     for (int k : selectedPoints_) moveStart_[k] = lib.head.rest[k];
                     moveAnchor_ = net_[idx];
-                    const glm::vec4 clip = camera_.view() * glm::vec4(glm::vec3(moveAnchor_), 1.0f);
-                    moveDepth_ = -clip.z;
+                    moveDepth_ = camera_.viewDepth(moveAnchor_);
                     doc_.beginGroup(selectedPoints_.size() == 1 ? "Move a control point"
                                                                 : "Move control points");
                 }
@@ -201,12 +200,8 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
             case Gesture::MovePoints:
                 if (d.x != 0.0f || d.y != 0.0f) {
                     // Screen movement at the anchor's depth, as a world-space offset.
-                    const float k = 2.0f * float(moveDepth_) * std::tan(camera_.fovY * 0.5f) / h;
-                    const glm::mat4 inv = glm::inverse(camera_.view());
-                    const glm::vec3 right = glm::vec3(inv[0]), up = glm::vec3(inv[1]);
-                    const float tx = (mouse.x - gestureStart_.x) * k;
-                    const float ty = -(mouse.y - gestureStart_.y) * k;
-                    moveSelectedPoints(glm::dvec3(right * tx + up * ty));
+                    moveSelectedPoints(camera_.pixelOffsetAt(
+                        {mouse.x - gestureStart_.x, mouse.y - gestureStart_.y}, moveDepth_, h));
                 }
                 break;
             default:
@@ -234,17 +229,13 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
     }
 }
 
+render::ViewportRect Editor::viewportRect() const {
+    return {viewMin_.x, viewMin_.y, std::max(1.0f, viewMax_.x - viewMin_.x),
+            std::max(1.0f, viewMax_.y - viewMin_.y)};
+}
+
 Ray Editor::viewRay(ImVec2 mouse) const {
-    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
-                h = std::max(1.0f, viewMax_.y - viewMin_.y);
-    const glm::dmat4 pv = glm::dmat4(camera_.projection(w / h) * camera_.view());
-    const glm::dmat4 inv = glm::inverse(pv);
-    const double x = 2.0 * (mouse.x - viewMin_.x) / w - 1.0;
-    const double y = 1.0 - 2.0 * (mouse.y - viewMin_.y) / h;
-    glm::dvec4 a = inv * glm::dvec4(x, y, -1.0, 1.0), b = inv * glm::dvec4(x, y, 1.0, 1.0);
-    a /= a.w;
-    b /= b.w;
-    return {glm::dvec3(a), glm::dvec3(b - a)};
+    return camera_.viewRay({mouse.x, mouse.y}, viewportRect());
 }
 
 std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
@@ -256,14 +247,10 @@ std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
 }
 
 ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
-    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
-                h = std::max(1.0f, viewMax_.y - viewMin_.y);
-    const glm::vec4 clip =
-        camera_.projection(w / h) * camera_.view() * glm::vec4(glm::vec3(p), 1.0f);
-    if (inFront) *inFront = clip.w > 0.0f;
-    if (clip.w <= 0.0f) return {-1e9f, -1e9f};
-    return {viewMin_.x + (clip.x / clip.w + 1.0f) * 0.5f * w,
-            viewMin_.y + (1.0f - clip.y / clip.w) * 0.5f * h};
+    const render::Projection q = camera_.project(p, viewportRect());
+    if (inFront) *inFront = q.inFront;
+    if (!q.inFront) return {-1e9f, -1e9f};
+    return {float(q.pixel.x), float(q.pixel.y)};
 }
 
 int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
@@ -291,7 +278,7 @@ bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     // Seen as drawn: the net's lines are lifted by kNetDepthBias, so a point less than that
     // behind the surface still shows its lines, and may be picked.
     const glm::dvec3 eye(camera_.eye());
-    const glm::dvec3 forward = glm::normalize(glm::dvec3(camera_.target) - eye);
+    const glm::dvec3 forward = camera_.forward();
     const double along = glm::length(p - eye);
     const double depth = std::max(0.0, glm::dot(p - eye, forward));
     // The allowance is in view depth; visible() measures along the line of sight.

@@ -1,6 +1,8 @@
 #include <imgui.h>
 // imgui_stdlib.h needs imgui.h first.
 #include <imgui_stdlib.h>
+// GetActiveID: the held slider keeps its range.
+#include <imgui_internal.h>
 
 #include <vector>
 
@@ -192,6 +194,29 @@ bool sliderFloat(const char* label, float* value, float min, float max, const ch
                  ImGuiSliderFlags flags) {
     const bool changed = ImGui::SliderFloat(label, value, min, max, format, flags);
     record(label, "slider", {{"value", *value}, {"min", min}, {"max", max}});
+    return changed;
+}
+
+bool sliderParameter(const char* label, float* value, SliderParameter parameter,
+                     const char* format) {
+    return sliderWidening(label, value, softRange(parameter), hardLimit(parameter), format);
+}
+
+bool sliderWidening(const char* label, float* value, ValueRange soft, ValueRange hard,
+                    const char* format) {
+    // The one slider held (only one can be) and the range it had when grabbed.
+    static ImGuiID heldId = 0;
+    static ValueRange held;
+    const ImGuiID id = ImGui::GetID(label);
+    const ValueRange range =
+        ImGui::GetActiveID() == id && heldId == id ? held : sliderRange(double(*value), soft, hard);
+    const bool changed = sliderFloat(label, value, float(range.min), float(range.max), format);
+    if (ImGui::IsItemActive()) {
+        if (heldId != id) held = range;
+        heldId = id;
+    } else if (heldId == id) {
+        heldId = 0;
+    }
     return changed;
 }
 

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "slider_range.hpp"
+
 namespace articula::editor::ui {
 
 // An ImGui ID scope that is also a segment of the ui-map's ID paths.
@@ -52,6 +54,14 @@ bool menuItem(const char* label, const char* shortcut = nullptr, bool selected =
               bool enabled = true);
 bool sliderFloat(const char* label, float* value, float min, float max, const char* format = "%.3f",
                  ImGuiSliderFlags flags = 0);
+// A slider of a library value over sliderRange(parameter, value): it always contains the value
+// and widens towards the hard limit. The range stays as it was while the slider is held (a
+// range that moved under the mouse would move the value with it).
+bool sliderParameter(const char* label, float* value, SliderParameter parameter,
+                     const char* format = "%.3f");
+// The same with a soft range of its own.
+bool sliderWidening(const char* label, float* value, ValueRange soft, ValueRange hard,
+                    const char* format = "%.3f");
 bool sliderInt(const char* label, int* value, int min, int max);
 bool dragFloat(const char* label, float* value, float speed, float min, float max,
                const char* format = "%.3f");

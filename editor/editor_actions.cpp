@@ -1,0 +1,526 @@
+// The editor's action table (actions.hpp): every command with its name, shortcut, check and
+// effect; and the menus, shortcuts, buttons and Help window drawn from it.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "articula/editing/library_commands.hpp"
+#include "editor.hpp"
+#include "widgets.hpp"
+
+namespace articula::editor {
+namespace {
+
+Shortcut key(int code, const char* label, bool repeats = false) {
+    Shortcut s;
+    s.key = code;
+    s.label = label;
+    s.repeats = repeats;
+    return s;
+}
+
+Shortcut ctrl(int code, const char* label, bool shift = false, bool whileTyping = false) {
+    Shortcut s = key(code, label);
+    s.ctrl = true;
+    s.shift = shift;
+    s.whileTyping = whileTyping;
+    return s;
+}
+
+Shortcut repeating(Shortcut s) {
+    s.repeats = true;
+    return s;
+}
+
+std::string fileName(const std::string& path) {
+    return std::filesystem::path(path).filename().string();
+}
+
+}  // namespace
+
+void Editor::buildActions() {
+    ActionTable& t = actions_;
+    auto hasPose = [this] { return selectedPose() != nullptr; };
+    auto hasMuscle = [this] {
+        return selectedMuscle_ >= 0 && selectedMuscle_ < int(doc_.library().muscles.size());
+    };
+    auto muscleName = [this] { return doc_.library().muscles[selectedMuscle_].name; };
+
+    // ---- File
+    t.add({.id = "file.new",
+           .name = "New",
+           .menu = "File",
+           .shortcuts = {ctrl(GLFW_KEY_N, "Ctrl+N", false, true)},
+           .run = [this] { guardUnsaved("creating a new library", [this] { newDocument(); }); },
+           .help = "Start a new library (asks to save unsaved changes)"});
+    t.add({.id = "file.open",
+           .name = "Open…",
+           .menu = "File",
+           .shortcuts = {ctrl(GLFW_KEY_O, "Ctrl+O", false, true)},
+           .run = [this] { openFileDialog(FileDialogMode::Open); },
+           .help = "Open a pose library"});
+    t.add({.id = "file.recent",
+           .name = "Open Recent",
+           .menu = "File",
+           .enabled = [this] { return !settings_.recentFiles.empty(); },
+           .submenu =
+               [this] {
+                   const std::vector<std::string> recent = settings_.recentFiles;
+                   for (const std::string& path : recent)
+                       if (ui::menuItem(path.c_str()))
+                           guardUnsaved("opening " + fileName(path), [this, path] {
+                               if (!openDocument(path)) {
+                                   settings_.removeRecentFile(path);
+                                   saveSettings();
+                               }
+                           });
+               },
+           .help = "The libraries opened last"});
+    t.add({.id = "file.save",
+           .name = "Save",
+           .menu = "File",
+           .shortcuts = {ctrl(GLFW_KEY_S, "Ctrl+S", false, true)},
+           .run = [this] { saveDocument(); },
+           .help = "Save the library (an untitled one asks where)"});
+    t.add({.id = "file.saveAs",
+           .name = "Save As…",
+           .menu = "File",
+           .shortcuts = {ctrl(GLFW_KEY_S, "Ctrl+Shift+S", true, true)},
+           .run = [this] { openFileDialog(FileDialogMode::SaveAs); },
+           .help = "Save the library under another name"});
+    t.add({.id = "file.quit",
+           .name = "Quit",
+           .menu = "File",
+           .shortcuts = {ctrl(GLFW_KEY_Q, "Ctrl+Q", false, true)},
+           .run = [this] { onCloseRequest(); },
+           .separatorBefore = true,
+           .help = "Quit (asks to save unsaved changes)"});
+
+    // ---- Edit
+    t.add({.id = "edit.undo",
+           .name = "Undo",
+           .menu = "Edit",
+           .shortcuts = {repeating(ctrl(GLFW_KEY_Z, "Ctrl+Z"))},
+           .enabled = [this] { return doc_.canUndo() && !doc_.inGroup(); },
+           .run = [this] { undo(); },
+           .label = [this] { return doc_.canUndo() ? "Undo " + doc_.undoName() : "Undo"; },
+           .help = "Undo the last change (the menu says which)"});
+    t.add({.id = "edit.redo",
+           .name = "Redo",
+           .menu = "Edit",
+           .shortcuts = {repeating(ctrl(GLFW_KEY_Z, "Ctrl+Shift+Z", true)),
+                         repeating(ctrl(GLFW_KEY_Y, "Ctrl+Y"))},
+           .enabled = [this] { return doc_.canRedo() && !doc_.inGroup(); },
+           .run = [this] { redo(); },
+           .label = [this] { return doc_.canRedo() ? "Redo " + doc_.redoName() : "Redo"; },
+           .help = "Redo what was undone"});
+
+    // ---- View
+    auto preset = [this](render::ViewPreset v) {
+        return [this, v] { camera_ = render::Camera::preset(v); };
+    };
+    t.add({.id = "view.front",
+           .name = "Front",
+           .menu = "View",
+           .run = preset(render::ViewPreset::Front),
+           .help = "Look at the face from the front"});
+    t.add({.id = "view.threeQuarter",
+           .name = "Three-quarter",
+           .menu = "View",
+           .run = preset(render::ViewPreset::ThreeQuarter),
+           .help = "Look from the head's left, a little above"});
+    t.add({.id = "view.side",
+           .name = "Side",
+           .menu = "View",
+           .run = preset(render::ViewPreset::Side),
+           .help = "Look from the head's left side"});
+    t.add({.id = "view.frame",
+           .name = "Frame the face",
+           .menu = "View",
+           .shortcuts = {key(GLFW_KEY_F, "F")},
+           .run = [this] { frameFace(); },
+           .help = "Fit the face in the viewport"});
+    auto toggle = [](bool* flag) { return [flag] { *flag = !*flag; }; };
+    auto state = [](const bool* flag) { return [flag] { return *flag; }; };
+    t.add({.id = "view.net",
+           .name = "Control net",
+           .menu = "View",
+           .run = toggle(&showNet_),
+           .checked = state(&showNet_),
+           .separatorBefore = true,
+           .help = "Show the control net"});
+    t.add({.id = "view.markers",
+           .name = "Markers",
+           .menu = "View",
+           .run = toggle(&showMarkers_),
+           .checked = state(&showMarkers_),
+           .help = "Show the muscle centres (yellow selected, cyan muscles, magenta twins)"});
+    t.add({.id = "view.heat",
+           .name = "Heat map",
+           .menu = "View",
+           .run = toggle(&showHeat_),
+           .checked = state(&showHeat_),
+           .help = "Paint the selected muscle's influence on the surface"});
+    t.add({.id = "view.scale",
+           .name = "UI scale",
+           .menu = "View",
+           .submenu =
+               [this] {
+                   for (double s : {0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0}) {
+                       char label[16];
+                       std::snprintf(label, sizeof label, "%.0f%%", s * 100);
+                       if (ui::menuItem(label, nullptr, std::abs(scale_ - s) < 1e-6)) {
+                           pendingScale_ = s;
+                           settings_.uiScale = s;
+                       }
+                   }
+                   if (ui::menuItem("Follow the monitor", nullptr, settings_.uiScale == 0.0)) {
+                       float sx = 1, sy = 1;
+                       glfwGetWindowContentScale(window_, &sx, &sy);
+                       settings_.uiScale = 0.0;
+                       pendingScale_ =
+                           std::clamp(double(std::max(sx, sy)), kMinUiScale, kMaxUiScale);
+                   }
+               },
+           .separatorBefore = true,
+           .help = "The size of the whole interface (remembered)"});
+    t.add({.id = "view.resetLayout",
+           .name = "Reset layout",
+           .menu = "View",
+           .run = [this] { layoutReset_ = true; },
+           .help = "Put the panels back to their first sizes"});
+
+    // ---- Pose (the Poses tab's buttons)
+    t.add({.id = "pose.new",
+           .name = "New pose…",
+           .menu = "Pose",
+           .run = [this] { newPosePrompt_.open(""); },
+           .help = "Add a pose under any key (a letter, a phoneme, a name)"});
+    t.add({.id = "pose.rename",
+           .name = "Rename pose…",
+           .menu = "Pose",
+           .enabled = hasPose,
+           .run = [this] { renamePosePrompt_.open(selectedPose_); },
+           .help = "Give the selected pose another key"});
+    t.add({.id = "pose.delete",
+           .name = "Delete pose",
+           .menu = "Pose",
+           .enabled = hasPose,
+           .run =
+               [this] {
+                   const int index = doc_.library().poseIndex(selectedPose_);
+                   if (push(makeDeletePose(selectedPose_))) {
+                       const PoseLibrary& after = doc_.library();
+                       if (!after.poses.empty())
+                           selectPose(after
+                                          .poses[std::min<std::size_t>(std::max(0, index - 1),
+                                                                       after.poses.size() - 1)]
+                                          .key);
+                   }
+               },
+           .help = "Delete the selected pose"});
+    t.add({.id = "pose.copy",
+           .name = "Copy pose",
+           .menu = "Pose",
+           .enabled = hasPose,
+           .run =
+               [this] {
+                   const Pose* sel = selectedPose();
+                   clipboard_ = sel->muscles;
+                   clipboardFrom_ = sel->key;
+                   setStatus("Copied pose " + sel->key);
+               },
+           .separatorBefore = true,
+           .help = "Copy the selected pose's muscle amplitudes"});
+    t.add({.id = "pose.paste",
+           .name = "Paste pose",
+           .menu = "Pose",
+           .enabled = [this] { return selectedPose() && clipboard_.has_value(); },
+           .run =
+               [this] {
+                   if (push(makePastePose(selectedPose_, *clipboard_)))
+                       setStatus("Pasted pose " + clipboardFrom_ + " onto " + selectedPose_);
+               },
+           .help = "Paste the copied amplitudes onto the selected pose"});
+    t.add({.id = "pose.record",
+           .name = "Record face as…",
+           .menu = "Pose",
+           .run =
+               [this] {
+                   recordKey_ = selectedPose_;
+                   if (source_ == FaceSource::Timeline && timeline_) {
+                       const TimedSound& s = timeline_->sounds()[timeline_->soundAt(playhead_)];
+                       if (s.sound.kind == Sound::Kind::Letter) recordKey_ = s.sound.key;
+                   }
+                   recordOpening_ = true;
+               },
+           .separatorBefore = true,
+           .help = "Assign the face as it stands (mid-playback too) to a letter; asks before "
+                   "replacing a pose"});
+
+    // ---- Muscle (the Muscles tab's buttons)
+    t.add({.id = "muscle.add",
+           .name = "Add muscle",
+           .menu = "Muscle",
+           .run =
+               [this] {
+                   const PoseLibrary& lib = doc_.library();
+                   Muscle m;
+                   m.name = uniqueMuscleName(lib, "muscle");
+                   m.centerI = lib.head.midlineColumn();
+                   m.centerJ = (lib.head.spec.nv - 1) / 2.0;
+                   m.sigma = 1.5;
+                   if (push(makeAddMuscle(m))) {
+                       selectedMuscle_ = int(doc_.library().muscles.size()) - 1;
+                       tool_ = Tool::PlaceMuscle;
+                       setStatus("Click the face to place " + m.name);
+                   }
+               },
+           .help = "Add a muscle and arm the Place tool"});
+    t.add({.id = "muscle.duplicate",
+           .name = "Duplicate muscle",
+           .menu = "Muscle",
+           .enabled = hasMuscle,
+           .run =
+               [this, muscleName] {
+                   const std::string name = muscleName();
+                   if (push(makeDuplicateMuscle(name,
+                                                uniqueMuscleName(doc_.library(), name + ".copy"))))
+                       ++selectedMuscle_;
+               },
+           .help = "Copy the selected muscle"});
+    auto twinOf = [this, muscleName] {
+        return uniqueMuscleName(doc_.library(), mirrorMuscleName(muscleName()));
+    };
+    t.add({.id = "muscle.mirror",
+           .name = "Mirror muscle",
+           .menu = "Muscle",
+           .enabled =
+               [this, hasMuscle, muscleName, twinOf] {
+                   return hasMuscle() && doc_.canRun(*makeCreateMirror(muscleName(), twinOf()));
+               },
+           .run =
+               [this, muscleName, twinOf] {
+                   if (push(makeCreateMirror(muscleName(), twinOf()))) ++selectedMuscle_;
+               },
+           .why =
+               [this, hasMuscle, muscleName, twinOf] {
+                   std::string why;
+                   if (hasMuscle()) doc_.canRun(*makeCreateMirror(muscleName(), twinOf()), &why);
+                   return why;
+               },
+           .help = "Create the selected muscle's twin on the other side (linked)"});
+    t.add({.id = "muscle.rename",
+           .name = "Rename muscle…",
+           .menu = "Muscle",
+           .enabled = hasMuscle,
+           .run = [this, muscleName] { renameMusclePrompt_.open(muscleName()); },
+           .help = "Rename the selected muscle"});
+    t.add({.id = "muscle.delete",
+           .name = "Delete muscle",
+           .menu = "Muscle",
+           .enabled = hasMuscle,
+           .run =
+               [this, muscleName] {
+                   if (push(makeDeleteMuscle(muscleName())))
+                       selectedMuscle_ =
+                           std::min(selectedMuscle_, int(doc_.library().muscles.size()) - 1);
+               },
+           .help = "Delete the selected muscle"});
+
+    // ---- Playback
+    auto hasTimeline = [this] { return timeline_.has_value(); };
+    t.add(
+        {.id = "play.speak",
+         .name = "Speak",
+         .menu = "Playback",
+         .run = [this] { speak(); },
+         .help = "Build the timeline of the text field's phrase and play it (Enter in the field)"});
+    t.add({.id = "play.toggle",
+           .name = "Play / pause",
+           .menu = "Playback",
+           .shortcuts = {key(GLFW_KEY_SPACE, "Space")},
+           .run =
+               [this] {
+                   if (!timeline_ || spokenText_ != text_) {
+                       speak();
+                       return;
+                   }
+                   if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
+                   playing_ = !playing_;
+                   source_ = FaceSource::Timeline;
+               },
+           .help = "Play or pause the phrase (speaks it first when the text changed)"});
+    auto step = [this](double dir) {
+        const double frameStep = 1.0 / 30.0;
+        playing_ = false;
+        source_ = FaceSource::Timeline;
+        playhead_ = std::clamp(std::round(playhead_ / frameStep + dir) * frameStep, 0.0,
+                               timeline_->duration());
+    };
+    t.add({.id = "play.back",
+           .name = "Step back a frame",
+           .menu = "Playback",
+           .shortcuts = {key(GLFW_KEY_LEFT, "←", true)},
+           .enabled = hasTimeline,
+           .run = [step] { step(-1.0); },
+           .separatorBefore = true,
+           .help = "Move the playhead back 1/30 s"});
+    t.add({.id = "play.forward",
+           .name = "Step forward a frame",
+           .menu = "Playback",
+           .shortcuts = {key(GLFW_KEY_RIGHT, "→", true)},
+           .enabled = hasTimeline,
+           .run = [step] { step(1.0); },
+           .help = "Move the playhead on 1/30 s"});
+    t.add({.id = "play.start",
+           .name = "Go to the start",
+           .menu = "Playback",
+           .shortcuts = {key(GLFW_KEY_HOME, "Home")},
+           .run = [this] { playhead_ = 0.0; },
+           .help = "The playhead to the start"});
+    t.add({.id = "play.end",
+           .name = "Go to the end",
+           .menu = "Playback",
+           .shortcuts = {key(GLFW_KEY_END, "End")},
+           .enabled = hasTimeline,
+           .run = [this] { playhead_ = timeline_->duration(); },
+           .help = "The playhead to the end"});
+
+    // ---- Export
+    t.add({.id = "export.png",
+           .name = "PNG of the view…",
+           .menu = "Export",
+           .run = [this] { openFileDialog(FileDialogMode::ExportPng); },
+           .help = "Write the viewport's image"});
+    t.add(
+        {.id = "export.video",
+         .name = "Video of the phrase…",
+         .menu = "Export",
+         .enabled = [this] { return cliSupportsVideo(); },
+         .run = [this] { openFileDialog(FileDialogMode::ExportVideo); },
+         .why =
+             [] { return std::string("The articula CLI next to the editor cannot render video."); },
+         .help = "Render the phrase to a video in the background"});
+    t.add({.id = "export.json",
+           .name = "Track (JSON)…",
+           .menu = "Export",
+           .run = [this] { openFileDialog(FileDialogMode::ExportJson); },
+           .help = "The phrase's parameter track, as `articula say` writes it"});
+    t.add({.id = "export.csv",
+           .name = "Track (CSV)…",
+           .menu = "Export",
+           .run = [this] { openFileDialog(FileDialogMode::ExportCsv); },
+           .help = "The same track as CSV"});
+
+    // ---- Help
+    t.add({.id = "help.keys",
+           .name = "Keys and actions…",
+           .menu = "Help",
+           .shortcuts = {key(GLFW_KEY_F1, "F1")},
+           .run = [this] { showHelp_ = !showHelp_; },
+           .checked = state(&showHelp_),
+           .help = "This list"});
+}
+
+void Editor::drawMenus() {
+    ui::Scope scope("Menu");
+    for (const std::string& menu : actions_.menus()) {
+        if (!ui::beginMenu(menu.c_str())) continue;
+        bool first = true;
+        for (const Action* a : actions_.inMenu(menu)) {
+            if (a->separatorBefore && !first) ImGui::Separator();
+            first = false;
+            const bool can = a->canRun();
+            if (a->submenu) {
+                if (ui::beginMenu(a->name.c_str(), can)) {
+                    a->submenu();
+                    ui::endMenu();
+                }
+                continue;
+            }
+            // The ID is the fixed name: a changing label ("Undo Change …") keeps its place.
+            const std::string label = a->shownName() + "###" + a->name;
+            const std::string keys = a->shortcuts.empty() ? "" : a->shortcuts.front().label;
+            if (ui::menuItem(label.c_str(), keys.empty() ? nullptr : keys.c_str(),
+                             a->checked && a->checked(), can) &&
+                can)
+                a->run();
+            if (!can && a->why && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+                ImGui::SetTooltip("%s", a->why().c_str());
+        }
+        ui::endMenu();
+    }
+}
+
+void Editor::handleShortcuts() {
+    if (!openModal_.empty()) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    // The focused text field has the keys (and its own undo), but for the file commands.
+    const bool typing = io.WantTextInput;
+    for (const Action& a : actions_.all())
+        for (const Shortcut& s : a.shortcuts) {
+            if (s.empty() || !ImGui::IsKeyPressed(s.key, s.repeats)) continue;
+            if (actions_.forKey(s.key, io.KeyCtrl, io.KeyShift, typing) != &a) continue;
+            if (a.run && a.canRun()) a.run();
+        }
+}
+
+bool Editor::actionButton(const char* id, const char* label, bool small) {
+    const Action& a = actions_.get(id);
+    const bool can = a.canRun();
+    ImGui::BeginDisabled(!can);
+    const std::string text = label ? label : a.name.c_str();
+    const bool pressed = small ? ui::smallButton(text.c_str()) : ui::button(text.c_str());
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        const std::string why = !can && a.why ? a.why() : "";
+        const std::string keys = a.shortcutText();
+        if (!why.empty())
+            ImGui::SetTooltip("%s", why.c_str());
+        else if (!keys.empty())
+            ImGui::SetTooltip("%s (%s)", a.name.c_str(), keys.c_str());
+    }
+    if (pressed && can && a.run) a.run();
+    return pressed && can;
+}
+
+void Editor::drawHelpWindow() {
+    if (!showHelp_) return;
+    const float s = float(scale_);
+    ImGui::SetNextWindowSize({620 * s, 520 * s}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver,
+                            {0.5f, 0.5f});
+    if (ui::begin("Help", &showHelp_)) {
+        ImGui::TextDisabled(
+            "Viewport: drag orbit · right/middle drag (Shift+Alt+drag) pan · "
+            "wheel zoom · Esc cancels a drag");
+        if (ImGui::BeginTable("actions", 3,
+                              ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+            ImGui::TableSetupColumn("Action");
+            ImGui::TableSetupColumn("Keys");
+            ImGui::TableSetupColumn("What it does");
+            ImGui::TableHeadersRow();
+            for (const std::string& menu : actions_.menus())
+                for (const Action* a : actions_.inMenu(menu)) {
+                    ImGui::TableNextRow();
+                    ImGui::TableNextColumn();
+                    ImGui::Text("%s › %s", menu.c_str(), a->name.c_str());
+                    ImGui::TableNextColumn();
+                    ImGui::TextUnformatted(a->shortcutText().c_str());
+                    ui::record(("keys of " + a->id).c_str(), "text", a->shortcutText());
+                    ImGui::TableNextColumn();
+                    ImGui::TextWrapped("%s", a->help.empty() ? a->name.c_str() : a->help.c_str());
+                }
+            ImGui::EndTable();
+        }
+    }
+    ui::end();
+}
+
+}  // namespace articula::editor

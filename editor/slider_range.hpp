@@ -1,0 +1,39 @@
+#pragma once
+// The range a slider of a library value shows. Every parameter has a soft range (where the
+// values usually are, so a drag is fine-grained) and a hard limit (what a library may hold).
+// The shown range starts at the soft range and widens, doubling, until it holds the value with
+// room to spare, but never past the hard limit: a slider always contains its value, and
+// dragging to the end, releasing and dragging again reaches the hard limit.
+#include <limits>
+
+namespace articula::editor {
+
+enum class SliderParameter {
+    Alpha0,        // a pose's α0 of a muscle (radians)
+    Beta0,         // β0 (radians)
+    R0,            // r0 (head units)
+    Sigma,         // a muscle's or a pose's σ (grid steps)
+    PoseDuration,  // a pose's or the library's default duration (seconds)
+    Pause,         // the library's pauses (seconds)
+};
+
+struct ValueRange {
+    double min = 0.0, max = 0.0;
+    bool contains(double v) const { return v >= min && v <= max; }
+};
+
+// What a library may hold: the one place the editor learns the limits. Today they are what
+// the loader enforces (library_reader.cpp: α0, β0, r0 any finite number; σ > 0; durations
+// > 0 and pauses >= 0, both at most a minute).
+ValueRange hardLimit(SliderParameter p);
+// Where the values usually are (the shipped libraries' values fit with room to spare).
+ValueRange softRange(SliderParameter p);
+
+// The range a slider shows for `value`: softRange widened (each end doubling away from the
+// other, symmetric ranges staying symmetric) until the value lies inside it and short of the
+// widened end (a value at the end widens it once more, so releasing at the end gives room to
+// go on), clipped to hardLimit.
+ValueRange sliderRange(SliderParameter p, double value);
+ValueRange sliderRange(double value, ValueRange soft, ValueRange hard);
+
+}  // namespace articula::editor
