@@ -471,7 +471,7 @@ void Editor::documentChanged() {
     playing_ = false;
     playhead_ = 0.0;
     autosavedRevision_ = ~0ull;
-    netRevision_ = ~0ull;
+    // The derived data is keyed by documentSerial_ too: it follows without resets.
     if (!spokenText_.empty()) rebuildTimeline();
 }
 

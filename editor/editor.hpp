@@ -30,6 +30,7 @@
 #include "articula/surface/bspline_surface.hpp"
 #include "articula/surface/surface_occlusion.hpp"
 #include "articula/surface/surface_pick.hpp"
+#include "derived.hpp"
 #include "editor_options.hpp"
 #include "editor_settings.hpp"
 #include "name_prompt.hpp"
@@ -242,15 +243,13 @@ class Editor {
     // markers): part of the view cache's key.
     std::uint64_t sceneVersion_ = 0;
     std::vector<render::Marker> markers_;
-    // Occlusion by the shown net's tessellation (for a scene version), and the control points
-    // seen (for a scene version and camera).
-    mutable std::optional<SurfaceOcclusion> occlusion_;
-    mutable std::string occlusionKey_, seenKey_;
-    mutable std::vector<char> seen_;
+    // Occlusion by the shown net's tessellation (per scene version), and the control points
+    // seen (per scene version and eye).
+    mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
+    mutable Derived<std::vector<char>, std::uint64_t, float, float, float, std::size_t> seen_;
     ViewCache viewCache_;
     std::string lastViewKey_;  // what the previous frame's viewport showed
     bool viewCacheFailed_ = false;
-    std::uint64_t sceneSerial_ = ~0ull;
     bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
     Tool tool_ = Tool::Orbit;
     ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
@@ -268,20 +267,24 @@ class Editor {
     // The face shown.
     FaceSource source_ = FaceSource::Pose;
     std::vector<glm::dvec3> net_;  // displayed (deformed) net
+    // What each piece of derived data was computed for (derived.hpp): the document (serial,
+    // revision) and whatever else it depends on.
     std::vector<glm::dvec3> compareNet_;
-    std::uint64_t compareRevision_ = ~0ull;
-    std::string compareNetKey_;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string>> compareNetKey_;
+    bool onionShown_ = false;  // the onion skin is drawn (a compare pose other than the shown)
     std::optional<BSplineSurface> surface_;  // of net_, for picking and markers
-    std::uint64_t netRevision_ = ~0ull;
-    std::string netPoseKey_;
-    double netPlayhead_ = -1.0;
+    // The shown net: document, revision, pose key (or the timeline) and playhead.
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, double>> netKey_;
+    std::string netShows_;  // the pose key net_ shows (or the timeline's marker)
     std::unique_ptr<PoseField> field_;
-    std::uint64_t fieldRevision_ = ~0ull;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t>> fieldKey_;
     std::unique_ptr<MouthMeter> meter_;
-    std::uint64_t meterRevision_ = ~0ull;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t>> meterKey_;
     MouthMetrics mouth_;
     std::vector<PoseWeight> state_;
-    std::string overlayKey_;  // what the heat map was computed for
+    // The heat map: document, revision, muscle, sampling, the shown pose's σ override.
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, int, std::optional<double>>>
+        overlayKey_;
 
     // Grid mode.
     std::set<int> selectedPoints_;
@@ -314,9 +317,11 @@ class Editor {
     std::string recordKey_;
     bool recordOpening_ = false;
     std::string recordReplacing_;  // the existing pose the Record popup asks to replace
-    // Curves of the selected muscle (cached per timeline revision and muscle).
-    std::vector<MuscleActivation> curve_;
-    std::string curveKey_;
+    // Curves of the selected muscle: per document, revision, text, blend, muscle, samples and
+    // duration.
+    Derived<std::vector<MuscleActivation>, std::uint64_t, std::uint64_t, std::string, BlendMode,
+            int, int, double>
+        curve_;
 
     // Files, modals and messages.
     FileDialog dialog_;

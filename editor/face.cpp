@@ -48,8 +48,8 @@ void Editor::ensureScene() {
         scene_ = std::make_unique<render::HeadScene>(head, options_.samplesU, options_.samplesV);
         compareScene_.reset();
         coarse_ = false;
-        overlayKey_.clear();
-        netRevision_ = ~0ull;
+        overlayKey_.reset();
+        netKey_.reset();
         markers_.clear();
         ++sceneVersion_;
     }
@@ -63,16 +63,16 @@ void Editor::ensureScene() {
         // The heat map's buffer has one weight per vertex of the old sampling: drop it (a
         // draw must never read past its end); updateOverlay() makes a new one if shown.
         scene_->renderer().setOverlay({});
-        overlayKey_.clear();
+        overlayKey_.reset();
         ++sceneVersion_;
     }
 }
 
 void Editor::ensureField() {
-    if (field_ && fieldRevision_ == doc_.revision()) return;
+    // A library the field refuses is not tried again until it changes.
+    if (!fieldKey_.update({documentSerial_, doc_.revision()})) return;
     try {
         field_ = std::make_unique<PoseField>(doc_.library());
-        fieldRevision_ = doc_.revision();
     } catch (const std::exception& e) {
         field_.reset();
         setStatus(e.what());
@@ -81,7 +81,7 @@ void Editor::ensureField() {
 
 void Editor::rebuildTimeline() {
     timelineRevision_ = doc_.revision();
-    curveKey_.clear();
+    curve_.reset();
     if (spokenText_.empty()) {
         timeline_.reset();
         return;
@@ -144,31 +144,28 @@ void Editor::updateFace() {
     bool changed = false;
     if (source_ == FaceSource::Timeline && timeline_) {
         ensureField();
-        if (field_ &&
-            (netRevision_ != rev || netPoseKey_ != kTimelineKey || netPlayhead_ != playhead_)) {
+        if (field_ && netKey_.update({documentSerial_, rev, kTimelineKey, playhead_})) {
             timeline_->stateAt(playhead_, state_);
             field_->net(state_, net_);
-            netPoseKey_ = kTimelineKey;
-            netPlayhead_ = playhead_;
+            netShows_ = kTimelineKey;
             changed = true;
         }
     } else {
         source_ = FaceSource::Pose;
         const Pose* pose = shownPose();
         const std::string key = pose ? pose->key : std::string();
-        if (netRevision_ != rev || netPoseKey_ != key) {
+        if (netKey_.update({documentSerial_, rev, key, 0.0})) {
             try {
                 net_ = pose ? deformedNet(lib, *pose) : toCartesian(lib.head.rest);
             } catch (const std::exception& e) {
                 net_ = toCartesian(lib.head.rest);
                 setStatus(e.what());
             }
-            netPoseKey_ = key;
+            netShows_ = key;
             changed = true;
         }
     }
-    if (changed || netRevision_ != rev) {
-        netRevision_ = rev;
+    if (changed) {
         scene_->setNet(net_);
         ++sceneVersion_;
         try {
@@ -176,26 +173,26 @@ void Editor::updateFace() {
         } catch (const std::exception&) {
             surface_.reset();
         }
-        if (!meter_ || meterRevision_ != rev) {
+        if (meterKey_.update({documentSerial_, rev})) {
             try {
                 meter_ = std::make_unique<MouthMeter>(lib.head);
             } catch (const std::exception&) {
                 meter_.reset();
             }
-            meterRevision_ = rev;
         }
         mouth_ = meter_ ? meter_->measure(net_) : MouthMetrics{};
     }
 
     // The onion skin: the compare pose, translucent over the shown face.
     const Pose* ghost = compare_ == CompareMode::Onion ? lib.findPose(compareKey_) : nullptr;
-    if (ghost && ghost->key != netPoseKey_) {
+    onionShown_ = ghost && ghost->key != netShows_;
+    if (onionShown_) {
         if (!compareScene_) {
             compareScene_ = std::make_unique<render::HeadScene>(
                 lib.head, scene_->tessellator().su(), scene_->tessellator().sv());
-            compareNetKey_.clear();
+            compareNetKey_.reset();
         }
-        if (compareRevision_ != rev || compareNetKey_ != ghost->key) {
+        if (compareNetKey_.update({documentSerial_, rev, ghost->key})) {
             try {
                 compareNet_ = deformedNet(lib, *ghost);
             } catch (const std::exception&) {
@@ -203,11 +200,9 @@ void Editor::updateFace() {
             }
             compareScene_->setNet(compareNet_);
             ++sceneVersion_;
-            compareRevision_ = rev;
-            compareNetKey_ = ghost->key;
         }
     } else {
-        compareNetKey_.clear();
+        compareNetKey_.reset();
     }
     updateOverlay();
 }
@@ -219,7 +214,7 @@ void Editor::updateOverlay() {
             scene_->renderer().setOverlay({});
             ++sceneVersion_;
         }
-        overlayKey_.clear();
+        overlayKey_.reset();
         return;
     }
     // The shown pose's sigma override of the muscle (a twin's comes from its source).
@@ -228,11 +223,9 @@ void Editor::updateOverlay() {
     const std::string& owner = m.mirrorOf.empty() ? m.name : m.mirrorOf;
     if (const Pose* p = shownPose(); p && source_ == FaceSource::Pose)
         if (auto it = p->muscles.find(owner); it != p->muscles.end()) sigma = it->second.sigma;
-    const std::string key = std::to_string(doc_.revision()) + "/" + m.name + "/" +
-                            std::to_string(scene_->tessellator().su()) + "/" +
-                            (sigma ? std::to_string(*sigma) : "-");
-    if (key == overlayKey_) return;
-    overlayKey_ = key;
+    if (!overlayKey_.update(
+            {documentSerial_, doc_.revision(), m.name, scene_->tessellator().su(), sigma}))
+        return;
     try {
         scene_->renderer().setOverlay(
             muscleSurfaceInfluence(lib, selectedMuscle_, scene_->tessellator(), sigma));

@@ -221,31 +221,31 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     // One sample every 6 px, drawn as 1 px lines: every segment of a polyline is triangles
     // llvmpipe sets up one by one (1.5 px lines at 2 px steps cost ~2 ms a frame).
     const int samples = std::clamp(int((max.x - min.x) / 6), 2, 300);
-    const std::string key = std::to_string(doc_.revision()) + "/" +
-                            std::to_string(selectedMuscle_) + "/" + std::to_string(samples) + "/" +
-                            std::string(blendModeName(blend_)) + "/" +
-                            std::to_string(timeline_->duration());
-    if (key != curveKey_) {
-        curveKey_ = key;
-        curve_.assign(samples, {});
-        std::vector<PoseWeight> state;
-        for (int k = 0; k < samples; ++k) {
-            timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
-            curve_[k] = field_->amplitudes(state)[selectedMuscle_];
-        }
-    }
+    // Per timeline (the text, the blend and the library's revision make it) and muscle.
+    const std::vector<MuscleActivation>& curve =
+        curve_.get({documentSerial_, doc_.revision(), spokenText_, blend_, selectedMuscle_, samples,
+                    timeline_->duration()},
+                   [&] {
+                       std::vector<MuscleActivation> out(samples);
+                       std::vector<PoseWeight> state;
+                       for (int k = 0; k < samples; ++k) {
+                           timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
+                           out[k] = field_->amplitudes(state)[selectedMuscle_];
+                       }
+                       return out;
+                   });
     double peak = 1e-9;
-    for (const MuscleActivation& a : curve_)
+    for (const MuscleActivation& a : curve)
         peak = std::max({peak, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
     const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
     dl->AddLine({min.x, mid}, {max.x, mid}, IM_COL32(80, 80, 90, 255));
     const ImU32 colours[] = {IM_COL32(240, 110, 100, 255), IM_COL32(120, 220, 120, 255),
                              IM_COL32(110, 160, 255, 255)};
-    std::vector<ImVec2> points(curve_.size());
+    std::vector<ImVec2> points(curve.size());
     for (int c = 0; c < 3; ++c) {
-        for (std::size_t k = 0; k < curve_.size(); ++k) {
-            const double v = c == 0 ? curve_[k].alpha0 : c == 1 ? curve_[k].beta0 : curve_[k].r0;
-            points[k] = {min.x + (max.x - min.x) * float(k) / float(curve_.size() - 1),
+        for (std::size_t k = 0; k < curve.size(); ++k) {
+            const double v = c == 0 ? curve[k].alpha0 : c == 1 ? curve[k].beta0 : curve[k].r0;
+            points[k] = {min.x + (max.x - min.x) * float(k) / float(curve.size() - 1),
                          mid - float(v / peak) * half};
         }
         dl->AddPolyline(points.data(), int(points.size()), colours[c], 0, float(scale_));

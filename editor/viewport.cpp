@@ -270,11 +270,9 @@ int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
 
 bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     if (!scene_) return false;
-    const std::string key = std::to_string(sceneVersion_);
-    if (!occlusion_ || occlusionKey_ != key) {
-        occlusion_.emplace(scene_->tessellator(), scene_->vertices());
-        occlusionKey_ = key;
-    }
+    const SurfaceOcclusion& occlusion = occlusion_.get({sceneVersion_}, [&] {
+        return SurfaceOcclusion(scene_->tessellator(), scene_->vertices());
+    });
     // Seen as drawn: the net's lines are lifted by kNetDepthBias, so a point less than that
     // behind the surface still shows its lines, and may be picked.
     const glm::dvec3 eye(camera_.eye());
@@ -285,23 +283,20 @@ bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     const double cosine = along > 0.0 ? std::max(0.1, depth / along) : 1.0;
     const double tolerance =
         camera_.worldDepthOfNdcOffset(render::kNetDepthBias, float(depth)) / cosine;
-    return !occlusion_->visible(eye, p, std::max(1e-6, tolerance));
+    return !occlusion.visible(eye, p, std::max(1e-6, tolerance));
 }
 
 const std::vector<char>& Editor::controlPointsSeen() const {
     const glm::vec3 eye = camera_.eye();
-    char key[160];
-    std::snprintf(key, sizeof key, "%llu %.6g %.6g %.6g", (unsigned long long)sceneVersion_, eye.x,
-                  eye.y, eye.z);
-    if (seenKey_ == key && seen_.size() == net_.size()) return seen_;
-    seenKey_ = key;
-    seen_.assign(net_.size(), 0);
-    for (std::size_t k = 0; k < net_.size(); ++k) {
-        bool front = false;
-        project(net_[k], &front);
-        seen_[k] = front && !hiddenBySurface(net_[k]);
-    }
-    return seen_;
+    return seen_.get({sceneVersion_, eye.x, eye.y, eye.z, net_.size()}, [&] {
+        std::vector<char> seen(net_.size(), 0);
+        for (std::size_t k = 0; k < net_.size(); ++k) {
+            bool front = false;
+            project(net_[k], &front);
+            seen[k] = front && !hiddenBySurface(net_[k]);
+        }
+        return seen;
+    });
 }
 
 void Editor::frameFace() {
@@ -362,7 +357,7 @@ void Editor::drawHead(int x, int y, int w, int h) {
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);
     scene_->draw(camera_, w, h, o);
-    if (compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty()) {
+    if (compare_ == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
@@ -387,7 +382,7 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     const int h = int(std::ceil(viewMax_.y * fs.y)) - top;
     updateMarkers();
     // Everything the image depends on; the same key means the cached image is still right.
-    const bool onion = compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty();
+    const bool onion = compare_ == CompareMode::Onion && compareScene_ && onionShown_;
     char key[256];
     std::snprintf(key, sizeof key, "%llu %dx%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d%d%d%d",
                   static_cast<unsigned long long>(sceneVersion_), w, h, camera_.target.x,
