@@ -22,9 +22,9 @@ Spherical clampSpherical(Spherical s) {
 
 void Editor::moveSelectedPoints(const glm::dvec3& worldDelta) {
     std::vector<ControlPointEdit> edits;
-    for (const auto& [index, start] : moveStart_)
+    for (const auto& [index, start] : gesture_.moveStart)
         edits.push_back({index, clampSpherical(toSpherical(toCartesian(start) + worldDelta))});
-    if (symmetric_) edits = withMirroredPartners(doc_.library().head, std::move(edits));
+    if (grid_.symmetric) edits = withMirroredPartners(doc_.library().head, std::move(edits));
     push(makeSetControlPoints(std::move(edits)));
 }
 
@@ -36,30 +36,30 @@ void Editor::drawNetList() {
         "Shift+click to add or remove, drag on empty space to box-select, drag a selected point "
         "to move the selection.",
         nu, nv);
-    ui::checkbox("Symmetric editing", &symmetric_);
+    ui::checkbox("Symmetric editing", &grid_.symmetric);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Edits also move each point's mirror partner across the midline.");
-    ImGui::Text("%zu selected", selectedPoints_.size());
-    if (ui::button("Select none")) selectedPoints_.clear();
+    ImGui::Text("%zu selected", grid_.selected.size());
+    if (ui::button("Select none")) grid_.selected.clear();
     ImGui::SameLine();
-    if (ui::button("Grow row") && !selectedPoints_.empty()) {
-        std::set<int> grown = selectedPoints_;
-        for (int k : selectedPoints_) {
+    if (ui::button("Grow row") && !grid_.selected.empty()) {
+        std::set<int> grown = grid_.selected;
+        for (int k : grid_.selected) {
             const int i = k % nu, j = k / nu;
             grown.insert((i + 1) % nu + nu * j);
             grown.insert((i + nu - 1) % nu + nu * j);
         }
-        selectedPoints_ = grown;
+        grid_.selected = grown;
     }
     ImGui::SameLine();
-    if (ui::button("Grow column") && !selectedPoints_.empty()) {
-        std::set<int> grown = selectedPoints_;
-        for (int k : selectedPoints_) {
+    if (ui::button("Grow column") && !grid_.selected.empty()) {
+        std::set<int> grown = grid_.selected;
+        for (int k : grid_.selected) {
             const int j = k / nu;
             if (j + 1 < nv) grown.insert(k + nu);
             if (j > 0) grown.insert(k - nu);
         }
-        selectedPoints_ = grown;
+        grid_.selected = grown;
     }
     if (tool_ != Tool::Grid && ui::button("Use the grid tool")) tool_ = Tool::Grid;
 }
@@ -68,20 +68,19 @@ void Editor::drawNetInspector() {
     const PoseLibrary& lib = doc_.library();
     const int nu = lib.head.spec.nu;
     ui::Scope scope("control points");
-    if (selectedPoints_.empty()) {
+    if (grid_.selected.empty()) {
         ImGui::TextDisabled("No control point selected.");
         ImGui::TextWrapped("Select points on the face with the Grid tool.");
         return;
     }
     auto editAll = [&](auto change) {
         std::vector<ControlPointEdit> edits;
-        for (int k : selectedPoints_)
-            edits.push_back({k, clampSpherical(change(lib.head.rest[k]))});
-        if (symmetric_) edits = withMirroredPartners(lib.head, std::move(edits));
+        for (int k : grid_.selected) edits.push_back({k, clampSpherical(change(lib.head.rest[k]))});
+        if (grid_.symmetric) edits = withMirroredPartners(lib.head, std::move(edits));
         return makeSetControlPoints(std::move(edits));
     };
-    if (selectedPoints_.size() == 1) {
-        const int k = *selectedPoints_.begin();
+    if (grid_.selected.size() == 1) {
+        const int k = *grid_.selected.begin();
         const Spherical p = lib.head.rest[k];
         ImGui::Text("Point i %d, j %d (index %d)", k % nu, k / nu, k);
         double alpha = p.alpha, beta = p.beta, r = p.r;
@@ -106,11 +105,11 @@ void Editor::drawNetInspector() {
                 return s;
             });
         });
-        if (symmetric_)
+        if (grid_.symmetric)
             ImGui::TextDisabled("Mirror partner: index %d", mirrorControlIndex(lib.head, k));
     } else {
-        ImGui::Text("%zu points selected", selectedPoints_.size());
-        static double dAlpha = 0.0, dBeta = 0.0, dR = 0.0;
+        ImGui::Text("%zu points selected", grid_.selected.size());
+        double &dAlpha = grid_.dAlpha, &dBeta = grid_.dBeta, &dR = grid_.dR;
         ui::inputDouble("Δα (rad)", &dAlpha, 0.005);
         ui::inputDouble("Δβ (rad)", &dBeta, 0.005);
         ui::inputDouble("Δr", &dR, 0.002);
@@ -123,7 +122,7 @@ void Editor::drawNetInspector() {
             }));
         }
     }
-    ui::checkbox("Symmetric editing##inspector", &symmetric_);
+    ui::checkbox("Symmetric editing##inspector", &grid_.symmetric);
 }
 
 }  // namespace articula::editor

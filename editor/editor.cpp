@@ -74,7 +74,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
         ImGui::LoadIniSettingsFromMemory(settings_.imguiLayout.c_str(),
                                          settings_.imguiLayout.size());
     else
-        layoutReset_ = true;
+        layout_.reset = true;
 
     float sx = 1.0f, sy = 1.0f;
     glfwGetWindowContentScale(window_, &sx, &sy);
@@ -87,8 +87,8 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
     // A crash last time: offer what the autosave kept, before anything else.
     if (!options_.noRecovery) {
         try {
-            recovery_ = findRecovery();
-            recoveryOpening_ = recovery_.has_value();
+            modals_.recovery = findRecovery();
+            modals_.recoveryOpening = modals_.recovery.has_value();
         } catch (const std::exception& e) {
             setStatus(std::string("cannot look for recovery files: ") + e.what());
         }
@@ -115,13 +115,13 @@ Editor::~Editor() {
 // ---- Frame -----------------------------------------------------------------------------------
 
 void Editor::beforeFrame() {
-    if (!pendingScale_) return;
-    const double s = *pendingScale_;
-    pendingScale_.reset();
+    if (!layout_.pendingScale) return;
+    const double s = *layout_.pendingScale;
+    layout_.pendingScale.reset();
     applyScale(s);
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
-    layoutReset_ = true;
+    layout_.reset = true;
 }
 
 void Editor::applyScale(double scale) {
@@ -182,8 +182,9 @@ void Editor::frame(double dt) {
 }
 
 bool Editor::animating() const {
-    return playing_ || !jobs_.empty() || pendingScale_ || dragging_ || recoveryOpening_ ||
-           confirmOpening_ || errorOpening_ || dialog_.opening || recordOpening_;
+    return playing_ || !jobs_.empty() || layout_.pendingScale || dragging_ ||
+           modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
+           dialog_.opening || poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
@@ -230,42 +231,43 @@ void Editor::layoutWindows() {
     const ImGuiIO& io = ImGui::GetIO();
     const float W = io.DisplaySize.x, H = io.DisplaySize.y, s = float(scale_);
     const float menuH = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight();
-    if (layoutReset_ || leftW_ <= 0.0f) {
-        leftW_ = std::round(290.0f * s);
-        rightW_ = std::round(340.0f * s);
-        timelineH_ = std::round(235.0f * s);
+    if (layout_.reset || layout_.leftW <= 0.0f) {
+        layout_.leftW = std::round(290.0f * s);
+        layout_.rightW = std::round(340.0f * s);
+        layout_.timelineH = std::round(235.0f * s);
     }
     // The first frame takes the sizes the saved layout has (FirstUseEver), later frames ours.
     const ImGuiCond sizeCond =
-        firstLayout_ && !layoutReset_ ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
-    firstLayout_ = layoutReset_ = false;
+        layout_.first && !layout_.reset ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
+    layout_.first = layout_.reset = false;
     const float minW = 120.0f * s;
-    leftW_ = std::clamp(leftW_, minW, std::max(minW, W * 0.45f));
-    rightW_ = std::clamp(rightW_, minW, std::max(minW, W * 0.45f));
-    timelineH_ = std::clamp(timelineH_, 80.0f * s, std::max(80.0f * s, H * 0.6f));
-    const float midH = std::max(50.0f, H - menuH - statusH - timelineH_);
+    layout_.leftW = std::clamp(layout_.leftW, minW, std::max(minW, W * 0.45f));
+    layout_.rightW = std::clamp(layout_.rightW, minW, std::max(minW, W * 0.45f));
+    layout_.timelineH = std::clamp(layout_.timelineH, 80.0f * s, std::max(80.0f * s, H * 0.6f));
+    const float midH = std::max(50.0f, H - menuH - statusH - layout_.timelineH);
     auto sizeOf = [](const char* name, ImVec2 fallback) {
         const ImGuiWindow* w = ImGui::FindWindowByName(name);
         return w ? w->Size : fallback;
     };
 
     ImGui::SetNextWindowPos({0, menuH + midH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({W, timelineH_}, sizeCond);
+    ImGui::SetNextWindowSize({W, layout_.timelineH}, sizeCond);
     drawTimelineWindow();
-    timelineH_ = sizeOf("Timeline", {W, timelineH_}).y;
+    layout_.timelineH = sizeOf("Timeline", {W, layout_.timelineH}).y;
 
     ImGui::SetNextWindowPos({0, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({leftW_, midH}, sizeCond);
+    ImGui::SetNextWindowSize({layout_.leftW, midH}, sizeCond);
     drawLibraryWindow();
-    leftW_ = sizeOf("Library", {leftW_, midH}).x;
+    layout_.leftW = sizeOf("Library", {layout_.leftW, midH}).x;
 
-    ImGui::SetNextWindowPos({W - rightW_, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({rightW_, midH}, sizeCond);
+    ImGui::SetNextWindowPos({W - layout_.rightW, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({layout_.rightW, midH}, sizeCond);
     drawInspectorWindow();
-    rightW_ = sizeOf("Inspector", {rightW_, midH}).x;
+    layout_.rightW = sizeOf("Inspector", {layout_.rightW, midH}).x;
 
-    ImGui::SetNextWindowPos({leftW_, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({std::max(50.0f, W - leftW_ - rightW_), midH}, ImGuiCond_Always);
+    ImGui::SetNextWindowPos({layout_.leftW, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({std::max(50.0f, W - layout_.leftW - layout_.rightW), midH},
+                             ImGuiCond_Always);
     drawViewport();
 
     ImGui::SetNextWindowPos({0, H - statusH}, ImGuiCond_Always);
@@ -373,11 +375,13 @@ void Editor::cancelDragOnEscape() {
     if (!ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || io.WantTextInput) return;
     if (ImGui::GetActiveID() == 0 || !ImGui::IsAnyMouseDown()) return;
     if (doc_.inGroup()) doc_.cancelGroup();
-    if (gesture_ == Gesture::Orbit || gesture_ == Gesture::Pan) camera_ = gestureCamera_;
-    if (scrubbing_) playhead_ = scrubStart_;
-    gesture_ = Gesture::None;
-    retime_ = {};
-    scrubbing_ = false;
+    if (gesture_.kind == ViewportGesture::Kind::Orbit ||
+        gesture_.kind == ViewportGesture::Kind::Pan)
+        camera_ = gesture_.camera;
+    if (timelineDrag_.scrubbing) playhead_ = timelineDrag_.scrubStart;
+    gesture_.kind = ViewportGesture::Kind::None;
+    timelineDrag_.retime = {};
+    timelineDrag_.scrubbing = false;
     ImGui::ClearActiveID();
     setStatus("Drag cancelled");
 }
@@ -454,16 +458,16 @@ void Editor::adoptDocument(Document doc) {
 void Editor::documentChanged() {
     ++documentSerial_;
     const PoseLibrary& lib = doc_.library();
-    selectedPose_ =
+    poses_.selected =
         lib.findPose(kRestPoseKey) || lib.poses.empty() ? kRestPoseKey : lib.poses.front().key;
     for (const Pose& p : lib.poses)
         if (p.key != kRestPoseKey) {
-            selectedPose_ = p.key;
+            poses_.selected = p.key;
             break;
         }
     selectedMuscle_ = lib.muscles.empty() ? -1 : 0;
-    selectedPoints_.clear();
-    compareKey_.clear();
+    grid_.selected.clear();
+    poses_.compareKey.clear();
     compare_ = CompareMode::Off;
     source_ = FaceSource::Pose;
     timeline_.reset();
@@ -521,15 +525,15 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> action)
         action();
         return;
     }
-    pendingWhat_ = what;
-    pendingAction_ = std::move(action);
-    confirmOpening_ = true;
+    modals_.pendingWhat = what;
+    modals_.pendingAction = std::move(action);
+    modals_.confirmOpening = true;
 }
 
 void Editor::showError(const std::string& title, const std::string& message) {
-    errorTitle_ = title;
-    errorMessage_ = message;
-    errorOpening_ = true;
+    modals_.errorTitle = title;
+    modals_.errorMessage = message;
+    modals_.errorOpening = true;
     setStatus(title);
 }
 
@@ -548,25 +552,26 @@ void Editor::drawModals() {
     // One modal at a time: a request waits while any popup is open (opening one at the same
     // level would close the other).
     const bool popupOpen = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
-    if (recoveryOpening_ && !popupOpen) {
+    if (modals_.recoveryOpening && !popupOpen) {
         ImGui::OpenPopup("Recover unsaved work?");
-        recoveryOpening_ = false;
+        modals_.recoveryOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     if (ui::beginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Recover unsaved work?";
-        if (recovery_) {
-            const std::time_t t = std::time_t(recovery_->writtenAtMs / 1000);
+        if (modals_.recovery) {
+            const std::time_t t = std::time_t(modals_.recovery->writtenAtMs / 1000);
             char when[64];
             std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
             ImGui::Text("The editor did not close cleanly last time. Autosaved work of");
-            ImGui::Text("  %s", recovery_->originalPath.empty() ? "an untitled library"
-                                                                : recovery_->originalPath.c_str());
+            ImGui::Text("  %s", modals_.recovery->originalPath.empty()
+                                    ? "an untitled library"
+                                    : modals_.recovery->originalPath.c_str());
             ImGui::Text("from %s can be restored.", when);
         }
         if (ui::button("Restore", {120 * s, 0})) {
             try {
-                adoptDocument(restoreRecovery(*recovery_));
+                adoptDocument(restoreRecovery(*modals_.recovery));
                 setStatus("Restored the autosaved library (not saved yet)");
             } catch (const std::exception& e) {
                 showError("Cannot restore the autosaved library", e.what());
@@ -576,34 +581,34 @@ void Editor::drawModals() {
         ImGui::SameLine();
         if (ui::button("Discard", {120 * s, 0})) {
             try {
-                discardRecoveryFile(*recovery_);
+                discardRecoveryFile(*modals_.recovery);
             } catch (const std::exception& e) {
                 setStatus(e.what());
             }
-            recovery_.reset();
+            modals_.recovery.reset();
             ImGui::CloseCurrentPopup();
         }
         ui::endPopup();
     }
 
-    if (confirmOpening_ && !recoveryOpening_ &&
+    if (modals_.confirmOpening && !modals_.recoveryOpening &&
         !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Unsaved changes");
-        confirmOpening_ = false;
+        modals_.confirmOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     if (ui::beginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Unsaved changes";
         ImGui::Text("%s has unsaved changes.", doc_.displayName().c_str());
-        ImGui::Text("Save them before %s?", pendingWhat_.c_str());
+        ImGui::Text("Save them before %s?", modals_.pendingWhat.c_str());
         if (ui::button("Save", {120 * s, 0})) {
             ImGui::CloseCurrentPopup();
             if (doc_.isUntitled()) {
-                runPendingAfterSave_ = true;
+                modals_.runPendingAfterSave = true;
                 openFileDialog(FileDialogMode::SaveAs);
-            } else if (saveDocument() && pendingAction_) {
-                auto action = std::move(pendingAction_);
-                pendingAction_ = nullptr;
+            } else if (saveDocument() && modals_.pendingAction) {
+                auto action = std::move(modals_.pendingAction);
+                modals_.pendingAction = nullptr;
                 action();
             }
         }
@@ -616,33 +621,33 @@ void Editor::drawModals() {
             }
             autosavedRevision_ = ~0ull;
             if (doc_.inGroup()) doc_.cancelGroup();
-            auto action = std::move(pendingAction_);
-            pendingAction_ = nullptr;
+            auto action = std::move(modals_.pendingAction);
+            modals_.pendingAction = nullptr;
             if (action) action();
         }
         ImGui::SameLine();
         if (ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-            pendingAction_ = nullptr;
+            modals_.pendingAction = nullptr;
             ImGui::CloseCurrentPopup();
         }
         ui::endPopup();
     }
 
-    if (errorOpening_ && !recoveryOpening_ && !confirmOpening_ &&
+    if (modals_.errorOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
         !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Error");
-        errorOpening_ = false;
+        modals_.errorOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     ImGui::SetNextWindowSizeConstraints({300 * s, 0}, {900 * s, 600 * s});
     if (ui::beginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Error";
-        ImGui::TextUnformatted(errorTitle_.c_str());
+        ImGui::TextUnformatted(modals_.errorTitle.c_str());
         ImGui::Separator();
         ImGui::PushTextWrapPos(860 * s);
-        ImGui::TextUnformatted(errorMessage_.c_str());
+        ImGui::TextUnformatted(modals_.errorMessage.c_str());
         ImGui::PopTextWrapPos();
-        ui::record("message", "text", errorMessage_);
+        ui::record("message", "text", modals_.errorMessage);
         if (ui::button("OK", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) ||
             ImGui::IsKeyPressed(GLFW_KEY_ENTER))
             ImGui::CloseCurrentPopup();
@@ -744,14 +749,14 @@ nlohmann::json Editor::observableState() const {
               {"poses", lib.poses.size()},
               {"muscles", lib.muscles.size()},
               {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
-            {"selected_pose", selectedPose_},
+            {"selected_pose", poses_.selected},
             {"selected_pose_muscles", activations},
             {"selected_muscle", selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())
                                     ? lib.muscles[selectedMuscle_].name
                                     : ""},
             {"selected_muscle_centre", centre},
             {"muscle_names", names},
-            {"selected_points", std::vector<int>(selectedPoints_.begin(), selectedPoints_.end())},
+            {"selected_points", std::vector<int>(grid_.selected.begin(), grid_.selected.end())},
             {"tool", toolName},
             {"face_source", sourceName},
             {"shown_pose", shownPose() ? shownPose()->key : ""},
@@ -759,7 +764,7 @@ nlohmann::json Editor::observableState() const {
              {{"mode", compare_ == CompareMode::Off  ? "off"
                        : compare_ == CompareMode::AB ? "ab"
                                                      : "onion"},
-              {"with", compareKey_}}},
+              {"with", poses_.compareKey}}},
             {"text", text_},
             {"spoken_text", spokenText_},
             {"sounds", sounds},
@@ -778,7 +783,7 @@ nlohmann::json Editor::observableState() const {
             {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
             {"file_dialog_error", dialog_.error},
             {"status", status_},
-            {"error", errorMessage_},
+            {"error", modals_.errorMessage},
             {"jobs", jobs_.size()},
             {"scale", scale_},
             {"tessellation", tessellationInfo()},

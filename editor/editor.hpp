@@ -4,9 +4,12 @@
 // autosave and export. Every change to the library is a Command pushed on the document
 // (library_commands.hpp); the editor itself holds only view state.
 //
-// The implementation is split by concept: editor.cpp (frame, layout, menus, files, undo,
-// autosave, settings), face.cpp (which face is shown), viewport.cpp, poses_panel.cpp,
-// muscles_panel.cpp, control_net_panel.cpp, timeline_panel.cpp, file_dialog.cpp, export.cpp.
+// The implementation is split by concept: editor.cpp (frame, layout, files, undo, modals,
+// autosave, settings, Esc), editor_actions.cpp (the action table: menus, shortcuts, buttons,
+// Help), face.cpp (which face is shown), viewport.cpp, poses_panel.cpp, muscles_panel.cpp,
+// control_net_panel.cpp, library_panel.cpp, timeline_panel.cpp, file_dialog.cpp, export.cpp.
+// Each panel's own state is a struct of panel_state.hpp; data derived from the document and
+// the view is keyed by what it depends on (derived.hpp).
 #include <imgui.h>
 #include <sys/types.h>
 
@@ -34,6 +37,7 @@
 #include "editor_options.hpp"
 #include "editor_settings.hpp"
 #include "name_prompt.hpp"
+#include "panel_state.hpp"
 #include "ui_map.hpp"
 #include "view_cache.hpp"
 
@@ -220,21 +224,21 @@ class Editor {
 
     // Scale (HiDPI) and layout.
     double scale_ = 1.0;
-    std::optional<double> pendingScale_;
-    bool layoutReset_ = false;
-    bool firstLayout_ = true;
-    float leftW_ = 0.0f, rightW_ = 0.0f, timelineH_ = 0.0f;  // tile sizes (pixels)
+    LayoutState layout_;
+
+    // Each panel's own state (panel_state.hpp).
+    PosesPanelState poses_;
+    MusclesPanelState muscles_;
+    GridState grid_;
+    LibraryInfoState info_;
+    TimelineDrag timelineDrag_;
+    ModalState modals_;
 
     // Selection and panels.
     Panel panel_ = Panel::Poses;
     std::optional<Panel> panelRequest_;
-    std::string selectedPose_ = kRestPoseKey;
     int selectedMuscle_ = -1;
-    std::optional<std::map<std::string, MuscleActivation>> clipboard_;
-    std::string clipboardFrom_;
     CompareMode compare_ = CompareMode::Off;
-    std::string compareKey_;
-    bool showB_ = false;
 
     // The viewport.
     render::Camera camera_ = render::Camera::preset(render::ViewPreset::Front);
@@ -255,14 +259,7 @@ class Editor {
     ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
     bool dragging_ = false;                 // a drag that coarsens the tessellation
     bool coarse_ = false;
-    // Gestures in the viewport.
-    enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
-    Gesture gesture_ = Gesture::None;
-    ImVec2 gestureStart_{0, 0};
-    render::Camera gestureCamera_;        // the camera when the gesture began
-    std::map<int, Spherical> moveStart_;  // rest points at the start of a move
-    glm::dvec3 moveAnchor_{};             // picked world point the move follows
-    double moveDepth_ = 0.0;
+    ViewportGesture gesture_;  // the mouse gesture in the viewport
 
     // The face shown.
     FaceSource source_ = FaceSource::Pose;
@@ -286,10 +283,6 @@ class Editor {
     DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, int, std::optional<double>>>
         overlayKey_;
 
-    // Grid mode.
-    std::set<int> selectedPoints_;
-    bool symmetric_ = true;
-
     // Text and timeline.
     std::string text_ = kDemoPhrase;
     std::string spokenText_;
@@ -300,23 +293,6 @@ class Editor {
     bool playing_ = false, loop_ = false;
     float speed_ = 1.0f;
     BlendMode blend_ = BlendMode::Linear;
-    // A segment end being dragged. The time scale and the sound's duration are taken when the
-    // drag starts, so the end follows the mouse and holding still changes nothing (the
-    // timeline's length changes under the drag when the letter occurs more than once).
-    struct RetimeDrag {
-        int sound = -1;                // whose end (-1: none)
-        float mouseX = 0.0f;           // where the drag started
-        double secondsPerPixel = 0.0;  // the canvas's scale then
-        double canvasDuration = 0.0;   // the time the canvas spans during the drag
-        double startDuration = 0.0;    // the sound's duration then
-        double asked = -1.0;           // the last duration pushed
-    };
-    RetimeDrag retime_;
-    bool scrubbing_ = false;
-    double scrubStart_ = 0.0;  // the playhead when the scrub began (Esc goes back to it)
-    std::string recordKey_;
-    bool recordOpening_ = false;
-    std::string recordReplacing_;  // the existing pose the Record popup asks to replace
     // Curves of the selected muscle: per document, revision, text, blend, muscle, samples and
     // duration.
     Derived<std::vector<MuscleActivation>, std::uint64_t, std::uint64_t, std::string, BlendMode,
@@ -325,21 +301,9 @@ class Editor {
 
     // Files, modals and messages.
     FileDialog dialog_;
-    std::function<void()> pendingAction_;
-    std::string pendingWhat_;
-    bool confirmOpening_ = false;
-    bool runPendingAfterSave_ = false;
-    std::optional<RecoveryFile> recovery_;
-    bool recoveryOpening_ = false;
-    std::string errorTitle_, errorMessage_;
-    bool errorOpening_ = false;
     std::string status_;
     double statusTime_ = 0.0;
     std::string openModal_;  // name of the open modal ("" = none), for the ui-map
-    NamePrompt newPosePrompt_{"New pose", "Key (a letter, a phoneme or a name):", "Key", "Add"};
-    NamePrompt renamePosePrompt_{"Rename pose", "", "New key", "Rename"};
-    NamePrompt renameMusclePrompt_{"Rename muscle", "", "New name", "Rename"};
-    std::string aliasLetter_, aliasPose_;
 
     // Autosave.
     double lastAutosave_ = 0.0;

@@ -175,7 +175,7 @@ void Editor::buildActions() {
                        char label[16];
                        std::snprintf(label, sizeof label, "%.0f%%", s * 100);
                        if (ui::menuItem(label, nullptr, std::abs(scale_ - s) < 1e-6)) {
-                           pendingScale_ = s;
+                           layout_.pendingScale = s;
                            settings_.uiScale = s;
                        }
                    }
@@ -183,7 +183,7 @@ void Editor::buildActions() {
                        float sx = 1, sy = 1;
                        glfwGetWindowContentScale(window_, &sx, &sy);
                        settings_.uiScale = 0.0;
-                       pendingScale_ =
+                       layout_.pendingScale =
                            std::clamp(double(std::max(sx, sy)), kMinUiScale, kMaxUiScale);
                    }
                },
@@ -192,20 +192,20 @@ void Editor::buildActions() {
     t.add({.id = "view.resetLayout",
            .name = "Reset layout",
            .menu = "View",
-           .run = [this] { layoutReset_ = true; },
+           .run = [this] { layout_.reset = true; },
            .help = "Put the panels back to their first sizes"});
 
     // ---- Pose (the Poses tab's buttons)
     t.add({.id = "pose.new",
            .name = "New pose…",
            .menu = "Pose",
-           .run = [this] { newPosePrompt_.open(""); },
+           .run = [this] { poses_.newPrompt.open(""); },
            .help = "Add a pose under any key (a letter, a phoneme, a name)"});
     t.add({.id = "pose.rename",
            .name = "Rename pose…",
            .menu = "Pose",
            .enabled = hasPose,
-           .run = [this] { renamePosePrompt_.open(selectedPose_); },
+           .run = [this] { poses_.renamePrompt.open(poses_.selected); },
            .help = "Give the selected pose another key"});
     t.add({.id = "pose.delete",
            .name = "Delete pose",
@@ -213,8 +213,8 @@ void Editor::buildActions() {
            .enabled = hasPose,
            .run =
                [this] {
-                   const int index = doc_.library().poseIndex(selectedPose_);
-                   if (push(makeDeletePose(selectedPose_))) {
+                   const int index = doc_.library().poseIndex(poses_.selected);
+                   if (push(makeDeletePose(poses_.selected))) {
                        const PoseLibrary& after = doc_.library();
                        if (!after.poses.empty())
                            selectPose(after
@@ -231,8 +231,8 @@ void Editor::buildActions() {
            .run =
                [this] {
                    const Pose* sel = selectedPose();
-                   clipboard_ = sel->muscles;
-                   clipboardFrom_ = sel->key;
+                   poses_.clipboard = sel->muscles;
+                   poses_.clipboardFrom = sel->key;
                    setStatus("Copied pose " + sel->key);
                },
            .separatorBefore = true,
@@ -240,11 +240,12 @@ void Editor::buildActions() {
     t.add({.id = "pose.paste",
            .name = "Paste pose",
            .menu = "Pose",
-           .enabled = [this] { return selectedPose() && clipboard_.has_value(); },
+           .enabled = [this] { return selectedPose() && poses_.clipboard.has_value(); },
            .run =
                [this] {
-                   if (push(makePastePose(selectedPose_, *clipboard_)))
-                       setStatus("Pasted pose " + clipboardFrom_ + " onto " + selectedPose_);
+                   if (push(makePastePose(poses_.selected, *poses_.clipboard)))
+                       setStatus("Pasted pose " + poses_.clipboardFrom + " onto " +
+                                 poses_.selected);
                },
            .help = "Paste the copied amplitudes onto the selected pose"});
     t.add({.id = "pose.record",
@@ -252,12 +253,12 @@ void Editor::buildActions() {
            .menu = "Pose",
            .run =
                [this] {
-                   recordKey_ = selectedPose_;
+                   poses_.recordKey = poses_.selected;
                    if (source_ == FaceSource::Timeline && timeline_) {
                        const TimedSound& s = timeline_->sounds()[timeline_->soundAt(playhead_)];
-                       if (s.sound.kind == Sound::Kind::Letter) recordKey_ = s.sound.key;
+                       if (s.sound.kind == Sound::Kind::Letter) poses_.recordKey = s.sound.key;
                    }
-                   recordOpening_ = true;
+                   poses_.recordOpening = true;
                },
            .separatorBefore = true,
            .help = "Assign the face as it stands (mid-playback too) to a letter; asks before "
@@ -319,7 +320,7 @@ void Editor::buildActions() {
            .name = "Rename muscle…",
            .menu = "Muscle",
            .enabled = hasMuscle,
-           .run = [this, muscleName] { renameMusclePrompt_.open(muscleName()); },
+           .run = [this, muscleName] { muscles_.renamePrompt.open(muscleName()); },
            .help = "Rename the selected muscle"});
     t.add({.id = "muscle.delete",
            .name = "Delete muscle",

@@ -24,20 +24,20 @@ constexpr const char* kTimelineKey = "\x01timeline";
 }  // namespace
 
 const Pose* Editor::selectedPose() const {
-    return doc_.library().findPose(selectedPose_);
+    return doc_.library().findPose(poses_.selected);
 }
 
 const Pose* Editor::shownPose() const {
-    if (compare_ == CompareMode::AB && showB_)
-        if (const Pose* b = doc_.library().findPose(compareKey_)) return b;
+    if (compare_ == CompareMode::AB && poses_.showB)
+        if (const Pose* b = doc_.library().findPose(poses_.compareKey)) return b;
     return selectedPose();
 }
 
 void Editor::selectPose(const std::string& key) {
-    selectedPose_ = key;
+    poses_.selected = key;
     source_ = FaceSource::Pose;
     playing_ = false;
-    showB_ = false;
+    poses_.showB = false;
 }
 
 void Editor::ensureScene() {
@@ -134,8 +134,8 @@ void Editor::updateFace() {
     if (selectedMuscle_ >= int(current.muscles.size()))
         selectedMuscle_ = int(current.muscles.size()) - 1;
     const int points = current.head.spec.nu * current.head.spec.nv;
-    while (!selectedPoints_.empty() && *selectedPoints_.rbegin() >= points)
-        selectedPoints_.erase(std::prev(selectedPoints_.end()));
+    while (!grid_.selected.empty() && *grid_.selected.rbegin() >= points)
+        grid_.selected.erase(std::prev(grid_.selected.end()));
     ensureScene();
     if (!spokenText_.empty() && timelineRevision_ != doc_.revision()) rebuildTimeline();
     const PoseLibrary& lib = doc_.library();
@@ -184,7 +184,7 @@ void Editor::updateFace() {
     }
 
     // The onion skin: the compare pose, translucent over the shown face.
-    const Pose* ghost = compare_ == CompareMode::Onion ? lib.findPose(compareKey_) : nullptr;
+    const Pose* ghost = compare_ == CompareMode::Onion ? lib.findPose(poses_.compareKey) : nullptr;
     onionShown_ = ghost && ghost->key != netShows_;
     if (onionShown_) {
         if (!compareScene_) {

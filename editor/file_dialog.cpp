@@ -178,8 +178,8 @@ void Editor::drawFileDialog() {
     if (accept) acceptFileDialog();
     if (cancel || !open) {
         dialog_.mode = FileDialogMode::None;
-        runPendingAfterSave_ = false;
-        pendingAction_ = nullptr;
+        modals_.runPendingAfterSave = false;
+        modals_.pendingAction = nullptr;
     }
     if (dialog_.mode == FileDialogMode::None) ImGui::CloseCurrentPopup();
     ui::endPopup();
@@ -220,10 +220,10 @@ void Editor::acceptFileDialog() {
         case FileDialogMode::SaveAs:
             if (saveDocumentAs(path)) {
                 dialog_.mode = FileDialogMode::None;
-                if (runPendingAfterSave_ && pendingAction_) {
-                    auto action = std::move(pendingAction_);
-                    pendingAction_ = nullptr;
-                    runPendingAfterSave_ = false;
+                if (modals_.runPendingAfterSave && modals_.pendingAction) {
+                    auto action = std::move(modals_.pendingAction);
+                    modals_.pendingAction = nullptr;
+                    modals_.runPendingAfterSave = false;
                     action();
                 }
             }

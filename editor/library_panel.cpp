@@ -75,16 +75,16 @@ void Editor::drawLibraryInfo() {
     }
     if (!remove.empty()) push(makeRemoveAlias(remove));
     ImGui::SetNextItemWidth(50.0f * float(scale_));
-    ui::inputText("##letter", &aliasLetter_);
+    ui::inputText("##letter", &info_.aliasLetter);
     ImGui::SameLine();
     ImGui::TextUnformatted("→");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(50.0f * float(scale_));
-    ui::inputText("##pose", &aliasPose_);
+    ui::inputText("##pose", &info_.aliasPose);
     ImGui::SameLine();
-    if (ui::button("Add alias") && push(makeSetAlias(aliasLetter_, aliasPose_))) {
-        aliasLetter_.clear();
-        aliasPose_.clear();
+    if (ui::button("Add alias") && push(makeSetAlias(info_.aliasLetter, info_.aliasPose))) {
+        info_.aliasLetter.clear();
+        info_.aliasPose.clear();
     }
     ImGui::Separator();
     ImGui::TextDisabled("Head: %d × %d control points, order %d × %d", lib.head.spec.nu,

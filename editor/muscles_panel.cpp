@@ -45,7 +45,7 @@ void Editor::drawMusclesList() {
     if (lib.muscles.empty()) ImGui::TextDisabled("No muscles yet: Add places one on the face.");
     ui::endChild();
 
-    renameMusclePrompt_.draw(
+    muscles_.renamePrompt.draw(
         [this, name](const std::string& to) { return push(makeRenameMuscle(name, to)); },
         &openModal_);
 }
@@ -134,7 +134,7 @@ void Editor::drawMuscleInspector() {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::PushID(p.key.c_str());
-            if (ImGui::Selectable(p.key.c_str(), p.key == selectedPose_)) selectPose(p.key);
+            if (ImGui::Selectable(p.key.c_str(), p.key == poses_.selected)) selectPose(p.key);
             ImGui::PopID();
             ImGui::TableNextColumn();
             ImGui::Text("%.4f", sign * peakDisplacement(it->second.alpha0));

@@ -70,14 +70,16 @@ void Editor::drawPosesList() {
         if (ui::radioButton("Onion", compare_ == CompareMode::Onion)) compare_ = CompareMode::Onion;
         if (compare_ != CompareMode::Off) {
             ImGui::SetNextItemWidth(-1);
-            if (ImGui::BeginCombo("##with", compareKey_.empty() ? "with…" : compareKey_.c_str())) {
+            if (ImGui::BeginCombo(
+                    "##with", poses_.compareKey.empty() ? "with…" : poses_.compareKey.c_str())) {
                 for (const Pose& p : lib.poses)
-                    if (ui::selectable(p.key.c_str(), p.key == compareKey_)) compareKey_ = p.key;
+                    if (ui::selectable(p.key.c_str(), p.key == poses_.compareKey))
+                        poses_.compareKey = p.key;
                 ImGui::EndCombo();
             }
-            ui::record("with", "combo", compareKey_);
-            if (compare_ == CompareMode::AB && !compareKey_.empty()) {
-                if (ui::checkbox("Show B", &showB_)) source_ = FaceSource::Pose;
+            ui::record("with", "combo", poses_.compareKey);
+            if (compare_ == CompareMode::AB && !poses_.compareKey.empty()) {
+                if (ui::checkbox("Show B", &poses_.showB)) source_ = FaceSource::Pose;
             }
         }
     }
@@ -85,7 +87,7 @@ void Editor::drawPosesList() {
 
     ui::beginChild("pose list", {0, 0}, false);
     for (const Pose& p : lib.poses) {
-        const bool selected = p.key == selectedPose_;
+        const bool selected = p.key == poses_.selected;
         if (ui::selectable(p.key.c_str(), selected, 0, {40 * s, 0})) selectPose(p.key);
         ImGui::SameLine();
         std::string info = p.label;
@@ -100,7 +102,7 @@ void Editor::drawPosesList() {
     ui::endChild();
 
     // Popups of this panel.
-    newPosePrompt_.draw(
+    poses_.newPrompt.draw(
         [this](const std::string& key) {
             Pose p;
             p.key = key;
@@ -109,43 +111,45 @@ void Editor::drawPosesList() {
             return true;
         },
         &openModal_);
-    renamePosePrompt_.draw(
+    poses_.renamePrompt.draw(
         [this](const std::string& key) {
-            if (!push(makeRenamePose(selectedPose_, key))) return false;
-            selectedPose_ = key;
+            if (!push(makeRenamePose(poses_.selected, key))) return false;
+            poses_.selected = key;
             return true;
         },
         &openModal_);
 }
 
 void Editor::drawRecordPopup() {
-    if (recordOpening_ && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+    if (poses_.recordOpening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Record face");
-        recordOpening_ = false;
-        recordReplacing_.clear();
+        poses_.recordOpening = false;
+        poses_.recordReplacing.clear();
     }
     if (!ui::beginPopup("Record face")) return;
     openModal_ = "Record face";
     ImGui::TextUnformatted("Assign the face as it stands now to the letter:");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool record = ui::inputText("Letter", &recordKey_, ImGuiInputTextFlags_EnterReturnsTrue);
+    bool record = ui::inputText("Letter", &poses_.recordKey, ImGuiInputTextFlags_EnterReturnsTrue);
     record |= ui::button("Record");
     const PoseLibrary& lib = doc_.library();
     // Onto a letter that has a pose: ask first (the replacement is one undo step).
-    if (!recordReplacing_.empty() && recordReplacing_ != recordKey_) recordReplacing_.clear();
-    if (record && lib.findPose(recordKey_) && recordReplacing_ != recordKey_) {
-        recordReplacing_ = recordKey_;
+    if (!poses_.recordReplacing.empty() && poses_.recordReplacing != poses_.recordKey)
+        poses_.recordReplacing.clear();
+    if (record && lib.findPose(poses_.recordKey) && poses_.recordReplacing != poses_.recordKey) {
+        poses_.recordReplacing = poses_.recordKey;
         record = false;
     }
-    if (!recordReplacing_.empty()) {
+    if (!poses_.recordReplacing.empty()) {
         ImGui::Separator();
-        ImGui::Text("%s already has a pose. Replace it with this face?", recordReplacing_.c_str());
+        ImGui::Text("%s already has a pose. Replace it with this face?",
+                    poses_.recordReplacing.c_str());
         ImGui::TextDisabled("(Edit > Undo brings the old pose back.)");
-        ui::record("replace question", "text", recordReplacing_);
+        ui::record("replace question", "text", poses_.recordReplacing);
         if (ui::button("Replace")) record = true;
         ImGui::SameLine();
         if (ui::button("Cancel")) {
-            recordReplacing_.clear();
+            poses_.recordReplacing.clear();
             ImGui::CloseCurrentPopup();
         }
     }
@@ -153,14 +157,14 @@ void Editor::drawRecordPopup() {
         std::unique_ptr<Command> command;
         if (source_ == FaceSource::Timeline && timeline_) {
             ensureField();
-            if (field_) command = makeRecordFaceAsPose(lib, recordKey_, currentAmplitudes());
+            if (field_) command = makeRecordFaceAsPose(lib, poses_.recordKey, currentAmplitudes());
         } else if (const Pose* p = shownPose()) {
-            command = makeRecordFaceAsPose(recordKey_, p->muscles);
+            command = makeRecordFaceAsPose(poses_.recordKey, p->muscles);
         }
         if (command && push(std::move(command))) {
-            setStatus("Recorded the face as " + recordKey_);
-            selectPose(recordKey_);
-            recordReplacing_.clear();
+            setStatus("Recorded the face as " + poses_.recordKey);
+            selectPose(poses_.recordKey);
+            poses_.recordReplacing.clear();
             ImGui::CloseCurrentPopup();
         }
     }

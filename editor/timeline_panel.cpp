@@ -107,8 +107,8 @@ void Editor::drawTimelineCanvas() {
     dl->AddRect(min, max, IM_COL32(60, 64, 72, 255));
 
     // While an end is dragged the canvas keeps the time scale the drag started with.
-    const double duration =
-        retime_.sound >= 0 ? retime_.canvasDuration : std::max(timeline_->duration(), 1e-6);
+    const double duration = timelineDrag_.retime.sound >= 0 ? timelineDrag_.retime.canvasDuration
+                                                            : std::max(timeline_->duration(), 1e-6);
     const float pad = 6.0f * s;
     const float x0 = min.x + pad, x1 = max.x - pad;
     auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
@@ -150,49 +150,52 @@ void Editor::drawTimelineCanvas() {
                 hoveredEnd = int(k);
         }
     }
-    if (hoveredEnd >= 0 || retime_.sound >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (hoveredEnd >= 0 || timelineDrag_.retime.sound >= 0)
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
 
     if (activated) {
         if (hoveredEnd >= 0) {
             const TimedSound& t = sounds[hoveredEnd];
-            retime_ = {};
-            retime_.sound = hoveredEnd;
-            retime_.mouseX = mouse.x;
-            retime_.canvasDuration = duration;
-            retime_.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
-            retime_.startDuration = t.end - t.start;
+            timelineDrag_.retime = {};
+            timelineDrag_.retime.sound = hoveredEnd;
+            timelineDrag_.retime.mouseX = mouse.x;
+            timelineDrag_.retime.canvasDuration = duration;
+            timelineDrag_.retime.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
+            timelineDrag_.retime.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
             doc_.beginGroup("Retime " + t.sound.text);
         } else {
-            scrubbing_ = true;
-            scrubStart_ = playhead_;
+            timelineDrag_.scrubbing = true;
+            timelineDrag_.scrubStart = playhead_;
         }
     }
-    if (active && retime_.sound >= 0 && retime_.sound < int(sounds.size())) {
+    if (active && timelineDrag_.retime.sound >= 0 &&
+        timelineDrag_.retime.sound < int(sounds.size())) {
         // The duration the mouse asks for, at the drag's own scale: the sound's start may move
         // (an earlier occurrence of the same letter), its length follows the mouse.
         const double wanted =
-            retime_.startDuration + double(mouse.x - retime_.mouseX) * retime_.secondsPerPixel;
-        if (wanted != retime_.asked) {
-            retime_.asked = wanted;
-            const TimedSound& t = sounds[retime_.sound];
-            Retime r = retimeSound(doc_.library(), *timeline_, std::size_t(retime_.sound),
-                                   t.start + wanted);
+            timelineDrag_.retime.startDuration +
+            double(mouse.x - timelineDrag_.retime.mouseX) * timelineDrag_.retime.secondsPerPixel;
+        if (wanted != timelineDrag_.retime.asked) {
+            timelineDrag_.retime.asked = wanted;
+            const TimedSound& t = sounds[timelineDrag_.retime.sound];
+            Retime r = retimeSound(doc_.library(), *timeline_,
+                                   std::size_t(timelineDrag_.retime.sound), t.start + wanted);
             if (!r.command)
                 setStatus(r.whyNot);
             else if (std::abs(r.seconds - (t.end - t.start)) > 1e-9)
                 push(std::move(r.command));
         }
     }
-    if (active && scrubbing_) {
+    if (active && timelineDrag_.scrubbing) {
         playhead_ = tOf(mouse.x);
         playing_ = false;
         source_ = FaceSource::Timeline;
     }
     if (deactivated) {
-        if (retime_.sound >= 0 && doc_.inGroup()) doc_.endGroup();
-        retime_ = {};
-        scrubbing_ = false;
+        if (timelineDrag_.retime.sound >= 0 && doc_.inGroup()) doc_.endGroup();
+        timelineDrag_.retime = {};
+        timelineDrag_.scrubbing = false;
     }
 
     // Curves of the selected muscle under the segments.

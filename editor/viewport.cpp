@@ -56,8 +56,8 @@ void Editor::drawViewport() {
         }
         if (compare_ == CompareMode::AB) {
             ImGui::SameLine();
-            if (ui::button(showB_ ? "Showing B###AB" : "Showing A###AB")) {
-                showB_ = !showB_;
+            if (ui::button(poses_.showB ? "Showing B###AB" : "Showing A###AB")) {
+                poses_.showB = !poses_.showB;
                 source_ = FaceSource::Pose;
             }
         }
@@ -95,9 +95,10 @@ void Editor::drawViewport() {
                               s.sound.kind == Sound::Kind::Letter ? s.sound.text.c_str() : "—");
                 caption = buf;
             } else if (const Pose* p = shownPose()) {
-                caption = "pose " + p->key + (compare_ == CompareMode::AB && showB_ ? " (B)" : "");
-                if (compare_ == CompareMode::Onion && !compareKey_.empty())
-                    caption += " · onion: " + compareKey_;
+                caption =
+                    "pose " + p->key + (compare_ == CompareMode::AB && poses_.showB ? " (B)" : "");
+                if (compare_ == CompareMode::Onion && !poses_.compareKey.empty())
+                    caption += " · onion: " + poses_.compareKey;
             }
             const float pad = 6.0f * float(scale_);
             dl->AddText({viewMin_.x + pad, viewMin_.y + pad}, IM_COL32(235, 235, 235, 220),
@@ -106,10 +107,10 @@ void Editor::drawViewport() {
                 dl->AddText({viewMin_.x + pad, viewMax_.y - ImGui::GetTextLineHeight() - pad},
                             IM_COL32(255, 230, 120, 230),
                             "Click or drag on the face to place the selected muscle's centre");
-            if (gesture_ == Gesture::BoxSelect) {
+            if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
                 const ImVec2 m = ImGui::GetIO().MousePos;
-                dl->AddRectFilled(gestureStart_, m, IM_COL32(90, 160, 255, 40));
-                dl->AddRect(gestureStart_, m, IM_COL32(90, 160, 255, 200));
+                dl->AddRectFilled(gesture_.start, m, IM_COL32(90, 160, 255, 40));
+                dl->AddRect(gesture_.start, m, IM_COL32(90, 160, 255, 200));
             }
         }
     }
@@ -128,18 +129,18 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
         camera_.zoom(std::pow(0.88f, io.MouseWheel));
 
     if (ImGui::IsItemActivated()) {
-        gestureStart_ = mouse;
-        gestureCamera_ = camera_;
+        gesture_.start = mouse;
+        gesture_.camera = camera_;
         if (io.MouseClicked[ImGuiMouseButton_Right] || io.MouseClicked[ImGuiMouseButton_Middle] ||
             (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt && io.KeyShift)) {
-            gesture_ = Gesture::Pan;
+            gesture_.kind = ViewportGesture::Kind::Pan;
         } else if (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt) {
-            gesture_ = Gesture::Orbit;
+            gesture_.kind = ViewportGesture::Kind::Orbit;
         } else if (io.MouseClicked[ImGuiMouseButton_Left]) {
-            gesture_ = Gesture::Orbit;
+            gesture_.kind = ViewportGesture::Kind::Orbit;
             if (tool_ == Tool::PlaceMuscle) {
                 if (muscleEditable)
-                    gesture_ = Gesture::PlaceCentre;
+                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
                 else
                     setStatus(selectedMuscle_ < 0
                                   ? "Select (or add) a muscle to place first."
@@ -155,26 +156,26 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                 const float dx = p.x - mouse.x, dy = p.y - mouse.y;
                 if (front && !hiddenBySurface(centre) &&
                     dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
-                    gesture_ = Gesture::PlaceCentre;
+                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
             } else if (tool_ == Tool::Grid) {
                 const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
                 if (idx < 0) {
-                    gesture_ = Gesture::BoxSelect;
+                    gesture_.kind = ViewportGesture::Kind::BoxSelect;
                 } else if (io.KeyShift || io.KeyCtrl) {
-                    if (!selectedPoints_.erase(idx)) selectedPoints_.insert(idx);
-                    gesture_ = Gesture::None;
+                    if (!grid_.selected.erase(idx)) grid_.selected.insert(idx);
+                    gesture_.kind = ViewportGesture::Kind::None;
                 } else {
-                    if (!selectedPoints_.count(idx)) selectedPoints_ = {idx};
-                    gesture_ = Gesture::MovePoints;
-                    moveStart_.clear();
-                    for (int k : selectedPoints_) moveStart_[k] = lib.head.rest[k];
-                    moveAnchor_ = net_[idx];
-                    moveDepth_ = camera_.viewDepth(moveAnchor_);
-                    doc_.beginGroup(selectedPoints_.size() == 1 ? "Move a control point"
-                                                                : "Move control points");
+                    if (!grid_.selected.count(idx)) grid_.selected = {idx};
+                    gesture_.kind = ViewportGesture::Kind::MovePoints;
+                    gesture_.moveStart.clear();
+                    for (int k : grid_.selected) gesture_.moveStart[k] = lib.head.rest[k];
+                    gesture_.moveAnchor = net_[idx];
+                    gesture_.moveDepth = camera_.viewDepth(gesture_.moveAnchor);
+                    doc_.beginGroup(grid_.selected.size() == 1 ? "Move a control point"
+                                                               : "Move control points");
                 }
             }
-            if (gesture_ == Gesture::PlaceCentre) {
+            if (gesture_.kind == ViewportGesture::Kind::PlaceCentre) {
                 if (doc_.inGroup()) doc_.endGroup();
                 doc_.beginGroup("Place muscle " + lib.muscles[selectedMuscle_].name);
             }
@@ -183,25 +184,26 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
 
     if (ImGui::IsItemActive()) {
         const ImVec2 d = io.MouseDelta;
-        switch (gesture_) {
-            case Gesture::Orbit:
+        switch (gesture_.kind) {
+            case ViewportGesture::Kind::Orbit:
                 camera_.orbit(-d.x * 0.01f, d.y * 0.01f);
                 break;
-            case Gesture::Pan: {
+            case ViewportGesture::Kind::Pan: {
                 const float k = 2.0f * std::tan(camera_.fovY * 0.5f) / h;
                 camera_.pan(-d.x * k, d.y * k);
                 break;
             }
-            case Gesture::PlaceCentre:
+            case ViewportGesture::Kind::PlaceCentre:
                 if (muscleEditable)
                     if (auto g = pickGrid(mouse))
                         push(makeSetMuscleCentre(lib.muscles[selectedMuscle_].name, g->i, g->j));
                 break;
-            case Gesture::MovePoints:
+            case ViewportGesture::Kind::MovePoints:
                 if (d.x != 0.0f || d.y != 0.0f) {
                     // Screen movement at the anchor's depth, as a world-space offset.
                     moveSelectedPoints(camera_.pixelOffsetAt(
-                        {mouse.x - gestureStart_.x, mouse.y - gestureStart_.y}, moveDepth_, h));
+                        {mouse.x - gesture_.start.x, mouse.y - gesture_.start.y},
+                        gesture_.moveDepth, h));
                 }
                 break;
             default:
@@ -210,22 +212,24 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
     }
 
     if (ImGui::IsItemDeactivated()) {
-        if (gesture_ == Gesture::BoxSelect) {
-            const float x0 = std::min(gestureStart_.x, mouse.x),
-                        x1 = std::max(gestureStart_.x, mouse.x);
-            const float y0 = std::min(gestureStart_.y, mouse.y),
-                        y1 = std::max(gestureStart_.y, mouse.y);
-            if (!io.KeyShift && !io.KeyCtrl) selectedPoints_.clear();
+        if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
+            const float x0 = std::min(gesture_.start.x, mouse.x),
+                        x1 = std::max(gesture_.start.x, mouse.x);
+            const float y0 = std::min(gesture_.start.y, mouse.y),
+                        y1 = std::max(gesture_.start.y, mouse.y);
+            if (!io.KeyShift && !io.KeyCtrl) grid_.selected.clear();
             const std::vector<char>& seen = controlPointsSeen();
             for (int k = 0; k < int(net_.size()); ++k) {
                 const ImVec2 p = project(net_[k]);
                 if (seen[k] && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
-                    selectedPoints_.insert(k);
+                    grid_.selected.insert(k);
             }
         }
-        if ((gesture_ == Gesture::PlaceCentre || gesture_ == Gesture::MovePoints) && doc_.inGroup())
+        if ((gesture_.kind == ViewportGesture::Kind::PlaceCentre ||
+             gesture_.kind == ViewportGesture::Kind::MovePoints) &&
+            doc_.inGroup())
             doc_.endGroup();
-        gesture_ = Gesture::None;
+        gesture_.kind = ViewportGesture::Kind::None;
     }
 }
 
@@ -333,7 +337,7 @@ void Editor::updateMarkers() {
         }
     }
     if (tool_ == Tool::Grid || panel_ == Panel::Net)
-        for (int k : selectedPoints_)
+        for (int k : grid_.selected)
             if (k >= 0 && k < int(net_.size()))
                 markers.push_back({glm::vec3(net_[k]), {1.0f, 0.55f, 0.1f}, 10.0f * s});
     const auto same = [](const render::Marker& a, const render::Marker& b) {

@@ -1,0 +1,102 @@
+#pragma once
+// The editor's state by panel: what each panel (and the frame around them) remembers between
+// frames that is not the document. The Editor holds one of each; drawing code reads and sets
+// them, the document changes only through commands.
+#include <imgui.h>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "articula/editing/recovery.hpp"
+#include "articula/head/pose_library.hpp"
+#include "articula/render/camera.hpp"
+#include "name_prompt.hpp"
+
+namespace articula::editor {
+
+// The tiles' sizes and the UI scale waiting to be applied (editor.cpp).
+struct LayoutState {
+    std::optional<double> pendingScale;  // applied between frames (fonts are rebuilt)
+    bool reset = false;                  // back to the first sizes
+    bool first = true;                   // the first frame takes the saved layout's sizes
+    float leftW = 0.0f, rightW = 0.0f, timelineH = 0.0f;  // tile sizes (pixels)
+};
+
+// The Poses tab and its inspector (poses_panel.cpp).
+struct PosesPanelState {
+    std::string selected = kRestPoseKey;                               // the selected pose's key
+    std::optional<std::map<std::string, MuscleActivation>> clipboard;  // Copy
+    std::string clipboardFrom;    // whose amplitudes the clipboard holds
+    std::string compareKey;       // the pose compared with (A/B, onion)
+    bool showB = false;           // A/B: the compare pose is shown
+    std::string recordKey;        // Record face as…: the letter
+    bool recordOpening = false;   // open the Record popup on the next frame
+    std::string recordReplacing;  // the existing pose the Record popup asks to replace
+    NamePrompt newPrompt{"New pose", "Key (a letter, a phoneme or a name):", "Key", "Add"};
+    NamePrompt renamePrompt{"Rename pose", "", "New key", "Rename"};
+};
+
+// The Muscles tab (muscles_panel.cpp).
+struct MusclesPanelState {
+    NamePrompt renamePrompt{"Rename muscle", "", "New name", "Rename"};
+};
+
+// The Net tab: grid mode's selection (control_net_panel.cpp, viewport.cpp).
+struct GridState {
+    std::set<int> selected;  // control point indices
+    bool symmetric = true;   // edits move each point's mirror partner too
+    // The offsets the inspector applies to a multiple selection.
+    double dAlpha = 0.0, dBeta = 0.0, dR = 0.0;
+};
+
+// The Info tab (library_panel.cpp): the alias being typed.
+struct LibraryInfoState {
+    std::string aliasLetter, aliasPose;
+};
+
+// A mouse gesture in the viewport (viewport.cpp).
+struct ViewportGesture {
+    enum class Kind { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
+    Kind kind = Kind::None;
+    ImVec2 start{0, 0};
+    render::Camera camera;               // the camera when it began (Esc puts it back)
+    std::map<int, Spherical> moveStart;  // rest points at the start of a move
+    glm::dvec3 moveAnchor{};             // picked world point the move follows
+    double moveDepth = 0.0;              // the anchor's view depth
+};
+
+// A drag on the timeline canvas (timeline_panel.cpp).
+struct TimelineDrag {
+    // A segment end being dragged. The time scale and the sound's duration are taken when the
+    // drag starts, so the end follows the mouse and holding still changes nothing (the
+    // timeline's length changes under the drag when the letter occurs more than once).
+    struct Retime {
+        int sound = -1;                // whose end (-1: none)
+        float mouseX = 0.0f;           // where the drag started
+        double secondsPerPixel = 0.0;  // the canvas's scale then
+        double canvasDuration = 0.0;   // the time the canvas spans during the drag
+        double startDuration = 0.0;    // the sound's duration then
+        double asked = -1.0;           // the last duration pushed
+    };
+    Retime retime;
+    bool scrubbing = false;
+    double scrubStart = 0.0;  // the playhead when the scrub began (Esc goes back to it)
+};
+
+// The modals of the frame (editor.cpp): unsaved changes, recovery, errors.
+struct ModalState {
+    std::function<void()> pendingAction;  // what waits for the unsaved-changes answer
+    std::string pendingWhat;              // "quitting"
+    bool confirmOpening = false;
+    bool runPendingAfterSave = false;  // Save As of an untitled library, then the action
+    std::optional<RecoveryFile> recovery;
+    bool recoveryOpening = false;
+    std::string errorTitle, errorMessage;
+    bool errorOpening = false;
+};
+
+}  // namespace articula::editor
