@@ -477,7 +477,9 @@ bool Editor::actionButton(const char* id, const char* label, bool small) {
     const bool can = a.canRun();
     ImGui::BeginDisabled(!can);
     const std::string text = label ? label : a.name.c_str();
-    const bool pressed = small ? ui::smallButton(text.c_str()) : ui::button(text.c_str());
+    const bool pressed = small ? ImGui::SmallButton(text.c_str()) : ImGui::Button(text.c_str());
+    // In the ui-map with its action and whether it can run (what greys it out).
+    ui::record(text.c_str(), "button", {{"enabled", can}, {"action", a.id}});
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
         const std::string why = !can && a.why ? a.why() : "";

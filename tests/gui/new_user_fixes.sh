@@ -4,7 +4,9 @@
 # (right and left, a letter that occurs more than once, and holding still changes nothing);
 # Esc during the drag restores the duration; every inspector slider's range holds its value;
 # recording the face onto a letter that has a pose asks first (Cancel keeps it, Replace is one
-# undo step); leaving the Muscles tab disarms the Place-muscle tool.
+# undo step); leaving the Muscles tab disarms the Place-muscle tool; Esc during a slider drag
+# restores the value; a button is greyed out by its action's check; the Help window (F1) lists
+# the action table's keys.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/poses/ru.json" "$work/ru.json"
@@ -99,6 +101,55 @@ if not held[-1] > old + 0.05:
     fail("the drag before Esc did not retime")
 if abs(length(m, o) - old) > 1e-9 or m["state"]["undo"] != undo:
     fail("Esc did not cancel the drag")
+
+# Esc during a slider drag puts the value back.
+ed.click("Library/Poses/pose list/а")
+m = ed.wait(lambda m: m["state"]["selected_pose"] == "а", "pose а")
+m = ed.fresh()
+beta = next(k for k, w in m["widgets"].items()
+            if k.startswith("Inspector/pose/") and w["label"] == "β0" and w["visible"])
+muscle = beta.split("/")[2]
+before, undo = m["state"]["selected_pose_muscles"][muscle]["beta0"], m["state"]["undo"]
+x, y = ed.centre(beta)
+ed.move(x, y)
+ed.xdo("mousedown", "1")
+time.sleep(0.25)
+for step in range(1, 7):
+    ed.move(x + 60 * step // 6, y)
+m = ed.wait(lambda m: m["state"]["selected_pose_muscles"][muscle]["beta0"] != before, "the slider drag")
+dragged = m["state"]["selected_pose_muscles"][muscle]["beta0"]
+ed.key("Escape")
+ed.xdo("mouseup", "1")
+m = ed.wait(lambda m: m["state"]["selected_pose_muscles"][muscle]["beta0"] == before, "Esc to restore β0")
+print("Esc on %s: β0 %.4f -> %.4f while dragged, back to %.4f" % (beta, before, dragged, before))
+if m["state"]["undo"] != undo:
+    fail("the cancelled slider drag left an undo step (%r)" % m["state"]["undo"])
+
+# Buttons are greyed out by their action's check: Paste without a copied pose does nothing.
+m = ed.fresh()
+paste = m["widgets"]["Library/Poses/Paste"]["value"]
+if paste != {"enabled": False, "action": "pose.paste"}:
+    fail("Paste is not greyed out without a copy: %s" % paste)
+revision = m["state"]["revision"]
+ed.click("Library/Poses/Paste")
+m = ed.fresh()
+if m["state"]["revision"] != revision:
+    fail("the greyed-out Paste changed the library")
+ed.click("Library/Poses/Copy")
+ed.wait(lambda m: m["widgets"]["Library/Poses/Paste"]["value"]["enabled"], "Paste to be enabled by Copy")
+
+# The Help window lists the actions with their keys, from the same table.
+ed.move(*ed.centre("Viewport/viewport"))
+ed.key("F1")
+m = ed.wait(lambda m: ed.find(m, "Help/keys of edit.undo") is not None, "the Help window")
+keys = {k: m["widgets"]["Help/keys of " + k]["value"] for k in ("edit.undo", "edit.redo", "play.toggle", "file.save")}
+print("Help:", keys)
+if keys != {"edit.undo": "Ctrl+Z", "edit.redo": "Ctrl+Shift+Z, Ctrl+Y", "play.toggle": "Space",
+            "file.save": "Ctrl+S"}:
+    fail("the Help window's keys are not the action table's")
+ed.move(*ed.centre("Viewport/viewport"))
+ed.key("F1")
+ed.wait(lambda m: ed.find(m, "Help/keys of edit.undo") is None, "F1 to close the Help window")
 
 # Every slider of the inspector holds its value (а's β0 is -1.25, о's r0 0.26 and 0.28).
 for key in ("а", "о"):
