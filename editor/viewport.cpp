@@ -188,11 +188,9 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
             case ViewportGesture::Kind::Orbit:
                 camera_.orbit(-d.x * 0.01f, d.y * 0.01f);
                 break;
-            case ViewportGesture::Kind::Pan: {
-                const float k = 2.0f * std::tan(camera_.fovY * 0.5f) / h;
-                camera_.pan(-d.x * k, d.y * k);
+            case ViewportGesture::Kind::Pan:
+                camera_.panPixels({d.x, d.y}, h);
                 break;
-            }
             case ViewportGesture::Kind::PlaceCentre:
                 if (muscleEditable)
                     if (auto g = pickGrid(mouse))

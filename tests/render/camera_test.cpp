@@ -157,6 +157,18 @@ TEST(Camera, APixelOffsetMovesAPointAtThatDepthByThatManyPixels) {
     }
 }
 
+TEST(Camera, APanDragMovesWhatIsAtTheTargetWithTheMouse) {
+    for (Camera c : someCameras()) {
+        const glm::dvec3 p(c.target);
+        const Projection before = c.project(p, kViewport);
+        const glm::dvec2 delta{-23.0, 41.0};
+        c.panPixels(delta, kViewport.height);
+        const Projection after = c.project(p, kViewport);
+        EXPECT_NEAR(after.pixel.x - before.pixel.x, delta.x, 1e-3);
+        EXPECT_NEAR(after.pixel.y - before.pixel.y, delta.y, 1e-3);
+    }
+}
+
 TEST(Camera, APointBehindTheEyeIsNotInFront) {
     const Camera c = Camera::preset(ViewPreset::Front);
     EXPECT_FALSE(c.project(glm::dvec3(c.eye()) - c.forward(), kViewport).inFront);

@@ -126,4 +126,10 @@ void Camera::pan(float dx, float dy) {
     target += distance * (dx * right + dy * up);
 }
 
+void Camera::panPixels(glm::dvec2 pixelDelta, double viewportHeight) {
+    // The view plane at the target is 2 tan(fovY / 2) distances high.
+    const float k = 2.0f * std::tan(fovY * 0.5f) / float(viewportHeight);
+    pan(-float(pixelDelta.x) * k, float(pixelDelta.y) * k);
+}
+
 }  // namespace articula::render

@@ -70,6 +70,9 @@ struct Camera {
     void orbit(float dYaw, float dPitch);  // pitch clamped to +-1.5
     void zoom(float factor);               // distance *= factor, clamped to [1, 20]
     void pan(float dx, float dy);          // in view-plane units of the distance
+    // Pans so that what lies at the target's depth follows a mouse drag of pixelDelta (y down)
+    // in a viewport viewportHeight pixels high.
+    void panPixels(glm::dvec2 pixelDelta, double viewportHeight);
 };
 
 }  // namespace articula::render
