@@ -19,7 +19,8 @@
 // and in grid mode the visible control points "Viewport/control point <index>". Rects are [x, y, w,
 // h] in window (client) pixels, the coordinates `xdotool mousemove --window` takes. "visible" is
 // false for widgets scrolled or clipped out of view. "value" is the widget's current value where it
-// has one (slider numbers, text, checkbox and selection state). "active" is true while the widget
+// has one (slider numbers, text, checkbox and selection state; an action's button
+// {"enabled": bool, "action": id}). "active" is true while the widget
 // is being used: a slider dragged, a text field holding the keyboard.
 #include <nlohmann/json.hpp>
 #include <string>
