@@ -28,6 +28,23 @@ void Editor::moveSelectedPoints(const glm::dvec3& worldDelta) {
     push(makeSetControlPoints(std::move(edits)));
 }
 
+void Editor::growSelection(bool alongRow) {
+    const SurfaceSpec& spec = doc_.library().head.spec;
+    const int nu = spec.nu, nv = spec.nv;
+    std::set<int> grown = grid_.selected;
+    for (int k : grid_.selected) {
+        const int i = k % nu, j = k / nu;
+        if (alongRow) {
+            grown.insert((i + 1) % nu + nu * j);  // columns wrap around the head
+            grown.insert((i + nu - 1) % nu + nu * j);
+        } else {
+            if (j + 1 < nv) grown.insert(k + nu);
+            if (j > 0) grown.insert(k - nu);
+        }
+    }
+    grid_.selected = grown;
+}
+
 void Editor::drawNetList() {
     const PoseLibrary& lib = doc_.library();
     const int nu = lib.head.spec.nu, nv = lib.head.spec.nv;
@@ -40,27 +57,12 @@ void Editor::drawNetList() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Edits also move each point's mirror partner across the midline.");
     ImGui::Text("%zu selected", grid_.selected.size());
-    if (ui::button("Select none")) grid_.selected.clear();
+    // The Grid actions (editor_actions.cpp): greyed out without a selection.
+    actionButton("grid.selectNone", "Select none");
     ImGui::SameLine();
-    if (ui::button("Grow row") && !grid_.selected.empty()) {
-        std::set<int> grown = grid_.selected;
-        for (int k : grid_.selected) {
-            const int i = k % nu, j = k / nu;
-            grown.insert((i + 1) % nu + nu * j);
-            grown.insert((i + nu - 1) % nu + nu * j);
-        }
-        grid_.selected = grown;
-    }
+    actionButton("grid.growRow", "Grow row");
     ImGui::SameLine();
-    if (ui::button("Grow column") && !grid_.selected.empty()) {
-        std::set<int> grown = grid_.selected;
-        for (int k : grid_.selected) {
-            const int j = k / nu;
-            if (j + 1 < nv) grown.insert(k + nu);
-            if (j > 0) grown.insert(k - nu);
-        }
-        grid_.selected = grown;
-    }
+    actionButton("grid.growColumn", "Grow column");
     if (tool_ != Tool::Grid && ui::button("Use the grid tool")) tool_ = Tool::Grid;
 }
 

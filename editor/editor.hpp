@@ -189,6 +189,7 @@ class Editor {
     void drawNetList();
     void drawNetInspector();
     void moveSelectedPoints(const glm::dvec3& worldDelta);
+    void growSelection(bool alongRow);  // adds the neighbours in the rows (or columns)
 
     // ---- timeline_panel.cpp
     void drawTimelineWindow();

@@ -334,6 +334,27 @@ void Editor::buildActions() {
                },
            .help = "Delete the selected muscle"});
 
+    // ---- Grid (the Net tab's buttons)
+    auto hasPoints = [this] { return !grid_.selected.empty(); };
+    t.add({.id = "grid.selectNone",
+           .name = "Select no control point",
+           .menu = "Grid",
+           .enabled = hasPoints,
+           .run = [this] { grid_.selected.clear(); },
+           .help = "Clear grid mode's selection"});
+    t.add({.id = "grid.growRow",
+           .name = "Grow the selection along rows",
+           .menu = "Grid",
+           .enabled = hasPoints,
+           .run = [this] { growSelection(true); },
+           .help = "Add each selected point's neighbours in its row (around the head)"});
+    t.add({.id = "grid.growColumn",
+           .name = "Grow the selection along columns",
+           .menu = "Grid",
+           .enabled = hasPoints,
+           .run = [this] { growSelection(false); },
+           .help = "Add each selected point's neighbours above and below"});
+
     // ---- Playback
     auto hasTimeline = [this] { return timeline_.has_value(); };
     t.add(
