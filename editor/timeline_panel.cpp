@@ -153,15 +153,16 @@ void Editor::drawTimelineCanvas() {
     if (hoveredEnd >= 0 || timelineDrag_.retime.sound >= 0)
         ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
 
+    TimelineDrag::Retime& drag = timelineDrag_.retime;
     if (activated) {
         if (hoveredEnd >= 0) {
             const TimedSound& t = sounds[hoveredEnd];
-            timelineDrag_.retime = {};
-            timelineDrag_.retime.sound = hoveredEnd;
-            timelineDrag_.retime.mouseX = mouse.x;
-            timelineDrag_.retime.canvasDuration = duration;
-            timelineDrag_.retime.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
-            timelineDrag_.retime.startDuration = t.end - t.start;
+            drag = {};
+            drag.sound = hoveredEnd;
+            drag.mouseX = mouse.x;
+            drag.canvasDuration = duration;
+            drag.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
+            drag.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
             doc_.beginGroup("Retime " + t.sound.text);
         } else {
@@ -169,18 +170,16 @@ void Editor::drawTimelineCanvas() {
             timelineDrag_.scrubStart = playhead_;
         }
     }
-    if (active && timelineDrag_.retime.sound >= 0 &&
-        timelineDrag_.retime.sound < int(sounds.size())) {
+    if (active && drag.sound >= 0 && drag.sound < int(sounds.size())) {
         // The duration the mouse asks for, at the drag's own scale: the sound's start may move
         // (an earlier occurrence of the same letter), its length follows the mouse.
         const double wanted =
-            timelineDrag_.retime.startDuration +
-            double(mouse.x - timelineDrag_.retime.mouseX) * timelineDrag_.retime.secondsPerPixel;
-        if (wanted != timelineDrag_.retime.asked) {
-            timelineDrag_.retime.asked = wanted;
-            const TimedSound& t = sounds[timelineDrag_.retime.sound];
-            Retime r = retimeSound(doc_.library(), *timeline_,
-                                   std::size_t(timelineDrag_.retime.sound), t.start + wanted);
+            drag.startDuration + double(mouse.x - drag.mouseX) * drag.secondsPerPixel;
+        if (wanted != drag.asked) {
+            drag.asked = wanted;
+            const TimedSound& t = sounds[drag.sound];
+            Retime r =
+                retimeSound(doc_.library(), *timeline_, std::size_t(drag.sound), t.start + wanted);
             if (!r.command)
                 setStatus(r.whyNot);
             else if (std::abs(r.seconds - (t.end - t.start)) > 1e-9)
