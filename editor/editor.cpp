@@ -50,6 +50,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
     : window_(window), options_(std::move(options)), uiMap_(options_.uiMap) {
     setCurrentUiMap(&uiMap_);
     frameTimes_.reserve(kFrameTimeWindow);
+    buildActions();
 
     bool remembered = false;  // a settings file from an earlier run exists
     try {
@@ -74,7 +75,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
         ImGui::LoadIniSettingsFromMemory(settings_.imguiLayout.c_str(),
                                          settings_.imguiLayout.size());
     else
-        layoutReset_ = true;
+        layout_.reset = true;
 
     float sx = 1.0f, sy = 1.0f;
     glfwGetWindowContentScale(window_, &sx, &sy);
@@ -87,8 +88,8 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
     // A crash last time: offer what the autosave kept, before anything else.
     if (!options_.noRecovery) {
         try {
-            recovery_ = findRecovery();
-            recoveryOpening_ = recovery_.has_value();
+            modals_.recovery = findRecovery();
+            modals_.recoveryOpening = modals_.recovery.has_value();
         } catch (const std::exception& e) {
             setStatus(std::string("cannot look for recovery files: ") + e.what());
         }
@@ -113,13 +114,13 @@ Editor::~Editor() {
 // ---- Frame -----------------------------------------------------------------------------------
 
 void Editor::beforeFrame() {
-    if (!pendingScale_) return;
-    const double s = *pendingScale_;
-    pendingScale_.reset();
+    if (!layout_.pendingScale) return;
+    const double s = *layout_.pendingScale;
+    layout_.pendingScale.reset();
     applyScale(s);
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
-    layoutReset_ = true;
+    layout_.reset = true;
 }
 
 void Editor::applyScale(double scale) {
@@ -167,10 +168,12 @@ void Editor::frame(double dt) {
         }
     }
 
+    cancelDragOnEscape();
     drawMenuBar();
     layoutWindows();
     drawModals();
     drawVideoProgress();
+    drawHelpWindow();
     drawFileDialog();
     handleShortcuts();
     updateFace();
@@ -179,8 +182,9 @@ void Editor::frame(double dt) {
 }
 
 bool Editor::animating() const {
-    return playing_ || videoJob_ || pendingScale_ || dragging_ || recoveryOpening_ ||
-           confirmOpening_ || errorOpening_ || dialog_.opening || recordOpening_;
+    return playing_ || videoJob_ || layout_.pendingScale || dragging_ || modals_.recoveryOpening ||
+           modals_.confirmOpening || modals_.errorOpening || dialog_.opening ||
+           poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
@@ -230,42 +234,43 @@ void Editor::layoutWindows() {
     const ImGuiIO& io = ImGui::GetIO();
     const float W = io.DisplaySize.x, H = io.DisplaySize.y, s = float(scale_);
     const float menuH = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight();
-    if (layoutReset_ || leftW_ <= 0.0f) {
-        leftW_ = std::round(290.0f * s);
-        rightW_ = std::round(340.0f * s);
-        timelineH_ = std::round(235.0f * s);
+    if (layout_.reset || layout_.leftW <= 0.0f) {
+        layout_.leftW = std::round(290.0f * s);
+        layout_.rightW = std::round(340.0f * s);
+        layout_.timelineH = std::round(235.0f * s);
     }
     // The first frame takes the sizes the saved layout has (FirstUseEver), later frames ours.
     const ImGuiCond sizeCond =
-        firstLayout_ && !layoutReset_ ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
-    firstLayout_ = layoutReset_ = false;
+        layout_.first && !layout_.reset ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
+    layout_.first = layout_.reset = false;
     const float minW = 120.0f * s;
-    leftW_ = std::clamp(leftW_, minW, std::max(minW, W * 0.45f));
-    rightW_ = std::clamp(rightW_, minW, std::max(minW, W * 0.45f));
-    timelineH_ = std::clamp(timelineH_, 80.0f * s, std::max(80.0f * s, H * 0.6f));
-    const float midH = std::max(50.0f, H - menuH - statusH - timelineH_);
+    layout_.leftW = std::clamp(layout_.leftW, minW, std::max(minW, W * 0.45f));
+    layout_.rightW = std::clamp(layout_.rightW, minW, std::max(minW, W * 0.45f));
+    layout_.timelineH = std::clamp(layout_.timelineH, 80.0f * s, std::max(80.0f * s, H * 0.6f));
+    const float midH = std::max(50.0f, H - menuH - statusH - layout_.timelineH);
     auto sizeOf = [](const char* name, ImVec2 fallback) {
         const ImGuiWindow* w = ImGui::FindWindowByName(name);
         return w ? w->Size : fallback;
     };
 
     ImGui::SetNextWindowPos({0, menuH + midH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({W, timelineH_}, sizeCond);
+    ImGui::SetNextWindowSize({W, layout_.timelineH}, sizeCond);
     drawTimelineWindow();
-    timelineH_ = sizeOf("Timeline", {W, timelineH_}).y;
+    layout_.timelineH = sizeOf("Timeline", {W, layout_.timelineH}).y;
 
     ImGui::SetNextWindowPos({0, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({leftW_, midH}, sizeCond);
+    ImGui::SetNextWindowSize({layout_.leftW, midH}, sizeCond);
     drawLibraryWindow();
-    leftW_ = sizeOf("Library", {leftW_, midH}).x;
+    layout_.leftW = sizeOf("Library", {layout_.leftW, midH}).x;
 
-    ImGui::SetNextWindowPos({W - rightW_, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({rightW_, midH}, sizeCond);
+    ImGui::SetNextWindowPos({W - layout_.rightW, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({layout_.rightW, midH}, sizeCond);
     drawInspectorWindow();
-    rightW_ = sizeOf("Inspector", {rightW_, midH}).x;
+    layout_.rightW = sizeOf("Inspector", {layout_.rightW, midH}).x;
 
-    ImGui::SetNextWindowPos({leftW_, menuH}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({std::max(50.0f, W - leftW_ - rightW_), midH}, ImGuiCond_Always);
+    ImGui::SetNextWindowPos({layout_.leftW, menuH}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({std::max(50.0f, W - layout_.leftW - layout_.rightW), midH},
+                             ImGuiCond_Always);
     drawViewport();
 
     ImGui::SetNextWindowPos({0, H - statusH}, ImGuiCond_Always);
@@ -286,9 +291,12 @@ void Editor::drawLibraryWindow() {
                     ui::Scope scope(label);
                     if (panel_ != p) {
                         panel_ = p;
+                        // Each tab's tool is armed only on it: leaving the Muscles tab
+                        // disarms Place muscle, leaving Net the grid tool.
                         if (p == Panel::Net)
                             tool_ = Tool::Grid;
-                        else if (tool_ == Tool::Grid)
+                        else if (tool_ == Tool::Grid ||
+                                 (tool_ == Tool::PlaceMuscle && p != Panel::Muscles))
                             tool_ = Tool::Orbit;
                     }
                     (this->*draw)();
@@ -354,7 +362,7 @@ void Editor::drawStatusBar() {
     ImGui::PopStyleVar();
 }
 
-// ---- Menus and shortcuts ---------------------------------------------------------------------
+// ---- Menus (drawn from the action table: editor_actions.cpp) ---------------------------------
 
 void Editor::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
@@ -362,122 +370,23 @@ void Editor::drawMenuBar() {
     ImGui::EndMainMenuBar();
 }
 
-void Editor::drawMenus() {
-    ui::Scope scope("Menu");
-    if (ui::beginMenu("File")) {
-        if (ui::menuItem("New", "Ctrl+N"))
-            guardUnsaved("creating a new library", [this] { newDocument(); });
-        if (ui::menuItem("Open…", "Ctrl+O")) openFileDialog(FileDialogMode::Open);
-        if (ui::beginMenu("Open Recent", !settings_.recentFiles.empty())) {
-            const std::vector<std::string> recent = settings_.recentFiles;
-            for (const std::string& path : recent)
-                if (ui::menuItem(path.c_str()))
-                    guardUnsaved("opening " + fileName(path), [this, path] {
-                        if (!openDocument(path)) {
-                            settings_.removeRecentFile(path);
-                            saveSettings();
-                        }
-                    });
-            ui::endMenu();
-        }
-        if (ui::menuItem("Save", "Ctrl+S")) saveDocument();
-        if (ui::menuItem("Save As…", "Ctrl+Shift+S")) openFileDialog(FileDialogMode::SaveAs);
-        ImGui::Separator();
-        if (ui::menuItem("Quit", "Ctrl+Q")) onCloseRequest();
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Edit")) {
-        const std::string u = doc_.canUndo() ? "Undo " + doc_.undoName() : "Undo";
-        const std::string r = doc_.canRedo() ? "Redo " + doc_.redoName() : "Redo";
-        if (ui::menuItem((u + "###Undo").c_str(), "Ctrl+Z", false, doc_.canUndo())) undo();
-        if (ui::menuItem((r + "###Redo").c_str(), "Ctrl+Shift+Z", false, doc_.canRedo())) redo();
-        ui::endMenu();
-    }
-    if (ui::beginMenu("View")) {
-        if (ui::menuItem("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
-        if (ui::menuItem("Three-quarter"))
-            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
-        if (ui::menuItem("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
-        if (ui::menuItem("Frame the face", "F")) frameFace();
-        ImGui::Separator();
-        if (ui::menuItem("Control net", nullptr, showNet_)) showNet_ = !showNet_;
-        if (ui::menuItem("Markers", nullptr, showMarkers_)) showMarkers_ = !showMarkers_;
-        if (ui::menuItem("Heat map", nullptr, showHeat_)) showHeat_ = !showHeat_;
-        ImGui::Separator();
-        if (ui::beginMenu("UI scale")) {
-            for (double s : {0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0}) {
-                char label[16];
-                std::snprintf(label, sizeof label, "%.0f%%", s * 100);
-                if (ui::menuItem(label, nullptr, std::abs(scale_ - s) < 1e-6)) {
-                    pendingScale_ = s;
-                    settings_.uiScale = s;
-                }
-            }
-            if (ui::menuItem("Follow the monitor", nullptr, settings_.uiScale == 0.0)) {
-                float sx = 1, sy = 1;
-                glfwGetWindowContentScale(window_, &sx, &sy);
-                settings_.uiScale = 0.0;
-                pendingScale_ = std::clamp(double(std::max(sx, sy)), kMinUiScale, kMaxUiScale);
-            }
-            ui::endMenu();
-        }
-        if (ui::menuItem("Reset layout")) layoutReset_ = true;
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Export")) {
-        if (ui::menuItem("PNG of the view…")) openFileDialog(FileDialogMode::ExportPng);
-        if (ui::menuItem("Video of the phrase…", nullptr, false, !videoJob_))
-            openFileDialog(FileDialogMode::ExportVideo);
-        if (ui::menuItem("Track (JSON)…")) openFileDialog(FileDialogMode::ExportJson);
-        if (ui::menuItem("Track (CSV)…")) openFileDialog(FileDialogMode::ExportCsv);
-        ui::endMenu();
-    }
-    if (ui::beginMenu("Help")) {
-        ImGui::TextDisabled("Space play/pause · ←/→ step a frame · F frame the face");
-        ImGui::TextDisabled("Ctrl+Z undo · Ctrl+Shift+Z redo · Ctrl+S save · Ctrl+O open");
-        ImGui::TextDisabled("Viewport: drag orbit · right/middle drag pan · wheel zoom");
-        ui::endMenu();
-    }
-}
+// ---- Esc --------------------------------------------------------------------------------------
 
-void Editor::handleShortcuts() {
+void Editor::cancelDragOnEscape() {
     const ImGuiIO& io = ImGui::GetIO();
-    if (!openModal_.empty()) return;
-    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) onCloseRequest();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N, false))
-        guardUnsaved("creating a new library", [this] { newDocument(); });
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) openFileDialog(FileDialogMode::Open);
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-        if (shift)
-            openFileDialog(FileDialogMode::SaveAs);
-        else
-            saveDocument();
-    }
-    if (io.WantTextInput) return;  // the focused text field has the keys (and its own undo)
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) shift ? redo() : undo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) redo();
-    if (ctrl) return;
-    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) {
-        if (!timeline_ || spokenText_ != text_) {
-            speak();
-        } else {
-            if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
-            playing_ = !playing_;
-            source_ = FaceSource::Timeline;
-        }
-    }
-    const double frameStep = 1.0 / 30.0;
-    if (timeline_ && (ImGui::IsKeyPressed(GLFW_KEY_LEFT) || ImGui::IsKeyPressed(GLFW_KEY_RIGHT))) {
-        const double dir = ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1.0 : 1.0;
-        playing_ = false;
-        source_ = FaceSource::Timeline;
-        playhead_ = std::clamp(std::round(playhead_ / frameStep + dir) * frameStep, 0.0,
-                               timeline_->duration());
-    }
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) playhead_ = 0.0;
-    if (timeline_ && ImGui::IsKeyPressed(GLFW_KEY_END, false)) playhead_ = timeline_->duration();
-    if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) frameFace();
+    // A text field (a slider typed into with Ctrl+click too) reverts on Esc by itself.
+    if (!ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || io.WantTextInput) return;
+    if (ImGui::GetActiveID() == 0 || !ImGui::IsAnyMouseDown()) return;
+    if (doc_.inGroup()) doc_.cancelGroup();
+    if (gesture_.kind == ViewportGesture::Kind::Orbit ||
+        gesture_.kind == ViewportGesture::Kind::Pan)
+        camera_ = gesture_.camera;
+    if (timelineDrag_.scrubbing) playhead_ = timelineDrag_.scrubStart;
+    gesture_.kind = ViewportGesture::Kind::None;
+    timelineDrag_.retime = {};
+    timelineDrag_.scrubbing = false;
+    ImGui::ClearActiveID();
+    setStatus("Drag cancelled");
 }
 
 // ---- Undo and edits --------------------------------------------------------------------------
@@ -552,16 +461,16 @@ void Editor::adoptDocument(Document doc) {
 void Editor::documentChanged() {
     ++documentSerial_;
     const PoseLibrary& lib = doc_.library();
-    selectedPose_ =
+    poses_.selected =
         lib.findPose(kRestPoseKey) || lib.poses.empty() ? kRestPoseKey : lib.poses.front().key;
     for (const Pose& p : lib.poses)
         if (p.key != kRestPoseKey) {
-            selectedPose_ = p.key;
+            poses_.selected = p.key;
             break;
         }
     selectedMuscle_ = lib.muscles.empty() ? -1 : 0;
-    selectedPoints_.clear();
-    compareKey_.clear();
+    grid_.selected.clear();
+    poses_.compareKey.clear();
     compare_ = CompareMode::Off;
     source_ = FaceSource::Pose;
     timeline_.reset();
@@ -569,7 +478,7 @@ void Editor::documentChanged() {
     playing_ = false;
     playhead_ = 0.0;
     autosavedRevision_ = ~0ull;
-    netRevision_ = ~0ull;
+    // The derived data is keyed by documentSerial_ too: it follows without resets.
     if (!spokenText_.empty()) rebuildTimeline();
 }
 
@@ -619,15 +528,15 @@ void Editor::guardUnsaved(const std::string& what, std::function<void()> action)
         action();
         return;
     }
-    pendingWhat_ = what;
-    pendingAction_ = std::move(action);
-    confirmOpening_ = true;
+    modals_.pendingWhat = what;
+    modals_.pendingAction = std::move(action);
+    modals_.confirmOpening = true;
 }
 
 void Editor::showError(const std::string& title, const std::string& message) {
-    errorTitle_ = title;
-    errorMessage_ = message;
-    errorOpening_ = true;
+    modals_.errorTitle = title;
+    modals_.errorMessage = message;
+    modals_.errorOpening = true;
     setStatus(title);
 }
 
@@ -646,25 +555,26 @@ void Editor::drawModals() {
     // One modal at a time: a request waits while any popup is open (opening one at the same
     // level would close the other).
     const bool popupOpen = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
-    if (recoveryOpening_ && !popupOpen) {
+    if (modals_.recoveryOpening && !popupOpen) {
         ImGui::OpenPopup("Recover unsaved work?");
-        recoveryOpening_ = false;
+        modals_.recoveryOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     if (ui::beginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Recover unsaved work?";
-        if (recovery_) {
-            const std::time_t t = std::time_t(recovery_->writtenAtMs / 1000);
+        if (modals_.recovery) {
+            const std::time_t t = std::time_t(modals_.recovery->writtenAtMs / 1000);
             char when[64];
             std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
             ImGui::Text("The editor did not close cleanly last time. Autosaved work of");
-            ImGui::Text("  %s", recovery_->originalPath.empty() ? "an untitled library"
-                                                                : recovery_->originalPath.c_str());
+            ImGui::Text("  %s", modals_.recovery->originalPath.empty()
+                                    ? "an untitled library"
+                                    : modals_.recovery->originalPath.c_str());
             ImGui::Text("from %s can be restored.", when);
         }
         if (ui::button("Restore", {120 * s, 0})) {
             try {
-                adoptDocument(restoreRecovery(*recovery_));
+                adoptDocument(restoreRecovery(*modals_.recovery));
                 setStatus("Restored the autosaved library (not saved yet)");
             } catch (const std::exception& e) {
                 showError("Cannot restore the autosaved library", e.what());
@@ -674,34 +584,34 @@ void Editor::drawModals() {
         ImGui::SameLine();
         if (ui::button("Discard", {120 * s, 0})) {
             try {
-                discardRecoveryFile(*recovery_);
+                discardRecoveryFile(*modals_.recovery);
             } catch (const std::exception& e) {
                 setStatus(e.what());
             }
-            recovery_.reset();
+            modals_.recovery.reset();
             ImGui::CloseCurrentPopup();
         }
         ui::endPopup();
     }
 
-    if (confirmOpening_ && !recoveryOpening_ &&
+    if (modals_.confirmOpening && !modals_.recoveryOpening &&
         !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Unsaved changes");
-        confirmOpening_ = false;
+        modals_.confirmOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     if (ui::beginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Unsaved changes";
         ImGui::Text("%s has unsaved changes.", doc_.displayName().c_str());
-        ImGui::Text("Save them before %s?", pendingWhat_.c_str());
+        ImGui::Text("Save them before %s?", modals_.pendingWhat.c_str());
         if (ui::button("Save", {120 * s, 0})) {
             ImGui::CloseCurrentPopup();
             if (doc_.isUntitled()) {
-                runPendingAfterSave_ = true;
+                modals_.runPendingAfterSave = true;
                 openFileDialog(FileDialogMode::SaveAs);
-            } else if (saveDocument() && pendingAction_) {
-                auto action = std::move(pendingAction_);
-                pendingAction_ = nullptr;
+            } else if (saveDocument() && modals_.pendingAction) {
+                auto action = std::move(modals_.pendingAction);
+                modals_.pendingAction = nullptr;
                 action();
             }
         }
@@ -714,33 +624,33 @@ void Editor::drawModals() {
             }
             autosavedRevision_ = ~0ull;
             if (doc_.inGroup()) doc_.cancelGroup();
-            auto action = std::move(pendingAction_);
-            pendingAction_ = nullptr;
+            auto action = std::move(modals_.pendingAction);
+            modals_.pendingAction = nullptr;
             if (action) action();
         }
         ImGui::SameLine();
         if (ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-            pendingAction_ = nullptr;
+            modals_.pendingAction = nullptr;
             ImGui::CloseCurrentPopup();
         }
         ui::endPopup();
     }
 
-    if (errorOpening_ && !recoveryOpening_ && !confirmOpening_ &&
+    if (modals_.errorOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
         !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Error");
-        errorOpening_ = false;
+        modals_.errorOpening = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
     ImGui::SetNextWindowSizeConstraints({300 * s, 0}, {900 * s, 600 * s});
     if (ui::beginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         openModal_ = "Error";
-        ImGui::TextUnformatted(errorTitle_.c_str());
+        ImGui::TextUnformatted(modals_.errorTitle.c_str());
         ImGui::Separator();
         ImGui::PushTextWrapPos(860 * s);
-        ImGui::TextUnformatted(errorMessage_.c_str());
+        ImGui::TextUnformatted(modals_.errorMessage.c_str());
         ImGui::PopTextWrapPos();
-        ui::record("message", "text", errorMessage_);
+        ui::record("message", "text", modals_.errorMessage);
         if (ui::button("OK", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) ||
             ImGui::IsKeyPressed(GLFW_KEY_ENTER))
             ImGui::CloseCurrentPopup();
@@ -842,14 +752,14 @@ nlohmann::json Editor::observableState() const {
               {"poses", lib.poses.size()},
               {"muscles", lib.muscles.size()},
               {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
-            {"selected_pose", selectedPose_},
+            {"selected_pose", poses_.selected},
             {"selected_pose_muscles", activations},
             {"selected_muscle", selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())
                                     ? lib.muscles[selectedMuscle_].name
                                     : ""},
             {"selected_muscle_centre", centre},
             {"muscle_names", names},
-            {"selected_points", std::vector<int>(selectedPoints_.begin(), selectedPoints_.end())},
+            {"selected_points", std::vector<int>(grid_.selected.begin(), grid_.selected.end())},
             {"tool", toolName},
             {"face_source", sourceName},
             {"shown_pose", shownPose() ? shownPose()->key : ""},
@@ -857,7 +767,7 @@ nlohmann::json Editor::observableState() const {
              {{"mode", compare_ == CompareMode::Off  ? "off"
                        : compare_ == CompareMode::AB ? "ab"
                                                      : "onion"},
-              {"with", compareKey_}}},
+              {"with", poses_.compareKey}}},
             {"text", text_},
             {"spoken_text", spokenText_},
             {"sounds", sounds},
@@ -876,7 +786,7 @@ nlohmann::json Editor::observableState() const {
             {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
             {"file_dialog_error", dialog_.error},
             {"status", status_},
-            {"error", errorMessage_},
+            {"error", modals_.errorMessage},
             {"jobs", videoJob_ ? 1 : 0},
             {"scale", scale_},
             {"tessellation", tessellationInfo()},

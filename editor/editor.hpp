@@ -4,9 +4,12 @@
 // autosave and export. Every change to the library is a Command pushed on the document
 // (library_commands.hpp); the editor itself holds only view state.
 //
-// The implementation is split by concept: editor.cpp (frame, layout, menus, files, undo,
-// autosave, settings), face.cpp (which face is shown), viewport.cpp, poses_panel.cpp,
-// muscles_panel.cpp, control_net_panel.cpp, timeline_panel.cpp, file_dialog.cpp, export.cpp.
+// The implementation is split by concept: editor.cpp (frame, layout, files, undo, modals,
+// autosave, settings, Esc), editor_actions.cpp (the action table: menus, shortcuts, buttons,
+// Help), face.cpp (which face is shown), viewport.cpp, poses_panel.cpp, muscles_panel.cpp,
+// control_net_panel.cpp, library_panel.cpp, timeline_panel.cpp, file_dialog.cpp, export.cpp.
+// Each panel's own state is a struct of panel_state.hpp; data derived from the document and
+// the view is keyed by what it depends on (derived.hpp).
 #include <imgui.h>
 #include <sys/types.h>
 
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "actions.hpp"
 #include "articula/editing/document.hpp"
 #include "articula/editing/recovery.hpp"
 #include "articula/head/mouth_metrics.hpp"
@@ -30,8 +34,11 @@
 #include "articula/surface/bspline_surface.hpp"
 #include "articula/surface/surface_occlusion.hpp"
 #include "articula/surface/surface_pick.hpp"
+#include "derived.hpp"
 #include "editor_options.hpp"
 #include "editor_settings.hpp"
+#include "name_prompt.hpp"
+#include "panel_state.hpp"
 #include "ui_map.hpp"
 #include "view_cache.hpp"
 
@@ -91,9 +98,10 @@ class Editor {
   private:
     // ---- editor.cpp
     void layoutWindows();
-    void handleShortcuts();
+    // Esc while the mouse drags a widget: the drag is undone (its open undo group cancelled,
+    // the camera or playhead put back) and the widget let go until the button is released.
+    void cancelDragOnEscape();
     void drawMenuBar();
-    void drawMenus();
     void drawStatusBar();
     void drawModals();
     void drawLibraryWindow();
@@ -123,6 +131,15 @@ class Editor {
     void undo();
     void redo();
 
+    // ---- editor_actions.cpp
+    void buildActions();
+    void drawMenus();  // from the action table
+    void handleShortcuts();
+    // A button for action `id` (label: its name), greyed out when the action cannot run (with
+    // why, or its keys, as the tooltip); runs it when clicked. Returns whether it ran.
+    bool actionButton(const char* id, const char* label = nullptr, bool small = false);
+    void drawHelpWindow();  // every action with its keys (Help > Keys and actions…, F1)
+
     // ---- face.cpp
     void updateFace();
     void ensureScene();
@@ -138,6 +155,7 @@ class Editor {
     // ---- viewport.cpp
     void drawViewport();
     void handleViewportInput(ImVec2 min, ImVec2 max);
+    render::ViewportRect viewportRect() const;  // the canvas, for the camera's maths
     Ray viewRay(ImVec2 mouse) const;
     std::optional<GridPosition> pickGrid(ImVec2 mouse) const;
     // inFront: the point is in front of the camera (not whether the surface hides it).
@@ -171,6 +189,7 @@ class Editor {
     void drawNetList();
     void drawNetInspector();
     void moveSelectedPoints(const glm::dvec3& worldDelta);
+    void growSelection(bool alongRow);  // adds the neighbours in the rows (or columns)
 
     // ---- timeline_panel.cpp
     void drawTimelineWindow();
@@ -196,6 +215,8 @@ class Editor {
     std::string settingsPath_;
     UiMap uiMap_;
     bool exit_ = false;
+    ActionTable actions_;
+    bool showHelp_ = false;
 
     Document doc_;
     std::uint64_t documentSerial_ = 0;  // changes when another document is adopted
@@ -203,21 +224,21 @@ class Editor {
 
     // Scale (HiDPI) and layout.
     double scale_ = 1.0;
-    std::optional<double> pendingScale_;
-    bool layoutReset_ = false;
-    bool firstLayout_ = true;
-    float leftW_ = 0.0f, rightW_ = 0.0f, timelineH_ = 0.0f;  // tile sizes (pixels)
+    LayoutState layout_;
+
+    // Each panel's own state (panel_state.hpp).
+    PosesPanelState poses_;
+    MusclesPanelState muscles_;
+    GridState grid_;
+    LibraryInfoState info_;
+    TimelineDrag timelineDrag_;
+    ModalState modals_;
 
     // Selection and panels.
     Panel panel_ = Panel::Poses;
     std::optional<Panel> panelRequest_;
-    std::string selectedPose_ = kRestPoseKey;
     int selectedMuscle_ = -1;
-    std::optional<std::map<std::string, MuscleActivation>> clipboard_;
-    std::string clipboardFrom_;
     CompareMode compare_ = CompareMode::Off;
-    std::string compareKey_;
-    bool showB_ = false;
 
     // The viewport.
     render::Camera camera_ = render::Camera::preset(render::ViewPreset::Front);
@@ -226,50 +247,42 @@ class Editor {
     // markers): part of the view cache's key.
     std::uint64_t sceneVersion_ = 0;
     std::vector<render::Marker> markers_;
-    // Occlusion by the shown net's tessellation (for a scene version), and the control points
-    // seen (for a scene version and camera).
-    mutable std::optional<SurfaceOcclusion> occlusion_;
-    mutable std::string occlusionKey_, seenKey_;
-    mutable std::vector<char> seen_;
+    // Occlusion by the shown net's tessellation (per scene version), and the control points
+    // seen (per scene version and eye).
+    mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
+    mutable Derived<std::vector<char>, std::uint64_t, float, float, float, std::size_t> seen_;
     ViewCache viewCache_;
     std::string lastViewKey_;  // what the previous frame's viewport showed
     bool viewCacheFailed_ = false;
-    std::uint64_t sceneSerial_ = ~0ull;
     bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
     Tool tool_ = Tool::Orbit;
     ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
     bool dragging_ = false;                 // a drag that coarsens the tessellation
     bool coarse_ = false;
     render::Sampling viewSampling_;  // what viewSampling() last chose
-    // Gestures in the viewport.
-    enum class Gesture { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
-    Gesture gesture_ = Gesture::None;
-    ImVec2 gestureStart_{0, 0};
-    std::map<int, Spherical> moveStart_;  // rest points at the start of a move
-    glm::dvec3 moveAnchor_{};             // picked world point the move follows
-    double moveDepth_ = 0.0;
+    ViewportGesture gesture_;        // the mouse gesture in the viewport
 
     // The face shown.
     FaceSource source_ = FaceSource::Pose;
     std::vector<glm::dvec3> net_;  // displayed (deformed) net
+    // What each piece of derived data was computed for (derived.hpp): the document (serial,
+    // revision) and whatever else it depends on.
     std::vector<glm::dvec3> compareNet_;
-    std::uint64_t compareRevision_ = ~0ull;
-    std::string compareNetKey_;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string>> compareNetKey_;
+    bool onionShown_ = false;  // the onion skin is drawn (a compare pose other than the shown)
     std::optional<BSplineSurface> surface_;  // of net_, for picking and markers
-    std::uint64_t netRevision_ = ~0ull;
-    std::string netPoseKey_;
-    double netPlayhead_ = -1.0;
+    // The shown net: document, revision, pose key (or the timeline) and playhead.
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, double>> netKey_;
+    std::string netShows_;  // the pose key net_ shows (or the timeline's marker)
     std::unique_ptr<PoseField> field_;
-    std::uint64_t fieldRevision_ = ~0ull;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t>> fieldKey_;
     std::unique_ptr<MouthMeter> meter_;
-    std::uint64_t meterRevision_ = ~0ull;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t>> meterKey_;
     MouthMetrics mouth_;
     std::vector<PoseWeight> state_;
-    std::string overlayKey_;  // what the heat map was computed for
-
-    // Grid mode.
-    std::set<int> selectedPoints_;
-    bool symmetric_ = true;
+    // The heat map: document, revision, muscle, sampling, the shown pose's σ override.
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, int, std::optional<double>>>
+        overlayKey_;
 
     // Text and timeline.
     std::string text_ = kDemoPhrase;
@@ -281,33 +294,22 @@ class Editor {
     bool playing_ = false, loop_ = false;
     float speed_ = 1.0f;
     BlendMode blend_ = BlendMode::Linear;
-    int retimeSound_ = -1;  // sound whose end is being dragged
-    bool scrubbing_ = false;
-    std::string recordKey_;
-    bool recordOpening_ = false;
-    // Curves of the selected muscle (cached per timeline revision, muscle and canvas).
-    std::vector<ImVec2> curve_;  // α0, β0, r0 polylines, in window pixels
-    double curvePeak_ = 1e-9;
-    std::string curveKey_;
+    // Curves of the selected muscle as polylines in window pixels (α0, β0, r0 one after the
+    // other), so playback redraws them without sampling: per document, revision, text, blend,
+    // muscle, samples, duration and canvas rectangle.
+    struct CurvePolylines {
+        std::vector<ImVec2> points;  // 3 * samples
+        double peak = 1e-9;          // the largest |amplitude|, the scale of the plot
+    };
+    Derived<CurvePolylines, std::uint64_t, std::uint64_t, std::string, BlendMode, int, int, double,
+            float, float, float, float>
+        curve_;
 
     // Files, modals and messages.
     FileDialog dialog_;
-    std::function<void()> pendingAction_;
-    std::string pendingWhat_;
-    bool confirmOpening_ = false;
-    bool runPendingAfterSave_ = false;
-    std::optional<RecoveryFile> recovery_;
-    bool recoveryOpening_ = false;
-    std::string errorTitle_, errorMessage_;
-    bool errorOpening_ = false;
     std::string status_;
     double statusTime_ = 0.0;
     std::string openModal_;  // name of the open modal ("" = none), for the ui-map
-    std::string renameBuffer_;
-    bool renameOpening_ = false;
-    std::string newPoseKey_;
-    std::string aliasLetter_, aliasPose_;
-    bool newPoseOpening_ = false;
 
     // Autosave.
     double lastAutosave_ = 0.0;

@@ -17,10 +17,6 @@ namespace articula::editor {
 namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
-// Slider ranges (Ctrl+click a slider to type any value).
-constexpr float kAngleRange = 1.0f;    // α0, β0 in radians
-constexpr float kRadialRange = 0.25f;  // r0 in head units
-constexpr float kSigmaMin = 0.2f, kSigmaMax = 8.0f;
 
 }  // namespace
 
@@ -50,53 +46,17 @@ void Editor::drawPosesList() {
     }
     ImGui::Separator();
 
-    const Pose* sel = selectedPose();
-    if (ui::button("New…")) {
-        newPoseKey_.clear();
-        newPoseOpening_ = true;
-    }
+    // The buttons are the Pose actions (editor_actions.cpp): greyed out by the action's check.
+    actionButton("pose.new", "New…");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!sel);
-    if (ui::button("Rename…")) {
-        renameBuffer_ = selectedPose_;
-        renameOpening_ = true;
-    }
+    actionButton("pose.rename", "Rename…");
     ImGui::SameLine();
-    if (ui::button("Delete")) {
-        const int index = lib.poseIndex(selectedPose_);
-        if (push(makeDeletePose(selectedPose_))) {
-            const PoseLibrary& after = doc_.library();
-            if (!after.poses.empty())
-                selectPose(after
-                               .poses[std::min<std::size_t>(std::max(0, index - 1),
-                                                            after.poses.size() - 1)]
-                               .key);
-        }
-    }
-    ImGui::EndDisabled();
-    ImGui::BeginDisabled(!sel);
-    if (ui::button("Copy")) {
-        clipboard_ = sel->muscles;
-        clipboardFrom_ = sel->key;
-        setStatus("Copied pose " + sel->key);
-    }
+    actionButton("pose.delete", "Delete");
+    actionButton("pose.copy", "Copy");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!clipboard_);
-    if (ui::button("Paste") && clipboard_) {
-        if (push(makePastePose(selectedPose_, *clipboard_)))
-            setStatus("Pasted pose " + clipboardFrom_ + " onto " + selectedPose_);
-    }
-    ImGui::EndDisabled();
-    ImGui::EndDisabled();
+    actionButton("pose.paste", "Paste");
     ImGui::SameLine();
-    if (ui::button("Record face as…")) {
-        recordKey_ = selectedPose_;
-        if (source_ == FaceSource::Timeline && timeline_) {
-            const TimedSound& t = timeline_->sounds()[timeline_->soundAt(playhead_)];
-            if (t.sound.kind == Sound::Kind::Letter) recordKey_ = t.sound.key;
-        }
-        recordOpening_ = true;
-    }
+    actionButton("pose.record");
 
     // Compare: A/B toggle or onion skin against another pose.
     {
@@ -110,14 +70,16 @@ void Editor::drawPosesList() {
         if (ui::radioButton("Onion", compare_ == CompareMode::Onion)) compare_ = CompareMode::Onion;
         if (compare_ != CompareMode::Off) {
             ImGui::SetNextItemWidth(-1);
-            if (ImGui::BeginCombo("##with", compareKey_.empty() ? "with…" : compareKey_.c_str())) {
+            if (ImGui::BeginCombo(
+                    "##with", poses_.compareKey.empty() ? "with…" : poses_.compareKey.c_str())) {
                 for (const Pose& p : lib.poses)
-                    if (ui::selectable(p.key.c_str(), p.key == compareKey_)) compareKey_ = p.key;
+                    if (ui::selectable(p.key.c_str(), p.key == poses_.compareKey))
+                        poses_.compareKey = p.key;
                 ImGui::EndCombo();
             }
-            ui::record("with", "combo", compareKey_);
-            if (compare_ == CompareMode::AB && !compareKey_.empty()) {
-                if (ui::checkbox("Show B", &showB_)) source_ = FaceSource::Pose;
+            ui::record("with", "combo", poses_.compareKey);
+            if (compare_ == CompareMode::AB && !poses_.compareKey.empty()) {
+                if (ui::checkbox("Show B", &poses_.showB)) source_ = FaceSource::Pose;
             }
         }
     }
@@ -125,7 +87,7 @@ void Editor::drawPosesList() {
 
     ui::beginChild("pose list", {0, 0}, false);
     for (const Pose& p : lib.poses) {
-        const bool selected = p.key == selectedPose_;
+        const bool selected = p.key == poses_.selected;
         if (ui::selectable(p.key.c_str(), selected, 0, {40 * s, 0})) selectPose(p.key);
         ImGui::SameLine();
         std::string info = p.label;
@@ -140,66 +102,69 @@ void Editor::drawPosesList() {
     ui::endChild();
 
     // Popups of this panel.
-    if (newPoseOpening_) {
-        ImGui::OpenPopup("New pose");
-        newPoseOpening_ = false;
-    }
-    if (ui::beginPopup("New pose")) {
-        openModal_ = "New pose";
-        ImGui::TextUnformatted("Key (a letter, a phoneme or a name):");
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter = ui::inputText("Key", &newPoseKey_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ui::button("Add") || enter) {
+    poses_.newPrompt.draw(
+        [this](const std::string& key) {
             Pose p;
-            p.key = newPoseKey_;
-            if (push(makeAddPose(p))) {
-                selectPose(p.key);
-                ImGui::CloseCurrentPopup();
-            }
-        }
-        ui::endPopup();
-    }
-    if (renameOpening_) {
-        ImGui::OpenPopup("Rename pose");
-        renameOpening_ = false;
-    }
-    if (ui::beginPopup("Rename pose")) {
-        openModal_ = "Rename pose";
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter =
-            ui::inputText("New key", &renameBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ui::button("Rename") || enter) {
-            if (push(makeRenamePose(selectedPose_, renameBuffer_))) {
-                selectedPose_ = renameBuffer_;
-                ImGui::CloseCurrentPopup();
-            }
-        }
-        ui::endPopup();
-    }
+            p.key = key;
+            if (!push(makeAddPose(p))) return false;
+            selectPose(key);
+            return true;
+        },
+        &openModal_);
+    poses_.renamePrompt.draw(
+        [this](const std::string& key) {
+            if (!push(makeRenamePose(poses_.selected, key))) return false;
+            poses_.selected = key;
+            return true;
+        },
+        &openModal_);
 }
 
 void Editor::drawRecordPopup() {
-    if (recordOpening_ && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+    if (poses_.recordOpening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Record face");
-        recordOpening_ = false;
+        poses_.recordOpening = false;
+        poses_.recordReplacing.clear();
     }
     if (!ui::beginPopup("Record face")) return;
     openModal_ = "Record face";
     ImGui::TextUnformatted("Assign the face as it stands now to the letter:");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ui::inputText("Letter", &recordKey_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ui::button("Record") || enter) {
-        const PoseLibrary& lib = doc_.library();
+    bool record = ui::inputText("Letter", &poses_.recordKey, ImGuiInputTextFlags_EnterReturnsTrue);
+    record |= ui::button("Record");
+    const PoseLibrary& lib = doc_.library();
+    // Onto a letter that has a pose: ask first (the replacement is one undo step).
+    if (!poses_.recordReplacing.empty() && poses_.recordReplacing != poses_.recordKey)
+        poses_.recordReplacing.clear();
+    if (record && lib.findPose(poses_.recordKey) && poses_.recordReplacing != poses_.recordKey) {
+        poses_.recordReplacing = poses_.recordKey;
+        record = false;
+    }
+    if (!poses_.recordReplacing.empty()) {
+        ImGui::Separator();
+        ImGui::Text("%s already has a pose. Replace it with this face?",
+                    poses_.recordReplacing.c_str());
+        ImGui::TextDisabled("(Edit > Undo brings the old pose back.)");
+        ui::record("replace question", "text", poses_.recordReplacing);
+        if (ui::button("Replace")) record = true;
+        ImGui::SameLine();
+        if (ui::button("Cancel")) {
+            poses_.recordReplacing.clear();
+            ImGui::CloseCurrentPopup();
+        }
+    }
+    if (record) {
         std::unique_ptr<Command> command;
         if (source_ == FaceSource::Timeline && timeline_) {
             ensureField();
-            if (field_) command = makeRecordFaceAsPose(lib, recordKey_, currentAmplitudes());
+            if (field_) command = makeRecordFaceAsPose(lib, poses_.recordKey, currentAmplitudes());
         } else if (const Pose* p = shownPose()) {
-            command = makeRecordFaceAsPose(recordKey_, p->muscles);
+            command = makeRecordFaceAsPose(poses_.recordKey, p->muscles);
         }
         if (command && push(std::move(command))) {
-            setStatus("Recorded the face as " + recordKey_);
-            selectPose(recordKey_);
+            setStatus("Recorded the face as " + poses_.recordKey);
+            selectPose(poses_.recordKey);
+            poses_.recordReplacing.clear();
             ImGui::CloseCurrentPopup();
         }
     }
@@ -228,7 +193,7 @@ void Editor::drawPoseInspector() {
             key, ownDuration ? std::optional<double>(lib.defaultDuration) : std::nullopt));
     if (pose->duration) {
         float d = float(*pose->duration);
-        changed = ui::sliderFloat("Duration", &d, 0.02f, 1.0f, "%.3f s");
+        changed = ui::sliderParameter("Duration", &d, SliderParameter::PoseDuration, "%.3f s");
         continuousEdit("Change duration of " + key, changed,
                        [&] { return makeSetPoseDuration(key, double(d)); });
     }
@@ -281,17 +246,17 @@ void Editor::drawPoseInspector() {
             return makeSetActivation(key, m.name, v);
         };
         ImGui::PushItemWidth(-70.0f * float(scale_));
-        changed = ui::sliderFloat("α0", &a, -kAngleRange, kAngleRange, "%.3f");
+        changed = ui::sliderParameter("α0", &a, SliderParameter::Alpha0, "%.3f");
         continuousEdit("Change " + what + " α0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.alpha0 = a; }); });
-        changed = ui::sliderFloat("β0", &b, -kAngleRange, kAngleRange, "%.3f");
+        changed = ui::sliderParameter("β0", &b, SliderParameter::Beta0, "%.3f");
         continuousEdit("Change " + what + " β0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.beta0 = b; }); });
-        changed = ui::sliderFloat("r0", &r, -kRadialRange, kRadialRange, "%.4f");
+        changed = ui::sliderParameter("r0", &r, SliderParameter::R0, "%.4f");
         continuousEdit("Change " + what + " r0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.r0 = r; }); });
-        changed = ui::sliderFloat("σ", &sigma, kSigmaMin, kSigmaMax,
-                                  current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
+        changed = ui::sliderParameter("σ", &sigma, SliderParameter::Sigma,
+                                      current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
         continuousEdit("Change " + what + " σ", changed,
                        [&] { return set([&](MuscleActivation& v) { v.sigma = sigma; }); });
         ImGui::PopItemWidth();

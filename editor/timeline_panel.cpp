@@ -44,15 +44,9 @@ void Editor::drawTimelineWindow() {
     ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 610.0f * s));
     const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ui::button("Speak") || enter) speak();
+    if (!actionButton("play.speak") && enter) actions_.run("play.speak");
     ImGui::SameLine();
-    ImGui::BeginDisabled(!timeline_);
-    if (ui::button(playing_ ? "Pause###Play" : "Play###Play") && timeline_) {
-        if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
-        playing_ = !playing_;
-        source_ = FaceSource::Timeline;
-    }
-    ImGui::EndDisabled();
+    actionButton("play.toggle", playing_ ? "Pause###Play" : "Play###Play");
     ImGui::SameLine();
     ui::checkbox("Loop", &loop_);
     ImGui::SameLine();
@@ -66,14 +60,7 @@ void Editor::drawTimelineWindow() {
         blend_ = BlendMode(blend);
         rebuildTimeline();
     }
-    if (ui::button("Record face as…")) {
-        recordKey_ = selectedPose_;
-        if (timeline_) {
-            const TimedSound& t = timeline_->sounds()[timeline_->soundAt(playhead_)];
-            if (t.sound.kind == Sound::Kind::Letter) recordKey_ = t.sound.key;
-        }
-        recordOpening_ = true;
-    }
+    actionButton("pose.record");
 
     ImGui::SameLine();
     if (!timeline_) {
@@ -119,13 +106,17 @@ void Editor::drawTimelineCanvas() {
     // Only an outline: a filled background would cost llvmpipe a blended quad this size.
     dl->AddRect(min, max, IM_COL32(60, 64, 72, 255));
 
-    const double duration = std::max(timeline_->duration(), 1e-6);
+    // While an end is dragged the canvas keeps the time scale the drag started with.
+    const double duration = timelineDrag_.retime.sound >= 0 ? timelineDrag_.retime.canvasDuration
+                                                            : std::max(timeline_->duration(), 1e-6);
     const float pad = 6.0f * s;
     const float x0 = min.x + pad, x1 = max.x - pad;
     auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
     auto tOf = [&](float x) {
         return std::clamp(double(x - x0) / (x1 - x0) * duration, 0.0, duration);
     };
+    // A timeline that grew under a drag runs past the canvas: clip it there.
+    dl->PushClipRect(min, max, true);
     const float segTop = min.y + 4.0f * s;
     const float segBottom = min.y + std::min(42.0f * s, (max.y - min.y) * 0.45f);
 
@@ -159,36 +150,51 @@ void Editor::drawTimelineCanvas() {
                 hoveredEnd = int(k);
         }
     }
-    if (hoveredEnd >= 0 || retimeSound_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (hoveredEnd >= 0 || timelineDrag_.retime.sound >= 0)
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
 
+    TimelineDrag::Retime& drag = timelineDrag_.retime;
     if (activated) {
         if (hoveredEnd >= 0) {
-            retimeSound_ = hoveredEnd;
+            const TimedSound& t = sounds[hoveredEnd];
+            drag = {};
+            drag.sound = hoveredEnd;
+            drag.mouseX = mouse.x;
+            drag.canvasDuration = duration;
+            drag.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
+            drag.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
-            doc_.beginGroup("Retime " + sounds[hoveredEnd].sound.text);
+            doc_.beginGroup("Retime " + t.sound.text);
         } else {
-            scrubbing_ = true;
+            timelineDrag_.scrubbing = true;
+            timelineDrag_.scrubStart = playhead_;
         }
     }
-    if (active && retimeSound_ >= 0 && retimeSound_ < int(sounds.size())) {
-        const double newEnd = tOf(mouse.x);
-        if (std::abs(newEnd - sounds[retimeSound_].end) > 1e-4) {
-            Retime r = retimeSound(doc_.library(), *timeline_, std::size_t(retimeSound_), newEnd);
-            if (r.command)
-                push(std::move(r.command));
-            else
+    if (active && drag.sound >= 0 && drag.sound < int(sounds.size())) {
+        // The duration the mouse asks for, at the drag's own scale: the sound's start may move
+        // (an earlier occurrence of the same letter), its length follows the mouse.
+        const double wanted =
+            drag.startDuration + double(mouse.x - drag.mouseX) * drag.secondsPerPixel;
+        if (wanted != drag.asked) {
+            drag.asked = wanted;
+            const TimedSound& t = sounds[drag.sound];
+            Retime r =
+                retimeSound(doc_.library(), *timeline_, std::size_t(drag.sound), t.start + wanted);
+            if (!r.command)
                 setStatus(r.whyNot);
+            else if (std::abs(r.seconds - (t.end - t.start)) > 1e-9)
+                push(std::move(r.command));
         }
     }
-    if (active && scrubbing_) {
+    if (active && timelineDrag_.scrubbing) {
         playhead_ = tOf(mouse.x);
         playing_ = false;
         source_ = FaceSource::Timeline;
     }
     if (deactivated) {
-        if (retimeSound_ >= 0 && doc_.inGroup()) doc_.endGroup();
-        retimeSound_ = -1;
-        scrubbing_ = false;
+        if (timelineDrag_.retime.sound >= 0 && doc_.inGroup()) doc_.endGroup();
+        timelineDrag_.retime = {};
+        timelineDrag_.scrubbing = false;
     }
 
     // Curves of the selected muscle under the segments.
@@ -200,6 +206,7 @@ void Editor::drawTimelineCanvas() {
                           IM_COL32(255, 80, 70, 255));
     ui::recordRect("playhead", "playhead", "playhead", {px - 3 * s, min.y}, {px + 3 * s, max.y},
                    playhead_);
+    dl->PopClipRect();
 }
 
 void Editor::drawCurves(ImVec2 min, ImVec2 max) {
@@ -216,41 +223,42 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     // One sample every 6 px, drawn as 1 px lines: every segment of a polyline is triangles
     // llvmpipe sets up one by one (1.5 px lines at 2 px steps cost ~2 ms a frame).
     const int samples = std::clamp(int((max.x - min.x) / 6), 2, 300);
-    // The polylines are kept (in window pixels) until the timeline, the muscle or the canvas
-    // changes: playback redraws them from the cache, with no sampling or layout a frame.
-    char key[200];
-    std::snprintf(key, sizeof key, "%llu/%d/%d/%s/%.9g/%.1f,%.1f,%.1f,%.1f",
-                  static_cast<unsigned long long>(doc_.revision()), selectedMuscle_, samples,
-                  blendModeName(blend_).data(), timeline_->duration(), min.x, min.y, max.x, max.y);
-    if (key != curveKey_) {
-        curveKey_ = key;
-        std::vector<MuscleActivation> curve(samples);
-        std::vector<PoseWeight> state;
-        for (int k = 0; k < samples; ++k) {
-            timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
-            curve[k] = field_->amplitudes(state)[selectedMuscle_];
-        }
-        curvePeak_ = 1e-9;
-        for (const MuscleActivation& a : curve)
-            curvePeak_ =
-                std::max({curvePeak_, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
-        const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
-        curve_.assign(3 * std::size_t(samples), {});
-        for (int c = 0; c < 3; ++c)
+    // Per timeline (the text, the blend and the library's revision make it), muscle and canvas:
+    // playback redraws the cached polylines, with no sampling or layout a frame.
+    const CurvePolylines& curve = curve_.get(
+        {documentSerial_, doc_.revision(), spokenText_, blend_, selectedMuscle_, samples,
+         timeline_->duration(), min.x, min.y, max.x, max.y},
+        [&] {
+            std::vector<MuscleActivation> values(samples);
+            std::vector<PoseWeight> state;
             for (int k = 0; k < samples; ++k) {
-                const double v = c == 0 ? curve[k].alpha0 : c == 1 ? curve[k].beta0 : curve[k].r0;
-                curve_[std::size_t(c) * samples + k] = {
-                    min.x + (max.x - min.x) * float(k) / float(samples - 1),
-                    mid - float(v / curvePeak_) * half};
+                timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
+                values[k] = field_->amplitudes(state)[selectedMuscle_];
             }
-    }
-    const double peak = curvePeak_;
+            CurvePolylines out;
+            for (const MuscleActivation& a : values)
+                out.peak =
+                    std::max({out.peak, std::abs(a.alpha0), std::abs(a.beta0), std::abs(a.r0)});
+            const float mid = (min.y + max.y) * 0.5f, half = (max.y - min.y) * 0.5f - 2.0f;
+            out.points.resize(3 * std::size_t(samples));
+            for (int c = 0; c < 3; ++c)
+                for (int k = 0; k < samples; ++k) {
+                    const MuscleActivation& a = values[k];
+                    const double v = c == 0 ? a.alpha0 : c == 1 ? a.beta0 : a.r0;
+                    out.points[std::size_t(c) * samples + k] = {
+                        min.x + (max.x - min.x) * float(k) / float(samples - 1),
+                        mid - float(v / out.peak) * half};
+                }
+            return out;
+        });
+    const double peak = curve.peak;
     const float mid = (min.y + max.y) * 0.5f;
     dl->AddLine({min.x, mid}, {max.x, mid}, IM_COL32(80, 80, 90, 255));
     const ImU32 colours[] = {IM_COL32(240, 110, 100, 255), IM_COL32(120, 220, 120, 255),
                              IM_COL32(110, 160, 255, 255)};
     for (int c = 0; c < 3; ++c)
-        dl->AddPolyline(&curve_[std::size_t(c) * samples], samples, colours[c], 0, float(scale_));
+        dl->AddPolyline(&curve.points[std::size_t(c) * samples], samples, colours[c], 0,
+                        float(scale_));
     char legend[160];
     std::snprintf(legend, sizeof legend, "%s:  α0  β0  r0   (peak %.3f)",
                   lib.muscles[selectedMuscle_].name.c_str(), peak);

@@ -30,14 +30,13 @@ void Editor::drawViewport() {
                                    ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoResize;
     viewMin_ = viewMax_ = {0, 0};
     if (ui::begin("Viewport", nullptr, flags)) {
-        if (ui::button("Front")) camera_ = render::Camera::preset(render::ViewPreset::Front);
+        actionButton("view.front");
         ImGui::SameLine();
-        if (ui::button("Three-quarter"))
-            camera_ = render::Camera::preset(render::ViewPreset::ThreeQuarter);
+        actionButton("view.threeQuarter");
         ImGui::SameLine();
-        if (ui::button("Side")) camera_ = render::Camera::preset(render::ViewPreset::Side);
+        actionButton("view.side");
         ImGui::SameLine();
-        if (ui::button("Frame")) frameFace();
+        actionButton("view.frame", "Frame");
         ImGui::SameLine();
         ui::checkbox("Net", &showNet_);
         ImGui::SameLine();
@@ -57,8 +56,8 @@ void Editor::drawViewport() {
         }
         if (compare_ == CompareMode::AB) {
             ImGui::SameLine();
-            if (ui::button(showB_ ? "Showing B###AB" : "Showing A###AB")) {
-                showB_ = !showB_;
+            if (ui::button(poses_.showB ? "Showing B###AB" : "Showing A###AB")) {
+                poses_.showB = !poses_.showB;
                 source_ = FaceSource::Pose;
             }
         }
@@ -96,9 +95,10 @@ void Editor::drawViewport() {
                               s.sound.kind == Sound::Kind::Letter ? s.sound.text.c_str() : "—");
                 caption = buf;
             } else if (const Pose* p = shownPose()) {
-                caption = "pose " + p->key + (compare_ == CompareMode::AB && showB_ ? " (B)" : "");
-                if (compare_ == CompareMode::Onion && !compareKey_.empty())
-                    caption += " · onion: " + compareKey_;
+                caption =
+                    "pose " + p->key + (compare_ == CompareMode::AB && poses_.showB ? " (B)" : "");
+                if (compare_ == CompareMode::Onion && !poses_.compareKey.empty())
+                    caption += " · onion: " + poses_.compareKey;
             }
             const float pad = 6.0f * float(scale_);
             dl->AddText({viewMin_.x + pad, viewMin_.y + pad}, IM_COL32(235, 235, 235, 220),
@@ -107,10 +107,10 @@ void Editor::drawViewport() {
                 dl->AddText({viewMin_.x + pad, viewMax_.y - ImGui::GetTextLineHeight() - pad},
                             IM_COL32(255, 230, 120, 230),
                             "Click or drag on the face to place the selected muscle's centre");
-            if (gesture_ == Gesture::BoxSelect) {
+            if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
                 const ImVec2 m = ImGui::GetIO().MousePos;
-                dl->AddRectFilled(gestureStart_, m, IM_COL32(90, 160, 255, 40));
-                dl->AddRect(gestureStart_, m, IM_COL32(90, 160, 255, 200));
+                dl->AddRectFilled(gesture_.start, m, IM_COL32(90, 160, 255, 40));
+                dl->AddRect(gesture_.start, m, IM_COL32(90, 160, 255, 200));
             }
         }
     }
@@ -129,17 +129,18 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
         camera_.zoom(std::pow(0.88f, io.MouseWheel));
 
     if (ImGui::IsItemActivated()) {
-        gestureStart_ = mouse;
+        gesture_.start = mouse;
+        gesture_.camera = camera_;
         if (io.MouseClicked[ImGuiMouseButton_Right] || io.MouseClicked[ImGuiMouseButton_Middle] ||
             (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt && io.KeyShift)) {
-            gesture_ = Gesture::Pan;
+            gesture_.kind = ViewportGesture::Kind::Pan;
         } else if (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt) {
-            gesture_ = Gesture::Orbit;
+            gesture_.kind = ViewportGesture::Kind::Orbit;
         } else if (io.MouseClicked[ImGuiMouseButton_Left]) {
-            gesture_ = Gesture::Orbit;
+            gesture_.kind = ViewportGesture::Kind::Orbit;
             if (tool_ == Tool::PlaceMuscle) {
                 if (muscleEditable)
-                    gesture_ = Gesture::PlaceCentre;
+                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
                 else
                     setStatus(selectedMuscle_ < 0
                                   ? "Select (or add) a muscle to place first."
@@ -155,27 +156,26 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                 const float dx = p.x - mouse.x, dy = p.y - mouse.y;
                 if (front && !hiddenBySurface(centre) &&
                     dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
-                    gesture_ = Gesture::PlaceCentre;
+                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
             } else if (tool_ == Tool::Grid) {
                 const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
                 if (idx < 0) {
-                    gesture_ = Gesture::BoxSelect;
+                    gesture_.kind = ViewportGesture::Kind::BoxSelect;
                 } else if (io.KeyShift || io.KeyCtrl) {
-                    if (!selectedPoints_.erase(idx)) selectedPoints_.insert(idx);
-                    gesture_ = Gesture::None;
+                    if (!grid_.selected.erase(idx)) grid_.selected.insert(idx);
+                    gesture_.kind = ViewportGesture::Kind::None;
                 } else {
-                    if (!selectedPoints_.count(idx)) selectedPoints_ = {idx};
-                    gesture_ = Gesture::MovePoints;
-                    moveStart_.clear();
-                    for (int k : selectedPoints_) moveStart_[k] = lib.head.rest[k];
-                    moveAnchor_ = net_[idx];
-                    const glm::vec4 clip = camera_.view() * glm::vec4(glm::vec3(moveAnchor_), 1.0f);
-                    moveDepth_ = -clip.z;
-                    doc_.beginGroup(selectedPoints_.size() == 1 ? "Move a control point"
-                                                                : "Move control points");
+                    if (!grid_.selected.count(idx)) grid_.selected = {idx};
+                    gesture_.kind = ViewportGesture::Kind::MovePoints;
+                    gesture_.moveStart.clear();
+                    for (int k : grid_.selected) gesture_.moveStart[k] = lib.head.rest[k];
+                    gesture_.moveAnchor = net_[idx];
+                    gesture_.moveDepth = camera_.viewDepth(gesture_.moveAnchor);
+                    doc_.beginGroup(grid_.selected.size() == 1 ? "Move a control point"
+                                                               : "Move control points");
                 }
             }
-            if (gesture_ == Gesture::PlaceCentre) {
+            if (gesture_.kind == ViewportGesture::Kind::PlaceCentre) {
                 if (doc_.inGroup()) doc_.endGroup();
                 doc_.beginGroup("Place muscle " + lib.muscles[selectedMuscle_].name);
             }
@@ -184,29 +184,24 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
 
     if (ImGui::IsItemActive()) {
         const ImVec2 d = io.MouseDelta;
-        switch (gesture_) {
-            case Gesture::Orbit:
+        switch (gesture_.kind) {
+            case ViewportGesture::Kind::Orbit:
                 camera_.orbit(-d.x * 0.01f, d.y * 0.01f);
                 break;
-            case Gesture::Pan: {
-                const float k = 2.0f * std::tan(camera_.fovY * 0.5f) / h;
-                camera_.pan(-d.x * k, d.y * k);
+            case ViewportGesture::Kind::Pan:
+                camera_.panPixels({d.x, d.y}, h);
                 break;
-            }
-            case Gesture::PlaceCentre:
+            case ViewportGesture::Kind::PlaceCentre:
                 if (muscleEditable)
                     if (auto g = pickGrid(mouse))
                         push(makeSetMuscleCentre(lib.muscles[selectedMuscle_].name, g->i, g->j));
                 break;
-            case Gesture::MovePoints:
+            case ViewportGesture::Kind::MovePoints:
                 if (d.x != 0.0f || d.y != 0.0f) {
                     // Screen movement at the anchor's depth, as a world-space offset.
-                    const float k = 2.0f * float(moveDepth_) * std::tan(camera_.fovY * 0.5f) / h;
-                    const glm::mat4 inv = glm::inverse(camera_.view());
-                    const glm::vec3 right = glm::vec3(inv[0]), up = glm::vec3(inv[1]);
-                    const float tx = (mouse.x - gestureStart_.x) * k;
-                    const float ty = -(mouse.y - gestureStart_.y) * k;
-                    moveSelectedPoints(glm::dvec3(right * tx + up * ty));
+                    moveSelectedPoints(camera_.pixelOffsetAt(
+                        {mouse.x - gesture_.start.x, mouse.y - gesture_.start.y},
+                        gesture_.moveDepth, h));
                 }
                 break;
             default:
@@ -215,36 +210,34 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
     }
 
     if (ImGui::IsItemDeactivated()) {
-        if (gesture_ == Gesture::BoxSelect) {
-            const float x0 = std::min(gestureStart_.x, mouse.x),
-                        x1 = std::max(gestureStart_.x, mouse.x);
-            const float y0 = std::min(gestureStart_.y, mouse.y),
-                        y1 = std::max(gestureStart_.y, mouse.y);
-            if (!io.KeyShift && !io.KeyCtrl) selectedPoints_.clear();
+        if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
+            const float x0 = std::min(gesture_.start.x, mouse.x),
+                        x1 = std::max(gesture_.start.x, mouse.x);
+            const float y0 = std::min(gesture_.start.y, mouse.y),
+                        y1 = std::max(gesture_.start.y, mouse.y);
+            if (!io.KeyShift && !io.KeyCtrl) grid_.selected.clear();
             const std::vector<char>& seen = controlPointsSeen();
             for (int k = 0; k < int(net_.size()); ++k) {
                 const ImVec2 p = project(net_[k]);
                 if (seen[k] && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1)
-                    selectedPoints_.insert(k);
+                    grid_.selected.insert(k);
             }
         }
-        if ((gesture_ == Gesture::PlaceCentre || gesture_ == Gesture::MovePoints) && doc_.inGroup())
+        if ((gesture_.kind == ViewportGesture::Kind::PlaceCentre ||
+             gesture_.kind == ViewportGesture::Kind::MovePoints) &&
+            doc_.inGroup())
             doc_.endGroup();
-        gesture_ = Gesture::None;
+        gesture_.kind = ViewportGesture::Kind::None;
     }
 }
 
+render::ViewportRect Editor::viewportRect() const {
+    return {viewMin_.x, viewMin_.y, std::max(1.0f, viewMax_.x - viewMin_.x),
+            std::max(1.0f, viewMax_.y - viewMin_.y)};
+}
+
 Ray Editor::viewRay(ImVec2 mouse) const {
-    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
-                h = std::max(1.0f, viewMax_.y - viewMin_.y);
-    const glm::dmat4 pv = glm::dmat4(camera_.projection(w / h) * camera_.view());
-    const glm::dmat4 inv = glm::inverse(pv);
-    const double x = 2.0 * (mouse.x - viewMin_.x) / w - 1.0;
-    const double y = 1.0 - 2.0 * (mouse.y - viewMin_.y) / h;
-    glm::dvec4 a = inv * glm::dvec4(x, y, -1.0, 1.0), b = inv * glm::dvec4(x, y, 1.0, 1.0);
-    a /= a.w;
-    b /= b.w;
-    return {glm::dvec3(a), glm::dvec3(b - a)};
+    return camera_.viewRay({mouse.x, mouse.y}, viewportRect());
 }
 
 std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
@@ -256,14 +249,10 @@ std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
 }
 
 ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
-    const float w = std::max(1.0f, viewMax_.x - viewMin_.x),
-                h = std::max(1.0f, viewMax_.y - viewMin_.y);
-    const glm::vec4 clip =
-        camera_.projection(w / h) * camera_.view() * glm::vec4(glm::vec3(p), 1.0f);
-    if (inFront) *inFront = clip.w > 0.0f;
-    if (clip.w <= 0.0f) return {-1e9f, -1e9f};
-    return {viewMin_.x + (clip.x / clip.w + 1.0f) * 0.5f * w,
-            viewMin_.y + (1.0f - clip.y / clip.w) * 0.5f * h};
+    const render::Projection q = camera_.project(p, viewportRect());
+    if (inFront) *inFront = q.inFront;
+    if (!q.inFront) return {-1e9f, -1e9f};
+    return {float(q.pixel.x), float(q.pixel.y)};
 }
 
 int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
@@ -283,38 +272,33 @@ int Editor::nearestControlPoint(ImVec2 mouse, float radius) const {
 
 bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     if (!scene_) return false;
-    const std::string key = std::to_string(sceneVersion_);
-    if (!occlusion_ || occlusionKey_ != key) {
-        occlusion_.emplace(scene_->tessellator(), scene_->vertices());
-        occlusionKey_ = key;
-    }
+    const SurfaceOcclusion& occlusion = occlusion_.get({sceneVersion_}, [&] {
+        return SurfaceOcclusion(scene_->tessellator(), scene_->vertices());
+    });
     // Seen as drawn: the net's lines are lifted by kNetDepthBias, so a point less than that
     // behind the surface still shows its lines, and may be picked.
     const glm::dvec3 eye(camera_.eye());
-    const glm::dvec3 forward = glm::normalize(glm::dvec3(camera_.target) - eye);
+    const glm::dvec3 forward = camera_.forward();
     const double along = glm::length(p - eye);
     const double depth = std::max(0.0, glm::dot(p - eye, forward));
     // The allowance is in view depth; visible() measures along the line of sight.
     const double cosine = along > 0.0 ? std::max(0.1, depth / along) : 1.0;
     const double tolerance =
         camera_.worldDepthOfNdcOffset(render::kNetDepthBias, float(depth)) / cosine;
-    return !occlusion_->visible(eye, p, std::max(1e-6, tolerance));
+    return !occlusion.visible(eye, p, std::max(1e-6, tolerance));
 }
 
 const std::vector<char>& Editor::controlPointsSeen() const {
     const glm::vec3 eye = camera_.eye();
-    char key[160];
-    std::snprintf(key, sizeof key, "%llu %.6g %.6g %.6g", (unsigned long long)sceneVersion_, eye.x,
-                  eye.y, eye.z);
-    if (seenKey_ == key && seen_.size() == net_.size()) return seen_;
-    seenKey_ = key;
-    seen_.assign(net_.size(), 0);
-    for (std::size_t k = 0; k < net_.size(); ++k) {
-        bool front = false;
-        project(net_[k], &front);
-        seen_[k] = front && !hiddenBySurface(net_[k]);
-    }
-    return seen_;
+    return seen_.get({sceneVersion_, eye.x, eye.y, eye.z, net_.size()}, [&] {
+        std::vector<char> seen(net_.size(), 0);
+        for (std::size_t k = 0; k < net_.size(); ++k) {
+            bool front = false;
+            project(net_[k], &front);
+            seen[k] = front && !hiddenBySurface(net_[k]);
+        }
+        return seen;
+    });
 }
 
 void Editor::frameFace() {
@@ -351,7 +335,7 @@ void Editor::updateMarkers() {
         }
     }
     if (tool_ == Tool::Grid || panel_ == Panel::Net)
-        for (int k : selectedPoints_)
+        for (int k : grid_.selected)
             if (k >= 0 && k < int(net_.size()))
                 markers.push_back({glm::vec3(net_[k]), {1.0f, 0.55f, 0.1f}, 10.0f * s});
     const auto same = [](const render::Marker& a, const render::Marker& b) {
@@ -399,7 +383,7 @@ void Editor::drawHead(int x, int y, int w, int h) {
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);
     scene_->draw(camera_, w, h, o);
-    if (compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty()) {
+    if (compare_ == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
@@ -424,7 +408,7 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     const int h = int(std::ceil(viewMax_.y * fs.y)) - top;
     updateMarkers();
     // Everything the image depends on; the same key means the cached image is still right.
-    const bool onion = compare_ == CompareMode::Onion && compareScene_ && !compareNetKey_.empty();
+    const bool onion = compare_ == CompareMode::Onion && compareScene_ && onionShown_;
     char key[256];
     std::snprintf(key, sizeof key, "%llu %dx%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d%d%d%d",
                   static_cast<unsigned long long>(sceneVersion_), w, h, camera_.target.x,

@@ -250,33 +250,4 @@ SliderLimits sliderLimits(Parameter p) {
     return {};
 }
 
-Range softRange(double value, Range soft, Range hard) {
-    Range r{std::clamp(soft.min, hard.min, hard.max), std::clamp(soft.max, hard.min, hard.max)};
-    if (std::isnan(value)) return r;
-    if (!hard.contains(value)) return hard;
-    const bool symmetric = soft.min == -soft.max;
-    // Widening a bound: doubled away from zero; a positive lower bound halved. A bound at 0
-    // cannot be scaled, so it jumps to the hard limit (a soft range ending at 0 on the far
-    // side of the value is unusual; sliders here start at 0 only where the hard limit does).
-    while (value > r.max) r.max = r.max > 0.0 ? std::min(r.max * 2.0, hard.max) : hard.max;
-    while (value < r.min) {
-        if (r.min > 0.0)
-            r.min = std::max(r.min / 2.0, hard.min);
-        else if (r.min < 0.0)
-            r.min = std::max(r.min * 2.0, hard.min);
-        else
-            r.min = hard.min;
-    }
-    if (symmetric) {
-        const double half = std::max(r.max, -r.min);
-        r = {std::max(-half, hard.min), std::min(half, hard.max)};
-    }
-    return r;
-}
-
-Range sliderRange(Parameter p, double value) {
-    const SliderLimits l = sliderLimits(p);
-    return softRange(value, l.soft, l.hard);
-}
-
 }  // namespace articula::rules

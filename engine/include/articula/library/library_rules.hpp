@@ -132,13 +132,4 @@ struct SliderLimits {
 };
 SliderLimits sliderLimits(Parameter p);
 
-// The range a slider shows for `value`: `soft`, each bound that does not reach `value` widened
-// in steps (doubled away from zero; a positive lower bound halved) until it does, never beyond
-// `hard`. A soft range symmetric about 0 stays symmetric. A value at a bound does not widen
-// it, so a drag that reaches the end stays there; a value typed beyond (Ctrl+click) widens
-// it. NaN gives `soft` (within `hard`); a value outside `hard` gives `hard`.
-Range softRange(double value, Range soft, Range hard);
-// softRange(value, sliderLimits(p).soft, sliderLimits(p).hard).
-Range sliderRange(Parameter p, double value);
-
 }  // namespace articula::rules
