@@ -9,12 +9,16 @@
 //   BM_SayTrack/csv:<0|1>       the 1 MB pipeline as `articula say` runs it at 30 fps with
 //                               amplitudes and JSON (0) or CSV (1), landmarks left out
 //                               (bytes/s of text, frames/s)
-//   BM_SayFull/16KB             all of `say` per frame, landmarks included, on 16 KiB
+//   BM_Say/1MB/<full_net|probes>  all of `say`, landmarks included, on the 1 MB text: the
+//                               landmarks on the whole net (the old path) or from the probes;
+//                               probes reports its speed-up over full_net in the same run
+//   BM_FrameMouth/probes        one frame's mouth measurements from the probes (ns)
 //
 // The library is the shipped poses/ru.json when it loads, else a synthetic one on the default
 // head with the same shape (33 letters, 8 muscles); the label says which.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <ostream>
 #include <streambuf>
 #include <string>
@@ -24,6 +28,7 @@
 #include "articula/head/mouth_metrics.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/speech/pipeline.hpp"
 #include "articula/speech/text_to_sounds.hpp"
 #include "articula/speech/timeline.hpp"
 #include "articula/speech/track_export.hpp"
@@ -166,24 +171,27 @@ void BM_FrameFace(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameFace)->Name("BM_FrameFace")->Unit(benchmark::kMicrosecond);
 
-// text -> sounds -> timeline -> track to a null stream, as `articula say` runs it; with
-// `face`, each frame also deforms the net and measures the mouth (the landmarks).
+// text -> sounds -> timeline -> track to a null stream, as `articula say` runs it (speak,
+// then writeTrack).
 std::size_t runSay(const Workload& w, std::string_view text, TrackFormat format,
-                   const PoseField& field, const MouthMeter* face) {
-    const Timeline tl(w.library, textToSounds(text, w.library).sounds);
+                   const PoseField& field, const TrackOptions& options) {
+    const Speech speech = speak(text, w.library);
     NullBuffer sink;
     std::ostream out(&sink);
     const auto writer = makeTrackWriter(format, out);
-    return writeTrack(tl, field, face, makeTrackHeader(w.library, tl, kFps, w.library.name),
-                      *writer);
+    return writeTrack(speech.timeline, field,
+                      makeTrackHeader(w.library, speech.timeline, kFps, w.library.name), *writer,
+                      options);
 }
 
 void BM_SayTrack(benchmark::State& state) {
     const Workload& w = workload();
     const TrackFormat format = state.range(0) == 0 ? TrackFormat::Json : TrackFormat::Csv;
     const PoseField field(w.library);
+    TrackOptions noLandmarks;
+    noLandmarks.landmarks = false;
     std::size_t frames = 0;
-    for (auto _ : state) frames = runSay(w, w.text, format, field, nullptr);
+    for (auto _ : state) frames = runSay(w, w.text, format, field, noLandmarks);
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
     state.counters["frames_per_second"] = benchmark::Counter(
         static_cast<double>(frames * state.iterations()), benchmark::Counter::kIsRate);
@@ -197,22 +205,50 @@ BENCHMARK(BM_SayTrack)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
-// Everything `say` does per frame, landmarks included, on the first 16 KiB of the text
-// (the whole megabyte would take minutes: the deformed net dominates, see BM_FrameFace).
-void BM_SayFull(benchmark::State& state) {
+// All of `say` on the 1 MB text at 30 fps, muscles and landmarks, JSON to a null stream:
+// full_net measures the landmarks on the whole deformed net every frame (the recipe before
+// the FrameSampler, kept as LandmarkPath::FullNet), probes on the control points under the
+// mouth probes only (the default). probes also reports `speedup`, its frames/s over
+// full_net's in the same run (full_net is registered first, so it has run by then).
+double fullNetFramesPerSecond = 0.0;
+
+void BM_Say(benchmark::State& state) {
     const Workload& w = workload();
-    std::size_t n = 16 * 1024;
-    while ((static_cast<unsigned char>(w.text[n]) & 0xC0) == 0x80) --n;  // a whole character
-    const std::string_view text = std::string_view(w.text).substr(0, n);
+    const bool probes = state.range(0) == 1;
     const PoseField field(w.library);
-    const MouthMeter meter(w.library.head);
+    TrackOptions options;
+    options.landmarkPath = probes ? LandmarkPath::Probes : LandmarkPath::FullNet;
     std::size_t frames = 0;
-    for (auto _ : state) frames = runSay(w, text, TrackFormat::Json, field, &meter);
-    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
+    const auto start = std::chrono::steady_clock::now();
+    for (auto _ : state) frames = runSay(w, w.text, TrackFormat::Json, field, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double framesPerSecond = static_cast<double>(frames * state.iterations()) / seconds;
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
     state.counters["frames_per_second"] = benchmark::Counter(
         static_cast<double>(frames * state.iterations()), benchmark::Counter::kIsRate);
+    if (!probes) fullNetFramesPerSecond = framesPerSecond;
+    if (probes && fullNetFramesPerSecond > 0)
+        state.counters["speedup"] = framesPerSecond / fullNetFramesPerSecond;
     state.SetLabel(w.label + ", " + std::to_string(frames) + " frames");
 }
-BENCHMARK(BM_SayFull)->Name("BM_SayFull/16KB")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Say)
+    ->Name("BM_Say/1MB/full_net")
+    ->Arg(0)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Say)->Name("BM_Say/1MB/probes")->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The probes' share of a frame: the mouth measurements of one blend of poses.
+void BM_FrameMouth(benchmark::State& state) {
+    const Workload& w = workload();
+    const PoseField field(w.library);
+    const PoseMouthMeter probes(field);
+    const std::vector<PoseWeight> mix = {{1, 0.3}, {2, 0.7}};
+    for (auto _ : state) benchmark::DoNotOptimize(probes.measure(mix).open);
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(w.label + ", " + std::to_string(probes.pointCount()) + " control points");
+}
+BENCHMARK(BM_FrameMouth)->Name("BM_FrameMouth/probes")->Unit(benchmark::kNanosecond);
 
 }  // namespace

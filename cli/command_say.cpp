@@ -4,7 +4,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include "articula/head/mouth_metrics.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/io/atomic_output_stream.hpp"
 #include "articula/speech/track_export.hpp"
@@ -37,14 +36,13 @@ int runSay(const SayOptions& o) {
     }
     const Timeline& timeline = *phrase.timeline;
     const PoseField field(phrase.library);
-    const MouthMeter meter(phrase.library.head);
     const TrackHeader header =
         makeTrackHeader(phrase.library, timeline, o.fps, phrase.libraryPath, o.net);
 
     if (o.output == "-") {
         std::ios::sync_with_stdio(false);
         try {
-            writeTrack(timeline, field, &meter, header, *makeTrackWriter(*format, std::cout));
+            writeTrack(timeline, field, header, *makeTrackWriter(*format, std::cout));
         } catch (const std::runtime_error& e) {
             std::fprintf(stderr, "articula say: stdout: %s\n", e.what());
             return 3;
@@ -55,7 +53,7 @@ int runSay(const SayOptions& o) {
     try {
         AtomicOutputStream out(o.output);
         try {
-            frames = writeTrack(timeline, field, &meter, header, *makeTrackWriter(*format, out));
+            frames = writeTrack(timeline, field, header, *makeTrackWriter(*format, out));
         } catch (const std::runtime_error&) {
             if (!out.error().empty()) throw std::runtime_error(out.error());
             throw;

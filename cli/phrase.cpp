@@ -8,7 +8,7 @@
 
 #include "articula/io/utf8.hpp"
 #include "articula/library/library_io.hpp"
-#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/pipeline.hpp"
 #include "head_source.hpp"
 
 namespace articula::cli {
@@ -84,6 +84,18 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
         ->capture_default_str();
 }
 
+SpeechOptions speechOptions(const PhraseOptions& o) {
+    SpeechOptions speech;
+    speech.lenient = o.lenient;
+    speech.rate = o.rate;
+    speech.wordPause = o.pauseWord;
+    speech.commaPause = o.pauseComma;
+    speech.sentencePause = o.pauseSentence;
+    speech.restPadding = o.padding;
+    speech.blend = parseBlendMode(o.blend).value_or(BlendMode::Linear);
+    return speech;
+}
+
 bool hasPhrase(const PhraseOptions& o) {
     return (o.textOption && o.textOption->count() > 0) || !o.file.empty();
 }
@@ -101,25 +113,15 @@ Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {
         throw PhraseError(1, e.messages());
     }
 
-    TextOptions textOptions;
-    textOptions.lenient = o.lenient;
-    textOptions.rate = o.rate;
-    textOptions.wordPause = o.pauseWord;
-    textOptions.commaPause = o.pauseComma;
-    textOptions.sentencePause = o.pauseSentence;
-    SoundSequence sounds;
     try {
-        sounds = textToSounds(p.input.bytes, p.library, textOptions);
+        Speech speech = speak(p.input.bytes, p.library, speechOptions(o));
+        printReports(command, p.input, speech.reports);
+        p.timeline.emplace(std::move(speech.timeline));
     } catch (const Utf8Error& e) {
         const LineColumn at = LineIndex(p.input.bytes).at(e.offset());
         throw PhraseError(1, p.input.name + ":" + std::to_string(at.line) + ":" +
                                  std::to_string(at.column) + ": " + e.what());
     }
-    printReports(command, p.input, sounds.reports);
-    TimelineOptions timelineOptions;
-    timelineOptions.blend = *parseBlendMode(o.blend);
-    timelineOptions.restPadding = o.padding;
-    p.timeline.emplace(p.library, std::move(sounds.sounds), timelineOptions);
     return p;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
-// The text-to-motion options and pipeline shared by `say` (tracks) and `render` (video):
-// the text (TEXT, -f FILE or - for stdin), the library, blend mode, rate, pauses, padding;
-// text -> sounds -> timeline with every report printed (file:line:column).
+// The text-to-motion flags shared by `say` (tracks) and `render` (video): the text (TEXT,
+// -f FILE or - for stdin), the library, blend mode, rate, pauses, padding. They map onto the
+// engine's SpeechOptions (speech_options.hpp), and the engine's speak() (pipeline.hpp) makes
+// the timeline; this file reads the inputs and prints every report as file:line:column.
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
 #include "articula/head/pose_library.hpp"
+#include "articula/speech/speech_options.hpp"
 #include "articula/speech/timeline.hpp"
 
 namespace articula::cli {
@@ -43,6 +45,9 @@ struct Phrase {
     PoseLibrary library;
     std::optional<Timeline> timeline;
 };
+
+// The flags as the engine's options (blend already checked by the flag's validator).
+SpeechOptions speechOptions(const PhraseOptions& options);
 
 // True when TEXT or -f was given.
 bool hasPhrase(const PhraseOptions& options);

@@ -11,6 +11,7 @@
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
 #include "articula/render/text_raster.hpp"
+#include "articula/speech/frame_sampler.hpp"
 
 namespace articula::cli {
 namespace {
@@ -83,16 +84,14 @@ int renderMotion(const MotionOptions& o) {
     const std::size_t frames = frameCount(timeline.duration(), o.fps);
     const bool tty = o.progress && isatty(STDERR_FILENO);
     const auto start = std::chrono::steady_clock::now();
-    std::vector<PoseWeight> state;
-    std::vector<glm::dvec3> net;
+    SamplerOptions sampling;
+    sampling.amplitudes = sampling.landmarks = false;
+    sampling.net = true;
+    FrameSampler sampler(timeline, field, sampling);
     for (std::size_t k = 0; k < frames; ++k) {
-        const double t = frameTime(k, o.fps);
-        timeline.stateAt(t, state);
-        field.net(state, net);
-        render::Image frame = renderer.render(net, camera, draw);
-        if (text)
-            drawCaption(frame, *text, phrase.input.bytes,
-                        timeline.sounds()[timeline.soundAt(t)].sound);
+        sampler.sample(frameTime(k, o.fps));
+        render::Image frame = renderer.render(sampler.net(), camera, draw);
+        if (text) drawCaption(frame, *text, phrase.input.bytes, sampler.timedSound().sound);
         sink->write(frame);
         if (tty && (k % 5 == 0 || k + 1 == frames))
             drawProgress(

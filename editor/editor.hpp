@@ -25,6 +25,7 @@
 #include "articula/head/muscle_field.hpp"
 #include "articula/render/camera.hpp"
 #include "articula/render/head_scene.hpp"
+#include "articula/speech/pipeline.hpp"
 #include "articula/speech/timeline.hpp"
 #include "articula/surface/bspline_surface.hpp"
 #include "articula/surface/surface_occlusion.hpp"
@@ -131,6 +132,7 @@ class Editor {
     void ensureScene();
     void ensureField();
     void rebuildTimeline();
+    SpeechOptions speechOptions() const;  // the timeline's options, for the face and exports
     void speak();
     const Pose* shownPose() const;  // the pose the viewport shows in Pose mode (A or B)
     const Pose* selectedPose() const;
@@ -275,6 +277,7 @@ class Editor {
     std::string text_ = kDemoPhrase;
     std::string spokenText_;
     std::optional<Timeline> timeline_;
+    SpeechCache speech_;  // text -> sounds -> timeline, redone only for what changed
     std::uint64_t timelineRevision_ = ~0ull;
     std::vector<std::string> textReports_;
     double playhead_ = 0.0;

@@ -21,7 +21,7 @@
 #include "articula/render/framebuffer.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
-#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/pipeline.hpp"
 #include "articula/speech/track_export.hpp"
 #include "articula/speech/track_writer.hpp"
 #include "editor.hpp"
@@ -89,18 +89,14 @@ bool Editor::exportPng(const std::string& path) {
 bool Editor::exportTrack(const std::string& path, bool csv) {
     try {
         const PoseLibrary& lib = doc_.library();
-        TextOptions textOptions;
-        textOptions.lenient = true;
-        TimelineOptions timelineOptions;
-        timelineOptions.blend = blend_;
         const std::string& text = spokenText_.empty() ? text_ : spokenText_;
-        const Timeline timeline(lib, textToSounds(text, lib, textOptions).sounds, timelineOptions);
+        const Speech speech = articula::speak(text, lib, speechOptions());
         const PoseField field(lib);
-        const MouthMeter meter(lib.head);
-        const TrackHeader header = makeTrackHeader(lib, timeline, kTrackFps, doc_.displayName());
+        const TrackHeader header =
+            makeTrackHeader(lib, speech.timeline, kTrackFps, doc_.displayName());
         std::ostringstream out;
         const auto writer = makeTrackWriter(csv ? TrackFormat::Csv : TrackFormat::Json, out);
-        const std::size_t frames = writeTrack(timeline, field, &meter, header, *writer);
+        const std::size_t frames = writeTrack(speech.timeline, field, header, *writer);
         writeFileAtomically(path, out.str());
         setStatus("Wrote " + path + " (" + std::to_string(frames) + " frames)");
         return true;

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "articula/head/muscle_influence.hpp"
-#include "articula/speech/text_to_sounds.hpp"
 #include "editor.hpp"
 
 namespace articula::editor {
@@ -79,25 +78,39 @@ void Editor::ensureField() {
     }
 }
 
+SpeechOptions Editor::speechOptions() const {
+    SpeechOptions o;
+    o.blend = blend_;
+    // Lenient by choice, unlike the CLI: a typed or pasted text with ill-formed bytes is still
+    // spoken (the bytes replaced and reported in the status line) instead of refused.
+    o.lenient = true;
+    return o;
+}
+
 void Editor::rebuildTimeline() {
     timelineRevision_ = doc_.revision();
-    curveKey_.clear();
     if (spokenText_.empty()) {
+        speech_.clear();
         timeline_.reset();
+        curveKey_.clear();
         return;
     }
     try {
-        TextOptions textOptions;
-        textOptions.lenient = true;
-        SoundSequence seq = textToSounds(spokenText_, doc_.library(), textOptions);
+        // A muscle edit (a sigma drag: a new revision every frame) changes neither the sounds
+        // nor the timeline: the cache then does nothing and the face is re-sampled from the
+        // new PoseField only.
+        const SpeechCache::Rebuilt rebuilt =
+            speech_.update(spokenText_, doc_.library(), speechOptions());
+        if (rebuilt == SpeechCache::Rebuilt::Nothing && timeline_) return;
+        const Speech& speech = *speech_.speech();
+        curveKey_.clear();
         textReports_.clear();
-        for (const TextReport& r : seq.reports) textReports_.push_back(r.message);
-        TimelineOptions o;
-        o.blend = blend_;
-        timeline_.emplace(doc_.library(), std::move(seq.sounds), o);
+        for (const TextReport& r : speech.reports) textReports_.push_back(r.message);
+        timeline_.emplace(speech.timeline);
         playhead_ = std::clamp(playhead_, 0.0, timeline_->duration());
     } catch (const std::exception& e) {
         timeline_.reset();
+        curveKey_.clear();
         setStatus(e.what());
     }
 }

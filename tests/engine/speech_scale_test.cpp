@@ -1,5 +1,5 @@
-// A megabyte of text goes through text -> sounds -> timeline -> track with memory that does
-// not grow with the number of frames (issue 4, "Scale"). Speed is measured in bench/.
+// A megabyte of text goes through the pipeline (speak, then the real writeTrack) with memory
+// that does not grow with the number of frames (issue 4, "Scale"). Speed is measured in bench/.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
@@ -7,6 +7,8 @@
 
 #include "articula/head/head_model.hpp"
 #include "articula/head/muscle_field.hpp"
+#include "articula/speech/pipeline.hpp"
+#include "articula/speech/track_export.hpp"
 #include "articula/speech/track_writer.hpp"
 #include "speech_test_library.hpp"
 
@@ -33,6 +35,31 @@ std::size_t heapInUse() {
     return mallinfo2().uordblks;
 }
 
+// Passes every call on to the real writer and, between frames, records how far the heap
+// grew past where it was after the first 1000 frames (the writer's and the sampler's buffers
+// have their size by then).
+class HeapWatch final : public TrackWriter {
+  public:
+    explicit HeapWatch(std::unique_ptr<TrackWriter> inner) : inner_(std::move(inner)) {}
+    void begin(const TrackHeader& header, std::span<const TimedSound> sounds) override {
+        inner_->begin(header, sounds);
+    }
+    void frame(const TrackFrame& frame) override {
+        inner_->frame(frame);
+        if (frames == 1000) heapAfterWarmUp_ = heapInUse();
+        if (frames > 1000 && frames % 1000 == 0)
+            maxGrowth = std::max(maxGrowth, heapInUse() - std::min(heapInUse(), heapAfterWarmUp_));
+        ++frames;
+    }
+    void end() override { inner_->end(); }
+
+    std::size_t frames = 0, maxGrowth = 0;
+
+  private:
+    std::unique_ptr<TrackWriter> inner_;
+    std::size_t heapAfterWarmUp_ = 0;
+};
+
 TEST(SpeechScale, AMegabyteOfTextStreamsInBoundedMemory) {
     PoseLibrary lib = test::speechTestLibrary();
     lib.head = makeDefaultHead();
@@ -40,47 +67,27 @@ TEST(SpeechScale, AMegabyteOfTextStreamsInBoundedMemory) {
     std::string text;
     while (text.size() < (1u << 20)) text += phrase;
 
-    const SoundSequence seq = textToSounds(text, lib);
-    // Per phrase: 19 letters (к has no pose: skipped and reported) and 5 pauses.
+    SpeechOptions options;
+    options.blend = BlendMode::Dominance;
+    const Speech speech = speak(text, lib, options);
+    const Timeline& tl = speech.timeline;
+    // Per phrase: 19 letters (к has no pose: skipped and reported) and 5 pauses; and the two
+    // rest paddings.
     const std::size_t phrases = text.size() / phrase.size();
     ASSERT_EQ(text.size(), phrases * phrase.size());
-    EXPECT_EQ(seq.sounds.size(), phrases * 24);
-    EXPECT_EQ(seq.reports.size(), phrases);
-    TimelineOptions options;
-    options.blend = BlendMode::Dominance;
-    const Timeline tl(lib, seq.sounds, options);
+    EXPECT_EQ(tl.sounds().size(), phrases * 24 + 2);
+    EXPECT_EQ(speech.reports.size(), phrases);
     const PoseField field(lib);
 
     CountingBuffer sink;
     std::ostream out(&sink);
-    auto writer = makeTrackWriter(TrackFormat::Json, out);
+    HeapWatch watch(makeTrackWriter(TrackFormat::Json, out));
     const double fps = 10;  // fewer frames keep the test short; the memory rule is the same
-    TrackHeader header;
-    header.library = lib.name;
-    header.fps = fps;
-    header.duration = tl.duration();
-    header.blend = tl.blend();
-    for (const Muscle& m : lib.muscles) header.muscles.push_back(m.name);
-    writer->begin(header, tl.sounds());
-
-    const std::size_t frames = frameCount(tl.duration(), fps);
+    // The real writeTrack, landmarks included (from the probes, as `say` computes them).
+    const std::size_t frames = writeTrack(tl, field, makeTrackHeader(lib, tl, fps, "test"), watch);
     ASSERT_GT(frames, 100000u);
-    std::vector<PoseWeight> state;
-    std::size_t heapAfterWarmUp = 0, maxGrowth = 0;
-    for (std::size_t k = 0; k < frames; ++k) {
-        TrackFrame frame;
-        frame.t = frameTime(k, fps);
-        frame.sound = tl.soundAt(frame.t);
-        frame.key = tl.sounds()[frame.sound].sound.key;
-        tl.stateAt(frame.t, state);
-        const std::vector<MuscleActivation> muscles = field.amplitudes(state);
-        frame.muscles = muscles;
-        writer->frame(frame);
-        if (k == 1000) heapAfterWarmUp = heapInUse();
-        if (k > 1000 && k % 1000 == 0)
-            maxGrowth = std::max(maxGrowth, heapInUse() - std::min(heapInUse(), heapAfterWarmUp));
-    }
-    writer->end();
+    EXPECT_EQ(watch.frames, frames);
+    const std::size_t maxGrowth = watch.maxGrowth;
     // Every frame line is at least ~150 bytes; the heap stays where it was after 1000 frames.
     EXPECT_GT(sink.bytes, frames * 150);
     EXPECT_LT(maxGrowth, 64u * 1024)

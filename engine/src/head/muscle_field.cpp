@@ -220,8 +220,15 @@ std::vector<glm::dvec3> PoseField::net(std::span<const PoseWeight> mix) const {
 }
 
 std::vector<MuscleActivation> PoseField::amplitudes(std::span<const PoseWeight> mix) const {
+    std::vector<MuscleActivation> out;
+    amplitudes(mix, out);
+    return out;
+}
+
+void PoseField::amplitudes(std::span<const PoseWeight> mix,
+                           std::vector<MuscleActivation>& out) const {
     check(mix);
-    std::vector<MuscleActivation> out(library_.muscles.size());
+    out.assign(library_.muscles.size(), MuscleActivation{});
     for (const PoseWeight& w : mix) {
         const std::vector<MuscleActivation>& a = amplitudes_[w.pose];
         for (std::size_t k = 0; k < out.size(); ++k) {
@@ -230,7 +237,6 @@ std::vector<MuscleActivation> PoseField::amplitudes(std::span<const PoseWeight> 
             out[k].r0 += w.weight * a[k].r0;
         }
     }
-    return out;
 }
 
 }  // namespace articula

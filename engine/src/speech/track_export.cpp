@@ -14,28 +14,26 @@ TrackHeader makeTrackHeader(const PoseLibrary& library, const Timeline& timeline
     return header;
 }
 
-std::size_t writeTrack(const Timeline& timeline, const PoseField& field, const MouthMeter* meter,
-                       const TrackHeader& header, TrackWriter& writer) {
+std::size_t writeTrack(const Timeline& timeline, const PoseField& field, const TrackHeader& header,
+                       TrackWriter& writer, const TrackOptions& options) {
+    SamplerOptions sampling;
+    sampling.landmarks = options.landmarks;
+    sampling.landmarkPath = options.landmarkPath;
+    sampling.net = header.net;
+    FrameSampler sampler(timeline, field, sampling);
     writer.begin(header, timeline.sounds());
     const std::size_t frames = frameCount(timeline.duration(), header.fps);
-    std::vector<PoseWeight> state;
-    std::vector<glm::dvec3> net;
     for (std::size_t k = 0; k < frames; ++k) {
+        sampler.sample(frameTime(k, header.fps));
         TrackFrame frame;
-        frame.t = frameTime(k, header.fps);
-        frame.sound = timeline.soundAt(frame.t);
-        frame.key = timeline.sounds()[frame.sound].sound.key;
-        timeline.stateAt(frame.t, state);
-        const std::vector<MuscleActivation> muscles = field.amplitudes(state);
-        frame.muscles = muscles;
-        if (meter || header.net) field.net(state, net);
-        if (meter) {
-            const MouthMetrics mouth = meter->measure(net);
-            frame.mouthOpen = mouth.open;
-            frame.mouthWidth = mouth.width;
-            frame.protrusion = mouth.protrusion;
-        }
-        frame.net = net;
+        frame.t = sampler.time();
+        frame.sound = sampler.sound();
+        frame.key = sampler.timedSound().sound.key;
+        frame.muscles = sampler.amplitudes();
+        frame.mouthOpen = sampler.mouth().open;
+        frame.mouthWidth = sampler.mouth().width;
+        frame.protrusion = sampler.mouth().protrusion;
+        frame.net = sampler.net();
         writer.frame(frame);
     }
     writer.end();

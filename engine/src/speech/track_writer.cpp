@@ -81,6 +81,15 @@ class JsonTrackWriter final : public BufferedWriter {
             string(header.muscles[m]);
         }
         buffer_ += "],\n\"sounds\":[";
+        // Each muscle's key in a frame, escaped once here rather than every frame.
+        const std::size_t mark = buffer_.size();
+        muscleKeys_.clear();
+        for (const std::string& name : header.muscles) {
+            string(name);
+            buffer_ += ":{\"alpha0\":";
+            muscleKeys_.push_back(buffer_.substr(mark));
+            buffer_.resize(mark);
+        }
         for (std::size_t k = 0; k < sounds.size(); ++k) {
             const TimedSound& ts = sounds[k];
             buffer_ += k > 0 ? ",\n{\"key\":" : "\n{\"key\":";
@@ -116,8 +125,7 @@ class JsonTrackWriter final : public BufferedWriter {
         buffer_ += ",\"muscles\":{";
         for (std::size_t m = 0; m < frame.muscles.size(); ++m) {
             if (m > 0) buffer_ += ',';
-            string(header_.muscles[m]);
-            buffer_ += ":{\"alpha0\":";
+            buffer_ += muscleKeys_[m];
             number(frame.muscles[m].alpha0);
             buffer_ += ",\"beta0\":";
             number(frame.muscles[m].beta0);
@@ -192,6 +200,7 @@ class JsonTrackWriter final : public BufferedWriter {
     }
 
     std::size_t frames_ = 0;
+    std::vector<std::string> muscleKeys_;  // "NAME":{"alpha0": per header muscle
 };
 
 class CsvTrackWriter final : public BufferedWriter {

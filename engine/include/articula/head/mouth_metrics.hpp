@@ -7,10 +7,13 @@
 //               averaged, relative to the rest net; > 0 when the lips push out
 // The head must carry those six landmarks (library validation guarantees it).
 #include <array>
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <span>
+#include <vector>
 
 #include "articula/head/head_model.hpp"
+#include "articula/head/muscle_field.hpp"
 #include "articula/surface/bspline_basis.hpp"
 
 namespace articula {
@@ -30,6 +33,7 @@ class MouthMeter {
     const MouthMetrics& rest() const { return rest_; }
 
   private:
+    friend class PoseMouthMeter;
     struct Probe {
         BasisSpan u, v;
     };
@@ -40,6 +44,44 @@ class MouthMeter {
     std::array<Probe, 6> probes_;  // upper inner, lower inner, left, right, upper, lower
     double restLipZ_ = 0.0;
     MouthMetrics rest_;
+};
+
+// The same measurements of a blend of poses, straight from a PoseField and without the net:
+// only the control points under the six probes (about 48 of the default head's 1200) are
+// blended (rest + sum w D, as PoseField::net) and converted to x, y, z, then weighted by the
+// probes' basis functions. What `say` computes per frame when it needs the landmarks but not
+// the net. Equal to MouthMeter(head).measure(field.net(mix)) up to rounding: the same
+// operations in the same order, except that basis products below 1e-15 (a landmark a hair
+// off a knot) are left out, and the sines and cosines come from a vector library
+// (mouth_probe_trig.hpp), within 1 ulp of libm's.
+class PoseMouthMeter {
+  public:
+    // Copies what it needs from `field` (it may be destroyed afterwards). Throws
+    // std::invalid_argument naming a missing landmark, as MouthMeter does.
+    explicit PoseMouthMeter(const PoseField& field);
+
+    // Throws std::out_of_range for a pose index outside the field's poses. Not thread-safe
+    // (it reuses scratch buffers: no allocation per call).
+    MouthMetrics measure(std::span<const PoseWeight> mix) const;
+
+    // The control points evaluated per call.
+    std::size_t pointCount() const { return points_.size(); }
+    const MouthMetrics& rest() const { return meter_.rest(); }
+
+  private:
+    struct Term {
+        std::size_t point;  // index into points_
+        double weight;      // B_u * B_v
+    };
+    MouthMeter meter_;
+    std::size_t poses_ = 0;
+    std::vector<int> points_;                           // net indices (i + nu*j), distinct
+    std::vector<double> restAlpha_, restBeta_, restR_;  // per point
+    std::vector<double> dAlpha_, dBeta_, dR_;           // per pose, per point: [pose*P + q]
+    std::vector<Term> terms_;                           // the six probes' terms, in order
+    std::array<std::size_t, 7> probeStart_{};           // probe k: terms_[start[k], start[k+1])
+    // Scratch, per point: the blended angles and radius, then x, y, z.
+    mutable std::vector<double> alpha_, beta_, r_, x_, y_, z_;
 };
 
 // One-off convenience (builds a MouthMeter).

@@ -79,6 +79,8 @@ class PoseField {
     // resolved (alpha0 negated from the twin), keepsPrevious poses contributing zero. Sigma
     // overrides are not blended (left empty): displacements use each pose's own.
     std::vector<MuscleActivation> amplitudes(std::span<const PoseWeight> mix) const;
+    // The same into `out` (resized to the muscle count; no allocation once it has that size).
+    void amplitudes(std::span<const PoseWeight> mix, std::vector<MuscleActivation>& out) const;
 
     // The displacement of one pose (as poseDisplacement), precomputed.
     const std::vector<Spherical>& displacement(int pose) const;

@@ -1,12 +1,12 @@
 #pragma once
 // Sampling a timeline into a parameter track: per frame the active sound, the muscle
-// amplitudes, the mouth measurements and (when the header asks) the deformed control net.
-// Shared by `articula say`, the editor's Export and the benchmarks, so a track means the
-// same thing wherever it is written.
+// amplitudes, the mouth measurements and (when the header asks) the deformed control net,
+// all from a FrameSampler (frame_sampler.hpp). Shared by `articula say`, the editor's Export,
+// the tests and the benchmarks, so a track means the same thing wherever it is written.
 #include <string>
 
-#include "articula/head/mouth_metrics.hpp"
 #include "articula/head/muscle_field.hpp"
+#include "articula/speech/frame_sampler.hpp"
 #include "articula/speech/timeline.hpp"
 #include "articula/speech/track_writer.hpp"
 
@@ -17,10 +17,17 @@ namespace articula {
 TrackHeader makeTrackHeader(const PoseLibrary& library, const Timeline& timeline, double fps,
                             const std::string& fallbackName, bool withNet = false);
 
-// Writes begin, every frame at t = k/fps (timeline.hpp's frameCount), end. `meter` may be
-// null: the landmarks are then 0 and the net is not evaluated unless header.net. Streams:
-// memory does not grow with the number of frames. Returns the number of frames.
-std::size_t writeTrack(const Timeline& timeline, const PoseField& field, const MouthMeter* meter,
-                       const TrackHeader& header, TrackWriter& writer);
+struct TrackOptions {
+    // false: the landmarks are written as 0 (and nothing is evaluated for them).
+    bool landmarks = true;
+    // Probes (the default) or the whole net; the numbers agree to ~1e-12 (frame_sampler.hpp).
+    LandmarkPath landmarkPath = LandmarkPath::Probes;
+};
+
+// Writes begin, every frame at t = k/fps (timeline.hpp's frameCount), end. The net is
+// evaluated only when header.net. Streams: memory does not grow with the number of frames.
+// Returns the number of frames.
+std::size_t writeTrack(const Timeline& timeline, const PoseField& field, const TrackHeader& header,
+                       TrackWriter& writer, const TrackOptions& options = {});
 
 }  // namespace articula

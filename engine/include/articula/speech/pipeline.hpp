@@ -1,0 +1,72 @@
+#pragma once
+// Text to motion, the one recipe every caller uses (`articula say`, `articula render`, the
+// editor's face and its exports, the tests and the benchmarks):
+//
+//   input --SoundSource (options.source)--> sounds + reports --Timeline--> timeline
+//   timeline at t --FrameSampler (frame_sampler.hpp)--> state, amplitudes, landmarks, net
+//   frames --writeTrack (track_export.hpp)--> a JSON or CSV parameter track
+//
+// speak() runs the first line once; SpeechCache runs it again only for what changed (the
+// editor calls it every frame while a slider is dragged).
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "articula/head/pose_library.hpp"
+#include "articula/speech/sound_source.hpp"
+#include "articula/speech/speech_options.hpp"
+#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/timeline.hpp"
+
+namespace articula {
+
+struct Speech {
+    Timeline timeline;
+    // What the source could not speak as written, in input order, each with its byte offset
+    // into the input (callers turn it into file:line:column, utf8.hpp's LineIndex).
+    std::vector<TextReport> reports;
+};
+
+// Sounds from options.source, laid out by a Timeline with options.timelineOptions(). Throws
+// what the source throws (Utf8Error with the byte offset for ill-formed UTF-8 unless
+// options.lenient; std::invalid_argument for bad options or a bad library) and what the
+// Timeline throws.
+Speech speak(std::string_view input, const PoseLibrary& library, const SpeechOptions& options = {});
+
+// speak(), remembered. update() compares what each stage reads with the last call:
+//   - the input, the options (text side) or the library's part the source reads changed:
+//     the source runs again and the timeline is laid out again (Rebuilt::Sounds);
+//   - only what the timeline reads changed (the blend, the padding, the poses' min_hold,
+//     dominance, keeps_previous): the remembered sounds are laid out again (Rebuilt::Timeline);
+//   - else nothing is done (Rebuilt::Nothing). Muscles, their amplitudes in the poses and
+//     the head are read by neither stage: the caller re-samples frames (a new PoseField)
+//     but keeps the speech.
+// When a stage throws, the cache is emptied and the exception passes on.
+class SpeechCache {
+  public:
+    enum class Rebuilt { Nothing, Timeline, Sounds };
+
+    Rebuilt update(std::string_view input, const PoseLibrary& library,
+                   const SpeechOptions& options);
+    void clear();
+
+    // Null before the first successful update (and after a failed one).
+    const Speech* speech() const { return speech_ ? &*speech_ : nullptr; }
+    // How many times a sound source ran (an observable for tests).
+    std::size_t soundRuns() const { return soundRuns_; }
+
+  private:
+    std::optional<Speech> speech_;
+    std::vector<Sound> sounds_;  // the source's output, kept for re-laying the timeline
+    std::string input_;
+    SpeechOptions options_;
+    std::string soundKey_, timelineKey_;
+    std::size_t soundRuns_ = 0;
+};
+
+// The parts of `library` the Timeline reads (pose count and keys' rest index, and per pose
+// min_hold, dominance, keeps_previous), equal exactly when timelines cannot differ.
+std::string timelineFingerprint(const PoseLibrary& library);
+
+}  // namespace articula

@@ -1,0 +1,76 @@
+#include "articula/speech/sound_source.hpp"
+
+#include <charconv>
+
+namespace articula {
+namespace {
+
+// A fingerprint is a plain byte string: each value appended with a separator that cannot
+// occur inside it (strings are length-prefixed, numbers written exactly).
+class Fingerprint {
+  public:
+    Fingerprint& text(std::string_view s) {
+        number(static_cast<double>(s.size()));
+        out_ += s;
+        return *this;
+    }
+    Fingerprint& number(double v) {
+        char buf[32];
+        out_.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+        out_ += ';';
+        return *this;
+    }
+    Fingerprint& optional(const std::optional<double>& v) { return v ? number(*v) : text("-"); }
+    std::string take() { return std::move(out_); }
+
+  private:
+    std::string out_;
+};
+
+}  // namespace
+
+SoundSequence LetterRules::sounds(std::string_view input, const PoseLibrary& library,
+                                  const SpeechOptions& options) const {
+    return textToSounds(input, library, options.textOptions());
+}
+
+std::string LetterRules::libraryFingerprint(const PoseLibrary& library) const {
+    Fingerprint f;
+    f.number(library.defaultDuration)
+        .number(library.pauses.word)
+        .number(library.pauses.comma)
+        .number(library.pauses.sentence)
+        .number(library.unknown == UnknownPolicy::Fallback ? 1 : 0)
+        .text(library.fallbackPose)
+        .number(static_cast<double>(library.poses.size()));
+    for (const Pose& pose : library.poses) f.text(pose.key).optional(pose.duration);
+    f.number(static_cast<double>(library.aliases.size()));
+    for (const auto& [alias, target] : library.aliases) f.text(alias).text(target);
+    return f.take();
+}
+
+const SoundSource& soundSource(SoundSourceKind kind) {
+    static const LetterRules letters;
+    switch (kind) {
+        case SoundSourceKind::LetterRules:
+            return letters;
+    }
+    return letters;
+}
+
+std::string timelineFingerprint(const PoseLibrary& library) {
+    Fingerprint f;
+    f.number(static_cast<double>(library.poses.size()));
+    for (const Pose& pose : library.poses) {
+        f.text(pose.key).optional(pose.minHold).number(pose.keepsPrevious ? 1 : 0);
+        if (pose.dominance)
+            f.number(pose.dominance->strength)
+                .number(pose.dominance->rise)
+                .number(pose.dominance->decay);
+        else
+            f.text("-");
+    }
+    return f.take();
+}
+
+}  // namespace articula

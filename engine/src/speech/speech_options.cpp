@@ -1,0 +1,36 @@
+#include "articula/speech/speech_options.hpp"
+
+namespace articula {
+
+std::string_view soundSourceName(SoundSourceKind kind) {
+    switch (kind) {
+        case SoundSourceKind::LetterRules:
+            return "letters";
+    }
+    return "letters";
+}
+
+std::optional<SoundSourceKind> parseSoundSource(std::string_view name) {
+    if (name == soundSourceName(SoundSourceKind::LetterRules)) return SoundSourceKind::LetterRules;
+    return std::nullopt;
+}
+
+TextOptions SpeechOptions::textOptions() const {
+    TextOptions o;
+    o.lenient = lenient;
+    o.rate = rate;
+    o.wordPause = wordPause;
+    o.commaPause = commaPause;
+    o.sentencePause = sentencePause;
+    return o;
+}
+
+TimelineOptions SpeechOptions::timelineOptions() const {
+    TimelineOptions o;
+    o.blend = blend;
+    o.restPadding = restPadding;
+    o.dominanceShape = dominanceShape;
+    return o;
+}
+
+}  // namespace articula
