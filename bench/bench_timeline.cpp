@@ -18,7 +18,7 @@
 // head with the same shape (33 letters, 8 muscles); the label says which.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
 #include <ostream>
 #include <streambuf>
 #include <string>
@@ -212,6 +212,12 @@ BENCHMARK(BM_SayTrack)
 // full_net's in the same run (full_net is registered first, so it has run by then).
 double fullNetFramesPerSecond = 0.0;
 
+double threadCpuSeconds() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 void BM_Say(benchmark::State& state) {
     const Workload& w = workload();
     const bool probes = state.range(0) == 1;
@@ -219,10 +225,10 @@ void BM_Say(benchmark::State& state) {
     TrackOptions options;
     options.landmarkPath = probes ? LandmarkPath::Probes : LandmarkPath::FullNet;
     std::size_t frames = 0;
-    const auto start = std::chrono::steady_clock::now();
+    // CPU time, as frames_per_second (the machine is shared: wall time counts other jobs).
+    const double start = threadCpuSeconds();
     for (auto _ : state) frames = runSay(w, w.text, TrackFormat::Json, field, options);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = threadCpuSeconds() - start;
     const double framesPerSecond = static_cast<double>(frames * state.iterations()) / seconds;
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * w.text.size()));
     state.counters["frames_per_second"] = benchmark::Counter(

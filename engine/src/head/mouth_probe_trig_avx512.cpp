@@ -12,8 +12,8 @@ void probeToCartesianAvx512(std::size_t n, const double* alpha, const double* be
                             double* x, double* y, double* z) {
 #if defined(__x86_64__) && defined(__AVX512F__)
     for (std::size_t q = 0; q < n; q += 8) {
-        const Sleef___m512d_2 a = Sleef_sincosd8_u10avx512f(_mm512_loadu_pd(alpha + q));
-        const Sleef___m512d_2 b = Sleef_sincosd8_u10avx512f(_mm512_loadu_pd(beta + q));
+        const Sleef___m512d_2 a = Sleef_sincosd8_u35avx512f(_mm512_loadu_pd(alpha + q));
+        const Sleef___m512d_2 b = Sleef_sincosd8_u35avx512f(_mm512_loadu_pd(beta + q));
         const __m512d radius = _mm512_loadu_pd(r + q);
         const __m512d rc = _mm512_mul_pd(radius, b.y);  // r cos(beta), as toCartesian rounds
         _mm512_storeu_pd(x + q, _mm512_mul_pd(rc, a.x));
