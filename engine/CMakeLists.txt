@@ -16,14 +16,14 @@ endfunction()
 articula_module(io)
 articula_module(surface)
 articula_module(head DEPENDS surface)
-# The mouth probes' sines and cosines (src/head/mouth_probe_trig.hpp): SLEEF, one kernel file
+# The mouth probes' sines and cosines (articula/head/probe_trig.hpp): SLEEF, one kernel file
 # per instruction set, the widest the CPU has picked at run time.
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 target_link_libraries(articula_head PRIVATE PkgConfig::SLEEF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(src/head/mouth_probe_trig_avx512.cpp PROPERTIES
+  set_source_files_properties(src/head/probe_trig_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma")
-  set_source_files_properties(src/head/mouth_probe_trig_avx2.cpp PROPERTIES
+  set_source_files_properties(src/head/probe_trig_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mfma")
 endif()
 articula_module(library DEPENDS head io)

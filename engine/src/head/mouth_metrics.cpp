@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mouth_probe_trig.hpp"
+#include "articula/head/probe_trig.hpp"
 
 namespace articula {
 

@@ -53,7 +53,7 @@ class MouthMeter {
 // the net. Equal to MouthMeter(head).measure(field.net(mix)) up to rounding: the same
 // operations in the same order, except that basis products below 1e-15 (a landmark a hair
 // off a knot) are left out, and the sines and cosines come from a vector library
-// (mouth_probe_trig.hpp), within 1 ulp of libm's.
+// (probe_trig.hpp), within a few ulp of libm's.
 class PoseMouthMeter {
   public:
     // Copies what it needs from `field` (it may be destroyed afterwards). Throws

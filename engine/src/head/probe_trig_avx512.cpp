@@ -1,5 +1,5 @@
 // Compiled with -mavx512f -mavx512dq -mfma (engine/CMakeLists.txt); called only when the CPU
-// has them. Includes nothing but the intrinsics and SLEEF (see mouth_probe_trig.hpp).
+// has them. Includes nothing but the intrinsics and SLEEF (see articula/head/probe_trig.hpp).
 #include <cstddef>
 #if defined(__x86_64__) && defined(__AVX512F__)
 #include <immintrin.h>

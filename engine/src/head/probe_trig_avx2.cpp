@@ -1,5 +1,5 @@
 // Compiled with -mavx2 -mfma (engine/CMakeLists.txt); called only when the CPU has them.
-// Includes nothing but the intrinsics and SLEEF (see mouth_probe_trig.hpp).
+// Includes nothing but the intrinsics and SLEEF (see articula/head/probe_trig.hpp).
 #include <cstddef>
 #if defined(__x86_64__) && defined(__AVX2__)
 #include <immintrin.h>

@@ -1,12 +1,9 @@
-#include "mouth_probe_trig.hpp"
+#include "articula/head/probe_trig.hpp"
 
 #include <cmath>
 
 namespace articula {
-namespace {
-
-using Kernel = void (*)(std::size_t, const double*, const double*, const double*, double*, double*,
-                        double*);
+namespace detail {
 
 void probeToCartesianScalar(std::size_t n, const double* alpha, const double* beta, const double* r,
                             double* x, double* y, double* z) {
@@ -18,15 +15,35 @@ void probeToCartesianScalar(std::size_t n, const double* alpha, const double* be
     }
 }
 
-Kernel pickKernel() {
+bool cpuHasAvx512() {
 #if defined(__x86_64__) && defined(__GNUC__)
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
-        return detail::probeToCartesianAvx512;
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-        return detail::probeToCartesianAvx2;
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+#else
+    return false;
 #endif
-    return probeToCartesianScalar;
+}
+
+bool cpuHasAvx2() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return false;
+#endif
+}
+
+}  // namespace detail
+
+namespace {
+
+using Kernel = void (*)(std::size_t, const double*, const double*, const double*, double*, double*,
+                        double*);
+
+Kernel pickKernel() {
+    if (detail::cpuHasAvx512()) return detail::probeToCartesianAvx512;
+    if (detail::cpuHasAvx2()) return detail::probeToCartesianAvx2;
+    return detail::probeToCartesianScalar;
 }
 
 }  // namespace
