@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "articula/head/muscle_influence.hpp"
+#include "articula/speech/frame_sampler.hpp"
 #include "editor.hpp"
 
 namespace articula::editor {
@@ -159,8 +160,15 @@ void Editor::updateFace() {
         ensureField();
         if (field_ &&
             (netRevision_ != rev || netPoseKey_ != kTimelineKey || netPlayhead_ != playhead_)) {
-            timeline_->stateAt(playhead_, state_);
-            field_->net(state_, net_);
+            // The engine's frame recipe (frame_sampler.hpp); the mouth is measured below on
+            // the net the viewport draws anyway.
+            SamplerOptions netOnly;
+            netOnly.amplitudes = netOnly.landmarks = false;
+            netOnly.net = true;
+            FrameSampler sampler(*timeline_, *field_, netOnly);
+            sampler.sample(playhead_);
+            state_.assign(sampler.state().begin(), sampler.state().end());
+            net_.assign(sampler.net().begin(), sampler.net().end());
             netPoseKey_ = kTimelineKey;
             netPlayhead_ = playhead_;
             changed = true;
