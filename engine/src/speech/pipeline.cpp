@@ -13,15 +13,15 @@ SpeechCache::Rebuilt SpeechCache::update(std::string_view input, const PoseLibra
     const SoundSource& source = soundSource(options.source);
     std::string soundKey = source.libraryFingerprint(library);
     std::string timelineKey = timelineFingerprint(library);
-    const bool sameText = speech_ && input == input_ && options.source == options_.source &&
-                          options.lenient == options_.lenient && options.rate == options_.rate &&
-                          options.wordPause == options_.wordPause &&
-                          options.commaPause == options_.commaPause &&
-                          options.sentencePause == options_.sentencePause && soundKey == soundKey_;
-    const bool sameTimeline = sameText && options.blend == options_.blend &&
-                              options.restPadding == options_.restPadding &&
-                              options.dominanceShape == options_.dominanceShape &&
-                              timelineKey == timelineKey_;
+    // Every option but the timeline's counts as the source's: a new option is then
+    // conservatively one that re-runs the source.
+    SpeechOptions textSide = options;
+    textSide.blend = options_.blend;
+    textSide.restPadding = options_.restPadding;
+    textSide.dominanceShape = options_.dominanceShape;
+    const bool sameText =
+        speech_ && input == input_ && textSide == options_ && soundKey == soundKey_;
+    const bool sameTimeline = sameText && options == options_ && timelineKey == timelineKey_;
     if (sameTimeline) return Rebuilt::Nothing;
     try {
         std::vector<TextReport> reports;
