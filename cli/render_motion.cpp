@@ -8,22 +8,11 @@
 
 #include "articula/head/muscle_field.hpp"
 #include "articula/render/frame_sink.hpp"
+#include "articula/render/phrase_frames.hpp"
 #include "articula/render/video_render.hpp"
 
 namespace articula::cli {
 namespace {
-
-// The face at frame k: the timeline's state at t = k / fps, its net, the sound spoken.
-// (The one place that turns a frame number into what the renderer draws.)
-void sampleFrame(const Timeline& timeline, const PoseField& field, double fps, std::size_t k,
-                 std::vector<PoseWeight>& state, render::VideoFrameContent& out) {
-    const double t = frameTime(k, fps);
-    timeline.stateAt(t, state);
-    field.net(state, out.net);
-    const Sound& sound = timeline.sounds()[timeline.soundAt(t)].sound;
-    out.captionOffset = sound.offset;
-    out.captionLength = sound.length;
-}
 
 void drawProgress(std::size_t done, std::size_t total, double elapsed) {
     const int width = 30;
@@ -53,17 +42,12 @@ int renderMotion(const MotionOptions& o) {
     const std::size_t frames = frameCount(timeline.duration(), o.fps);
     const bool tty = o.progress && isatty(STDERR_FILENO);
     const auto start = std::chrono::steady_clock::now();
-    std::vector<PoseWeight> state;
     // ARTICULA_RENDER_PHASES=1 prints where the time went (with a glFinish a frame).
     const char* phasesEnv = std::getenv("ARTICULA_RENDER_PHASES");
     const bool phases = phasesEnv && std::string(phasesEnv) == "1";
     render::VideoTimes times;
     render::renderVideo(
-        phrase.library.head, settings, frames,
-        [&](std::size_t k, render::VideoFrameContent& c) {
-            sampleFrame(timeline, field, o.fps, k, state, c);
-        },
-        *sink,
+        phrase.library.head, settings, frames, render::phraseFrames(timeline, field, o.fps), *sink,
         [&](std::size_t done, std::size_t total) {
             if (tty && (done % 5 == 0 || done == total))
                 drawProgress(done, total,

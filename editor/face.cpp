@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "articula/head/muscle_influence.hpp"
-#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/frame_sampler.hpp"
 #include "editor.hpp"
 
 namespace articula::editor {
@@ -80,22 +80,34 @@ void Editor::ensureField() {
     }
 }
 
+SpeechOptions Editor::speechOptions() const {
+    SpeechOptions o;
+    o.blend = blend_;
+    // Lenient by choice, unlike the CLI: a typed or pasted text with ill-formed bytes is still
+    // spoken (the bytes replaced and reported in the status line) instead of refused.
+    o.lenient = true;
+    return o;
+}
+
 void Editor::rebuildTimeline() {
     timelineRevision_ = doc_.revision();
     curve_.reset();
     if (spokenText_.empty()) {
+        speech_.clear();
         timeline_.reset();
         return;
     }
     try {
-        TextOptions textOptions;
-        textOptions.lenient = true;
-        SoundSequence seq = textToSounds(spokenText_, doc_.library(), textOptions);
+        // A muscle edit (a sigma drag: a new revision every frame) changes neither the sounds
+        // nor the timeline: the cache then does nothing and the face is re-sampled from the
+        // new PoseField only.
+        const SpeechCache::Rebuilt rebuilt =
+            speech_.update(spokenText_, doc_.library(), speechOptions());
+        if (rebuilt == SpeechCache::Rebuilt::Nothing && timeline_) return;
+        const Speech& speech = *speech_.speech();
         textReports_.clear();
-        for (const TextReport& r : seq.reports) textReports_.push_back(r.message);
-        TimelineOptions o;
-        o.blend = blend_;
-        timeline_.emplace(doc_.library(), std::move(seq.sounds), o);
+        for (const TextReport& r : speech.reports) textReports_.push_back(r.message);
+        timeline_.emplace(speech.timeline);
         playhead_ = std::clamp(playhead_, 0.0, timeline_->duration());
     } catch (const std::exception& e) {
         timeline_.reset();
@@ -146,8 +158,15 @@ void Editor::updateFace() {
     if (source_ == FaceSource::Timeline && timeline_) {
         ensureField();
         if (field_ && netKey_.update({documentSerial_, rev, kTimelineKey, playhead_})) {
-            timeline_->stateAt(playhead_, state_);
-            field_->net(state_, net_);
+            // The engine's frame recipe (frame_sampler.hpp); the mouth is measured below on
+            // the net the viewport draws anyway.
+            SamplerOptions netOnly;
+            netOnly.amplitudes = netOnly.landmarks = false;
+            netOnly.net = true;
+            FrameSampler sampler(*timeline_, *field_, netOnly);
+            sampler.sample(playhead_);
+            state_.assign(sampler.state().begin(), sampler.state().end());
+            net_.assign(sampler.net().begin(), sampler.net().end());
             netShows_ = kTimelineKey;
             changed = true;
         }

@@ -12,15 +12,16 @@
 #include <thread>
 
 #include "articula/head/pose_library.hpp"
+#include "articula/speech/speech_options.hpp"
 #include "articula/speech/timeline.hpp"
 
 namespace articula::editor {
 
 struct VideoJobInput {
-    PoseLibrary library;  // a copy: the document may change while the job runs
-    std::string text;     // the phrase
-    BlendMode blend = BlendMode::Linear;
-    std::string output;  // .mp4 / .mkv / .mov, or a frames/%05d.png pattern
+    PoseLibrary library;   // a copy: the document may change while the job runs
+    std::string text;      // the phrase
+    SpeechOptions speech;  // the editor's, as Speak and the track export use them
+    std::string output;    // .mp4 / .mkv / .mov, or a frames/%05d.png pattern
     int width = 720, height = 720;
     double fps = 30.0;
 };

@@ -16,6 +16,16 @@ endfunction()
 articula_module(io)
 articula_module(surface)
 articula_module(head DEPENDS surface)
+# The mouth probes' sines and cosines (articula/head/probe_trig.hpp): SLEEF, one kernel file
+# per instruction set, the widest the CPU has picked at run time.
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+target_link_libraries(articula_head PRIVATE PkgConfig::SLEEF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(src/head/probe_trig_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma")
+  set_source_files_properties(src/head/probe_trig_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 articula_module(library DEPENDS head io)
 articula_module(speech DEPENDS head io)
 articula_module(editing DEPENDS library speech head surface io)
@@ -34,5 +44,6 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/sr
 add_library(articula_render STATIC ${RENDER_SOURCES})
 target_include_directories(articula_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include
   /usr/include/stb)
-target_link_libraries(articula_render PUBLIC articula_head articula_surface articula_io PkgConfig::OPENGL
+target_link_libraries(articula_render PUBLIC articula_speech articula_head articula_surface
+  articula_io PkgConfig::OPENGL
   PRIVATE PkgConfig::EGL stb)
