@@ -7,6 +7,7 @@
 #include "articula/library/library_io.hpp"
 #include "articula/library/library_merge.hpp"
 #include "command_registry.hpp"
+#include "head_source.hpp"
 
 namespace articula::cli {
 namespace {
@@ -18,10 +19,10 @@ struct MergeOptions {
     std::string onConflict = "keep";
 };
 
-void printList(const char* what, const std::vector<std::string>& items) {
-    std::printf("%s (%zu):", what, items.size());
-    for (const std::string& s : items) std::printf(" %s", s.c_str());
-    std::printf("\n");
+void printList(std::FILE* to, const char* what, const std::vector<std::string>& items) {
+    std::fprintf(to, "%s (%zu):", what, items.size());
+    for (const std::string& s : items) std::fprintf(to, " %s", s.c_str());
+    std::fprintf(to, "\n");
 }
 
 int runMerge(const MergeOptions& o) {
@@ -45,17 +46,19 @@ int runMerge(const MergeOptions& o) {
         return 1;
     }
     try {
-        saveLibrary(*into.library, o.output);
+        writeOutput(o.output, serializeLibrary(*into.library));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "articula merge: %s\n", e.what());
         return 3;
     }
-    std::printf("merged %s into %s -> %s\n", o.from.c_str(), o.into.c_str(), o.output.c_str());
-    printList("added", report.added);
-    printList("replaced", report.replaced);
-    printList("kept", report.kept);
-    printList("muscles added", report.musclesAdded);
-    std::fflush(stdout);
+    // With -o - the library is on stdout: the report goes to stderr.
+    std::FILE* to = o.output == "-" ? stderr : stdout;
+    std::fprintf(to, "merged %s into %s -> %s\n", o.from.c_str(), o.into.c_str(), o.output.c_str());
+    printList(to, "added", report.added);
+    printList(to, "replaced", report.replaced);
+    printList(to, "kept", report.kept);
+    printList(to, "muscles added", report.musclesAdded);
+    std::fflush(to);
     return 0;
 }
 
@@ -64,7 +67,8 @@ const bool registered = registerCommand(
         auto o = std::make_shared<MergeOptions>();
         sub.add_option("INTO", o->into, "the library to merge into")->required();
         sub.add_option("FROM", o->from, "the library whose poses are imported")->required();
-        sub.add_option("-o,--output", o->output, "where to write the merged library (may be INTO)")
+        sub.add_option("-o,--output", o->output,
+                       "where to write the merged library (may be INTO; - is stdout)")
             ->required();
         sub.add_option("--on-conflict", o->onConflict,
                        "a pose key both libraries have: keep INTO's pose or replace it")

@@ -43,7 +43,13 @@ int runMesh(const MeshOptions& o) {
                       idx[t + 1] + 1, idx[t + 1] + 1, idx[t + 2] + 1, idx[t + 2] + 1);
         obj << line;
     }
-    writeOutput(o.output, obj.str());
+    try {
+        writeOutput(o.output, obj.str());
+    } catch (const std::runtime_error& e) {
+        // Exit 3 for an output that cannot be written, as in every other command.
+        std::fprintf(stderr, "articula mesh: %s\n", e.what());
+        return 3;
+    }
     std::fprintf(stderr, "articula mesh: wrote %s (%d vertices, %zu triangles)\n", o.output.c_str(),
                  tess.vertexCount(), idx.size() / 3);
     return 0;
@@ -65,6 +71,9 @@ const bool registered =
             ->check(CLI::Range(2, 4096))
             ->capture_default_str();
         addHeadSourceOptions(sub, o->source);
+        sub.footer(
+            "Exit codes: 0 ok, 1 bad input (library, pose), 2 bad usage, 3 cannot write the "
+            "output.");
         return [o] { return runMesh(*o); };
     });
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "articula/io/atomic_file.hpp"
 #include "articula/library/library_io.hpp"
 #include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
@@ -85,7 +86,11 @@ int runRender(RenderOptions& o) {
         m.net = o.net;
         try {
             // The phrase (text, library) fails as a PhraseError; anything else is the output.
-            return renderOrExit3([&] { return renderMotion(m); });
+            return renderOrExit3([&] {
+                if (render::frameSinkKind(m.output) == render::FrameSinkKind::Video)
+                    checkReplaceableFile(m.output);  // not /dev/null, no 0444 file
+                return renderMotion(m);
+            });
         } catch (const PhraseError& e) {
             std::fprintf(stderr, "articula render: %s\n", e.what());
             return e.code;
@@ -101,7 +106,7 @@ int runRender(RenderOptions& o) {
         if (!o.size.empty()) std::tie(sheet.cellWidth, sheet.cellHeight) = parseSize(o.size);
         return renderOrExit3([&] {
             const render::Image image = render::renderContactSheet(library, sheet);
-            render::writePng(o.output, image);
+            writePngOutput(o.output, image);
             std::fprintf(stderr, "articula render: wrote %s (%zu poses, %dx%d)\n", o.output.c_str(),
                          library.poses.size(), image.width, image.height);
             return 0;
@@ -114,7 +119,7 @@ int runRender(RenderOptions& o) {
         render::DrawOptions draw;
         draw.controlNet = o.net;
         const render::Image image = renderer.render(head.net, render::Camera::preset(view), draw);
-        render::writePng(o.output, image);
+        writePngOutput(o.output, image);
         std::fprintf(stderr, "articula render: wrote %s (%dx%d)\n", o.output.c_str(), w, h);
         return 0;
     });

@@ -6,6 +6,7 @@
 #include "articula/library/library_io.hpp"
 #include "articula/library/library_merge.hpp"
 #include "command_registry.hpp"
+#include "head_source.hpp"
 
 namespace articula::cli {
 namespace {
@@ -36,14 +37,15 @@ int runRetarget(const RetargetOptions& o) {
         return 1;
     }
     try {
-        saveLibrary(result, o.output);
+        writeOutput(o.output, serializeLibrary(result));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "articula retarget: %s\n", e.what());
         return 3;
     }
-    std::printf("retargeted %zu poses and %zu muscles of %s onto the head of %s -> %s\n",
-                result.poses.size(), result.muscles.size(), o.poses.c_str(), o.head.c_str(),
-                o.output.c_str());
+    std::fprintf(o.output == "-" ? stderr : stdout,
+                 "retargeted %zu poses and %zu muscles of %s onto the head of %s -> %s\n",
+                 result.poses.size(), result.muscles.size(), o.poses.c_str(), o.head.c_str(),
+                 o.output.c_str());
     return 0;
 }
 
@@ -54,7 +56,8 @@ const bool registered = registerCommand(
         sub.add_option("POSES", o->poses, "library whose muscles and poses to keep")->required();
         sub.add_option("HEAD", o->head, "library whose head (net, orders, landmarks) to use")
             ->required();
-        sub.add_option("-o,--output", o->output, "library to write (atomically)")->required();
+        sub.add_option("-o,--output", o->output, "library to write (atomically; - is stdout)")
+            ->required();
         sub.footer(
             "Exit codes: 0 ok, 1 invalid input or different net sizes, 2 bad usage, 3 "
             "cannot write.");

@@ -12,20 +12,16 @@ namespace articula::cli {
 namespace {
 
 // poses/schema.json sits next to the libraries it describes, so `articula validate
-// poses/*.json` meets it: a JSON Schema document (a "$schema" naming json-schema.org and no
-// "format_version") is reported as skipped rather than as a broken library.
-bool isJsonSchema(const std::string& file) {
-    std::FILE* fp = std::fopen(file.c_str(), "rb");
-    if (fp == nullptr) return false;
-    std::string text;
-    char buf[65536];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, fp)) > 0 && text.size() <= kMaxLibraryFileBytes)
-        text.append(buf, n);
-    std::fclose(fp);
-    if (text.size() > kMaxLibraryFileBytes) return false;
+// poses/*.json` meets it. A file that is not a valid library is skipped as a JSON Schema
+// only when it is one: a "$schema" naming json-schema.org and none of a library's top-level
+// keys. A broken library with a "$schema" key is still reported as broken.
+bool isJsonSchema(const std::string& text) {
     const StrictJson doc = parseStrictJson(text);
-    if (!doc.ok() || !doc.value.is_object() || doc.value.contains("format_version")) return false;
+    if (!doc.ok() || !doc.value.is_object()) return false;
+    for (const char* key :
+         {"format_version", "name", "author", "license", "language", "alphabet", "default_duration",
+          "pauses", "unknown", "fallback_pose", "aliases", "head", "muscles", "poses"})
+        if (doc.value.contains(key)) return false;
     const auto it = doc.value.find("$schema");
     return it != doc.value.end() && it->is_string() &&
            it->get<std::string>().find("json-schema.org") != std::string::npos;
@@ -34,11 +30,15 @@ bool isJsonSchema(const std::string& file) {
 int runValidate(const std::vector<std::string>& files) {
     int status = 0;
     for (const std::string& file : files) {
-        if (isJsonSchema(file)) {
+        // Read once: a FIFO or /dev/stdin cannot be read twice. The verdict is loadLibrary's,
+        // the one every other command gets.
+        std::string text;
+        LoadResult r;
+        if (readLibraryFile(file, text, r)) r = parseLibrary(text, file);
+        if (!r.ok() && isJsonSchema(text)) {
             std::printf("%s: skipped (a JSON Schema, not a pose library)\n", file.c_str());
             continue;
         }
-        const LoadResult r = loadLibrary(file);
         std::fputs(r.formatted().c_str(), stderr);  // errors, and warnings of valid files
         if (r.ok()) {
             std::printf("%s: ok (%zu poses, %zu muscles)\n", file.c_str(), r.library->poses.size(),
@@ -54,12 +54,14 @@ int runValidate(const std::vector<std::string>& files) {
 const bool registered = registerCommand(
     "validate", "Check pose library files (exit 0 all valid, 1 any invalid)", [](CLI::App& sub) {
         auto files = std::make_shared<std::vector<std::string>>();
-        sub.add_option("FILE", *files, "pose library JSON files")->required();
+        sub.add_option("FILE", *files, "pose library JSON files (/dev/stdin reads the input)")
+            ->required();
         sub.footer(
             "Every problem is reported on stderr as FILE: /json/pointer: message (or "
-            "FILE:line:column for syntax errors); valid files print FILE: ok on stdout. A JSON "
-            "Schema file (poses/schema.json) is skipped, so `articula validate poses/*.json` "
-            "checks the libraries.");
+            "FILE:line:column for syntax errors); valid files print FILE: ok on stdout. The "
+            "verdict is the one `say`, `render` and `mesh` give the same file. A JSON Schema "
+            "file (poses/schema.json: a \"$schema\" and no library keys) is skipped, so "
+            "`articula validate poses/*.json` checks the libraries.");
         return [files] { return runValidate(*files); };
     });
 

@@ -59,4 +59,9 @@ void writeOutput(const std::string& path, const std::string& bytes) {
     writeFileAtomically(path, bytes);
 }
 
+void writePngOutput(const std::string& path, const render::Image& image) {
+    const std::vector<std::uint8_t> png = render::encodePng(image);
+    writeOutput(path, std::string(png.begin(), png.end()));
+}
+
 }  // namespace articula::cli

@@ -7,6 +7,7 @@
 
 #include "articula/head/head_model.hpp"
 #include "articula/head/pose_library.hpp"
+#include "articula/render/image.hpp"
 
 namespace articula::cli {
 
@@ -39,7 +40,11 @@ class LibraryLoadFailure : public std::runtime_error {
 // Loads a library, printing its warnings to stderr; throws LibraryLoadFailure on errors.
 PoseLibrary loadLibraryOrThrow(const std::string& path);
 
-// Writes bytes to a file atomically, or to stdout for "-". Throws on failure.
+// Writes bytes to a file atomically (writeFileAtomically: devices and FIFOs directly), or to
+// stdout for "-". Throws std::runtime_error "cannot write <path>: <why>".
 void writeOutput(const std::string& path, const std::string& bytes);
+
+// A still image as PNG through writeOutput (so -o - is stdout).
+void writePngOutput(const std::string& path, const render::Image& image);
 
 }  // namespace articula::cli

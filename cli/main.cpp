@@ -5,6 +5,7 @@
 #include <exception>
 #include <map>
 
+#include "articula/io/pending_temp_files.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {
@@ -23,6 +24,8 @@ bool registerCommand(std::string name, std::string description, CommandSetup set
 
 int main(int argc, char** argv) {
     std::setlocale(LC_CTYPE, "");
+    // Ctrl+C during `say -o` or `render -o` leaves no temporary file (exit 128 + signal).
+    articula::removePendingTempFilesOnSignals();
     using namespace articula::cli;
     CLI::App app{"articula: a B-spline face that speaks text (headless tool)", "articula"};
     app.require_subcommand(1);

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "articula/io/pending_temp_files.hpp"
+
 extern char** environ;
 
 namespace articula::render {
@@ -60,6 +62,7 @@ class FfmpegVideo : public FrameSink {
         name.append(path.stem().string()).append(".partial-").append(std::to_string(getpid()));
         name.append(path.extension().string());
         temp_ = (path.parent_path() / name).string();
+        pending_ = std::make_unique<PendingTempFile>(temp_);  // removed on Ctrl+C
         char size[32], rate[32];
         std::snprintf(size, sizeof size, "%dx%d", w, h);
         std::snprintf(rate, sizeof rate, "%.6g", fps);
@@ -125,6 +128,7 @@ class FfmpegVideo : public FrameSink {
     int width_, height_;
     pid_t pid_ = -1;
     std::FILE* pipe_ = nullptr;
+    std::unique_ptr<PendingTempFile> pending_;
 };
 
 }  // namespace

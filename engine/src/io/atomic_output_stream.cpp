@@ -13,6 +13,7 @@
 #include <streambuf>
 #include <vector>
 
+#include "articula/io/pending_temp_files.hpp"
 #include "atomic_paths.hpp"
 
 namespace articula {
@@ -23,7 +24,6 @@ std::string writeFailure(const std::string& path, const std::string& step, int e
     return "cannot write " + path + ": " + step + ": " + std::strerror(err);
 }
 
-using detail::baseOf;
 using detail::directoryOf;
 using detail::resolveTarget;
 
@@ -33,7 +33,8 @@ using detail::resolveTarget;
 // bad, so a writer checking the stream stops).
 class AtomicOutputStream::Buffer : public std::streambuf {
   public:
-    Buffer(int fd, std::string path) : fd_(fd), path_(std::move(path)), storage_(1 << 16) {
+    Buffer(int fd, std::string path, bool direct)
+        : fd_(fd), path_(std::move(path)), direct_(direct), storage_(1 << 16) {
         setp(storage_.data(), storage_.data() + storage_.size());
     }
     ~Buffer() override {
@@ -45,7 +46,9 @@ class AtomicOutputStream::Buffer : public std::streambuf {
     // Flushes, fsyncs and closes; returns "" or the error.
     std::string finish() {
         if (sync() != 0) return error_;
-        if (::fsync(fd_) != 0) return writeFailure(path_, "fsync", errno);
+        // A pipe or a terminal cannot be fsync'ed (EINVAL); /dev/full says ENOSPC on write.
+        if (::fsync(fd_) != 0 && !(direct_ && (errno == EINVAL || errno == EROFS)))
+            return writeFailure(path_, "fsync", errno);
         const int closed = ::close(fd_);
         fd_ = -1;
         if (closed != 0) return writeFailure(path_, "close", errno);
@@ -81,6 +84,7 @@ class AtomicOutputStream::Buffer : public std::streambuf {
   private:
     int fd_;
     std::string path_;
+    bool direct_;
     std::vector<char> storage_;
     std::string error_;
 };
@@ -88,27 +92,22 @@ class AtomicOutputStream::Buffer : public std::streambuf {
 AtomicOutputStream::AtomicOutputStream(const std::string& path)
     : std::ostream(nullptr), path_(path), target_(resolveTarget(path)) {
     if (path.empty()) throw std::runtime_error("cannot write a file with an empty name");
-    static std::atomic<unsigned> counter{0};
-    const std::string dir = directoryOf(target_);
+    const detail::WritePlan plan = detail::planWrite(target_, path);
     int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        temp_ = dir + "/." + baseOf(target_) + ".tmp." + std::to_string(::getpid()) + "." +
-                std::to_string(counter++);
-        fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            throw std::runtime_error(
-                writeFailure(path, "creating a temporary file in " + dir, errno));
+    if (plan.direct) {
+        fd = detail::openDirect(target_, path);
+    } else {
+        fd = detail::createTemp(target_, path, temp_);
+        pending_ = std::make_unique<PendingTempFile>(temp_);
+        try {
+            if (plan.exists) detail::copyOwnerAndMode(fd, plan.target, path);
+        } catch (...) {
+            ::close(fd);
+            ::unlink(temp_.c_str());
+            throw;
+        }
     }
-    if (fd < 0)
-        throw std::runtime_error(writeFailure(path, "creating a temporary file in " + dir, EEXIST));
-    struct stat st {};
-    if (::stat(target_.c_str(), &st) == 0 && ::fchmod(fd, st.st_mode & 07777) != 0) {
-        const int err = errno;
-        ::close(fd);
-        ::unlink(temp_.c_str());
-        throw std::runtime_error(writeFailure(path, "copying the permissions", err));
-    }
-    buffer_ = std::make_unique<Buffer>(fd, path);
+    buffer_ = std::make_unique<Buffer>(fd, path, plan.direct);
     rdbuf(buffer_.get());
 }
 
@@ -116,7 +115,7 @@ AtomicOutputStream::~AtomicOutputStream() {
     if (!committed_) {
         rdbuf(nullptr);
         buffer_.reset();  // closes the descriptor
-        ::unlink(temp_.c_str());
+        if (!temp_.empty()) ::unlink(temp_.c_str());
     }
 }
 
@@ -127,30 +126,20 @@ std::string AtomicOutputStream::error() const {
 void AtomicOutputStream::commit() {
     if (committed_) return;
     std::string err = buffer_->finish();
-    if (err.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0)
+    if (err.empty() && !temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0)
         err = writeFailure(path_, "rename", errno);
     if (!err.empty()) {
         setstate(std::ios::badbit);
         rdbuf(nullptr);
         buffer_.reset();
-        ::unlink(temp_.c_str());
+        if (!temp_.empty()) ::unlink(temp_.c_str());
         committed_ = true;  // nothing left to clean up
         throw std::runtime_error(err);
     }
     committed_ = true;
     rdbuf(nullptr);
     buffer_.reset();
-    const std::string dir = directoryOf(target_);
-    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0)
-        throw std::runtime_error(writeFailure(path_, "opening the directory " + dir, errno));
-    // Some file systems cannot fsync a directory (EINVAL); the rename is done regardless.
-    if (::fsync(fd) != 0 && errno != EINVAL) {
-        const int e = errno;
-        ::close(fd);
-        throw std::runtime_error(writeFailure(path_, "fsync of the directory " + dir, e));
-    }
-    ::close(fd);
+    if (!temp_.empty()) detail::syncDirectory(directoryOf(target_), path_);
 }
 
 }  // namespace articula

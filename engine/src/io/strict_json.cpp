@@ -191,8 +191,25 @@ bool StrictJson::ok() const {
 }
 
 StrictJson parseStrictJson(std::string_view text, const JsonLimits& limits) {
-    Builder builder(text, limits);
     StrictJson out;
+    // nlohmann's lexer takes a NUL byte for the end of the input: "{...}\0garbage" would
+    // parse as "{...}". JSON text cannot contain one (RFC 8259), so it is an error, here.
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        std::size_t line = 1, column = 1;
+        for (std::size_t i = 0; i < nul; ++i) {
+            const auto c = static_cast<unsigned char>(text[i]);
+            if (c == '\n') {
+                ++line;
+                column = 1;
+            } else if ((c & 0xC0) != 0x80) {
+                ++column;
+            }
+        }
+        out.problems.push_back(
+            {"syntax error: a NUL byte (JSON text cannot contain one)", "", line, column, true});
+        return out;
+    }
+    Builder builder(text, limits);
     bool parsed = false;
     try {
         parsed = OrderedJson::sax_parse(text.begin(), text.end(), &builder);

@@ -606,12 +606,12 @@ LoadResult parseLibrary(std::string_view json, const std::string& displayName) {
     return result;
 }
 
-LoadResult loadLibrary(const std::string& path) {
-    LoadResult fail;
+bool readLibraryFile(const std::string& path, std::string& text, LoadResult& fail) {
+    fail = LoadResult{};
     fail.file = path;
     auto problem = [&](const std::string& msg) {
         fail.issues.push_back({"", msg, false});
-        return fail;
+        return false;
     };
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
@@ -623,7 +623,7 @@ LoadResult loadLibrary(const std::string& path) {
                        " MiB a pose library may have");
     std::FILE* fp = std::fopen(path.c_str(), "rb");
     if (fp == nullptr) return problem(std::string("cannot open: ") + std::strerror(errno));
-    std::string text;
+    text.clear();
     char buf[65536];
     std::size_t n;
     while ((n = std::fread(buf, 1, sizeof buf, fp)) > 0) {
@@ -634,6 +634,13 @@ LoadResult loadLibrary(const std::string& path) {
     const int err = errno;
     std::fclose(fp);
     if (readError) return problem(std::string("cannot read: ") + std::strerror(err));
+    return true;
+}
+
+LoadResult loadLibrary(const std::string& path) {
+    std::string text;
+    LoadResult failure;
+    if (!readLibraryFile(path, text, failure)) return failure;
     return parseLibrary(text, path);
 }
 

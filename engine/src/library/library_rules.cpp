@@ -215,6 +215,9 @@ std::string checkLongitude(double alpha) {
 std::string checkRadius(double r) {
     if (!std::isfinite(r)) return kNotFinite;
     if (!(r > 0.0)) return "must be > 0" + got(r, 0.0);
+    if (r < kMinRadius)
+        return "must be at least " + jsonNumberText(kMinRadius) + got(r, kMinRadius);
+    if (r > kMaxRadius) return "must be at most " + jsonNumberText(kMaxRadius) + got(r, kMaxRadius);
     return {};
 }
 

@@ -57,6 +57,9 @@ TEST(LibraryRulesSchema, NumbersAreTheHeaders) {
     const auto& beta = at("/$defs/head/properties/net/items/items/prefixItems/1");
     EXPECT_NEAR(beta.at("maximum").get<double>(), rules::kPi / 2 + rules::kPoleTolerance, 1e-10);
     EXPECT_NEAR(beta.at("minimum").get<double>(), -rules::kPi / 2 - rules::kPoleTolerance, 1e-10);
+    const auto& r = at("/$defs/head/properties/net/items/items/prefixItems/2");
+    EXPECT_EQ(r.at("minimum").get<double>(), rules::kMinRadius);
+    EXPECT_EQ(r.at("maximum").get<double>(), rules::kMaxRadius);
     // Every name, key and alias letter uses the one definition.
     EXPECT_EQ(at("/$defs/muscle/properties/name/$ref"), "#/$defs/name");
     EXPECT_EQ(at("/$defs/pose/properties/key/$ref"), "#/$defs/name");

@@ -273,7 +273,11 @@ TEST(LibraryRules, ControlPointsAgree) {
          point([p](double x) {
              return Spherical{p.alpha, x, p.r};
          })},
-        {"r", {0}, rules::checkRadius, "/head/net/4/3/2", point([p](double x) {
+        {"r",
+         {0, rules::kMinRadius, rules::kMaxRadius},
+         rules::checkRadius,
+         "/head/net/4/3/2",
+         point([p](double x) {
              return Spherical{p.alpha, p.beta, x};
          })},
     };

@@ -4,18 +4,22 @@
 // the target's directory; commit() flushes, fsyncs, renames it over the target and fsyncs
 // the directory, as writeFileAtomically (atomic_file.hpp) does for a string. Until commit()
 // succeeds the target is untouched: destroying the stream without committing (an error, an
-// exception) removes the temporary file. A symbolic link at the path is followed (its target
-// is replaced); the file keeps the old one's permission bits, or 0666 minus the umask.
+// exception) removes the temporary file, and so does SIGINT or SIGTERM once
+// removePendingTempFilesOnSignals (pending_temp_files.hpp) is installed. A target that is not
+// a regular file (/dev/null, a FIFO, /dev/stdout) is written directly, as by the shell's `>`,
+// and commit() only flushes it. Permissions, owner, links: see writeFileAtomically.
 #include <memory>
 #include <ostream>
 #include <string>
 
 namespace articula {
 
+class PendingTempFile;
+
 class AtomicOutputStream : public std::ostream {
   public:
     // Throws std::runtime_error "cannot write <path>: creating a temporary file in <dir>:
-    // <strerror>".
+    // <strerror>", or "cannot write <path>: Permission denied" (the shell's `>` would fail).
     explicit AtomicOutputStream(const std::string& path);
     ~AtomicOutputStream() override;
     AtomicOutputStream(const AtomicOutputStream&) = delete;
@@ -33,7 +37,8 @@ class AtomicOutputStream : public std::ostream {
     std::unique_ptr<Buffer> buffer_;
     std::string path_;
     std::string target_;
-    std::string temp_;
+    std::string temp_;  // empty when writing directly
+    std::unique_ptr<PendingTempFile> pending_;
     bool committed_ = false;
 };
 

@@ -56,6 +56,12 @@ LoadResult parseLibrary(std::string_view json, const std::string& displayName);
 // unreadable file, a directory, or a file over kMaxLibraryFileBytes gives one issue.
 LoadResult loadLibrary(const std::string& path);
 
+// The file's bytes, read once (so a FIFO or /dev/stdin works) and at most
+// kMaxLibraryFileBytes + 1 of them; false with `failure` holding loadLibrary's issue (cannot
+// open, a directory, too big, cannot read) when it cannot be read. loadLibrary(path) is
+// readLibraryFile followed by parseLibrary(text, path).
+bool readLibraryFile(const std::string& path, std::string& text, LoadResult& failure);
+
 // The library as JSON text, deterministic: fixed key order, 2-space indentation, numbers
 // with up to 9 significant digits (shortest form, "0.2", "-1.5e-05", integers without a
 // point), -0 written as 0, UTF-8 kept unescaped. One muscle per line, one pose per block

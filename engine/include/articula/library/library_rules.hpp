@@ -101,7 +101,11 @@ inline constexpr double kPoleTolerance = 1e-8;
 std::string checkLatitude(double beta);    // [-pi/2, pi/2] (within kPoleTolerance)
 double clampLatitude(double beta);         // into [-pi/2, pi/2]
 std::string checkLongitude(double alpha);  // any finite number
-std::string checkRadius(double r);         // > 0
+// r in [kMinRadius, kMaxRadius] head units (the shipped heads: about 0.5): a thousand times
+// smaller or larger is no face, and within it every point, derivative and normal is finite.
+inline constexpr double kMinRadius = 0.001;
+inline constexpr double kMaxRadius = 1000.0;
+std::string checkRadius(double r);
 // A landmark's u in [0, 1) (it wraps), v in [0, 1].
 std::string checkLandmarkU(double u);
 std::string checkLandmarkV(double v);
