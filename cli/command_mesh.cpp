@@ -62,7 +62,8 @@ const bool registered =
             "Layout: su*sv vertices; vertex i + su*j is the surface sample at u = i/su "
             "(around the head, the seam u = 0 at the back, sampled once) and v = j/(sv-1) "
             "(bottom to top, both ends included). Normals are the analytic unit normals. "
-            "Triangles are welded across the seam (the last column connects to column 0).");
+            "Triangles are welded across the seam (the last column connects to column 0). Exit "
+            "codes: 0 ok, 1 bad input (library, pose), 2 bad usage, 3 cannot write the output.");
         sub.add_option("-o,--output", o->output, "OBJ file to write ('-' for stdout)")->required();
         sub.add_option("--su", o->su, "samples around the head (u)")
             ->check(CLI::Range(3, 4096))
@@ -71,9 +72,6 @@ const bool registered =
             ->check(CLI::Range(2, 4096))
             ->capture_default_str();
         addHeadSourceOptions(sub, o->source);
-        sub.footer(
-            "Exit codes: 0 ok, 1 bad input (library, pose), 2 bad usage, 3 cannot write the "
-            "output.");
         return [o] { return runMesh(*o); };
     });
 

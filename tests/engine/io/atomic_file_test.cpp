@@ -90,10 +90,10 @@ TEST_F(AtomicFile, FailureNamesThePathTheStepAndTheReason) {
     const std::string missing = dir_ + "/missing/x.json";
     EXPECT_EQ(messageOf(missing), "cannot write " + missing + ": creating a temporary file in " +
                                       dir_ + "/missing: No such file or directory");
-    // The rename fails (a directory is in the way): the temporary file is removed.
+    // A directory is in the way: refused before any temporary file is made, as `>` is.
     const std::string blocked = dir_ + "/blocked";
     fs::create_directories(blocked + "/inside");
-    EXPECT_EQ(messageOf(blocked), "cannot write " + blocked + ": rename: Is a directory");
+    EXPECT_EQ(messageOf(blocked), "cannot write " + blocked + ": Is a directory");
     EXPECT_EQ(entries(), 1u);
     EXPECT_TRUE(fs::is_directory(blocked + "/inside"));
 }

@@ -76,17 +76,14 @@ TEST_F(AtomicOutputStreamTest, ErrorsNameThePathAndTheStep) {
                       (dir_ / "no-such-dir").string() + ": No such file or directory");
     }
     {
-        // A file cannot be renamed over a directory: commit fails, cleans up, says why.
+        // A directory is in the way: refused when the stream is opened, as `>` refuses it.
         const fs::path asDir = dir_ / "is-a-directory";
         fs::create_directory(asDir);
-        AtomicOutputStream out(asDir.string());
-        out << "x";
         try {
-            out.commit();
+            AtomicOutputStream out(asDir.string());
             FAIL();
         } catch (const std::runtime_error& e) {
-            EXPECT_EQ(std::string(e.what()),
-                      "cannot write " + asDir.string() + ": rename: Is a directory");
+            EXPECT_EQ(std::string(e.what()), "cannot write " + asDir.string() + ": Is a directory");
         }
         EXPECT_TRUE(fs::is_directory(asDir));
         EXPECT_EQ(entries(), 1u);

@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "articula/io/atomic_file.hpp"
 #include "articula/io/atomic_output_stream.hpp"
@@ -52,27 +51,35 @@ class AtomicWriteTargets : public ::testing::Test {
     std::string dir_;
 };
 
-// A reader on a FIFO gets the bytes; the FIFO stays a FIFO (it used to be replaced).
+// What a reader holding `fd` open (non-blocking) has received.
+std::string drain(int fd) {
+    std::string out;
+    char buf[256];
+    ssize_t n;
+    while ((n = ::read(fd, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+    return out;
+}
+
+// A reader on a FIFO gets the bytes; the FIFO stays a FIFO (it used to be replaced). The
+// reader opens first, without blocking, so a writer that replaces the FIFO fails the test
+// instead of hanging it.
 TEST_F(AtomicWriteTargets, FifoIsWrittenIntoNotReplaced) {
     const std::string fifo = dir_ + "/pipe";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    std::string received;
-    std::thread reader([&] { received = readFile(fifo); });
+    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+    ASSERT_GE(reader, 0);
     writeFileAtomically(fifo, "through the pipe");
-    reader.join();
-    EXPECT_EQ(received, "through the pipe");
+    EXPECT_EQ(drain(reader), "through the pipe");
     struct stat st {};
     ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
     EXPECT_TRUE(S_ISFIFO(st.st_mode));
-
-    std::thread streamReader([&] { received = readFile(fifo); });
     {
         AtomicOutputStream out(fifo);
         out << "streamed";
         out.commit();
     }
-    streamReader.join();
-    EXPECT_EQ(received, "streamed");
+    EXPECT_EQ(drain(reader), "streamed");
+    ::close(reader);
     ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
     EXPECT_TRUE(S_ISFIFO(st.st_mode));
     EXPECT_EQ(names(), std::vector<std::string>{"pipe"});
@@ -185,7 +192,7 @@ TEST_F(AtomicWriteTargets, StaleTemporaryFilesOfDeadProcessesAreSwept) {
     const std::string otherTarget = ".other.json.tmp." + std::to_string(deadPid()) + ".3";
     for (const std::string& n : {dead, alive, otherTarget}) std::ofstream(dir_ + "/" + n) << "x";
     writeFileAtomically(target, "fresh");
-    EXPECT_EQ(names(), (std::vector<std::string>{alive, otherTarget, "track.json"}));
+    EXPECT_EQ(names(), (std::vector<std::string>{otherTarget, alive, "track.json"}));
     // The streamed writer sweeps too (a directory is scanned once a process: another one).
     const std::string sub = dir_ + "/sub";
     fs::create_directories(sub);
