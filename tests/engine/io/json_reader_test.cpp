@@ -121,5 +121,22 @@ TEST(StrictJson, ADuplicateKeyKeepsTheLastValue) {
     EXPECT_EQ(doc.value.dump(), R"({"a":3,"b":{"c":[2]}})");
 }
 
+// nlohmann's lexer ends the input at a NUL byte: "{...}\0garbage" parsed as "{...}" and a
+// library with garbage after a NUL passed every command. A NUL is a syntax error, located.
+TEST(StrictJson, ANulByteIsASyntaxErrorAtItsPlace) {
+    const std::string text = std::string("{\"a\": \"\u0436\u0436\",\n \"b\": 1}\0garbage", 30);
+    ASSERT_EQ(text.size(), 30u);
+    const StrictJson doc = parseStrictJson(text);
+    EXPECT_FALSE(doc.ok());
+    ASSERT_EQ(doc.problems.size(), 1u);
+    EXPECT_EQ(doc.problems[0].message, "syntax error: a NUL byte (JSON text cannot contain one)");
+    EXPECT_EQ(doc.problems[0].line, 2u);
+    EXPECT_EQ(doc.problems[0].column, 9u);
+    EXPECT_TRUE(doc.value.is_null());
+    const StrictJson inString = parseStrictJson(std::string("[\"a\0b\"]", 7));
+    EXPECT_FALSE(inString.ok());
+    EXPECT_EQ(inString.problems.at(0).column, 4u);
+}
+
 }  // namespace
 }  // namespace articula
