@@ -218,6 +218,14 @@ else
         [ $rc = 3 ] || fail "nobody: mesh -o $f.json: exit $rc, expected 3"
         [ "$(cat "$tmp/shared/$f.json")" = "$before" ] || fail "nobody: mesh replaced $f.json"
     done
+    # A video is moved into place by a rename: the same refusal, before anything is rendered.
+    echo "root's video" >"$tmp/shared/root.mp4"
+    "${as_nobody[@]}" "$articula" render "${library_args[@]}" "мир" --size 32x32 \
+        -o "$tmp/shared/root.mp4" 2>"$tmp/err"; rc=$?
+    [ $rc = 3 ] || fail "nobody: render -o root.mp4: exit $rc, expected 3"
+    grep -q "cannot write $tmp/shared/root.mp4: Permission denied" "$tmp/err" \
+        || fail "nobody: render -o root.mp4: $(cat "$tmp/err")"
+    [ "$(cat "$tmp/shared/root.mp4")" = "root's video" ] || fail "nobody replaced root.mp4"
     "${as_nobody[@]}" "$articula" say "${library_args[@]}" "мир" -o "$tmp/shared/new.json" 2>"$tmp/err" \
         || fail "nobody: a new file in a writable directory: $(cat "$tmp/err")"
 fi
