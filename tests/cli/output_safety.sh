@@ -23,8 +23,9 @@ library_args=()
 say() { "$articula" say "${library_args[@]}" "$@"; }
 temps() { find "$1" -maxdepth 1 -name '.*.tmp.*' | sort; }
 
-# A text long enough that `say --net` runs for seconds.
-python3 -c 'print(("привет мир, " * 40 + "\n") * 400)' >"$tmp/big.txt"
+# A text long enough that `say` runs for seconds (about 4 s and 100 MB of track; the tests
+# stop it early).
+python3 -c 'print(("привет мир, " * 40 + "\n") * 60)' >"$tmp/big.txt"
 
 # ---- Item 3: signals -------------------------------------------------------------------------
 
@@ -32,7 +33,7 @@ python3 -c 'print(("привет мир, " * 40 + "\n") * 400)' >"$tmp/big.txt"
 start_long_say() {
     local out=$1
     # A background job of a script ignores SIGINT; give the program the default action.
-    env --default-signal=INT,TERM "$articula" say "${library_args[@]}" --net -f "$tmp/big.txt" \
+    env --default-signal=INT,TERM "$articula" say "${library_args[@]}" -f "$tmp/big.txt" \
         -o "$out" 2>"$tmp/long.err" &
     pid=$!
     for _ in $(seq 1 2000); do
@@ -40,6 +41,8 @@ start_long_say() {
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.01
     done
+    kill -9 "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
     fail "say -o $out: no temporary file appeared ($(cat "$tmp/long.err"))"
     return 1
 }
@@ -155,7 +158,8 @@ if "$articula" render --size 32x32 -o "$tmp/probe.png" >/dev/null 2>&1; then
             left=$(find "$tmp/video" -mindepth 1)
             [ -z "$left" ] || fail "SIGTERM during render -o talk.mp4 left $left"
         else
-            wait "$pid"
+            kill -9 "$pid" 2>/dev/null
+            wait "$pid" 2>/dev/null
             fail "render -o talk.mp4: no partial video appeared ($(cat "$tmp/long.err"))"
         fi
     fi
