@@ -68,6 +68,10 @@ if start_long_say "$tmp/kill9/track.json"; then
     wait "$pid" 2>/dev/null
     stale=$(temps "$tmp/kill9")
     [ -n "$stale" ] || fail "kill -9: expected a stale temporary file to test the sweep"
+    # One written to a moment ago stays (its process may live in another PID namespace).
+    say "мир" -o "$tmp/kill9/track.json" 2>"$tmp/err" || fail "say after kill -9: $(cat "$tmp/err")"
+    [ "$(temps "$tmp/kill9")" = "$stale" ] || fail "a fresh temporary file was swept"
+    touch -d '2 minutes ago' $stale
     say "мир" -o "$tmp/kill9/track.json" 2>"$tmp/err" || fail "say after kill -9: $(cat "$tmp/err")"
     left=$(temps "$tmp/kill9")
     [ -z "$left" ] || fail "the next write did not sweep the stale temporary file $left"

@@ -10,6 +10,7 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -62,12 +63,16 @@ std::vector<std::string> scanStaleTemps(const std::string& dir) {
     DIR* d = ::opendir(dir.c_str());
     if (d == nullptr) return stale;
     const pid_t self = ::getpid();
+    // Untouched for a minute too: a process of another PID namespace (a container sharing
+    // the directory) looks dead from here while it writes.
+    const time_t cutoff = ::time(nullptr) - 60;
     while (const dirent* e = ::readdir(d)) {
         const pid_t owner = tempOwner(e->d_name);
         // kill() says EPERM for another user's live process: left alone, as live ones are.
         if (owner <= 0 || owner == self || ::kill(owner, 0) == 0 || errno != ESRCH) continue;
         struct stat st {};
-        if (::fstatat(::dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode))
+        if (::fstatat(::dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+            S_ISREG(st.st_mode) && st.st_mtime < cutoff)
             stale.emplace_back(e->d_name);
     }
     ::closedir(d);

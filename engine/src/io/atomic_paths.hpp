@@ -32,7 +32,8 @@ WritePlan planWrite(const std::string& target, const std::string& shown);
 int openDirect(const std::string& target, const std::string& shown);
 
 // Creates a fresh temporary file for `target` (O_EXCL), registered nowhere yet, after
-// sweeping the stale temporary files of dead processes next to it. The name is
+// sweeping the stale temporary files of dead processes next to it (untouched for a minute). The
+// name is
 // ".<base>.tmp.<pid>.<n>" with <base> cut to 200 bytes, so any name up to NAME_MAX works.
 int createTemp(const std::string& target, const std::string& shown, std::string& tempPath);
 

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -185,19 +186,30 @@ pid_t deadPid() {
     return child;  // reaped: no process has this id until it is reused
 }
 
+// A file last written two minutes ago.
+void makeOld(const std::string& path) {
+    std::ofstream(path) << "x";
+    const auto old = fs::file_time_type::clock::now() - std::chrono::minutes(2);
+    fs::last_write_time(path, old);
+}
+
 TEST_F(AtomicWriteTargets, StaleTemporaryFilesOfDeadProcessesAreSwept) {
     const std::string target = dir_ + "/track.json";
     const std::string dead = ".track.json.tmp." + std::to_string(deadPid()) + ".0";
     const std::string alive = ".track.json.tmp.1.0";  // pid 1 is running: left alone
     const std::string otherTarget = ".other.json.tmp." + std::to_string(deadPid()) + ".3";
-    for (const std::string& n : {dead, alive, otherTarget}) std::ofstream(dir_ + "/" + n) << "x";
+    // A temporary file a dead process wrote to a moment ago is left alone (it may be a live
+    // one of another PID namespace); one untouched for a minute goes.
+    const std::string recent = ".track.json.tmp." + std::to_string(deadPid()) + ".1";
+    std::ofstream(dir_ + "/" + recent) << "x";
+    for (const std::string& n : {dead, alive, otherTarget}) makeOld(dir_ + "/" + n);
     writeFileAtomically(target, "fresh");
-    EXPECT_EQ(names(), (std::vector<std::string>{otherTarget, alive, "track.json"}));
+    EXPECT_EQ(names(), (std::vector<std::string>{otherTarget, alive, recent, "track.json"}));
     // The streamed writer sweeps too (a directory is scanned once a process: another one).
     const std::string sub = dir_ + "/sub";
     fs::create_directories(sub);
-    std::ofstream(sub + "/" + dead) << "x";
-    std::ofstream(sub + "/" + otherTarget) << "x";
+    makeOld(sub + "/" + dead);
+    makeOld(sub + "/" + otherTarget);
     {
         AtomicOutputStream out(sub + "/track.json");
         out << "streamed";

@@ -21,7 +21,8 @@ namespace articula {
 //   /dev/fd/N) is written directly, never replaced: no atomicity is possible or needed there.
 // - The temporary file is ".<name>.tmp.<pid>.<n>" (the name cut to 200 bytes, so any name up
 //   to NAME_MAX works); it is removed on SIGINT/SIGTERM (pending_temp_files.hpp), and ones
-//   left by dead processes (kill -9) are removed by the next write next to the same target.
+//   left by dead processes (kill -9) and untouched for a minute are removed by the next write
+//   next to the same target.
 // Throws std::runtime_error "cannot write <path>: <step>: <strerror>", e.g. "cannot write
 // lib.json: creating a temporary file in /ro: Read-only file system",
 // and removes the temporary file; the old file is then untouched.
