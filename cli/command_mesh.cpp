@@ -43,7 +43,13 @@ int runMesh(const MeshOptions& o) {
                       idx[t + 1] + 1, idx[t + 1] + 1, idx[t + 2] + 1, idx[t + 2] + 1);
         obj << line;
     }
-    writeOutput(o.output, obj.str());
+    try {
+        writeOutput(o.output, obj.str());
+    } catch (const std::runtime_error& e) {
+        // Exit 3 for an output that cannot be written, as in every other command.
+        std::fprintf(stderr, "articula mesh: %s\n", e.what());
+        return 3;
+    }
     std::fprintf(stderr, "articula mesh: wrote %s (%d vertices, %zu triangles)\n", o.output.c_str(),
                  tess.vertexCount(), idx.size() / 3);
     return 0;
@@ -56,7 +62,8 @@ const bool registered =
             "Layout: su*sv vertices; vertex i + su*j is the surface sample at u = i/su "
             "(around the head, the seam u = 0 at the back, sampled once) and v = j/(sv-1) "
             "(bottom to top, both ends included). Normals are the analytic unit normals. "
-            "Triangles are welded across the seam (the last column connects to column 0).");
+            "Triangles are welded across the seam (the last column connects to column 0). Exit "
+            "codes: 0 ok, 1 bad input (library, pose), 2 bad usage, 3 cannot write the output.");
         sub.add_option("-o,--output", o->output, "OBJ file to write ('-' for stdout)")->required();
         sub.add_option("--su", o->su, "samples around the head (u)")
             ->check(CLI::Range(3, 4096))
