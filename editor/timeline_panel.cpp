@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "articula/editing/sound_retime.hpp"
+#include "articula/speech/frame_sampler.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
 
@@ -229,11 +230,14 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
         {documentSerial_, doc_.revision(), spokenText_, blend_, selectedMuscle_, samples,
          timeline_->duration(), min.x, min.y, max.x, max.y},
         [&] {
+            // The engine's frame recipe, amplitudes only (no net, no landmarks).
+            SamplerOptions amplitudesOnly;
+            amplitudesOnly.landmarks = false;
+            FrameSampler sampler(*timeline_, *field_, amplitudesOnly);
             std::vector<MuscleActivation> values(samples);
-            std::vector<PoseWeight> state;
             for (int k = 0; k < samples; ++k) {
-                timeline_->stateAt(timeline_->duration() * k / (samples - 1), state);
-                values[k] = field_->amplitudes(state)[selectedMuscle_];
+                sampler.sample(timeline_->duration() * k / (samples - 1));
+                values[k] = sampler.amplitudes()[selectedMuscle_];
             }
             CurvePolylines out;
             for (const MuscleActivation& a : values)
