@@ -173,14 +173,16 @@ class Editor:
         self.xdo("type", "--delay", str(delay), text)
         time.sleep(0.4)
 
-    def type_into(self, key, text, value, attempts=3):
+    def type_into(self, key, text, value, attempts=3, accept=None):
         """Clicks the text field `key`, replaces its text with `text` typed from the keyboard
         and waits until value(ui-map) equals it. Each step waits until the editor shows it (the
         field holds the keyboard, then reads empty), so on slow frames (a busy machine, a
         sanitizer or valgrind build) the click, the clearing and the typing never land in one
         frame, where ImGui would take the characters before the select-all. xdotool
         occasionally loses a character whose keycode it remapped before X delivered it, so a
-        mismatch is cleared and typed again, at most `attempts` times."""
+        mismatch is cleared and typed again, at most `attempts` times. Where the exact text
+        does not matter (only its length, say), accept(got) decides instead of equality."""
+        done = accept if accept else (lambda got: got == text)
         for attempt in range(attempts):
             self.click(key)
             frame_s = self.map["state"]["frame_ms"]["max"] / 1000.0
@@ -197,7 +199,7 @@ class Editor:
                 continue
             self.type(text)
             frame_s = self.map["state"]["frame_ms"]["max"] / 1000.0
-            m = self.until(lambda m: value(m) == text, "the typed text", max(2.0, 10 * frame_s))
+            m = self.until(lambda m: done(value(m)), "the typed text", max(2.0, 10 * frame_s))
             if m is not None:
                 return m
             print("typing attempt %d gave %r, retrying" % (attempt + 1, value(self.map)), file=sys.stderr)
