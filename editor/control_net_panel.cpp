@@ -22,7 +22,7 @@ Spherical clampSpherical(Spherical s) {
 
 void Editor::moveSelectedPoints(const glm::dvec3& worldDelta) {
     std::vector<ControlPointEdit> edits;
-    for (const auto& [index, start] : gesture_.moveStart)
+    for (const auto& [index, start] : view_.gesture.moveStart)
         edits.push_back({index, clampSpherical(toSpherical(toCartesian(start) + worldDelta))});
     if (grid_.symmetric) edits = withMirroredPartners(doc_.library().head, std::move(edits));
     push(makeSetControlPoints(std::move(edits)));
@@ -63,7 +63,7 @@ void Editor::drawNetList() {
     actionButton("grid.growRow", "Grow row");
     ImGui::SameLine();
     actionButton("grid.growColumn", "Grow column");
-    if (tool_ != Tool::Grid && ui::button("Use the grid tool")) tool_ = Tool::Grid;
+    if (view_.tool != Tool::Grid && ui::button("Use the grid tool")) view_.tool = Tool::Grid;
 }
 
 void Editor::drawNetInspector() {

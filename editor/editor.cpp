@@ -155,15 +155,15 @@ void Editor::frame(double dt) {
     openModal_.clear();
     pollVideoJob();
 
-    if (playing_ && timeline_) {
-        playhead_ += dt * speed_;
-        const double d = timeline_->duration();
-        if (playhead_ >= d) {
-            if (loop_ && d > 0.0) {
-                playhead_ = std::fmod(playhead_, d);
+    if (playback_.playing && playback_.timeline) {
+        playback_.playhead += dt * playback_.speed;
+        const double d = playback_.timeline->duration();
+        if (playback_.playhead >= d) {
+            if (playback_.loop && d > 0.0) {
+                playback_.playhead = std::fmod(playback_.playhead, d);
             } else {
-                playhead_ = d;
-                playing_ = false;
+                playback_.playhead = d;
+                playback_.playing = false;
             }
         }
     }
@@ -182,9 +182,9 @@ void Editor::frame(double dt) {
 }
 
 bool Editor::animating() const {
-    return playing_ || videoJob_ || layout_.pendingScale || dragging_ || modals_.recoveryOpening ||
-           modals_.confirmOpening || modals_.errorOpening || dialog_.opening ||
-           poses_.recordOpening;
+    return playback_.playing || videoJob_ || layout_.pendingScale || view_.dragging ||
+           modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
+           dialog_.opening || poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
@@ -208,10 +208,10 @@ void Editor::onCloseRequest() {
 }
 
 void Editor::startDemo(const std::string& text) {
-    text_ = text;
+    playback_.text = text;
     speak();
-    loop_ = true;
-    playing_ = true;
+    playback_.loop = true;
+    playback_.playing = true;
 }
 
 std::string Editor::tessellationInfo() const {
@@ -294,10 +294,10 @@ void Editor::drawLibraryWindow() {
                         // Each tab's tool is armed only on it: leaving the Muscles tab
                         // disarms Place muscle, leaving Net the grid tool.
                         if (p == Panel::Net)
-                            tool_ = Tool::Grid;
-                        else if (tool_ == Tool::Grid ||
-                                 (tool_ == Tool::PlaceMuscle && p != Panel::Muscles))
-                            tool_ = Tool::Orbit;
+                            view_.tool = Tool::Grid;
+                        else if (view_.tool == Tool::Grid ||
+                                 (view_.tool == Tool::PlaceMuscle && p != Panel::Muscles))
+                            view_.tool = Tool::Orbit;
                     }
                     (this->*draw)();
                 }
@@ -351,7 +351,7 @@ void Editor::drawStatusBar() {
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
                       ft.p95, ft.mean > 0 ? 1000.0 / ft.mean : 0.0, tessellationInfo().c_str(),
-                      coarse_ ? " · coarse while dragging" : "");
+                      view_.coarse ? " · coarse while dragging" : "");
         const float w = ImGui::CalcTextSize(right).x;
         ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.0f * float(scale_),
                                  ImGui::GetCursorPosX() + 20.0f));
@@ -378,11 +378,11 @@ void Editor::cancelDragOnEscape() {
     if (!ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || io.WantTextInput) return;
     if (ImGui::GetActiveID() == 0 || !ImGui::IsAnyMouseDown()) return;
     if (doc_.inGroup()) doc_.cancelGroup();
-    if (gesture_.kind == ViewportGesture::Kind::Orbit ||
-        gesture_.kind == ViewportGesture::Kind::Pan)
-        camera_ = gesture_.camera;
-    if (timelineDrag_.scrubbing) playhead_ = timelineDrag_.scrubStart;
-    gesture_.kind = ViewportGesture::Kind::None;
+    if (view_.gesture.kind == ViewportGesture::Kind::Orbit ||
+        view_.gesture.kind == ViewportGesture::Kind::Pan)
+        view_.camera = view_.gesture.camera;
+    if (timelineDrag_.scrubbing) playback_.playhead = timelineDrag_.scrubStart;
+    view_.gesture.kind = ViewportGesture::Kind::None;
     timelineDrag_.retime = {};
     timelineDrag_.scrubbing = false;
     ImGui::ClearActiveID();
@@ -468,18 +468,18 @@ void Editor::documentChanged() {
             poses_.selected = p.key;
             break;
         }
-    selectedMuscle_ = lib.muscles.empty() ? -1 : 0;
+    muscles_.selected = lib.muscles.empty() ? -1 : 0;
     grid_.selected.clear();
-    poses_.compareKey.clear();
-    compare_ = CompareMode::Off;
-    source_ = FaceSource::Pose;
-    timeline_.reset();
+    compare_.key.clear();
+    compare_.mode = CompareMode::Off;
+    view_.source = FaceSource::Pose;
+    playback_.timeline.reset();
     field_.reset();
-    playing_ = false;
-    playhead_ = 0.0;
-    autosavedRevision_ = ~0ull;
+    playback_.playing = false;
+    playback_.playhead = 0.0;
+    autosavedRevision_.reset();
     // The derived data is keyed by documentSerial_ too: it follows without resets.
-    if (!spokenText_.empty()) rebuildTimeline();
+    if (!playback_.spokenText.empty()) rebuildTimeline();
 }
 
 bool Editor::saveDocument() {
@@ -505,7 +505,7 @@ void Editor::afterSave(const std::string& previousPath) {
     } catch (const std::exception& e) {
         setStatus(e.what());
     }
-    autosavedRevision_ = ~0ull;
+    autosavedRevision_.reset();
     settings_.addRecentFile(doc_.path());
     saveSettings();
     setStatus("Saved " + doc_.path());
@@ -622,7 +622,7 @@ void Editor::drawModals() {
                 discardRecovery(doc_);
             } catch (const std::exception&) {
             }
-            autosavedRevision_ = ~0ull;
+            autosavedRevision_.reset();
             if (doc_.inGroup()) doc_.cancelGroup();
             auto action = std::move(modals_.pendingAction);
             modals_.pendingAction = nullptr;
@@ -663,16 +663,16 @@ void Editor::drawModals() {
 void Editor::autosave(double now) {
     if (!doc_.isDirty()) {
         // Undone back to the saved state: the recovery file holds nothing worth offering.
-        if (autosavedRevision_ != ~0ull) {
+        if (autosavedRevision_) {
             try {
                 discardRecovery(doc_);
             } catch (const std::exception&) {
             }
-            autosavedRevision_ = ~0ull;
+            autosavedRevision_.reset();
         }
         return;
     }
-    if (doc_.revision() == autosavedRevision_ || now - lastAutosave_ < kAutosaveSeconds) return;
+    if (autosavedRevision_ == doc_.revision() || now - lastAutosave_ < kAutosaveSeconds) return;
     lastAutosave_ = now;
     try {
         writeRecovery(doc_);
@@ -711,8 +711,8 @@ nlohmann::json Editor::observableState() const {
     const PoseLibrary& lib = doc_.library();
     json sounds = json::array();
     int current = -1;
-    if (timeline_) {
-        for (const TimedSound& t : timeline_->sounds())
+    if (playback_.timeline) {
+        for (const TimedSound& t : playback_.timeline->sounds())
             sounds.push_back({{"key", t.sound.key},
                               {"text", t.sound.text},
                               {"start", t.start},
@@ -720,7 +720,7 @@ nlohmann::json Editor::observableState() const {
                               {"kind", t.sound.kind == Sound::Kind::Letter  ? "letter"
                                        : t.sound.kind == Sound::Kind::Pause ? "pause"
                                                                             : "rest"}});
-        current = int(timeline_->soundAt(playhead_));
+        current = int(playback_.timeline->soundAt(playback_.playhead));
     }
     json activations = json::object();
     if (const Pose* p = selectedPose())
@@ -733,64 +733,67 @@ nlohmann::json Editor::observableState() const {
     json names = json::array();
     for (const Muscle& m : lib.muscles) names.push_back(m.name);
     json centre = nullptr;
-    if (selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())) {
-        const Muscle m = resolveMirrors(lib)[selectedMuscle_];
+    if (muscles_.selected >= 0 && muscles_.selected < int(lib.muscles.size())) {
+        const Muscle m = resolveMirrors(lib)[muscles_.selected];
         centre = {m.centerI, m.centerJ};
     }
-    const char* sourceName = source_ == FaceSource::Pose ? "pose" : "timeline";
-    const char* toolName = tool_ == Tool::Orbit         ? "orbit"
-                           : tool_ == Tool::PlaceMuscle ? "place muscle"
-                                                        : "grid";
-    return {{"title", title_},
-            {"path", doc_.path()},
-            {"dirty", doc_.isDirty()},
-            {"revision", doc_.revision()},
-            {"undo", doc_.undoName()},
-            {"redo", doc_.redoName()},
-            {"library",
-             {{"name", lib.name},
-              {"poses", lib.poses.size()},
-              {"muscles", lib.muscles.size()},
-              {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
-            {"selected_pose", poses_.selected},
-            {"selected_pose_muscles", activations},
-            {"selected_muscle", selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size())
-                                    ? lib.muscles[selectedMuscle_].name
-                                    : ""},
-            {"selected_muscle_centre", centre},
-            {"muscle_names", names},
-            {"selected_points", std::vector<int>(grid_.selected.begin(), grid_.selected.end())},
-            {"tool", toolName},
-            {"face_source", sourceName},
-            {"shown_pose", shownPose() ? shownPose()->key : ""},
-            {"compare",
-             {{"mode", compare_ == CompareMode::Off  ? "off"
-                       : compare_ == CompareMode::AB ? "ab"
-                                                     : "onion"},
-              {"with", poses_.compareKey}}},
-            {"text", text_},
-            {"spoken_text", spokenText_},
-            {"sounds", sounds},
-            {"current_sound", current},
-            {"playhead", playhead_},
-            {"duration", timeline_ ? timeline_->duration() : 0.0},
-            {"playing", playing_},
-            {"loop", loop_},
-            {"speed", speed_},
-            {"blend", std::string(blendModeName(blend_))},
-            {"mouth",
-             {{"open", mouth_.open}, {"width", mouth_.width}, {"protrusion", mouth_.protrusion}}},
-            {"camera",
-             {{"yaw", camera_.yaw}, {"pitch", camera_.pitch}, {"distance", camera_.distance}}},
-            {"modal", openModal_},
-            {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
-            {"file_dialog_error", dialog_.error},
-            {"status", status_},
-            {"error", modals_.errorMessage},
-            {"jobs", videoJob_ ? 1 : 0},
-            {"scale", scale_},
-            {"tessellation", tessellationInfo()},
-            {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};
+    const char* sourceName = view_.source == FaceSource::Pose ? "pose" : "timeline";
+    const char* toolName = view_.tool == Tool::Orbit         ? "orbit"
+                           : view_.tool == Tool::PlaceMuscle ? "place muscle"
+                                                             : "grid";
+    return {
+        {"title", title_},
+        {"path", doc_.path()},
+        {"dirty", doc_.isDirty()},
+        {"revision", doc_.revision()},
+        {"undo", doc_.undoName()},
+        {"redo", doc_.redoName()},
+        {"library",
+         {{"name", lib.name},
+          {"poses", lib.poses.size()},
+          {"muscles", lib.muscles.size()},
+          {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
+        {"selected_pose", poses_.selected},
+        {"selected_pose_muscles", activations},
+        {"selected_muscle", muscles_.selected >= 0 && muscles_.selected < int(lib.muscles.size())
+                                ? lib.muscles[muscles_.selected].name
+                                : ""},
+        {"selected_muscle_centre", centre},
+        {"muscle_names", names},
+        {"selected_points", std::vector<int>(grid_.selected.begin(), grid_.selected.end())},
+        {"tool", toolName},
+        {"face_source", sourceName},
+        {"shown_pose", shownPose() ? shownPose()->key : ""},
+        {"compare",
+         {{"mode", compare_.mode == CompareMode::Off  ? "off"
+                   : compare_.mode == CompareMode::AB ? "ab"
+                                                      : "onion"},
+          {"with", compare_.key}}},
+        {"text", playback_.text},
+        {"spoken_text", playback_.spokenText},
+        {"sounds", sounds},
+        {"current_sound", current},
+        {"playhead", playback_.playhead},
+        {"duration", playback_.timeline ? playback_.timeline->duration() : 0.0},
+        {"playing", playback_.playing},
+        {"loop", playback_.loop},
+        {"speed", playback_.speed},
+        {"blend", std::string(blendModeName(playback_.blend))},
+        {"mouth",
+         {{"open", mouth_.open}, {"width", mouth_.width}, {"protrusion", mouth_.protrusion}}},
+        {"camera",
+         {{"yaw", view_.camera.yaw},
+          {"pitch", view_.camera.pitch},
+          {"distance", view_.camera.distance}}},
+        {"modal", openModal_},
+        {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
+        {"file_dialog_error", dialog_.error},
+        {"status", status_},
+        {"error", modals_.errorMessage},
+        {"jobs", videoJob_ ? 1 : 0},
+        {"scale", scale_},
+        {"tessellation", tessellationInfo()},
+        {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};
 }
 
 }  // namespace articula::editor

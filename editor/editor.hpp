@@ -20,6 +20,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "actions.hpp"
@@ -55,9 +56,6 @@ namespace articula::editor {
 inline constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBackground;
 
-enum class FaceSource { Pose, Timeline };  // what the viewport shows
-enum class CompareMode { Off, AB, Onion };
-enum class Tool { Orbit, PlaceMuscle, Grid };
 enum class Panel { Poses, Muscles, Net, Info };
 enum class FileDialogMode { None, Open, SaveAs, ExportPng, ExportVideo, ExportJson, ExportCsv };
 
@@ -233,17 +231,17 @@ class Editor {
     MusclesPanelState muscles_;
     GridState grid_;
     LibraryInfoState info_;
+    ViewportState view_;
+    CompareState compare_;
+    PlaybackState playback_;
     TimelineDrag timelineDrag_;
     ModalState modals_;
 
-    // Selection and panels.
+    // Which inspector tab is shown.
     Panel panel_ = Panel::Poses;
     std::optional<Panel> panelRequest_;
-    int selectedMuscle_ = -1;
-    CompareMode compare_ = CompareMode::Off;
 
-    // The viewport.
-    render::Camera camera_ = render::Camera::preset(render::ViewPreset::Front);
+    // The viewport's GPU scenes and what is derived from them.
     std::unique_ptr<render::HeadScene> scene_, compareScene_;
     // Bumped whenever what the scenes hold on the GPU changes (net, sampling, heat map,
     // markers): part of the view cache's key.
@@ -253,19 +251,18 @@ class Editor {
     // seen (per scene version and eye).
     mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
     mutable Derived<std::vector<char>, std::uint64_t, float, float, float, std::size_t> seen_;
+    // Everything the viewport's image depends on (renderScene): scene version, size in pixels,
+    // camera (target, yaw, pitch, distance, field of view), UI scale, net drawn, heat map drawn,
+    // onion skin drawn, tool.
+    using ViewKey = std::tuple<std::uint64_t, int, int, float, float, float, float, float, float,
+                               float, double, bool, bool, bool, int>;
     ViewCache viewCache_;
-    std::string lastViewKey_;  // what the previous frame's viewport showed
+    DerivedKey<ViewKey> viewShown_;   // what the previous frame's viewport showed
+    DerivedKey<ViewKey> viewCached_;  // what viewCache_'s image shows
     bool viewCacheFailed_ = false;
-    bool showNet_ = false, showMarkers_ = true, showHeat_ = false;
-    Tool tool_ = Tool::Orbit;
-    ImVec2 viewMin_{0, 0}, viewMax_{0, 0};  // the viewport canvas (ImGui coordinates)
-    bool dragging_ = false;                 // a drag that coarsens the tessellation
-    bool coarse_ = false;
     render::Sampling viewSampling_;  // what viewSampling() last chose
-    ViewportGesture gesture_;        // the mouse gesture in the viewport
 
     // The face shown.
-    FaceSource source_ = FaceSource::Pose;
     std::vector<glm::dvec3> net_;  // displayed (deformed) net
     // What each piece of derived data was computed for (derived.hpp): the document (serial,
     // revision) and whatever else it depends on.
@@ -286,17 +283,10 @@ class Editor {
     DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::string, int, std::optional<double>>>
         overlayKey_;
 
-    // Text and timeline.
-    std::string text_ = kDemoPhrase;
-    std::string spokenText_;
-    std::optional<Timeline> timeline_;
-    SpeechCache speech_;  // text -> sounds -> timeline, redone only for what changed
-    std::uint64_t timelineRevision_ = ~0ull;
-    std::vector<std::string> textReports_;
-    double playhead_ = 0.0;
-    bool playing_ = false, loop_ = false;
-    float speed_ = 1.0f;
-    BlendMode blend_ = BlendMode::Linear;
+    // The spoken text's timeline (playback_.timeline): text -> sounds -> timeline, redone
+    // only for what changed, and the document (serial, revision) it was last rebuilt for.
+    SpeechCache speech_;
+    DerivedKey<std::tuple<std::uint64_t, std::uint64_t>> timelineKey_;
     // Curves of the selected muscle as polylines in window pixels (α0, β0, r0 one after the
     // other), so playback redraws them without sampling: per document, revision, text, blend,
     // muscle, samples, duration and canvas rectangle.
@@ -314,9 +304,12 @@ class Editor {
     double statusTime_ = 0.0;
     std::string openModal_;  // name of the open modal ("" = none), for the ui-map
 
-    // Autosave.
+    // Autosave. Not a cache: the record of a side effect, the revision the recovery file on
+    // disk holds (none: this document has no recovery file since it was opened, saved or
+    // discarded), so an unchanged revision is not written again and a recovery file is
+    // removed only when one was written.
     double lastAutosave_ = 0.0;
-    std::uint64_t autosavedRevision_ = ~0ull;
+    std::optional<std::uint64_t> autosavedRevision_;
     static constexpr double kAutosaveSeconds = 3.0;
 
     // Frame times (ms) for the status bar.

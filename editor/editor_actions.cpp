@@ -47,9 +47,9 @@ void Editor::buildActions() {
     ActionTable& t = actions_;
     auto hasPose = [this] { return selectedPose() != nullptr; };
     auto hasMuscle = [this] {
-        return selectedMuscle_ >= 0 && selectedMuscle_ < int(doc_.library().muscles.size());
+        return muscles_.selected >= 0 && muscles_.selected < int(doc_.library().muscles.size());
     };
-    auto muscleName = [this] { return doc_.library().muscles[selectedMuscle_].name; };
+    auto muscleName = [this] { return doc_.library().muscles[muscles_.selected].name; };
 
     // ---- File
     t.add({.id = "file.new",
@@ -122,7 +122,7 @@ void Editor::buildActions() {
 
     // ---- View
     auto preset = [this](render::ViewPreset v) {
-        return [this, v] { camera_ = render::Camera::preset(v); };
+        return [this, v] { view_.camera = render::Camera::preset(v); };
     };
     t.add({.id = "view.front",
            .name = "Front",
@@ -150,21 +150,21 @@ void Editor::buildActions() {
     t.add({.id = "view.net",
            .name = "Control net",
            .menu = "View",
-           .run = toggle(&showNet_),
-           .checked = state(&showNet_),
+           .run = toggle(&view_.showNet),
+           .checked = state(&view_.showNet),
            .separatorBefore = true,
            .help = "Show the control net"});
     t.add({.id = "view.markers",
            .name = "Markers",
            .menu = "View",
-           .run = toggle(&showMarkers_),
-           .checked = state(&showMarkers_),
+           .run = toggle(&view_.showMarkers),
+           .checked = state(&view_.showMarkers),
            .help = "Show the muscle centres (yellow selected, cyan muscles, magenta twins)"});
     t.add({.id = "view.heat",
            .name = "Heat map",
            .menu = "View",
-           .run = toggle(&showHeat_),
-           .checked = state(&showHeat_),
+           .run = toggle(&view_.showHeat),
+           .checked = state(&view_.showHeat),
            .help = "Paint the selected muscle's influence on the surface"});
     t.add({.id = "view.scale",
            .name = "UI scale",
@@ -254,8 +254,10 @@ void Editor::buildActions() {
            .run =
                [this] {
                    poses_.recordKey = poses_.selected;
-                   if (source_ == FaceSource::Timeline && timeline_) {
-                       const TimedSound& s = timeline_->sounds()[timeline_->soundAt(playhead_)];
+                   if (view_.source == FaceSource::Timeline && playback_.timeline) {
+                       const TimedSound& s =
+                           playback_.timeline
+                               ->sounds()[playback_.timeline->soundAt(playback_.playhead)];
                        if (s.sound.kind == Sound::Kind::Letter) poses_.recordKey = s.sound.key;
                    }
                    poses_.recordOpening = true;
@@ -277,8 +279,8 @@ void Editor::buildActions() {
                    m.centerJ = (lib.head.spec.nv - 1) / 2.0;
                    m.sigma = 1.5;
                    if (push(makeAddMuscle(m))) {
-                       selectedMuscle_ = int(doc_.library().muscles.size()) - 1;
-                       tool_ = Tool::PlaceMuscle;
+                       muscles_.selected = int(doc_.library().muscles.size()) - 1;
+                       view_.tool = Tool::PlaceMuscle;
                        setStatus("Click the face to place " + m.name);
                    }
                },
@@ -292,7 +294,7 @@ void Editor::buildActions() {
                    const std::string name = muscleName();
                    if (push(makeDuplicateMuscle(name,
                                                 uniqueMuscleName(doc_.library(), name + ".copy"))))
-                       ++selectedMuscle_;
+                       ++muscles_.selected;
                },
            .help = "Copy the selected muscle"});
     auto twinOf = [this, muscleName] {
@@ -307,7 +309,7 @@ void Editor::buildActions() {
                },
            .run =
                [this, muscleName, twinOf] {
-                   if (push(makeCreateMirror(muscleName(), twinOf()))) ++selectedMuscle_;
+                   if (push(makeCreateMirror(muscleName(), twinOf()))) ++muscles_.selected;
                },
            .why =
                [this, hasMuscle, muscleName, twinOf] {
@@ -329,8 +331,8 @@ void Editor::buildActions() {
            .run =
                [this, muscleName] {
                    if (push(makeDeleteMuscle(muscleName())))
-                       selectedMuscle_ =
-                           std::min(selectedMuscle_, int(doc_.library().muscles.size()) - 1);
+                       muscles_.selected =
+                           std::min(muscles_.selected, int(doc_.library().muscles.size()) - 1);
                },
            .help = "Delete the selected muscle"});
 
@@ -356,7 +358,7 @@ void Editor::buildActions() {
            .help = "Add each selected point's neighbours above and below"});
 
     // ---- Playback
-    auto hasTimeline = [this] { return timeline_.has_value(); };
+    auto hasTimeline = [this] { return playback_.timeline.has_value(); };
     t.add(
         {.id = "play.speak",
          .name = "Speak",
@@ -369,21 +371,23 @@ void Editor::buildActions() {
            .shortcuts = {key(GLFW_KEY_SPACE, "Space")},
            .run =
                [this] {
-                   if (!timeline_ || spokenText_ != text_) {
+                   if (!playback_.timeline || playback_.spokenText != playback_.text) {
                        speak();
                        return;
                    }
-                   if (!playing_ && playhead_ >= timeline_->duration()) playhead_ = 0.0;
-                   playing_ = !playing_;
-                   source_ = FaceSource::Timeline;
+                   if (!playback_.playing && playback_.playhead >= playback_.timeline->duration())
+                       playback_.playhead = 0.0;
+                   playback_.playing = !playback_.playing;
+                   view_.source = FaceSource::Timeline;
                },
            .help = "Play or pause the phrase (speaks it first when the text changed)"});
     auto step = [this](double dir) {
         const double frameStep = 1.0 / 30.0;
-        playing_ = false;
-        source_ = FaceSource::Timeline;
-        playhead_ = std::clamp(std::round(playhead_ / frameStep + dir) * frameStep, 0.0,
-                               timeline_->duration());
+        playback_.playing = false;
+        view_.source = FaceSource::Timeline;
+        playback_.playhead =
+            std::clamp(std::round(playback_.playhead / frameStep + dir) * frameStep, 0.0,
+                       playback_.timeline->duration());
     };
     t.add({.id = "play.back",
            .name = "Step back a frame",
@@ -404,14 +408,14 @@ void Editor::buildActions() {
            .name = "Go to the start",
            .menu = "Playback",
            .shortcuts = {key(GLFW_KEY_HOME, "Home")},
-           .run = [this] { playhead_ = 0.0; },
+           .run = [this] { playback_.playhead = 0.0; },
            .help = "The playhead to the start"});
     t.add({.id = "play.end",
            .name = "Go to the end",
            .menu = "Playback",
            .shortcuts = {key(GLFW_KEY_END, "End")},
            .enabled = hasTimeline,
-           .run = [this] { playhead_ = timeline_->duration(); },
+           .run = [this] { playback_.playhead = playback_.timeline->duration(); },
            .help = "The playhead to the end"});
 
     // ---- Export

@@ -30,17 +30,17 @@ constexpr double kTrackFps = 30.0;
 
 bool Editor::exportPng(const std::string& path) {
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-    const int w = std::max(16, int((viewMax_.x - viewMin_.x) * scale.x));
-    const int h = std::max(16, int((viewMax_.y - viewMin_.y) * scale.y));
+    const int w = std::max(16, int((view_.canvasMax.x - view_.canvasMin.x) * scale.x));
+    const int h = std::max(16, int((view_.canvasMax.y - view_.canvasMin.y) * scale.y));
     try {
         render::Framebuffer fb(w, h);
         fb.bind();
         updateMarkers();
         render::DrawOptions o;
-        o.controlNet = showNet_ || tool_ == Tool::Grid;
-        o.overlay = showHeat_ && selectedMuscle_ >= 0;
-        o.markers = showMarkers_;
-        scene_->draw(camera_, w, h, o);
+        o.controlNet = view_.showNet || view_.tool == Tool::Grid;
+        o.overlay = view_.showHeat && muscles_.selected >= 0;
+        o.markers = view_.showMarkers;
+        scene_->draw(view_.camera, w, h, o);
         const render::Image image = fb.read();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         render::writePng(path, image);
@@ -56,7 +56,8 @@ bool Editor::exportPng(const std::string& path) {
 bool Editor::exportTrack(const std::string& path, bool csv) {
     try {
         const PoseLibrary& lib = doc_.library();
-        const std::string& text = spokenText_.empty() ? text_ : spokenText_;
+        const std::string& text =
+            playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
         const Speech speech = articula::speak(text, lib, speechOptions());
         const PoseField field(lib);
         const TrackHeader header =
@@ -84,7 +85,7 @@ bool Editor::exportVideo(const std::string& path) {
     }
     VideoJobInput input;
     input.library = doc_.library();  // the library as it is now, unsaved edits included
-    input.text = spokenText_.empty() ? text_ : spokenText_;
+    input.text = playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
     input.speech = speechOptions();
     input.output = path;
     videoJob_ = std::make_unique<VideoJob>(std::move(input));

@@ -28,16 +28,16 @@ const Pose* Editor::selectedPose() const {
 }
 
 const Pose* Editor::shownPose() const {
-    if (compare_ == CompareMode::AB && poses_.showB)
-        if (const Pose* b = doc_.library().findPose(poses_.compareKey)) return b;
+    if (compare_.mode == CompareMode::AB && compare_.showB)
+        if (const Pose* b = doc_.library().findPose(compare_.key)) return b;
     return selectedPose();
 }
 
 void Editor::selectPose(const std::string& key) {
     poses_.selected = key;
-    source_ = FaceSource::Pose;
-    playing_ = false;
-    poses_.showB = false;
+    view_.source = FaceSource::Pose;
+    playback_.playing = false;
+    compare_.showB = false;
 }
 
 void Editor::ensureScene() {
@@ -47,7 +47,7 @@ void Editor::ensureScene() {
     if (stale) {
         scene_ = std::make_unique<render::HeadScene>(head, options_.samplesU, options_.samplesV);
         compareScene_.reset();
-        coarse_ = false;
+        view_.coarse = false;
         overlayKey_.reset();
         netKey_.reset();
         markers_.clear();
@@ -55,7 +55,7 @@ void Editor::ensureScene() {
     }
     // The sampling the viewport needs (viewport.cpp: from its size in pixels, coarser while
     // a drag changes the face every frame).
-    coarse_ = dragging_;
+    view_.coarse = view_.dragging;
     const render::Sampling want = viewSampling();
     const Tessellator& t = scene_->tessellator();
     if (t.su() != want.su || t.sv() != want.sv) {
@@ -82,7 +82,7 @@ void Editor::ensureField() {
 
 SpeechOptions Editor::speechOptions() const {
     SpeechOptions o;
-    o.blend = blend_;
+    o.blend = playback_.blend;
     // Lenient by choice, unlike the CLI: a typed or pasted text with ill-formed bytes is still
     // spoken (the bytes replaced and reported in the status line) instead of refused.
     o.lenient = true;
@@ -90,11 +90,11 @@ SpeechOptions Editor::speechOptions() const {
 }
 
 void Editor::rebuildTimeline() {
-    timelineRevision_ = doc_.revision();
+    timelineKey_.update({documentSerial_, doc_.revision()});
     curve_.reset();
-    if (spokenText_.empty()) {
+    if (playback_.spokenText.empty()) {
         speech_.clear();
-        timeline_.reset();
+        playback_.timeline.reset();
         return;
     }
     try {
@@ -102,37 +102,38 @@ void Editor::rebuildTimeline() {
         // nor the timeline: the cache then does nothing and the face is re-sampled from the
         // new PoseField only.
         const SpeechCache::Rebuilt rebuilt =
-            speech_.update(spokenText_, doc_.library(), speechOptions());
-        if (rebuilt == SpeechCache::Rebuilt::Nothing && timeline_) return;
+            speech_.update(playback_.spokenText, doc_.library(), speechOptions());
+        if (rebuilt == SpeechCache::Rebuilt::Nothing && playback_.timeline) return;
         const Speech& speech = *speech_.speech();
-        textReports_.clear();
-        for (const TextReport& r : speech.reports) textReports_.push_back(r.message);
-        timeline_.emplace(speech.timeline);
-        playhead_ = std::clamp(playhead_, 0.0, timeline_->duration());
+        playback_.textReports.clear();
+        for (const TextReport& r : speech.reports) playback_.textReports.push_back(r.message);
+        playback_.timeline.emplace(speech.timeline);
+        playback_.playhead = std::clamp(playback_.playhead, 0.0, playback_.timeline->duration());
     } catch (const std::exception& e) {
-        timeline_.reset();
+        playback_.timeline.reset();
         setStatus(e.what());
     }
 }
 
 void Editor::speak() {
-    spokenText_ = text_;
-    playhead_ = 0.0;
+    playback_.spokenText = playback_.text;
+    playback_.playhead = 0.0;
     rebuildTimeline();
-    if (!timeline_) return;
-    source_ = FaceSource::Timeline;
-    playing_ = true;
-    if (!textReports_.empty())
-        setStatus(std::to_string(textReports_.size()) +
-                  " characters have no pose: " + textReports_.front());
+    if (!playback_.timeline) return;
+    view_.source = FaceSource::Timeline;
+    playback_.playing = true;
+    if (!playback_.textReports.empty())
+        setStatus(std::to_string(playback_.textReports.size()) +
+                  " characters have no pose: " + playback_.textReports.front());
     else
-        setStatus("Speaking " + std::to_string(timeline_->sounds().size()) + " sounds, " +
-                  std::to_string(timeline_->duration()).substr(0, 4) + " s");
+        setStatus("Speaking " + std::to_string(playback_.timeline->sounds().size()) + " sounds, " +
+                  std::to_string(playback_.timeline->duration()).substr(0, 4) + " s");
 }
 
 std::vector<MuscleActivation> Editor::currentAmplitudes() const {
     if (!field_) return {};
-    if (source_ == FaceSource::Timeline && timeline_) return field_->amplitudes(state_);
+    if (view_.source == FaceSource::Timeline && playback_.timeline)
+        return field_->amplitudes(state_);
     const int pose = doc_.library().poseIndex(shownPose() ? shownPose()->key : "");
     if (pose < 0) return std::vector<MuscleActivation>(doc_.library().muscles.size());
     const PoseWeight mix[] = {{pose, 1.0}};
@@ -141,37 +142,38 @@ std::vector<MuscleActivation> Editor::currentAmplitudes() const {
 
 void Editor::updateFace() {
     // A slider or viewport drag in progress (an open undo group with the mouse held).
-    dragging_ = doc_.inGroup() && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
+    view_.dragging = doc_.inGroup() && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
     // Selections that an undo (or another document) left pointing past the end.
     const PoseLibrary& current = doc_.library();
-    if (selectedMuscle_ >= int(current.muscles.size()))
-        selectedMuscle_ = int(current.muscles.size()) - 1;
+    if (muscles_.selected >= int(current.muscles.size()))
+        muscles_.selected = int(current.muscles.size()) - 1;
     const int points = current.head.spec.nu * current.head.spec.nv;
     while (!grid_.selected.empty() && *grid_.selected.rbegin() >= points)
         grid_.selected.erase(std::prev(grid_.selected.end()));
     ensureScene();
-    if (!spokenText_.empty() && timelineRevision_ != doc_.revision()) rebuildTimeline();
+    if (!playback_.spokenText.empty() && !timelineKey_.current({documentSerial_, doc_.revision()}))
+        rebuildTimeline();
     const PoseLibrary& lib = doc_.library();
     const std::uint64_t rev = doc_.revision();
 
     bool changed = false;
-    if (source_ == FaceSource::Timeline && timeline_) {
+    if (view_.source == FaceSource::Timeline && playback_.timeline) {
         ensureField();
-        if (field_ && netKey_.update({documentSerial_, rev, kTimelineKey, playhead_})) {
+        if (field_ && netKey_.update({documentSerial_, rev, kTimelineKey, playback_.playhead})) {
             // The engine's frame recipe (frame_sampler.hpp); the mouth is measured below on
             // the net the viewport draws anyway.
             SamplerOptions netOnly;
             netOnly.amplitudes = netOnly.landmarks = false;
             netOnly.net = true;
-            FrameSampler sampler(*timeline_, *field_, netOnly);
-            sampler.sample(playhead_);
+            FrameSampler sampler(*playback_.timeline, *field_, netOnly);
+            sampler.sample(playback_.playhead);
             state_.assign(sampler.state().begin(), sampler.state().end());
             net_.assign(sampler.net().begin(), sampler.net().end());
             netShows_ = kTimelineKey;
             changed = true;
         }
     } else {
-        source_ = FaceSource::Pose;
+        view_.source = FaceSource::Pose;
         const Pose* pose = shownPose();
         const std::string key = pose ? pose->key : std::string();
         if (netKey_.update({documentSerial_, rev, key, 0.0})) {
@@ -204,7 +206,7 @@ void Editor::updateFace() {
     }
 
     // The onion skin: the compare pose, translucent over the shown face.
-    const Pose* ghost = compare_ == CompareMode::Onion ? lib.findPose(poses_.compareKey) : nullptr;
+    const Pose* ghost = compare_.mode == CompareMode::Onion ? lib.findPose(compare_.key) : nullptr;
     onionShown_ = ghost && ghost->key != netShows_;
     if (onionShown_) {
         if (!compareScene_) {
@@ -229,7 +231,7 @@ void Editor::updateFace() {
 
 void Editor::updateOverlay() {
     const PoseLibrary& lib = doc_.library();
-    if (!showHeat_ || selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
+    if (!view_.showHeat || muscles_.selected < 0 || muscles_.selected >= int(lib.muscles.size())) {
         if (!overlayKey_.empty()) {
             scene_->renderer().setOverlay({});
             ++sceneVersion_;
@@ -239,16 +241,16 @@ void Editor::updateOverlay() {
     }
     // The shown pose's sigma override of the muscle (a twin's comes from its source).
     std::optional<double> sigma;
-    const Muscle& m = lib.muscles[selectedMuscle_];
+    const Muscle& m = lib.muscles[muscles_.selected];
     const std::string& owner = m.mirrorOf.empty() ? m.name : m.mirrorOf;
-    if (const Pose* p = shownPose(); p && source_ == FaceSource::Pose)
+    if (const Pose* p = shownPose(); p && view_.source == FaceSource::Pose)
         if (auto it = p->muscles.find(owner); it != p->muscles.end()) sigma = it->second.sigma;
     if (!overlayKey_.update(
             {documentSerial_, doc_.revision(), m.name, scene_->tessellator().su(), sigma}))
         return;
     try {
         scene_->renderer().setOverlay(
-            muscleSurfaceInfluence(lib, selectedMuscle_, scene_->tessellator(), sigma));
+            muscleSurfaceInfluence(lib, muscles_.selected, scene_->tessellator(), sigma));
         ++sceneVersion_;
     } catch (const std::exception& e) {
         setStatus(e.what());

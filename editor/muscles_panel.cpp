@@ -15,8 +15,8 @@ constexpr double kTwoPi = 6.28318530717958647692;
 
 void Editor::drawMusclesList() {
     const PoseLibrary& lib = doc_.library();
-    const bool valid = selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size());
-    const std::string name = valid ? lib.muscles[selectedMuscle_].name : std::string();
+    const bool valid = muscles_.selected >= 0 && muscles_.selected < int(lib.muscles.size());
+    const std::string name = valid ? lib.muscles[muscles_.selected].name : std::string();
 
     // The buttons are the Muscle actions (editor_actions.cpp): greyed out by the action's check.
     actionButton("muscle.add", "Add");
@@ -27,16 +27,17 @@ void Editor::drawMusclesList() {
     actionButton("muscle.rename", "Rename…");
     ImGui::SameLine();
     actionButton("muscle.delete", "Delete");
-    ui::checkbox("Heat map", &showHeat_);
+    ui::checkbox("Heat map", &view_.showHeat);
     ImGui::SameLine();
-    bool placing = tool_ == Tool::PlaceMuscle;
-    if (ui::checkbox("Place on face", &placing)) tool_ = placing ? Tool::PlaceMuscle : Tool::Orbit;
+    bool placing = view_.tool == Tool::PlaceMuscle;
+    if (ui::checkbox("Place on face", &placing))
+        view_.tool = placing ? Tool::PlaceMuscle : Tool::Orbit;
     ImGui::Separator();
 
     ui::beginChild("muscle list", {0, 0}, false);
     for (int k = 0; k < int(lib.muscles.size()); ++k) {
         const Muscle& m = lib.muscles[k];
-        if (ui::selectable(m.name.c_str(), k == selectedMuscle_)) selectedMuscle_ = k;
+        if (ui::selectable(m.name.c_str(), k == muscles_.selected)) muscles_.selected = k;
         if (!m.mirrorOf.empty()) {
             ImGui::SameLine();
             ImGui::TextDisabled("↔ %s", m.mirrorOf.c_str());
@@ -52,11 +53,11 @@ void Editor::drawMusclesList() {
 
 void Editor::drawMuscleInspector() {
     const PoseLibrary& lib = doc_.library();
-    if (selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
+    if (muscles_.selected < 0 || muscles_.selected >= int(lib.muscles.size())) {
         ImGui::TextDisabled("No muscle selected.");
         return;
     }
-    const Muscle& m = lib.muscles[selectedMuscle_];
+    const Muscle& m = lib.muscles[muscles_.selected];
     const std::string name = m.name;
     const int nu = lib.head.spec.nu, nv = lib.head.spec.nv;
     ui::Scope scope("muscle");
@@ -69,7 +70,7 @@ void Editor::drawMuscleInspector() {
                    [&] { return makeSetMuscleDescription(name, description); });
 
     if (!m.mirrorOf.empty()) {
-        const Muscle resolved = resolveMirrors(lib)[selectedMuscle_];
+        const Muscle resolved = resolveMirrors(lib)[muscles_.selected];
         ImGui::TextWrapped(
             "Mirror twin of %s: its geometry and amplitudes follow it (α0 "
             "negated). Edit %s to change it.",
@@ -113,7 +114,7 @@ void Editor::drawMuscleInspector() {
         mask.rows = rows ? std::optional<std::pair<int, int>>({r0, r1}) : std::nullopt;
         mask.columns = columns ? std::optional<std::pair<int, int>>({c0, c1}) : std::nullopt;
         continuousEdit("Mask " + name, maskChanged, [&] { return makeSetMuscleMask(name, mask); });
-        if (ui::button("Place on face…")) tool_ = Tool::PlaceMuscle;
+        if (ui::button("Place on face…")) view_.tool = Tool::PlaceMuscle;
         ImGui::SameLine();
         ImGui::TextDisabled("or drag its marker");
     }

@@ -10,13 +10,20 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "articula/editing/recovery.hpp"
 #include "articula/head/pose_library.hpp"
 #include "articula/render/camera.hpp"
+#include "articula/speech/timeline.hpp"
+#include "editor_options.hpp"
 #include "name_prompt.hpp"
 
 namespace articula::editor {
+
+enum class FaceSource { Pose, Timeline };  // what the viewport shows
+enum class CompareMode { Off, AB, Onion };
+enum class Tool { Orbit, PlaceMuscle, Grid };
 
 // The tiles' sizes and the UI scale waiting to be applied (editor.cpp).
 struct LayoutState {
@@ -31,8 +38,6 @@ struct PosesPanelState {
     std::string selected = kRestPoseKey;                               // the selected pose's key
     std::optional<std::map<std::string, MuscleActivation>> clipboard;  // Copy
     std::string clipboardFrom;    // whose amplitudes the clipboard holds
-    std::string compareKey;       // the pose compared with (A/B, onion)
-    bool showB = false;           // A/B: the compare pose is shown
     std::string recordKey;        // Record face as…: the letter
     bool recordOpening = false;   // open the Record popup on the next frame
     std::string recordReplacing;  // the existing pose the Record popup asks to replace
@@ -42,6 +47,7 @@ struct PosesPanelState {
 
 // The Muscles tab (muscles_panel.cpp).
 struct MusclesPanelState {
+    int selected = -1;  // the selected muscle's index (-1: none)
     NamePrompt renamePrompt{"Rename muscle", "", "New name", "Rename"};
 };
 
@@ -67,6 +73,39 @@ struct ViewportGesture {
     std::map<int, Spherical> moveStart;  // rest points at the start of a move
     glm::dvec3 moveAnchor{};             // picked world point the move follows
     double moveDepth = 0.0;              // the anchor's view depth
+};
+
+// The viewport (viewport.cpp): how it looks at the head, what it overlays, the tool the
+// mouse uses there, and the gesture under way.
+struct ViewportState {
+    render::Camera camera = render::Camera::preset(render::ViewPreset::Front);
+    FaceSource source = FaceSource::Pose;                        // a pose or the timeline
+    bool showNet = false, showMarkers = true, showHeat = false;  // View > Net / Markers / Heat
+    Tool tool = Tool::Orbit;
+    ImVec2 canvasMin{0, 0}, canvasMax{0, 0};  // the canvas (ImGui coordinates)
+    bool dragging = false;                    // a drag that coarsens the tessellation
+    bool coarse = false;                      // the tessellation is coarsened this frame
+    ViewportGesture gesture;                  // the mouse gesture in the viewport
+};
+
+// Comparing the shown pose with another (poses_panel.cpp, viewport.cpp, face.cpp).
+struct CompareState {
+    CompareMode mode = CompareMode::Off;
+    std::string key;     // the pose compared with (A/B, onion)
+    bool showB = false;  // A/B: the compare pose is shown
+};
+
+// The text spoken and its playback (timeline_panel.cpp, face.cpp).
+struct PlaybackState {
+    std::string text = kDemoPhrase;  // the text field
+    std::string spokenText;          // what Speak last took from it ("" = nothing spoken)
+    // The spoken text's timeline (rebuilt when the library changes; none when it failed).
+    std::optional<Timeline> timeline;
+    std::vector<std::string> textReports;  // characters of spokenText without a pose
+    double playhead = 0.0;                 // seconds
+    bool playing = false, loop = false;
+    float speed = 1.0f;
+    BlendMode blend = BlendMode::Linear;
 };
 
 // A drag on the timeline canvas (timeline_panel.cpp).

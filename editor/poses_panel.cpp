@@ -63,23 +63,25 @@ void Editor::drawPosesList() {
         ui::Scope compare("compare");
         ImGui::TextUnformatted("Compare");
         ImGui::SameLine();
-        if (ui::radioButton("Off", compare_ == CompareMode::Off)) compare_ = CompareMode::Off;
+        if (ui::radioButton("Off", compare_.mode == CompareMode::Off))
+            compare_.mode = CompareMode::Off;
         ImGui::SameLine();
-        if (ui::radioButton("A/B", compare_ == CompareMode::AB)) compare_ = CompareMode::AB;
+        if (ui::radioButton("A/B", compare_.mode == CompareMode::AB))
+            compare_.mode = CompareMode::AB;
         ImGui::SameLine();
-        if (ui::radioButton("Onion", compare_ == CompareMode::Onion)) compare_ = CompareMode::Onion;
-        if (compare_ != CompareMode::Off) {
+        if (ui::radioButton("Onion", compare_.mode == CompareMode::Onion))
+            compare_.mode = CompareMode::Onion;
+        if (compare_.mode != CompareMode::Off) {
             ImGui::SetNextItemWidth(-1);
-            if (ImGui::BeginCombo(
-                    "##with", poses_.compareKey.empty() ? "with…" : poses_.compareKey.c_str())) {
+            if (ImGui::BeginCombo("##with",
+                                  compare_.key.empty() ? "with…" : compare_.key.c_str())) {
                 for (const Pose& p : lib.poses)
-                    if (ui::selectable(p.key.c_str(), p.key == poses_.compareKey))
-                        poses_.compareKey = p.key;
+                    if (ui::selectable(p.key.c_str(), p.key == compare_.key)) compare_.key = p.key;
                 ImGui::EndCombo();
             }
-            ui::record("with", "combo", poses_.compareKey);
-            if (compare_ == CompareMode::AB && !poses_.compareKey.empty()) {
-                if (ui::checkbox("Show B", &poses_.showB)) source_ = FaceSource::Pose;
+            ui::record("with", "combo", compare_.key);
+            if (compare_.mode == CompareMode::AB && !compare_.key.empty()) {
+                if (ui::checkbox("Show B", &compare_.showB)) view_.source = FaceSource::Pose;
             }
         }
     }
@@ -155,7 +157,7 @@ void Editor::drawRecordPopup() {
     }
     if (record) {
         std::unique_ptr<Command> command;
-        if (source_ == FaceSource::Timeline && timeline_) {
+        if (view_.source == FaceSource::Timeline && playback_.timeline) {
             ensureField();
             if (field_) command = makeRecordFaceAsPose(lib, poses_.recordKey, currentAmplitudes());
         } else if (const Pose* p = shownPose()) {
@@ -224,10 +226,10 @@ void Editor::drawPoseInspector() {
     for (int k = 0; k < int(lib.muscles.size()); ++k) {
         const Muscle& m = lib.muscles[k];
         ui::Scope muscleScope(m.name);
-        ImGui::PushStyleColor(ImGuiCol_Text, k == selectedMuscle_
+        ImGui::PushStyleColor(ImGuiCol_Text, k == muscles_.selected
                                                  ? ImVec4(1.0f, 0.9f, 0.3f, 1.0f)
                                                  : ImGui::GetStyleColorVec4(ImGuiCol_Text));
-        if (ui::selectable(m.name.c_str(), k == selectedMuscle_)) selectedMuscle_ = k;
+        if (ui::selectable(m.name.c_str(), k == muscles_.selected)) muscles_.selected = k;
         ImGui::PopStyleColor();
         if (!m.mirrorOf.empty()) {
             ImGui::SameLine();

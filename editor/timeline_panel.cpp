@@ -43,43 +43,43 @@ void Editor::drawTimelineWindow() {
     }
     const float s = float(scale_);
     ImGui::SetNextItemWidth(std::max(120.0f * s, ImGui::GetContentRegionAvail().x - 610.0f * s));
-    const bool enter = ui::inputText("Text", &text_, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ui::inputText("Text", &playback_.text, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (!actionButton("play.speak") && enter) actions_.run("play.speak");
     ImGui::SameLine();
-    actionButton("play.toggle", playing_ ? "Pause###Play" : "Play###Play");
+    actionButton("play.toggle", playback_.playing ? "Pause###Play" : "Play###Play");
     ImGui::SameLine();
-    ui::checkbox("Loop", &loop_);
+    ui::checkbox("Loop", &playback_.loop);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110.0f * s);
-    ui::sliderFloat("Speed", &speed_, 0.1f, 2.0f, "%.2f×");
+    ui::sliderFloat("Speed", &playback_.speed, 0.1f, 2.0f, "%.2f×");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110.0f * s);
     const char* blends[] = {"linear", "eased", "hold", "dominance"};
-    int blend = int(blend_);
+    int blend = int(playback_.blend);
     if (ui::combo("Blend", &blend, blends, 4)) {
-        blend_ = BlendMode(blend);
+        playback_.blend = BlendMode(blend);
         rebuildTimeline();
     }
     actionButton("pose.record");
 
     ImGui::SameLine();
-    if (!timeline_) {
+    if (!playback_.timeline) {
         ImGui::TextDisabled("Type a phrase and press Speak (or Enter, or Space).");
         ui::end();
         return;
     }
 
     // The spoken text, the sound at the playhead highlighted.
-    const std::size_t current = timeline_->soundAt(playhead_);
-    const Sound& cs = timeline_->sounds()[current].sound;
+    const std::size_t current = playback_.timeline->soundAt(playback_.playhead);
+    const Sound& cs = playback_.timeline->sounds()[current].sound;
     {
-        const std::size_t a = std::min(cs.offset, spokenText_.size());
-        const std::size_t b = std::min(cs.offset + cs.length, spokenText_.size());
-        ImGui::Text("%.2f / %.2f s", playhead_, timeline_->duration());
+        const std::size_t a = std::min(cs.offset, playback_.spokenText.size());
+        const std::size_t b = std::min(cs.offset + cs.length, playback_.spokenText.size());
+        ImGui::Text("%.2f / %.2f s", playback_.playhead, playback_.timeline->duration());
         ImGui::SameLine(0, 16.0f * s);
-        const char* text = spokenText_.c_str();
-        ImGui::TextUnformatted(text, text + spokenText_.size());
+        const char* text = playback_.spokenText.c_str();
+        ImGui::TextUnformatted(text, text + playback_.spokenText.size());
         // Over the text as drawn (a line after buttons is offset by their frame padding).
         const ImVec2 origin = ImGui::GetItemRectMin();
         const float before = ImGui::CalcTextSize(text, text + a).x;
@@ -89,7 +89,7 @@ void Editor::drawTimelineWindow() {
                 {origin.x + before - 1, origin.y},
                 {origin.x + before + width + 1, ImGui::GetItemRectMax().y},
                 IM_COL32(230, 150, 50, 120), 2.0f);
-        ui::record("spoken text", "text", {{"text", spokenText_}, {"highlight", {a, b}}});
+        ui::record("spoken text", "text", {{"text", playback_.spokenText}, {"highlight", {a, b}}});
     }
     drawTimelineCanvas();
     ui::end();
@@ -108,8 +108,9 @@ void Editor::drawTimelineCanvas() {
     dl->AddRect(min, max, IM_COL32(60, 64, 72, 255));
 
     // While an end is dragged the canvas keeps the time scale the drag started with.
-    const double duration = timelineDrag_.retime.sound >= 0 ? timelineDrag_.retime.canvasDuration
-                                                            : std::max(timeline_->duration(), 1e-6);
+    const double duration = timelineDrag_.retime.sound >= 0
+                                ? timelineDrag_.retime.canvasDuration
+                                : std::max(playback_.timeline->duration(), 1e-6);
     const float pad = 6.0f * s;
     const float x0 = min.x + pad, x1 = max.x - pad;
     auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
@@ -121,8 +122,8 @@ void Editor::drawTimelineCanvas() {
     const float segTop = min.y + 4.0f * s;
     const float segBottom = min.y + std::min(42.0f * s, (max.y - min.y) * 0.45f);
 
-    const auto& sounds = timeline_->sounds();
-    const std::size_t current = timeline_->soundAt(playhead_);
+    const auto& sounds = playback_.timeline->sounds();
+    const std::size_t current = playback_.timeline->soundAt(playback_.playhead);
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     int hoveredEnd = -1;
     for (std::size_t k = 0; k < sounds.size(); ++k) {
@@ -168,7 +169,7 @@ void Editor::drawTimelineCanvas() {
             doc_.beginGroup("Retime " + t.sound.text);
         } else {
             timelineDrag_.scrubbing = true;
-            timelineDrag_.scrubStart = playhead_;
+            timelineDrag_.scrubStart = playback_.playhead;
         }
     }
     if (active && drag.sound >= 0 && drag.sound < int(sounds.size())) {
@@ -179,8 +180,8 @@ void Editor::drawTimelineCanvas() {
         if (wanted != drag.asked) {
             drag.asked = wanted;
             const TimedSound& t = sounds[drag.sound];
-            Retime r =
-                retimeSound(doc_.library(), *timeline_, std::size_t(drag.sound), t.start + wanted);
+            Retime r = retimeSound(doc_.library(), *playback_.timeline, std::size_t(drag.sound),
+                                   t.start + wanted);
             if (!r.command)
                 setStatus(r.whyNot);
             else if (std::abs(r.seconds - (t.end - t.start)) > 1e-9)
@@ -188,9 +189,9 @@ void Editor::drawTimelineCanvas() {
         }
     }
     if (active && timelineDrag_.scrubbing) {
-        playhead_ = tOf(mouse.x);
-        playing_ = false;
-        source_ = FaceSource::Timeline;
+        playback_.playhead = tOf(mouse.x);
+        playback_.playing = false;
+        view_.source = FaceSource::Timeline;
     }
     if (deactivated) {
         if (timelineDrag_.retime.sound >= 0 && doc_.inGroup()) doc_.endGroup();
@@ -201,12 +202,12 @@ void Editor::drawTimelineCanvas() {
     // Curves of the selected muscle under the segments.
     drawCurves({x0, segBottom + 6.0f * s}, {x1, max.y - 4.0f * s});
 
-    const float px = xOf(playhead_);
+    const float px = xOf(playback_.playhead);
     dl->AddLine({px, min.y}, {px, max.y}, IM_COL32(255, 80, 70, 255), 2.0f * s);
     dl->AddTriangleFilled({px - 5 * s, min.y}, {px + 5 * s, min.y}, {px, min.y + 7 * s},
                           IM_COL32(255, 80, 70, 255));
     ui::recordRect("playhead", "playhead", "playhead", {px - 3 * s, min.y}, {px + 3 * s, max.y},
-                   playhead_);
+                   playback_.playhead);
     dl->PopClipRect();
 }
 
@@ -214,7 +215,7 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     const PoseLibrary& lib = doc_.library();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (max.y - min.y < 12) return;
-    if (selectedMuscle_ < 0 || selectedMuscle_ >= int(lib.muscles.size())) {
+    if (muscles_.selected < 0 || muscles_.selected >= int(lib.muscles.size())) {
         dl->AddText(min, IM_COL32(150, 150, 150, 255),
                     "Select a muscle to see its amplitude curves");
         return;
@@ -227,17 +228,17 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     // Per timeline (the text, the blend and the library's revision make it), muscle and canvas:
     // playback redraws the cached polylines, with no sampling or layout a frame.
     const CurvePolylines& curve = curve_.get(
-        {documentSerial_, doc_.revision(), spokenText_, blend_, selectedMuscle_, samples,
-         timeline_->duration(), min.x, min.y, max.x, max.y},
+        {documentSerial_, doc_.revision(), playback_.spokenText, playback_.blend, muscles_.selected,
+         samples, playback_.timeline->duration(), min.x, min.y, max.x, max.y},
         [&] {
             // The engine's frame recipe, amplitudes only (no net, no landmarks).
             SamplerOptions amplitudesOnly;
             amplitudesOnly.landmarks = false;
-            FrameSampler sampler(*timeline_, *field_, amplitudesOnly);
+            FrameSampler sampler(*playback_.timeline, *field_, amplitudesOnly);
             std::vector<MuscleActivation> values(samples);
             for (int k = 0; k < samples; ++k) {
-                sampler.sample(timeline_->duration() * k / (samples - 1));
-                values[k] = sampler.amplitudes()[selectedMuscle_];
+                sampler.sample(playback_.timeline->duration() * k / (samples - 1));
+                values[k] = sampler.amplitudes()[muscles_.selected];
             }
             CurvePolylines out;
             for (const MuscleActivation& a : values)
@@ -265,7 +266,7 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
                         float(scale_));
     char legend[160];
     std::snprintf(legend, sizeof legend, "%s:  α0  β0  r0   (peak %.3f)",
-                  lib.muscles[selectedMuscle_].name.c_str(), peak);
+                  lib.muscles[muscles_.selected].name.c_str(), peak);
     dl->AddText({min.x + 2, min.y}, IM_COL32(200, 200, 200, 255), legend);
 }
 

@@ -4,7 +4,6 @@ namespace articula::editor {
 
 bool ViewCache::resize(int width, int height) {
     if (image_ && image_->width() == width && image_->height() == height) return false;
-    key_.clear();
     image_.reset();
     image_ = std::make_unique<render::Framebuffer>(width, height, 0);
     return true;

@@ -5,7 +5,6 @@
 // instead of ~10-15 ms, so the UI stays quick while the face stands still.
 // Needs the window's GL context current; owns its GL objects.
 #include <memory>
-#include <string>
 
 #include "articula/render/framebuffer.hpp"
 
@@ -14,7 +13,8 @@ namespace articula::editor {
 class ViewCache {
   public:
     // Holds a width x height image from now on; returns true when it had to be (re)made (its
-    // content is then undefined and key() empty). Throws std::runtime_error when the
+    // content is then undefined). What the image shows is the caller's to remember (the
+    // Editor keys it by everything it depends on: derived.hpp). Throws std::runtime_error when the
     // framebuffer cannot be made complete.
     bool resize(int width, int height);
     // Binds the cache as the draw target (viewport = its size).
@@ -22,13 +22,8 @@ class ViewCache {
     // Copies the image to the window's framebuffer with its lower-left corner at (x, y).
     void blitToWindow(int x, int y) { image_->blitToWindow(x, y); }
 
-    // What the image shows (set by whoever draws it; compared to decide whether to redraw).
-    const std::string& key() const { return key_; }
-    void setKey(std::string key) { key_ = std::move(key); }
-
   private:
     std::unique_ptr<render::Framebuffer> image_;  // single-sampled: the window is too
-    std::string key_;
 };
 
 }  // namespace articula::editor

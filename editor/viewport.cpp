@@ -28,7 +28,7 @@ const glm::vec3 kBackground{0.20f, 0.22f, 0.25f};
 void Editor::drawViewport() {
     const ImGuiWindowFlags flags = kPanelFlags | ImGuiWindowFlags_NoScrollbar |
                                    ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoResize;
-    viewMin_ = viewMax_ = {0, 0};
+    view_.canvasMin = view_.canvasMax = {0, 0};
     if (ui::begin("Viewport", nullptr, flags)) {
         actionButton("view.front");
         ImGui::SameLine();
@@ -38,27 +38,27 @@ void Editor::drawViewport() {
         ImGui::SameLine();
         actionButton("view.frame", "Frame");
         ImGui::SameLine();
-        ui::checkbox("Net", &showNet_);
+        ui::checkbox("Net", &view_.showNet);
         ImGui::SameLine();
-        ui::checkbox("Markers", &showMarkers_);
+        ui::checkbox("Markers", &view_.showMarkers);
         ImGui::SameLine();
-        ui::checkbox("Heat map", &showHeat_);
-        if (ui::radioButton("Orbit", tool_ == Tool::Orbit)) tool_ = Tool::Orbit;
+        ui::checkbox("Heat map", &view_.showHeat);
+        if (ui::radioButton("Orbit", view_.tool == Tool::Orbit)) view_.tool = Tool::Orbit;
         ImGui::SameLine();
-        if (ui::radioButton("Place muscle", tool_ == Tool::PlaceMuscle)) {
-            tool_ = Tool::PlaceMuscle;
+        if (ui::radioButton("Place muscle", view_.tool == Tool::PlaceMuscle)) {
+            view_.tool = Tool::PlaceMuscle;
             if (panel_ != Panel::Muscles) panelRequest_ = Panel::Muscles;
         }
         ImGui::SameLine();
-        if (ui::radioButton("Grid", tool_ == Tool::Grid)) {
-            tool_ = Tool::Grid;
+        if (ui::radioButton("Grid", view_.tool == Tool::Grid)) {
+            view_.tool = Tool::Grid;
             panelRequest_ = Panel::Net;
         }
-        if (compare_ == CompareMode::AB) {
+        if (compare_.mode == CompareMode::AB) {
             ImGui::SameLine();
-            if (ui::button(poses_.showB ? "Showing B###AB" : "Showing A###AB")) {
-                poses_.showB = !poses_.showB;
-                source_ = FaceSource::Pose;
+            if (ui::button(compare_.showB ? "Showing B###AB" : "Showing A###AB")) {
+                compare_.showB = !compare_.showB;
+                view_.source = FaceSource::Pose;
             }
         }
         const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -67,17 +67,17 @@ void Editor::drawViewport() {
                                 ImGuiButtonFlags_MouseButtonLeft |
                                     ImGuiButtonFlags_MouseButtonRight |
                                     ImGuiButtonFlags_MouseButtonMiddle);
-            viewMin_ = ImGui::GetItemRectMin();
-            viewMax_ = ImGui::GetItemRectMax();
-            handleViewportInput(viewMin_, viewMax_);
+            view_.canvasMin = ImGui::GetItemRectMin();
+            view_.canvasMax = ImGui::GetItemRectMax();
+            handleViewportInput(view_.canvasMin, view_.canvasMax);
             // In grid mode the visible control points are widgets too (for scripted tests).
-            if (tool_ == Tool::Grid && currentUiMap() && currentUiMap()->enabled()) {
+            if (view_.tool == Tool::Grid && currentUiMap() && currentUiMap()->enabled()) {
                 const int nu = doc_.library().head.spec.nu;
                 const std::vector<char>& seen = controlPointsSeen();
                 for (int k = 0; k < int(net_.size()); ++k) {
                     const ImVec2 p = project(net_[k]);
-                    if (!seen[k] || p.x < viewMin_.x || p.y < viewMin_.y || p.x > viewMax_.x ||
-                        p.y > viewMax_.y)
+                    if (!seen[k] || p.x < view_.canvasMin.x || p.y < view_.canvasMin.y ||
+                        p.x > view_.canvasMax.x || p.y > view_.canvasMax.y)
                         continue;
                     const std::string name = "control point " + std::to_string(k);
                     ui::recordRect(name, name, "point", {p.x - 3, p.y - 3}, {p.x + 3, p.y + 3},
@@ -88,29 +88,31 @@ void Editor::drawViewport() {
             // What is shown, in the canvas's corner.
             ImDrawList* dl = ImGui::GetWindowDrawList();
             std::string caption;
-            if (source_ == FaceSource::Timeline && timeline_) {
-                const TimedSound& s = timeline_->sounds()[timeline_->soundAt(playhead_)];
+            if (view_.source == FaceSource::Timeline && playback_.timeline) {
+                const TimedSound& s =
+                    playback_.timeline->sounds()[playback_.timeline->soundAt(playback_.playhead)];
                 char buf[96];
-                std::snprintf(buf, sizeof buf, "timeline %.2f s · %s", playhead_,
+                std::snprintf(buf, sizeof buf, "timeline %.2f s · %s", playback_.playhead,
                               s.sound.kind == Sound::Kind::Letter ? s.sound.text.c_str() : "—");
                 caption = buf;
             } else if (const Pose* p = shownPose()) {
-                caption =
-                    "pose " + p->key + (compare_ == CompareMode::AB && poses_.showB ? " (B)" : "");
-                if (compare_ == CompareMode::Onion && !poses_.compareKey.empty())
-                    caption += " · onion: " + poses_.compareKey;
+                caption = "pose " + p->key +
+                          (compare_.mode == CompareMode::AB && compare_.showB ? " (B)" : "");
+                if (compare_.mode == CompareMode::Onion && !compare_.key.empty())
+                    caption += " · onion: " + compare_.key;
             }
             const float pad = 6.0f * float(scale_);
-            dl->AddText({viewMin_.x + pad, viewMin_.y + pad}, IM_COL32(235, 235, 235, 220),
-                        caption.c_str());
-            if (tool_ == Tool::PlaceMuscle)
-                dl->AddText({viewMin_.x + pad, viewMax_.y - ImGui::GetTextLineHeight() - pad},
-                            IM_COL32(255, 230, 120, 230),
-                            "Click or drag on the face to place the selected muscle's centre");
-            if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
+            dl->AddText({view_.canvasMin.x + pad, view_.canvasMin.y + pad},
+                        IM_COL32(235, 235, 235, 220), caption.c_str());
+            if (view_.tool == Tool::PlaceMuscle)
+                dl->AddText(
+                    {view_.canvasMin.x + pad, view_.canvasMax.y - ImGui::GetTextLineHeight() - pad},
+                    IM_COL32(255, 230, 120, 230),
+                    "Click or drag on the face to place the selected muscle's centre");
+            if (view_.gesture.kind == ViewportGesture::Kind::BoxSelect) {
                 const ImVec2 m = ImGui::GetIO().MousePos;
-                dl->AddRectFilled(gesture_.start, m, IM_COL32(90, 160, 255, 40));
-                dl->AddRect(gesture_.start, m, IM_COL32(90, 160, 255, 200));
+                dl->AddRectFilled(view_.gesture.start, m, IM_COL32(90, 160, 255, 40));
+                dl->AddRect(view_.gesture.start, m, IM_COL32(90, 160, 255, 200));
             }
         }
     }
@@ -122,33 +124,34 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
     const ImVec2 mouse = io.MousePos;
     const float h = std::max(1.0f, max.y - min.y);
     const PoseLibrary& lib = doc_.library();
-    const bool muscleEditable = selectedMuscle_ >= 0 && selectedMuscle_ < int(lib.muscles.size()) &&
-                                lib.muscles[selectedMuscle_].mirrorOf.empty();
+    const bool muscleEditable = muscles_.selected >= 0 &&
+                                muscles_.selected < int(lib.muscles.size()) &&
+                                lib.muscles[muscles_.selected].mirrorOf.empty();
 
     if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f)
-        camera_.zoom(std::pow(0.88f, io.MouseWheel));
+        view_.camera.zoom(std::pow(0.88f, io.MouseWheel));
 
     if (ImGui::IsItemActivated()) {
-        gesture_.start = mouse;
-        gesture_.camera = camera_;
+        view_.gesture.start = mouse;
+        view_.gesture.camera = view_.camera;
         if (io.MouseClicked[ImGuiMouseButton_Right] || io.MouseClicked[ImGuiMouseButton_Middle] ||
             (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt && io.KeyShift)) {
-            gesture_.kind = ViewportGesture::Kind::Pan;
+            view_.gesture.kind = ViewportGesture::Kind::Pan;
         } else if (io.MouseClicked[ImGuiMouseButton_Left] && io.KeyAlt) {
-            gesture_.kind = ViewportGesture::Kind::Orbit;
+            view_.gesture.kind = ViewportGesture::Kind::Orbit;
         } else if (io.MouseClicked[ImGuiMouseButton_Left]) {
-            gesture_.kind = ViewportGesture::Kind::Orbit;
-            if (tool_ == Tool::PlaceMuscle) {
+            view_.gesture.kind = ViewportGesture::Kind::Orbit;
+            if (view_.tool == Tool::PlaceMuscle) {
                 if (muscleEditable)
-                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
+                    view_.gesture.kind = ViewportGesture::Kind::PlaceCentre;
                 else
-                    setStatus(selectedMuscle_ < 0
+                    setStatus(muscles_.selected < 0
                                   ? "Select (or add) a muscle to place first."
                                   : "A mirror twin follows its source: place the source instead.");
-            } else if (tool_ == Tool::Orbit && panel_ == Panel::Muscles && muscleEditable &&
+            } else if (view_.tool == Tool::Orbit && panel_ == Panel::Muscles && muscleEditable &&
                        surface_) {
                 // Grabbing the selected muscle's centre marker moves it.
-                const Muscle& m = lib.muscles[selectedMuscle_];
+                const Muscle& m = lib.muscles[muscles_.selected];
                 const SurfaceParameter uv = surfaceParameterAt(lib.head.spec, m.centerI, m.centerJ);
                 bool front = false;
                 const glm::dvec3 centre = surface_->evaluate(uv.u, uv.v).position;
@@ -156,52 +159,52 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                 const float dx = p.x - mouse.x, dy = p.y - mouse.y;
                 if (front && !hiddenBySurface(centre) &&
                     dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
-                    gesture_.kind = ViewportGesture::Kind::PlaceCentre;
-            } else if (tool_ == Tool::Grid) {
+                    view_.gesture.kind = ViewportGesture::Kind::PlaceCentre;
+            } else if (view_.tool == Tool::Grid) {
                 const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
                 if (idx < 0) {
-                    gesture_.kind = ViewportGesture::Kind::BoxSelect;
+                    view_.gesture.kind = ViewportGesture::Kind::BoxSelect;
                 } else if (io.KeyShift || io.KeyCtrl) {
                     if (!grid_.selected.erase(idx)) grid_.selected.insert(idx);
-                    gesture_.kind = ViewportGesture::Kind::None;
+                    view_.gesture.kind = ViewportGesture::Kind::None;
                 } else {
                     if (!grid_.selected.count(idx)) grid_.selected = {idx};
-                    gesture_.kind = ViewportGesture::Kind::MovePoints;
-                    gesture_.moveStart.clear();
-                    for (int k : grid_.selected) gesture_.moveStart[k] = lib.head.rest[k];
-                    gesture_.moveAnchor = net_[idx];
-                    gesture_.moveDepth = camera_.viewDepth(gesture_.moveAnchor);
+                    view_.gesture.kind = ViewportGesture::Kind::MovePoints;
+                    view_.gesture.moveStart.clear();
+                    for (int k : grid_.selected) view_.gesture.moveStart[k] = lib.head.rest[k];
+                    view_.gesture.moveAnchor = net_[idx];
+                    view_.gesture.moveDepth = view_.camera.viewDepth(view_.gesture.moveAnchor);
                     doc_.beginGroup(grid_.selected.size() == 1 ? "Move a control point"
                                                                : "Move control points");
                 }
             }
-            if (gesture_.kind == ViewportGesture::Kind::PlaceCentre) {
+            if (view_.gesture.kind == ViewportGesture::Kind::PlaceCentre) {
                 if (doc_.inGroup()) doc_.endGroup();
-                doc_.beginGroup("Place muscle " + lib.muscles[selectedMuscle_].name);
+                doc_.beginGroup("Place muscle " + lib.muscles[muscles_.selected].name);
             }
         }
     }
 
     if (ImGui::IsItemActive()) {
         const ImVec2 d = io.MouseDelta;
-        switch (gesture_.kind) {
+        switch (view_.gesture.kind) {
             case ViewportGesture::Kind::Orbit:
-                camera_.orbit(-d.x * 0.01f, d.y * 0.01f);
+                view_.camera.orbit(-d.x * 0.01f, d.y * 0.01f);
                 break;
             case ViewportGesture::Kind::Pan:
-                camera_.panPixels({d.x, d.y}, h);
+                view_.camera.panPixels({d.x, d.y}, h);
                 break;
             case ViewportGesture::Kind::PlaceCentre:
                 if (muscleEditable)
                     if (auto g = pickGrid(mouse))
-                        push(makeSetMuscleCentre(lib.muscles[selectedMuscle_].name, g->i, g->j));
+                        push(makeSetMuscleCentre(lib.muscles[muscles_.selected].name, g->i, g->j));
                 break;
             case ViewportGesture::Kind::MovePoints:
                 if (d.x != 0.0f || d.y != 0.0f) {
                     // Screen movement at the anchor's depth, as a world-space offset.
-                    moveSelectedPoints(camera_.pixelOffsetAt(
-                        {mouse.x - gesture_.start.x, mouse.y - gesture_.start.y},
-                        gesture_.moveDepth, h));
+                    moveSelectedPoints(view_.camera.pixelOffsetAt(
+                        {mouse.x - view_.gesture.start.x, mouse.y - view_.gesture.start.y},
+                        view_.gesture.moveDepth, h));
                 }
                 break;
             default:
@@ -210,11 +213,11 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
     }
 
     if (ImGui::IsItemDeactivated()) {
-        if (gesture_.kind == ViewportGesture::Kind::BoxSelect) {
-            const float x0 = std::min(gesture_.start.x, mouse.x),
-                        x1 = std::max(gesture_.start.x, mouse.x);
-            const float y0 = std::min(gesture_.start.y, mouse.y),
-                        y1 = std::max(gesture_.start.y, mouse.y);
+        if (view_.gesture.kind == ViewportGesture::Kind::BoxSelect) {
+            const float x0 = std::min(view_.gesture.start.x, mouse.x),
+                        x1 = std::max(view_.gesture.start.x, mouse.x);
+            const float y0 = std::min(view_.gesture.start.y, mouse.y),
+                        y1 = std::max(view_.gesture.start.y, mouse.y);
             if (!io.KeyShift && !io.KeyCtrl) grid_.selected.clear();
             const std::vector<char>& seen = controlPointsSeen();
             for (int k = 0; k < int(net_.size()); ++k) {
@@ -223,21 +226,22 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                     grid_.selected.insert(k);
             }
         }
-        if ((gesture_.kind == ViewportGesture::Kind::PlaceCentre ||
-             gesture_.kind == ViewportGesture::Kind::MovePoints) &&
+        if ((view_.gesture.kind == ViewportGesture::Kind::PlaceCentre ||
+             view_.gesture.kind == ViewportGesture::Kind::MovePoints) &&
             doc_.inGroup())
             doc_.endGroup();
-        gesture_.kind = ViewportGesture::Kind::None;
+        view_.gesture.kind = ViewportGesture::Kind::None;
     }
 }
 
 render::ViewportRect Editor::viewportRect() const {
-    return {viewMin_.x, viewMin_.y, std::max(1.0f, viewMax_.x - viewMin_.x),
-            std::max(1.0f, viewMax_.y - viewMin_.y)};
+    return {view_.canvasMin.x, view_.canvasMin.y,
+            std::max(1.0f, view_.canvasMax.x - view_.canvasMin.x),
+            std::max(1.0f, view_.canvasMax.y - view_.canvasMin.y)};
 }
 
 Ray Editor::viewRay(ImVec2 mouse) const {
-    return camera_.viewRay({mouse.x, mouse.y}, viewportRect());
+    return view_.camera.viewRay({mouse.x, mouse.y}, viewportRect());
 }
 
 std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
@@ -249,7 +253,7 @@ std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
 }
 
 ImVec2 Editor::project(const glm::dvec3& p, bool* inFront) const {
-    const render::Projection q = camera_.project(p, viewportRect());
+    const render::Projection q = view_.camera.project(p, viewportRect());
     if (inFront) *inFront = q.inFront;
     if (!q.inFront) return {-1e9f, -1e9f};
     return {float(q.pixel.x), float(q.pixel.y)};
@@ -277,19 +281,19 @@ bool Editor::hiddenBySurface(const glm::dvec3& p) const {
     });
     // Seen as drawn: the net's lines are lifted by kNetDepthBias, so a point less than that
     // behind the surface still shows its lines, and may be picked.
-    const glm::dvec3 eye(camera_.eye());
-    const glm::dvec3 forward = camera_.forward();
+    const glm::dvec3 eye(view_.camera.eye());
+    const glm::dvec3 forward = view_.camera.forward();
     const double along = glm::length(p - eye);
     const double depth = std::max(0.0, glm::dot(p - eye, forward));
     // The allowance is in view depth; visible() measures along the line of sight.
     const double cosine = along > 0.0 ? std::max(0.1, depth / along) : 1.0;
     const double tolerance =
-        camera_.worldDepthOfNdcOffset(render::kNetDepthBias, float(depth)) / cosine;
+        view_.camera.worldDepthOfNdcOffset(render::kNetDepthBias, float(depth)) / cosine;
     return !occlusion.visible(eye, p, std::max(1e-6, tolerance));
 }
 
 const std::vector<char>& Editor::controlPointsSeen() const {
-    const glm::vec3 eye = camera_.eye();
+    const glm::vec3 eye = view_.camera.eye();
     return seen_.get({sceneVersion_, eye.x, eye.y, eye.z, net_.size()}, [&] {
         std::vector<char> seen(net_.size(), 0);
         for (std::size_t k = 0; k < net_.size(); ++k) {
@@ -310,23 +314,23 @@ void Editor::frameFace() {
     }
     const glm::dvec3 centre = 0.5 * (lo + hi);
     const double radius = 0.5 * glm::length(hi - lo);
-    camera_.target = glm::vec3(centre);
-    camera_.distance =
-        std::clamp(float(radius / std::sin(camera_.fovY * 0.5f) * 0.85), 1.0f, 20.0f);
+    view_.camera.target = glm::vec3(centre);
+    view_.camera.distance =
+        std::clamp(float(radius / std::sin(view_.camera.fovY * 0.5f) * 0.85), 1.0f, 20.0f);
 }
 
 void Editor::updateMarkers() {
     std::vector<render::Marker> markers;
     const PoseLibrary& lib = doc_.library();
     const float s = float(scale_);
-    if (showMarkers_ && surface_ && tool_ != Tool::Grid) {
+    if (view_.showMarkers && surface_ && view_.tool != Tool::Grid) {
         const std::vector<Muscle> muscles = resolveMirrors(lib);
         for (int k = 0; k < int(muscles.size()); ++k) {
             const Muscle& m = muscles[k];
             const SurfaceParameter uv = surfaceParameterAt(lib.head.spec, m.centerI, m.centerJ);
             render::Marker marker;
             marker.position = glm::vec3(surface_->evaluate(uv.u, uv.v).position);
-            const bool selected = k == selectedMuscle_;
+            const bool selected = k == muscles_.selected;
             marker.colour = selected             ? glm::vec3(1.0f, 0.9f, 0.1f)
                             : m.mirrorOf.empty() ? glm::vec3(0.2f, 0.85f, 1.0f)
                                                  : glm::vec3(0.95f, 0.4f, 0.95f);
@@ -334,7 +338,7 @@ void Editor::updateMarkers() {
             markers.push_back(marker);
         }
     }
-    if (tool_ == Tool::Grid || panel_ == Panel::Net)
+    if (view_.tool == Tool::Grid || panel_ == Panel::Net)
         for (int k : grid_.selected)
             if (k >= 0 && k < int(net_.size()))
                 markers.push_back({glm::vec3(net_[k]), {1.0f, 0.55f, 0.1f}, 10.0f * s});
@@ -352,13 +356,15 @@ void Editor::updateMarkers() {
 render::Sampling Editor::viewSampling() {
     const render::Sampling finest{options_.samplesU, options_.samplesV};
     const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
-    const int w = int((viewMax_.x - viewMin_.x) * fs.x), h = int((viewMax_.y - viewMin_.y) * fs.y);
+    const int w = int((view_.canvasMax.x - view_.canvasMin.x) * fs.x),
+              h = int((view_.canvasMax.y - view_.canvasMin.y) * fs.y);
     render::Sampling want = viewSampling_.su > 0 ? viewSampling_ : finest;
     if (w >= 16 && h >= 16 && !net_.empty()) {
         // Samples ~6 px apart on screen: the colours are a texture, so only the silhouette and
         // the shading follow the mesh, and both look the same as at the finest sampling
         // (tests/render/video_quality_test.cpp).
-        want = render::samplingForScreen(doc_.library().head.spec, net_, camera_, w, h, finest);
+        want =
+            render::samplingForScreen(doc_.library().head.spec, net_, view_.camera, w, h, finest);
         // Zooming changes the face's size a little every frame: keep the sampling until it
         // is 1/8 off (a new one re-uploads the topology).
         const render::Sampling& last = viewSampling_;
@@ -368,27 +374,27 @@ render::Sampling Editor::viewSampling() {
             want = last;
         viewSampling_ = want;
     }
-    if (!coarse_) return want;
+    if (!view_.coarse) return want;
     return {std::min(want.su, std::max(24, want.su / 2)),
             std::min(want.sv, std::max(16, want.sv / 2))};
 }
 
 void Editor::drawHead(int x, int y, int w, int h) {
     render::DrawOptions o;
-    o.controlNet = showNet_ || tool_ == Tool::Grid;
+    o.controlNet = view_.showNet || view_.tool == Tool::Grid;
     o.markers = true;
-    o.overlay = showHeat_ && selectedMuscle_ >= 0;
+    o.overlay = view_.showHeat && muscles_.selected >= 0;
     o.background = kBackground;
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, w, h);
     glViewport(x, y, w, h);
-    scene_->draw(camera_, w, h, o);
-    if (compare_ == CompareMode::Onion && compareScene_ && onionShown_) {
+    scene_->draw(view_.camera, w, h, o);
+    if (compare_.mode == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
         g.surfaceAlpha = 0.35f;
-        compareScene_->draw(camera_, w, h, g);
+        compareScene_->draw(view_.camera, w, h, g);
     }
     glDisable(GL_SCISSOR_TEST);
 }
@@ -400,33 +406,44 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!scene_ || viewMax_.x - viewMin_.x < 2 || viewMax_.y - viewMin_.y < 2) return;
+    if (!scene_ || view_.canvasMax.x - view_.canvasMin.x < 2 ||
+        view_.canvasMax.y - view_.canvasMin.y < 2)
+        return;
     const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
-    const int x = int(std::floor(viewMin_.x * fs.x));
-    const int w = int(std::ceil(viewMax_.x * fs.x)) - x;
-    const int top = int(std::floor(viewMin_.y * fs.y));
-    const int h = int(std::ceil(viewMax_.y * fs.y)) - top;
+    const int x = int(std::floor(view_.canvasMin.x * fs.x));
+    const int w = int(std::ceil(view_.canvasMax.x * fs.x)) - x;
+    const int top = int(std::floor(view_.canvasMin.y * fs.y));
+    const int h = int(std::ceil(view_.canvasMax.y * fs.y)) - top;
     updateMarkers();
     // Everything the image depends on; the same key means the cached image is still right.
-    const bool onion = compare_ == CompareMode::Onion && compareScene_ && onionShown_;
-    char key[256];
-    std::snprintf(key, sizeof key, "%llu %dx%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d%d%d%d",
-                  static_cast<unsigned long long>(sceneVersion_), w, h, camera_.target.x,
-                  camera_.target.y, camera_.target.z, camera_.yaw, camera_.pitch, camera_.distance,
-                  camera_.fovY, scale_, showNet_ || tool_ == Tool::Grid,
-                  showHeat_ && selectedMuscle_ >= 0, onion, int(tool_));
+    const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
+    const ViewKey key{sceneVersion_,
+                      w,
+                      h,
+                      view_.camera.target.x,
+                      view_.camera.target.y,
+                      view_.camera.target.z,
+                      view_.camera.yaw,
+                      view_.camera.pitch,
+                      view_.camera.distance,
+                      view_.camera.fovY,
+                      scale_,
+                      view_.showNet || view_.tool == Tool::Grid,
+                      view_.showHeat && muscles_.selected >= 0,
+                      onion,
+                      int(view_.tool)};
     // An image that changes every frame (playback, a drag) is drawn straight into the window:
     // going through the cache would add a copy (~2.5 ms a frame on llvmpipe). Once it stands
     // still for a frame, it is drawn into the cache, and later frames only copy it.
-    const bool moving = key != lastViewKey_;
-    lastViewKey_ = key;
+    const bool moving = viewShown_.update(key);
     bool drawn = false;
     if (!moving && !viewCacheFailed_) {
         try {
-            if (viewCache_.resize(w, h) || viewCache_.key() != key) {
+            if (viewCache_.resize(w, h)) viewCached_.reset();  // a new, undefined image
+            if (!viewCached_.current(key)) {
                 viewCache_.bind();
                 drawHead(0, 0, w, h);
-                viewCache_.setKey(key);
+                viewCached_.update(key);
             }
             viewCache_.blitToWindow(x, fbHeight - top - h);
             drawn = true;
