@@ -340,13 +340,13 @@ void Editor::drawStatusBar() {
         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f * float(scale_), 2.0f});
     if (ui::begin("Status", nullptr, flags)) {
-        const bool fresh = now_ - statusTime_ < 10.0;
-        if (!status_.empty() && fresh)
-            ImGui::TextUnformatted(status_.c_str());
+        const bool fresh = now_ - status_.time < 10.0;
+        if (!status_.message.empty() && fresh)
+            ImGui::TextUnformatted(status_.message.c_str());
         else
             ImGui::TextDisabled("%s%s", doc_.isDirty() ? "unsaved changes · " : "",
                                 doc_.isUntitled() ? "untitled library" : doc_.path().c_str());
-        ui::record("status", "text", status_);
+        ui::record("status", "text", status_.message);
         const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
@@ -477,7 +477,7 @@ void Editor::documentChanged() {
     field_.reset();
     playback_.playing = false;
     playback_.playhead = 0.0;
-    autosavedRevision_.reset();
+    autosave_.revision.reset();
     // The derived data is keyed by documentSerial_ too: it follows without resets.
     if (!playback_.spokenText.empty()) rebuildTimeline();
 }
@@ -505,7 +505,7 @@ void Editor::afterSave(const std::string& previousPath) {
     } catch (const std::exception& e) {
         setStatus(e.what());
     }
-    autosavedRevision_.reset();
+    autosave_.revision.reset();
     settings_.addRecentFile(doc_.path());
     saveSettings();
     setStatus("Saved " + doc_.path());
@@ -541,8 +541,8 @@ void Editor::showError(const std::string& title, const std::string& message) {
 }
 
 void Editor::setStatus(const std::string& message) {
-    status_ = message;
-    statusTime_ = glfwGetTime();
+    status_.message = message;
+    status_.time = glfwGetTime();
 }
 
 // ---- Modals ----------------------------------------------------------------------------------
@@ -622,7 +622,7 @@ void Editor::drawModals() {
                 discardRecovery(doc_);
             } catch (const std::exception&) {
             }
-            autosavedRevision_.reset();
+            autosave_.revision.reset();
             if (doc_.inGroup()) doc_.cancelGroup();
             auto action = std::move(modals_.pendingAction);
             modals_.pendingAction = nullptr;
@@ -663,20 +663,22 @@ void Editor::drawModals() {
 void Editor::autosave(double now) {
     if (!doc_.isDirty()) {
         // Undone back to the saved state: the recovery file holds nothing worth offering.
-        if (autosavedRevision_) {
+        if (autosave_.revision) {
             try {
                 discardRecovery(doc_);
             } catch (const std::exception&) {
             }
-            autosavedRevision_.reset();
+            autosave_.revision.reset();
         }
         return;
     }
-    if (autosavedRevision_ == doc_.revision() || now - lastAutosave_ < kAutosaveSeconds) return;
-    lastAutosave_ = now;
+    if (autosave_.revision == doc_.revision() ||
+        now - autosave_.lastWrite < AutosaveState::kSeconds)
+        return;
+    autosave_.lastWrite = now;
     try {
         writeRecovery(doc_);
-        autosavedRevision_ = doc_.revision();
+        autosave_.revision = doc_.revision();
     } catch (const std::exception& e) {
         setStatus(std::string("autosave failed: ") + e.what());
     }
@@ -788,7 +790,7 @@ nlohmann::json Editor::observableState() const {
         {"modal", openModal_},
         {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
         {"file_dialog_error", dialog_.error},
-        {"status", status_},
+        {"status", status_.message},
         {"error", modals_.errorMessage},
         {"jobs", videoJob_ ? 1 : 0},
         {"scale", scale_},

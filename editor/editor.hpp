@@ -300,17 +300,10 @@ class Editor {
 
     // Files, modals and messages.
     FileDialog dialog_;
-    std::string status_;
-    double statusTime_ = 0.0;
+    StatusLine status_;
     std::string openModal_;  // name of the open modal ("" = none), for the ui-map
 
-    // Autosave. Not a cache: the record of a side effect, the revision the recovery file on
-    // disk holds (none: this document has no recovery file since it was opened, saved or
-    // discarded), so an unchanged revision is not written again and a recovery file is
-    // removed only when one was written.
-    double lastAutosave_ = 0.0;
-    std::optional<std::uint64_t> autosavedRevision_;
-    static constexpr double kAutosaveSeconds = 3.0;
+    AutosaveState autosave_;  // the recovery file (panel_state.hpp)
 
     // Frame times (ms) for the status bar.
     std::vector<double> frameTimes_;

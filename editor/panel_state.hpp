@@ -126,6 +126,22 @@ struct TimelineDrag {
     double scrubStart = 0.0;  // the playhead when the scrub began (Esc goes back to it)
 };
 
+// The status bar's message (editor.cpp): shown for a while after it was set.
+struct StatusLine {
+    std::string message;
+    double time = 0.0;  // when it was set (glfwGetTime)
+};
+
+// Autosave (editor.cpp). `revision` is not a cache but the record of a side effect: the
+// revision the recovery file on disk holds (none: this document has no recovery file since it
+// was opened, saved or discarded), so an unchanged revision is not written again and a
+// recovery file is removed only when one was written.
+struct AutosaveState {
+    static constexpr double kSeconds = 3.0;  // at most one write per this many seconds
+    double lastWrite = 0.0;                  // when it last tried to write (glfwGetTime)
+    std::optional<std::uint64_t> revision;
+};
+
 // The modals of the frame (editor.cpp): unsaved changes, recovery, errors.
 struct ModalState {
     std::function<void()> pendingAction;  // what waits for the unsaved-changes answer
