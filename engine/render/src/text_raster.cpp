@@ -1,17 +1,24 @@
 #include "articula/render/text_raster.hpp"
 
+#include <fcntl.h>
 #include <stb_truetype.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
+#include <cstring>
 #include <stdexcept>
 
 #include "articula/io/utf8.hpp"
 
 namespace articula::render {
 namespace {
+
+constexpr long long kMaxFontBytes = 32LL << 20;  // DejaVu Sans is 0.7 MiB; big CJK fonts ~20
 
 std::vector<char32_t> codePoints(const std::string& utf8) {
     std::vector<char32_t> out;
@@ -20,23 +27,152 @@ std::vector<char32_t> codePoints(const std::string& utf8) {
     return out;
 }
 
+constexpr const char* kDejaVuSans = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+// Reads a regular file of at most kMaxFontBytes (never /dev/zero or a FIFO, never unbounded).
+bool readFontFile(const std::string& path, std::vector<unsigned char>& out, std::string& why) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        why = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    struct stat st {};
+    bool ok = false;
+    if (fstat(fd, &st) != 0) {
+        why = std::string("cannot stat: ") + std::strerror(errno);
+    } else if (!S_ISREG(st.st_mode)) {
+        why = "not a regular file";
+    } else if (st.st_size > kMaxFontBytes) {
+        why = "larger than " + std::to_string(kMaxFontBytes >> 20) + " MiB";
+    } else {
+        out.resize(std::size_t(st.st_size));
+        std::size_t got = 0;
+        while (got < out.size()) {
+            const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;
+            got += std::size_t(n);
+        }
+        out.resize(got);  // a file that shrank while read is checked as it was read
+        ok = true;
+    }
+    ::close(fd);
+    return ok;
+}
+
+std::uint32_t be16(const std::vector<unsigned char>& b, std::size_t at) {
+    return (std::uint32_t(b[at]) << 8) | b[at + 1];
+}
+std::uint32_t be32(const std::vector<unsigned char>& b, std::size_t at) {
+    return (be16(b, at) << 16) | be16(b, at + 2);
+}
+
+// stb_truetype trusts its input: it reads wherever the table directory points. Check the
+// directory and the fixed-size parts of the tables stbtt_InitFont reads against the file size.
+bool checkFont(const std::vector<unsigned char>& b, std::string& why) {
+    const std::size_t size = b.size();
+    if (size < 12) {
+        why = "not a TrueType font (" + std::to_string(size) + " bytes)";
+        return false;
+    }
+    std::size_t font = 0;
+    if (b[0] == 't' && b[1] == 't' && b[2] == 'c' && b[3] == 'f') {
+        const std::uint32_t version = be32(b, 4);
+        if (size < 16 || (version != 0x00010000 && version != 0x00020000) || be32(b, 8) == 0) {
+            why = "corrupt font collection header";
+            return false;
+        }
+        font = be32(b, 12);
+    }
+    const std::uint32_t tag = font + 4 <= size ? be32(b, font) : 0;
+    if (font + 12 > size || (tag != 0x00010000 && tag != 0x74727565 /* true */ &&
+                             tag != 0x4F54544F /* OTTO */ && tag != 0x31000000)) {
+        why = "not a TrueType font (no sfnt header)";
+        return false;
+    }
+    const std::size_t tables = be16(b, font + 4);
+    if (font + 12 + 16 * tables > size) {
+        why = "truncated: the table directory lists " + std::to_string(tables) +
+              " tables past the end of the file";
+        return false;
+    }
+    // Every table lies inside the file (stbtt reads glyf, loca, kern, GPOS... where they say).
+    for (std::size_t t = 0; t < tables; ++t) {
+        const std::size_t record = font + 12 + 16 * t;
+        const std::size_t at = be32(b, record + 8), length = be32(b, record + 12);
+        if (at > size || length > size - at) {
+            std::string tag(reinterpret_cast<const char*>(&b[record]), 4);
+            for (char& c : tag)
+                if (c < 0x20 || c > 0x7E) c = '?';  // printed to a terminal
+            why = "truncated or corrupt: table '" + tag + "' (" + std::to_string(length) +
+                  " bytes at " + std::to_string(at) + ") does not fit in the " +
+                  std::to_string(size) + "-byte file";
+            return false;
+        }
+    }
+    // Minimum lengths of the parts stbtt reads at initialisation.
+    const std::pair<const char*, std::size_t> required[] = {
+        {"cmap", 4}, {"head", 54}, {"hhea", 36}, {"hmtx", 4}, {"maxp", 6}};
+    std::size_t cmapAt = 0, cmapLength = 0;
+    for (const auto& [name, minimum] : required) {
+        bool found = false;
+        for (std::size_t t = 0; t < tables; ++t) {
+            const std::size_t record = font + 12 + 16 * t;
+            if (std::memcmp(&b[record], name, 4) != 0) continue;
+            const std::size_t at = be32(b, record + 8), length = be32(b, record + 12);
+            if (length < minimum) {
+                why = std::string("corrupt: table '") + name + "' is " + std::to_string(length) +
+                      " bytes, shorter than its header";
+                return false;
+            }
+            if (std::string_view(name) == "cmap") cmapAt = at, cmapLength = length;
+            found = true;
+            break;
+        }
+        if (!found) {
+            why = std::string("not a usable TrueType font: no '") + name + "' table";
+            return false;
+        }
+    }
+    // The character map's subtable records and the subtables' headers.
+    const std::size_t subtables = be16(b, cmapAt + 2);
+    if (4 + 8 * subtables > cmapLength) {
+        why = "corrupt: the 'cmap' table lists subtables past its end";
+        return false;
+    }
+    for (std::size_t k = 0; k < subtables; ++k) {
+        const std::size_t offset = be32(b, cmapAt + 4 + 8 * k + 4);
+        if (offset > cmapLength || cmapLength - offset < 4) {
+            why = "corrupt: a 'cmap' subtable lies past the table's end";
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 std::string defaultFontPath() {
     if (const char* f = std::getenv("ARTICULA_FONT"); f && *f) return f;
-    return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    return kDejaVuSans;
 }
 
 TextRasterizer::TextRasterizer(const std::string& fontPath) {
-    std::ifstream in(fontPath, std::ios::binary);
-    if (!in)
-        throw std::runtime_error(fontPath +
-                                 ": cannot read the label font (install fonts-dejavu-core "
-                                 "or set ARTICULA_FONT)");
-    font_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::string why;
+    std::vector<unsigned char> bytes;
+    if (!readFontFile(fontPath, bytes, why) || !checkFont(bytes, why)) {
+        const std::string fallback = kDejaVuSans;
+        if (fontPath == fallback)
+            throw std::runtime_error(fontPath + ": " + why +
+                                     " (install fonts-dejavu-core or set ARTICULA_FONT)");
+        std::fprintf(stderr, "articula: warning: font %s: %s; using %s instead\n", fontPath.c_str(),
+                     why.c_str(), fallback.c_str());
+        if (!readFontFile(fallback, bytes, why) || !checkFont(bytes, why))
+            throw std::runtime_error(fallback + ": " + why + " (install fonts-dejavu-core)");
+    }
+    font_ = std::move(bytes);
     auto* info = new stbtt_fontinfo;
-    if (font_.empty() ||
-        !stbtt_InitFont(info, font_.data(), stbtt_GetFontOffsetForIndex(font_.data(), 0))) {
+    if (!stbtt_InitFont(info, font_.data(), stbtt_GetFontOffsetForIndex(font_.data(), 0))) {
         delete info;
         throw std::runtime_error(fontPath + ": not a TrueType font");
     }
