@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
-#include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "articula/io/case_fold.hpp"
 #include "articula/io/utf8.hpp"
@@ -145,13 +144,8 @@ FoldedText foldText(std::string_view text, bool lenient) {
     return out;
 }
 
-std::size_t codePointCount(std::string_view utf8) {
-    std::size_t n = 0;
-    for (unsigned char c : utf8) n += (c & 0xC0) != 0x80;
-    return n;
-}
-
-// The library's keys and aliases, case-folded, for longest-match lookup.
+// The library's keys and aliases, case-folded, in a trie over code points: the longest key
+// at a position is found in one walk as long as that key (not one lookup per prefix length).
 class KeyMatcher {
   public:
     explicit KeyMatcher(const PoseLibrary& library) {
@@ -170,30 +164,41 @@ class KeyMatcher {
     }
 
     // The pose whose key is the longest prefix of units[i..]; {pose, units used} or {-1, 0}.
-    std::pair<int, std::size_t> match(const std::vector<Unit>& units, std::size_t i) {
-        buffer_.clear();
-        ends_.clear();
-        for (std::size_t k = i; k < units.size() && k - i < maxLength_ && !units[k].replaced; ++k) {
-            appendUtf8(buffer_, units[k].value);
-            ends_.push_back(buffer_.size());
+    std::pair<int, std::size_t> match(const std::vector<Unit>& units, std::size_t i) const {
+        std::pair<int, std::size_t> best{-1, 0};
+        std::uint32_t node = 0;
+        for (std::size_t k = i; k < units.size() && !units[k].replaced; ++k) {
+            const auto it = edges_.find(edge(node, units[k].value));
+            if (it == edges_.end()) break;
+            node = it->second;
+            if (pose_[node] >= 0) best = {pose_[node], k - i + 1};
         }
-        for (std::size_t len = ends_.size(); len > 0; --len) {
-            const auto it = keys_.find(std::string_view(buffer_).substr(0, ends_[len - 1]));
-            if (it != keys_.end()) return {it->second, len};
-        }
-        return {-1, 0};
+        return best;
     }
 
   private:
-    void add(std::string folded, int pose) {
-        maxLength_ = std::max(maxLength_, codePointCount(folded));
-        keys_.emplace(std::move(folded), pose);
+    static std::uint64_t edge(std::uint32_t node, char32_t c) {
+        return (std::uint64_t(node) << 32) | std::uint64_t(c);
     }
 
-    std::map<std::string, int, std::less<>> keys_;
-    std::size_t maxLength_ = 0;
-    std::string buffer_;
-    std::vector<std::size_t> ends_;
+    void add(const std::string& folded, int pose) {
+        std::string reason;
+        std::uint32_t node = 0;
+        for (std::size_t pos = 0; pos < folded.size();) {
+            CodePoint cp;
+            // Ill-formed bytes never equal the text's (replaced units do not match).
+            if (!decodeUtf8At(folded, pos, cp, reason)) return;
+            pos += cp.length;
+            const auto [it, added] =
+                edges_.try_emplace(edge(node, cp.value), std::uint32_t(pose_.size()));
+            if (added) pose_.push_back(-1);
+            node = it->second;
+        }
+        if (pose_[node] < 0) pose_[node] = pose;  // the first (a pose key) keeps precedence
+    }
+
+    std::vector<int> pose_{-1};  // per node; node 0 is the root (the empty key)
+    std::unordered_map<std::uint64_t, std::uint32_t> edges_;
 };
 
 double checkedPause(std::optional<double> override, double fromLibrary, const char* name) {
