@@ -7,6 +7,7 @@
 #include "articula/head/head_model.hpp"
 #include "articula/surface/tessellator.hpp"
 #include "command_registry.hpp"
+#include "finite_range.hpp"
 #include "head_source.hpp"
 
 namespace articula::cli {
@@ -19,7 +20,17 @@ struct MeshOptions {
     HeadSourceOptions source;
 };
 
+// su * sv at most this (each side also <= 4096): the OBJ text and the tessellation cost
+// ~400 bytes a sample, so the largest mesh stays near 100 MB of memory.
+constexpr long long kMaxMeshSamples = 512 * 512;
+
 int runMesh(const MeshOptions& o) {
+    if (static_cast<long long>(o.su) * o.sv > kMaxMeshSamples) {
+        std::fprintf(stderr,
+                     "articula mesh: --su x --sv must be at most %lld samples, got %d x %d\n",
+                     kMaxMeshSamples, o.su, o.sv);
+        return 2;
+    }
     const LoadedHead head = loadHead(o.source);
     const Tessellator tess(head.model.spec, o.su, o.sv);
     const std::vector<float> v = tess.evaluate(head.net);
@@ -63,13 +74,14 @@ const bool registered =
             "(around the head, the seam u = 0 at the back, sampled once) and v = j/(sv-1) "
             "(bottom to top, both ends included). Normals are the analytic unit normals. "
             "Triangles are welded across the seam (the last column connects to column 0). Exit "
-            "codes: 0 ok, 1 bad input (library, pose), 2 bad usage, 3 cannot write the output.");
+            "codes: 0 ok, 1 bad input (library, pose), 2 bad usage (su x sv above 262144 samples), "
+            "3 cannot write the output.");
         sub.add_option("-o,--output", o->output, "OBJ file to write ('-' for stdout)")->required();
         sub.add_option("--su", o->su, "samples around the head (u)")
-            ->check(CLI::Range(3, 4096))
+            ->check(finiteRange(3, 4096))
             ->capture_default_str();
         sub.add_option("--sv", o->sv, "samples bottom to top (v)")
-            ->check(CLI::Range(2, 4096))
+            ->check(finiteRange(2, 4096))
             ->capture_default_str();
         addHeadSourceOptions(sub, o->source);
         return [o] { return runMesh(*o); };

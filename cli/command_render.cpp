@@ -12,6 +12,7 @@
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
 #include "command_registry.hpp"
+#include "finite_range.hpp"
 #include "head_source.hpp"
 #include "render_motion.hpp"
 
@@ -104,6 +105,13 @@ int runRender(RenderOptions& o) {
         sheet.columns = o.columns;
         sheet.view = view;
         if (!o.size.empty()) std::tie(sheet.cellWidth, sheet.cellHeight) = parseSize(o.size);
+        const render::SheetSize size = render::contactSheetSize(library.poses.size(), sheet);
+        if (size.width > render::kMaxContactSheetSide || size.height > render::kMaxContactSheetSide)
+            return usage("the contact sheet would be " + std::to_string(size.width) + "x" +
+                         std::to_string(size.height) + " pixels (" +
+                         std::to_string(library.poses.size()) + " poses); at most " +
+                         std::to_string(render::kMaxContactSheetSide) +
+                         " on a side: use a smaller --size or other --columns");
         return renderOrExit3([&] {
             const render::Image image = render::renderContactSheet(library, sheet);
             writePngOutput(o.output, image);
@@ -147,10 +155,10 @@ const bool registered = registerCommand(
         sub.add_flag("--contact-sheet", o->contactSheet,
                      "every pose of the library in one labelled image");
         sub.add_option("--columns", o->columns, "contact sheet columns")
-            ->check(CLI::Range(1, 64))
+            ->check(finiteRange(1, 64))
             ->capture_default_str();
         sub.add_option("--fps", o->fps, "video frames per second (frame k at t = k/fps)")
-            ->check(CLI::Range(1.0, 240.0))
+            ->check(finiteRange(1.0, 240.0))
             ->capture_default_str();
         sub.add_flag("--no-caption", o->noCaption,
                      "video: no subtitle of the phrase with the current sound highlighted");

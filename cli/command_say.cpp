@@ -8,6 +8,7 @@
 #include "articula/io/atomic_output_stream.hpp"
 #include "articula/speech/track_export.hpp"
 #include "command_registry.hpp"
+#include "finite_range.hpp"
 #include "phrase.hpp"
 
 namespace articula::cli {
@@ -74,7 +75,7 @@ const bool registered = registerCommand(
         auto o = std::make_shared<SayOptions>();
         addPhraseOptions(sub, o->phrase, "the text to speak (UTF-8); - reads stdin");
         sub.add_option("--fps", o->fps, "frames per second, frames at t = k/fps")
-            ->check(CLI::Range(1.0, 1000.0))
+            ->check(finiteRange(1.0, 1000.0))
             ->capture_default_str();
         sub.add_option("--format", o->format, "track format: json or csv")
             ->check(CLI::IsMember({"json", "csv"}))

@@ -9,13 +9,18 @@
 #include "articula/io/utf8.hpp"
 #include "articula/library/library_io.hpp"
 #include "articula/speech/pipeline.hpp"
+#include "finite_range.hpp"
 #include "head_source.hpp"
 
 namespace articula::cli {
 namespace {
 
-// Texts larger than this are refused: the sounds list costs ~130 bytes a letter.
-constexpr std::size_t kMaxTextBytes = 16u << 20;
+// Texts larger than this are refused before they are read whole: the sounds list costs
+// ~130 bytes a letter, so 1 MiB (~500,000 Cyrillic letters, hours of speech) stays near
+// 150 MB.
+constexpr std::size_t kMaxTextBytes = 1u << 20;
+// Timelines longer than this (seconds) are refused before any frame is made.
+constexpr double kMaxTrackSeconds = 4 * 3600;
 // Reports beyond this many are counted, not printed one by one.
 constexpr std::size_t kMaxPrintedReports = 50;
 
@@ -40,7 +45,8 @@ InputText readInput(const PhraseOptions& o) {
     }
     if (o.file == "-" || o.text == "-") return {readStream(std::cin, "<stdin>"), "<stdin>"};
     if (o.text.size() > kMaxTextBytes)
-        throw PhraseError(1, "<text>: the text is larger than 16 MiB");
+        throw PhraseError(
+            1, "<text>: the text is larger than " + std::to_string(kMaxTextBytes >> 20) + " MiB");
     return {o.text, "<text>"};
 }
 
@@ -69,18 +75,18 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
         ->check(CLI::IsMember({"linear", "eased", "hold", "dominance"}))
         ->capture_default_str();
     sub.add_option("--rate", o.rate, "speech rate: every sound and pause lasts 1/R as long")
-        ->check(CLI::Range(0.05, 20.0))
+        ->check(finiteRange(0.05, 20.0))
         ->capture_default_str();
     sub.add_flag("--lenient", o.lenient,
                  "replace invalid UTF-8 by U+FFFD (reported) instead of failing");
     sub.add_option("--pause-word", o.pauseWord, "seconds a space / line break pauses")
-        ->check(CLI::Range(0.0, 10.0));
+        ->check(finiteRange(0.0, 10.0));
     sub.add_option("--pause-comma", o.pauseComma, "seconds , ; : - pause")
-        ->check(CLI::Range(0.0, 10.0));
+        ->check(finiteRange(0.0, 10.0));
     sub.add_option("--pause-sentence", o.pauseSentence, "seconds . ! ? ... pause")
-        ->check(CLI::Range(0.0, 10.0));
+        ->check(finiteRange(0.0, 10.0));
     sub.add_option("--padding", o.padding, "seconds of rest before and after the text")
-        ->check(CLI::Range(0.0, 10.0))
+        ->check(finiteRange(0.0, 10.0))
         ->capture_default_str();
 }
 
@@ -116,6 +122,11 @@ Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {
     try {
         Speech speech = speak(p.input.bytes, p.library, speechOptions(o));
         printReports(command, p.input, speech.reports);
+        if (!(speech.timeline.duration() <= kMaxTrackSeconds))
+            throw PhraseError(1, p.input.name + ": the speech lasts " +
+                                     std::to_string(speech.timeline.duration()) +
+                                     " s, longer than the limit of " +
+                                     std::to_string(int(kMaxTrackSeconds)) + " s");
         p.timeline.emplace(std::move(speech.timeline));
     } catch (const Utf8Error& e) {
         const LineColumn at = LineIndex(p.input.bytes).at(e.offset());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "articula/head/mouth_metrics.hpp"
 #include "articula/head/muscle_field.hpp"
@@ -25,7 +27,16 @@ std::vector<int> sheetOrder(const PoseLibrary& lib) {
     return order;
 }
 
+constexpr int kCaptionHeight = 46, kPad = 8, kTitleHeight = 44;
+
 }  // namespace
+
+SheetSize contactSheetSize(std::size_t poseCount, const ContactSheetOptions& o) {
+    const long long columns = std::max(1, o.columns);
+    const long long rows = (static_cast<long long>(poseCount) + columns - 1) / columns;
+    return {kPad + columns * (o.cellWidth + kPad),
+            kTitleHeight + kPad + rows * (o.cellHeight + kCaptionHeight + kPad)};
+}
 
 Camera faceCloseUp(ViewPreset view) {
     Camera c = Camera::preset(view);
@@ -37,15 +48,19 @@ Camera faceCloseUp(ViewPreset view) {
 Image renderContactSheet(const PoseLibrary& lib, const ContactSheetOptions& o) {
     if (o.columns < 1 || o.cellWidth < 32 || o.cellHeight < 32)
         throw std::invalid_argument("contact sheet: columns >= 1 and cells >= 32 pixels");
+    const SheetSize size = contactSheetSize(lib.poses.size(), o);
+    if (size.width > kMaxContactSheetSide || size.height > kMaxContactSheetSide)
+        throw std::invalid_argument("contact sheet: " + std::to_string(size.width) + "x" +
+                                    std::to_string(size.height) + " pixels, more than " +
+                                    std::to_string(kMaxContactSheetSide) + " on a side");
     const TextRasterizer text;
     const PoseField field(lib);
     const MouthMeter meter(lib.head);
     OffscreenRenderer renderer(lib.head, o.cellWidth, o.cellHeight);
     const std::vector<int> order = sheetOrder(lib);
-    const int captionH = 46, pad = 8, titleH = 44;
-    const int rows = (int(order.size()) + o.columns - 1) / o.columns;
+    const int captionH = kCaptionHeight, pad = kPad, titleH = kTitleHeight;
     const int cellW = o.cellWidth + pad, cellH = o.cellHeight + captionH + pad;
-    Image sheet(pad + o.columns * cellW, titleH + pad + rows * cellH, 0);
+    Image sheet(int(size.width), int(size.height), 0);
     for (std::size_t k = 0; k < sheet.rgb.size(); k += 3)
         sheet.rgb[k] = 28, sheet.rgb[k + 1] = 30, sheet.rgb[k + 2] = 34;
     const unsigned char white[3] = {235, 235, 235}, grey[3] = {160, 165, 175},

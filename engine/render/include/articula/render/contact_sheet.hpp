@@ -3,6 +3,7 @@
 // at a glance. Cells in the library's pose order (the alphabet's letters first, in
 // alphabet order, then any other keys, rest first of all), each a close-up of the face with
 // the key, the label and the mouth figures (opening / width / protrusion).
+#include <cstddef>
 #include <string>
 
 #include "articula/head/pose_library.hpp"
@@ -19,7 +20,17 @@ struct ContactSheetOptions {
     std::string title;  // default: the library's name and language
 };
 
-// Renders headless (EGL). Throws std::runtime_error (no GL, no font) or std::invalid_argument.
+// The sheet's largest side in pixels; larger sheets are refused before anything is allocated.
+constexpr int kMaxContactSheetSide = 8192;
+
+// The sheet's size in pixels for this many poses (64-bit: huge cells do not overflow).
+struct SheetSize {
+    long long width = 0, height = 0;
+};
+SheetSize contactSheetSize(std::size_t poseCount, const ContactSheetOptions& options);
+
+// Renders headless (EGL). Sheets over kMaxContactSheetSide are an std::invalid_argument. Throws
+// std::runtime_error (no GL, no font) or std::invalid_argument.
 Image renderContactSheet(const PoseLibrary& library, const ContactSheetOptions& options = {});
 
 // The close-up camera the sheet uses for a view.
