@@ -144,9 +144,10 @@ const bool registered = registerCommand(
                        "PNG for a still or a contact sheet; for a phrase a video (.mp4, .mkv, "
                        ".mov; H.264) or a frame pattern (frames/%05d.png, numbered from 0)")
             ->required();
-        sub.add_option("--size", o->size,
-                       "image size WxH (default 800x800 still, 720x720 video; for a contact "
-                       "sheet the size of one cell, default 220x220)");
+        sub.add_option(
+            "--size", o->size,
+            "image size WxH (default 800x800 still, 720x720 video; for a contact "
+            "sheet the size of one cell, default 220x220, the whole sheet at most 8192 a side)");
         sub.add_option("--view", o->view, "camera: front, three-quarter or side")
             ->check(CLI::IsMember({"front", "three-quarter", "side"}))
             ->capture_default_str();

@@ -68,7 +68,8 @@ void printReports(const std::string& command, const InputText& input,
 
 void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHelp) {
     o.textOption = sub.add_option("TEXT", o.text, textHelp);
-    sub.add_option("-f,--file", o.file, "read the text from FILE (- for stdin)");
+    sub.add_option("-f,--file", o.file,
+                   "read the text from FILE (- for stdin); at most 1 MiB, 4 h of speech");
     sub.add_option("--library", o.library,
                    "pose library JSON (default: the shipped Russian poses/ru.json)");
     sub.add_option("--blend", o.blend, "linear (the paper), eased, hold or dominance")
