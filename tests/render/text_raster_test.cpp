@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -32,6 +34,12 @@ std::string writeTemp(const std::string& name, const std::vector<char>& bytes) {
 // Builds the rasterizer from a bad font; expects the fallback to draw and a warning
 // naming the file and containing `reason`.
 void expectFallback(const std::string& path, const std::string& reason) {
+    struct RemoveTemp {
+        std::string path;
+        ~RemoveTemp() {
+            if (path.find("articula_font_") != std::string::npos) std::filesystem::remove(path);
+        }
+    } removeTemp{path};
     testing::internal::CaptureStderr();
     TextRasterizer text(path);
     const std::string warning = testing::internal::GetCapturedStderr();
@@ -75,6 +83,27 @@ TEST(TextRaster, ACorruptTableDirectoryFallsBack) {
     // The first table record's offset (bytes 12+8..12+11) points far past the end.
     font[20] = char(0x7F);
     expectFallback(writeTemp("corrupt", font), "does not fit");
+}
+
+// The table record {offset, length} of `tag` in a TrueType file.
+std::size_t tableOffset(const std::vector<char>& font, const char* tag) {
+    auto u16 = [&](std::size_t at) {
+        return (std::size_t(std::uint8_t(font[at])) << 8) | std::uint8_t(font[at + 1]);
+    };
+    for (std::size_t t = 0; t < u16(4); ++t)
+        if (std::equal(tag, tag + 4, font.begin() + std::ptrdiff_t(12 + 16 * t)))
+            return (u16(12 + 16 * t + 8) << 16) | u16(12 + 16 * t + 10);
+    return 0;
+}
+
+TEST(TextRaster, AGlyphOutsideTheOutlinesFallsBack) {
+    std::vector<char> font = dejaVuBytes();
+    const std::size_t loca = tableOffset(font, "loca");
+    ASSERT_GT(loca, 0u);
+    // Glyph 1's location (long or short offsets: the high bytes either way) far past 'glyf'.
+    font[loca + 4] = char(0x7F);
+    font[loca + 5] = char(0x7F);
+    expectFallback(writeTemp("loca", font), "lies past the 'glyf' table");
 }
 
 TEST(TextRaster, DevicesAndDirectoriesAreNotRead) {

@@ -110,28 +110,55 @@ bool checkFont(const std::vector<unsigned char>& b, std::string& why) {
             return false;
         }
     }
+    // Where a table is: {offset, length}, or {0, 0} when the font has none.
+    const auto table = [&](const char* name) -> std::pair<std::size_t, std::size_t> {
+        for (std::size_t t = 0; t < tables; ++t) {
+            const std::size_t record = font + 12 + 16 * t;
+            if (std::memcmp(&b[record], name, 4) == 0)
+                return {be32(b, record + 8), be32(b, record + 12)};
+        }
+        return {0, 0};
+    };
     // Minimum lengths of the parts stbtt reads at initialisation.
     const std::pair<const char*, std::size_t> required[] = {
         {"cmap", 4}, {"head", 54}, {"hhea", 36}, {"hmtx", 4}, {"maxp", 6}};
-    std::size_t cmapAt = 0, cmapLength = 0;
     for (const auto& [name, minimum] : required) {
-        bool found = false;
-        for (std::size_t t = 0; t < tables; ++t) {
-            const std::size_t record = font + 12 + 16 * t;
-            if (std::memcmp(&b[record], name, 4) != 0) continue;
-            const std::size_t at = be32(b, record + 8), length = be32(b, record + 12);
-            if (length < minimum) {
-                why = std::string("corrupt: table '") + name + "' is " + std::to_string(length) +
-                      " bytes, shorter than its header";
-                return false;
-            }
-            if (std::string_view(name) == "cmap") cmapAt = at, cmapLength = length;
-            found = true;
-            break;
-        }
-        if (!found) {
+        const std::size_t length = table(name).second;
+        if (length == 0) {
             why = std::string("not a usable TrueType font: no '") + name + "' table";
             return false;
+        }
+        if (length < minimum) {
+            why = std::string("corrupt: table '") + name + "' is " + std::to_string(length) +
+                  " bytes, shorter than its header";
+            return false;
+        }
+    }
+    const auto [cmapAt, cmapLength] = table("cmap");
+    // Glyph metrics and outlines are read by glyph index (< numGlyphs) without bounds checks.
+    const std::size_t glyphs = be16(b, table("maxp").first + 4);
+    const std::size_t longMetrics = be16(b, table("hhea").first + 34);
+    const std::size_t hmtxNeeded =
+        4 * longMetrics + (glyphs > longMetrics ? 2 * (glyphs - longMetrics) : 0);
+    if (longMetrics == 0 || table("hmtx").second < hmtxNeeded) {
+        why = "corrupt: table 'hmtx' is shorter than its " + std::to_string(glyphs) + " glyphs";
+        return false;
+    }
+    if (const std::size_t glyfLength = table("glyf").second; glyfLength > 0) {
+        const auto [locaAt, locaLength] = table("loca");
+        const bool longOffsets = be16(b, table("head").first + 50) != 0;
+        const std::size_t entry = longOffsets ? 4 : 2;
+        if (locaLength < entry * (glyphs + 1)) {
+            why = "corrupt: table 'loca' is shorter than its " + std::to_string(glyphs) + " glyphs";
+            return false;
+        }
+        for (std::size_t g = 0; g <= glyphs; ++g) {
+            const std::size_t at = locaAt + entry * g;
+            const std::size_t offset = longOffsets ? be32(b, at) : 2 * be16(b, at);
+            if (offset > glyfLength) {
+                why = "corrupt: glyph " + std::to_string(g) + " lies past the 'glyf' table";
+                return false;
+            }
         }
     }
     // The character map's subtable records and the subtables' headers.
