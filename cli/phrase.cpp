@@ -19,8 +19,9 @@ namespace {
 // ~130 bytes a letter, so 1 MiB (~500,000 Cyrillic letters, hours of speech) stays near
 // 150 MB.
 constexpr std::size_t kMaxTextBytes = 1u << 20;
-// Timelines longer than this (seconds) are refused before any frame is made.
-constexpr double kMaxTrackSeconds = 4 * 3600;
+// Timelines longer than this (seconds) are refused before any frame is made. 48 h: the
+// largest text (1 MiB, ~550,000 letters) spoken at the default rate (~31 h) always fits.
+constexpr double kMaxTrackSeconds = 48 * 3600;
 // Reports beyond this many are counted, not printed one by one.
 constexpr std::size_t kMaxPrintedReports = 50;
 
@@ -69,7 +70,7 @@ void printReports(const std::string& command, const InputText& input,
 void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHelp) {
     o.textOption = sub.add_option("TEXT", o.text, textHelp);
     sub.add_option("-f,--file", o.file,
-                   "read the text from FILE (- for stdin); at most 1 MiB, 4 h of speech");
+                   "read the text from FILE (- for stdin); at most 1 MiB, 48 h of speech");
     sub.add_option("--library", o.library,
                    "pose library JSON (default: the shipped Russian poses/ru.json)");
     sub.add_option("--blend", o.blend, "linear (the paper), eased, hold or dominance")

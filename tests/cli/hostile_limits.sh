@@ -62,14 +62,14 @@ capped "$articula" say -f "$tmp/big.txt" --library "$lib" -o "$tmp/t.json" 2>"$t
 rc=$?
 [ $rc = 1 ] || fail "2 MiB of text: exit $rc, expected 1 ($(cat "$tmp/err"))"
 grep -q "larger than 1 MiB" "$tmp/err" || fail "the text limit is named: $(cat "$tmp/err")"
-# 400 pauses of 10 s at rate 0.05: 80,000 s of speech, over the 4 h limit, refused before
-# a frame is made (at 1000 fps that would be 80 million frames).
-long=$(printf 'м %.0s' $(seq 400))
+# 1000 pauses of 10 s at rate 0.05: 200,000 s of speech, over the 48 h limit, refused
+# before a frame is made (at 1000 fps that would be 200 million frames).
+long=$(printf 'м %.0s' $(seq 1000))
 capped "$articula" say "$long" --library "$lib" --rate 0.05 --pause-word 10 --fps 1000 \
     -o "$tmp/t.json" 2>"$tmp/err"
 rc=$?
-[ $rc = 1 ] || fail "an 80,000 s track: exit $rc, expected 1 ($(cat "$tmp/err"))"
-grep -q "longer than the limit of 14400 s" "$tmp/err" || fail "the length limit is named: $(cat "$tmp/err")"
+[ $rc = 1 ] || fail "a 200,000 s track: exit $rc, expected 1 ($(cat "$tmp/err"))"
+grep -q "longer than the limit of 172800 s" "$tmp/err" || fail "the length limit is named: $(cat "$tmp/err")"
 [ -e "$tmp/t.json" ] && fail "no track for a refused length"
 
 # 3. Fonts that are not fonts: a warning naming the file, then the default font.
