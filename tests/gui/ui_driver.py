@@ -168,12 +168,14 @@ class Editor:
         # translates the key when the editor reads it, once a frame: the next character must
         # not be remapped before then (PLATFORM.md §3: --delay 40 at 3 ms frames). So the
         # delay follows the editor's frame time (llvmpipe on a busy machine can take 100 ms+).
+        # The floor covers a frame slower than the recent ones (another process taking the
+        # cores): under such load 60 ms lost a letter of a 9-letter phrase three times running.
         frame = self.map["state"]["frame_ms"]["max"] if self.map else 100
-        delay = int(min(1000, max(60, 3 * frame)))
+        delay = int(min(1000, max(120, 3 * frame)))
         self.xdo("type", "--delay", str(delay), text)
         time.sleep(0.4)
 
-    def type_into(self, key, text, value, attempts=3, accept=None):
+    def type_into(self, key, text, value, attempts=5, accept=None):
         """Clicks the text field `key`, replaces its text with `text` typed from the keyboard
         and waits until value(ui-map) equals it. Each step waits until the editor shows it (the
         field holds the keyboard, then reads empty), so on slow frames (a busy machine, a
