@@ -263,10 +263,6 @@ LanguageSpec russian() {
     };
     ru.phonemes.insert(map.begin(), map.end());
     // English words in Russian text: the nearest Russian sound's pose.
-    // eSpeak marks the switch to English and back as phonemes of their own ("(en)", "(ru)"):
-    // no sound, so the shape before is held (as ь), never reported as unmapped.
-    ru.phonemes["(en)"] = "ь";
-    ru.phonemes["(ru)"] = "ь";
     addEnglishLoans(
         ru.phonemes,
         {{"rest", "rest"}, {"iː", "и"}, {"ɪ", "ɪ"},  {"ɛ", "э"},  {"æ", "я"},  {"ɑ", "а"},

@@ -124,10 +124,6 @@ LanguageSpec ukrainian() {
     };
     uk.phonemes.insert(map.begin(), map.end());
     // English words in Ukrainian text: the nearest Ukrainian sound's pose.
-    // eSpeak marks the switch to English and back as phonemes of their own ("(en)", "(uk)"):
-    // no sound, so the shape before is held (as ь), never reported as unmapped.
-    uk.phonemes["(en)"] = "ь";
-    uk.phonemes["(uk)"] = "ь";
     addEnglishLoans(
         uk.phonemes,
         {{"rest", "rest"}, {"iː", "і"}, {"ɪ", "и"},  {"ɛ", "е"},  {"æ", "я"},  {"ɑ", "а"},

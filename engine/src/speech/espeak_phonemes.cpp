@@ -24,6 +24,12 @@ bool isModifierOnly(std::string_view mnemonic) {
            mnemonic.find_first_not_of(kModifiers) == std::string_view::npos;
 }
 
+// eSpeak marks a foreign word's switch of voice ("(en)" before "Windows" in Russian text,
+// "(ru)" after it) as a phoneme event of its own: no sound, so no shape.
+bool isLanguageSwitch(std::string_view mnemonic) {
+    return mnemonic.size() >= 3 && mnemonic.front() == '(' && mnemonic.back() == ')';
+}
+
 std::string_view withoutModifiers(std::string_view mnemonic) {
     while (mnemonic.size() > 1 && kModifiers.find(mnemonic.back()) != std::string_view::npos)
         mnemonic.remove_suffix(1);
@@ -116,6 +122,13 @@ SoundSequence EspeakPhonemes::sounds(std::string_view input, const PoseLibrary& 
         const double duration = p.end - p.start;
         if (isPause(p.mnemonic)) {
             if (duration > 0) addPause(duration, p.textOffset);
+            continue;
+        }
+        if (isLanguageSwitch(p.mnemonic) && !espeak.phonemes.count(p.mnemonic)) {
+            if (out.sounds.empty()) {
+                if (duration > 0) addPause(duration, p.textOffset);
+            } else
+                out.sounds.back().duration += std::max(duration, 0.0);
             continue;
         }
         if (isModifierOnly(p.mnemonic) && !espeak.phonemes.count(p.mnemonic) &&

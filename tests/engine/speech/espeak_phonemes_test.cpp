@@ -139,6 +139,30 @@ TEST(EspeakPhonemes, UnmappedPhonemesAreReportedAtTheirWord) {
     EXPECT_TRUE(fallbackSound);
 }
 
+// An English word in Russian text: eSpeak switches voice with "(en)" and back with "(ru)"
+// events. They are no sounds (no shape, no report), and the sounds still tile the audio.
+TEST(EspeakPhonemes, LanguageSwitchesAreNeitherSoundsNorReports) {
+    SKIP_WITHOUT_ESPEAK();
+    const PoseLibrary lib = test::espeakTestLibrary();
+    ASSERT_EQ(lib.espeak->phonemes.count("(en)"), 0u);
+    const std::string text = "Мама Windows мама";
+    const Synthesis ref = synthesize(text, {"ru"});
+    int switches = 0;
+    for (const PhonemeEvent& p : ref.phonemes) switches += p.mnemonic.front() == '(';
+    ASSERT_GE(switches, 2) << "eSpeak no longer marks the English word";
+
+    const SoundSequence seq =
+        soundSource(SoundSourceKind::Espeak).sounds(text, lib, espeakOptions());
+    ASSERT_TRUE(seq.audio);
+    double total = 0;
+    for (const Sound& s : seq.sounds) {
+        EXPECT_TRUE(s.phoneme.empty() || s.phoneme.front() != '(') << s.phoneme;
+        total += s.duration;
+    }
+    EXPECT_NEAR(total, seq.audio->duration(), 1e-9);
+    for (const TextReport& r : seq.reports) EXPECT_NE(r.text.front(), '(') << r.message;
+}
+
 TEST(EspeakPhonemes, AudioLastsAsLongAsTheTrack) {
     SKIP_WITHOUT_ESPEAK();
     const PoseLibrary lib = test::espeakTestLibrary();

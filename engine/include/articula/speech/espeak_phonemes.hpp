@@ -15,8 +15,9 @@
 // Pauses (mnemonics starting with "_": "_:" "_") are Pause sounds (rest), adjacent ones
 // merged; phonemes of zero length are dropped. An event that is only modifiers (";": eSpeak
 // sends the palatalisation of "r" as its own event) and is not in the map lengthens the
-// sound before it: it is part of that phoneme, not a sound. Each phoneme's sound covers its word's
-// bytes (offset, length, text: for highlights and reports) and carries the mnemonic
+// sound before it: it is part of that phoneme, not a sound. So does a language switch not in
+// the map ("(en)" and "(ru)" around an English word in Russian text). Each phoneme's sound covers
+// its word's bytes (offset, length, text: for highlights and reports) and carries the mnemonic
 // (Sound::phoneme); the bilabials p b m (any modifiers) are closures (Sound::closure).
 //
 // Throws std::invalid_argument for a library without "espeak" settings, for pause lengths
