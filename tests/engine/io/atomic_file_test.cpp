@@ -11,36 +11,23 @@
 
 #include "articula/library/library_io.hpp"
 #include "library_test_support.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
-class AtomicFile : public ::testing::Test {
+class AtomicFile : public test::ScratchDirTest {
   protected:
-    void SetUp() override {
-        dir_ = ::testing::TempDir() + "articula_atomic_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
     void TearDown() override {
         setAtomicWriteFaultHookForTesting({});
-        fs::permissions(dir_, fs::perms::owner_all);
-        fs::remove_all(dir_);
+        fs::permissions(dir_, fs::perms::owner_all);  // a test denies writes
+        ScratchDirTest::TearDown();
     }
-    std::size_t entries() const {
-        return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
-    }
-    std::string dir_;
+    std::size_t entries() const { return names().size(); }
 };
 
 TEST_F(AtomicFile, WritesAndReplaces) {

@@ -7,17 +7,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_files.hpp"
+
 namespace articula {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readFile;
 
 class AtomicOutputStreamTest : public ::testing::Test {
   protected:
@@ -42,12 +39,12 @@ TEST_F(AtomicOutputStreamTest, CommitReplacesTheFileWithEverythingWritten) {
     {
         AtomicOutputStream out(target.string());
         for (int k = 0; k < 100000; ++k) out << k << '\n';  // well past the 64 KiB buffer
-        EXPECT_EQ(slurp(target), "old");                    // untouched until commit
+        EXPECT_EQ(readFile(target), "old");                 // untouched until commit
         out.commit();
     }
     std::string expected;
     for (int k = 0; k < 100000; ++k) expected += std::to_string(k) + "\n";
-    EXPECT_EQ(slurp(target), expected);
+    EXPECT_EQ(readFile(target), expected);
     EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
     EXPECT_EQ(entries(), 1u);  // no temporary file left
@@ -61,7 +58,7 @@ TEST_F(AtomicOutputStreamTest, WithoutCommitTheOldFileStaysAndTheTempGoes) {
         out << std::string(200000, 'x');
         EXPECT_EQ(entries(), 2u);
     }  // e.g. an exception while writing
-    EXPECT_EQ(slurp(target), "old");
+    EXPECT_EQ(readFile(target), "old");
     EXPECT_EQ(entries(), 1u);
 }
 

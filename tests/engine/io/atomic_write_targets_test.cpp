@@ -21,36 +21,16 @@
 #include "articula/io/atomic_file.hpp"
 #include "articula/io/atomic_output_stream.hpp"
 #include "articula/io/pending_temp_files.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
-class AtomicWriteTargets : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = ::testing::TempDir() + "articula_targets_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::vector<std::string> names() const {
-        std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-    std::string dir_;
-};
+class AtomicWriteTargets : public test::ScratchDirTest {};
 
 // What a reader holding `fd` open (non-blocking) has received.
 std::string drain(int fd) {

@@ -14,35 +14,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_files.hpp"
+
 namespace articula {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ReplacementFileTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = ::testing::TempDir() + "articula_replacement_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name();
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::vector<std::string> names() const {
-        std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-    std::string dir_;
-};
+class ReplacementFileTest : public test::ScratchDirTest {};
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
 TEST_F(ReplacementFileTest, TheTemporaryFileIsTheAtomicWritersKindAndReplacesKeepingTheMode) {
     const std::string target = dir_ + "/talk.mp4";

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "articula/library/library_io.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
@@ -139,12 +140,7 @@ std::string brokenDir() {
     return std::string(ARTICULA_TEST_DATA) + "/libraries/broken";
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
 TEST(BrokenLibraries, EveryFileGivesItsSpecificIssues) {
     for (const auto& [name, expected] : corpus()) {

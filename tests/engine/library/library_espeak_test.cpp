@@ -12,16 +12,12 @@
 #include "articula/io/strict_json.hpp"
 #include "articula/library/library_io.hpp"
 #include "articula/library/library_rules.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
 // The small test library with `extra` fields added at the top level.
 std::string smallWith(const nlohmann::ordered_json& extra) {

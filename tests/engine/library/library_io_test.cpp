@@ -11,16 +11,12 @@
 #include "articula/head/muscle_field.hpp"
 #include "articula/io/strict_json.hpp"
 #include "library_test_support.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::readFile;
 
 std::string smallPath() {
     return std::string(ARTICULA_TEST_DATA) + "/libraries/small.json";

@@ -13,6 +13,7 @@
 #include "articula/speech/cue_reader.hpp"
 #include "articula/speech/cue_writer.hpp"
 #include "articula/speech/pipeline.hpp"
+#include "test_files.hpp"
 
 namespace articula {
 namespace {
@@ -26,12 +27,7 @@ const PoseLibrary& ruLibrary() {
     return lib;
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readFile;
 
 MouthCue c(double start, double end, const char* value) {
     MouthCue cue;
