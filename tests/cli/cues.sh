@@ -4,15 +4,8 @@
 # .pgo, our START END KEY lines) back onto the same shapes at the same times; bad files and
 # libraries without a cue map fail with file:line:column, bad usage with exit 2.
 # Usage: bash cues.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-command -v jq >/dev/null || { echo "cues.sh needs jq (apt-get install jq)"; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_eq() { [ "$1" = "$2" ] || fail "$3: expected '$2', got '$1'"; }
+source "$(dirname "$0")/common.bash" "$@"
+need jq
 text="Мама мыла раму"
 
 # 1. Every format is written, atomically to a file or to stdout.
@@ -118,5 +111,4 @@ if command -v ffprobe >/dev/null; then
     expect_eq "$?" 2 "--cues with --phonemizer exit"
 fi
 
-[ "$failures" -eq 0 ] && echo "cues: ok"
-exit $((failures > 0))
+finish

@@ -4,17 +4,8 @@
 # the bilabials' pose held at the frames where they are heard (docs/TRACKS.md, the sync
 # rule). Measured on the files: the WAV's samples, ffprobe's streams, the MP4's decoded audio.
 # Usage: bash espeak_voice.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-for tool in python3 ffprobe ffmpeg; do
-    command -v $tool >/dev/null || { echo "espeak_voice.sh needs $tool"; exit 1; }
-done
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-export -n DISPLAY
+source "$(dirname "$0")/common.bash" "$@"
+need python3 ffprobe ffmpeg
 
 # The Russian library with this test's provisional eSpeak map, speaking eSpeak by default.
 python3 - "$src/poses/ru.json" "$src/tests/data/speech/espeak_ru_map.json" "$tmp/ru.json" <<'PY'
@@ -126,5 +117,4 @@ cat "$tmp/mp4check"
     || fail "PNG frames with espeak failed"
 grep -q "carry no sound" "$tmp/err" || fail "PNG frames: no note about the sound"
 
-[ $failures = 0 ] || exit 1
-echo "espeak_voice: all checks passed"
+finish

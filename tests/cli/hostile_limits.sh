@@ -4,15 +4,8 @@
 # allocated (run under a virtual-memory cap the old code exceeded); fonts that are not fonts
 # fall back to DejaVu Sans with a warning; captions on tiny frames; no temporary video left.
 # Usage: bash hostile_limits.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
+source "$(dirname "$0")/common.bash" "$@"
 lib="$src/tests/data/speech/privet.json"   # a small fixture library with м and а
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-export -n DISPLAY
 # A cap on virtual memory proves the refusal allocates nothing big. ASan reserves terabytes
 # of address space, so its build runs these without the cap.
 cap=1000000  # KiB: 1 GB
@@ -104,5 +97,4 @@ done
 [ -s "$tmp/v.mp4" ] || fail "64x20 video is empty"
 ls -a "$tmp" | grep -q partial && fail "a temporary video was left behind: $(ls -a "$tmp")"
 
-[ $failures = 0 ] || exit 1
-echo "hostile_limits: all passed"
+finish

@@ -7,15 +7,7 @@
 # Device nodes are made with mknod in a temporary directory (a failing build must not
 # replace the machine's /dev/null).
 # Usage: bash output_safety.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-case $articula in */*) articula=$(cd "$(dirname "$articula")" && pwd)/$(basename "$articula") ;; esac
-src=$(cd "$2" && pwd)
-tmp=$(mktemp -d)
-chmod 0755 "$tmp"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.bash" "$@"
 skip() { echo "SKIP: $*"; }
 
 library_args=()
@@ -196,8 +188,12 @@ as_nobody=()
 if [ "$(id -u)" = 0 ] && setpriv --reuid=nobody --regid=nogroup --clear-groups true 2>/dev/null; then
     as_nobody=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
 fi
+library_file=${library_args[1]:-$src/poses/ru.json}
 if [ ${#as_nobody[@]} = 0 ]; then
     skip "owner and permission cases need root and setpriv (running as $(id -un))"
+elif ! "${as_nobody[@]}" test -x "$articula" -a -r "$library_file"; then
+    # A checkout inside a private directory (mktemp -d, a 0700 home): nobody cannot reach it.
+    skip "owner and permission cases: user nobody cannot run $articula or read $library_file"
 else
     # As root the owner is kept too.
     say "мир" -o "$tmp/owned.json" 2>/dev/null
@@ -245,5 +241,4 @@ grep -q "cannot write $tmp/no/such/dir/head.obj" "$tmp/err" || fail "mesh write 
 "$articula" mesh --su 8 --sv 4 -o "$tmp" 2>"$tmp/err"; rc=$?
 [ $rc = 3 ] || fail "mesh -o DIRECTORY: exit $rc, expected 3 ($(cat "$tmp/err"))"
 
-[ $failures = 0 ] && echo "output_safety: all passed"
-exit $((failures > 0))
+finish

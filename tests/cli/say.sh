@@ -2,15 +2,8 @@
 # articula say: the track of "Привет, мир!" parses and has the structure docs/TRACKS.md
 # describes; CSV, files, stdin, reports with line:column, invalid UTF-8 and libraries, usage.
 # Usage: bash say.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-command -v jq >/dev/null || { echo "say.sh needs jq (apt-get install jq)"; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_eq() { [ "$1" = "$2" ] || fail "$3: expected '$2', got '$1'"; }
+source "$(dirname "$0")/common.bash" "$@"
+need jq
 
 # The shipped Russian library when it exists, else this test's own small library.
 library_args=()
@@ -141,8 +134,4 @@ expect_eq "$?" 2 "--net with CSV"
 say --fps 0 "мир" >/dev/null 2>&1
 expect_eq "$?" 2 "--fps 0"
 
-if [ "$failures" -ne 0 ]; then
-    echo "say.sh: $failures failure(s)"
-    exit 1
-fi
-echo "say.sh: all passed"
+finish

@@ -6,13 +6,7 @@
 # path inside a library is followed: the format has no path field, and "$ref" or "include"
 # keys are refused as unknown fields, the file they name never read.
 # Usage: bash untrusted_strings.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.bash" "$@"
 lib=$src/tests/data/libraries/small.json
 
 # Writes $tmp/$1.json: the small library changed by the Python statement $2 on `d`.
@@ -84,5 +78,4 @@ for field in '/$ref' '/poses/0/include' '/head/$ref'; do
         fail "validate \$ref: $field not refused: $(cat "$tmp/err")"
 done
 
-[ $failures = 0 ] && echo "untrusted strings: all checks passed"
-exit $((failures > 0))
+finish

@@ -2,15 +2,8 @@
 # articula validate / info / merge: exit codes (0 valid, 1 invalid, 2 usage), messages that
 # name the file and the place, coverage, and a merge whose output validates.
 # Usage: bash validate.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-case $articula in */*) articula=$(cd "$(dirname "$articula")" && pwd)/$(basename "$articula") ;; esac
-src=$2
+source "$(dirname "$0")/common.bash" "$@"
 data=$src/tests/data/libraries
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # A valid file: exit 0, "ok" on stdout, nothing on stderr.
 "$articula" validate "$data/small.json" >"$tmp/out" 2>"$tmp/err"; rc=$?
@@ -103,5 +96,4 @@ rc=$?
 [ $rc = 1 ] || fail "merge of an invalid library: exit $rc, expected 1"
 [ -e "$tmp/never.json" ] && fail "a failed merge wrote its output"
 
-[ $failures = 0 ] || { echo "$failures failure(s)"; exit 1; }
-echo "validate.sh: all passed"
+finish

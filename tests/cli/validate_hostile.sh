@@ -4,13 +4,7 @@
 # an error, not the end of the file, and radii that would make the surface overflow are
 # refused. Every command gives a broken file the same verdict, naming the file and the field.
 # Usage: bash validate_hostile.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.bash" "$@"
 lib=$src/tests/data/libraries/small.json
 
 # Read once: a FIFO (validate used to open it twice and hang) and a pipe on /dev/stdin.
@@ -74,5 +68,4 @@ grep -qxF "$tmp/nul.json:$((lines + 1)):1: syntax error: a NUL byte (JSON text c
 [ $rc = 0 ] || fail "validate poses/schema.json: exit $rc"
 grep -q "skipped (a JSON Schema" "$tmp/out" || fail "schema: $(cat "$tmp/out")"
 
-[ $failures = 0 ] && echo "validate_hostile: all passed"
-exit $((failures > 0))
+finish

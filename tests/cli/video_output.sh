@@ -4,13 +4,7 @@
 # 250-byte name failed, and never swept), a kill -9's leftover is swept by the next render
 # next to it, and a replaced video keeps its mode.
 # Usage: bash video_output.sh <path-to-articula> <source-dir>
-set -uo pipefail
-articula=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.bash" "$@"
 lib=$src/tests/data/speech/privet.json
 temps() { find "$1" -maxdepth 1 -name '.*.tmp.*' | sort; }
 if ! command -v ffmpeg >/dev/null ||
@@ -54,5 +48,4 @@ render -o "$tmp/k/talk.mp4" 2>"$tmp/err" || fail "the next render: $(cat "$tmp/e
 [ -s "$tmp/k/talk.mp4" ] || fail "the next render wrote no video"
 [ -z "$(temps "$tmp/k")" ] || fail "the killed render's temporary video was not swept: $(temps "$tmp/k")"
 
-[ $failures = 0 ] && echo "video output: all checks passed"
-exit $((failures > 0))
+finish
