@@ -122,7 +122,8 @@ int runRender(RenderOptions& o) {
             return 0;
         });
     }
-    const auto [w, h] = parseSize(o.size.empty() ? "800x800" : o.size);
+    int w = 0, h = 0;  // not a structured binding: clang 14 cannot capture one in the lambda
+    std::tie(w, h) = parseSize(o.size.empty() ? "800x800" : o.size);
     const LoadedHead head = loadHead(o.source);
     return renderOrExit3([&] {
         render::OffscreenRenderer renderer(head.model, w, h);

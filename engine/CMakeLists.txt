@@ -63,7 +63,7 @@ target_link_libraries(articula_exchange PRIVATE stb)
 # tinygltf's one compiled copy is third-party code: under the sanitizers its few huge
 # functions took over 15 minutes to compile (36 s uninstrumented), so it is left
 # uninstrumented; the module's own files keep the sanitizers.
-if(ARTICULA_SANITIZE)
+if(ARTICULA_SANITIZE OR ARTICULA_FUZZ)
   set_source_files_properties(src/exchange/tinygltf_implementation.cpp PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=all")
 endif()

@@ -86,8 +86,10 @@ template <int L, int S0, int E0, int S1, int E1, int S2, int E2, int S3, int E3>
 }
 
 // 128-bit group g of the result is group SC[2g + 1] of a (SC[2g] = 0) or b (SC[2g] = 1).
+// ([[maybe_unused]]: clang 14 takes a variable template that is used only as a template
+// argument for unused.)
 template <int L, int... SC>
-inline constexpr Mask<L> kGroups = [] {
+[[maybe_unused]] inline constexpr Mask<L> kGroups = [] {
     static_assert(sizeof...(SC) == 2 * (L / 4));
     const int sc[] = {SC...};
     Mask<L> r{};

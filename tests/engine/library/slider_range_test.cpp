@@ -51,6 +51,10 @@ TEST(SliderLimits, EveryRangeContainsItsValueAndOnlyAllowedValues) {
             const double x = l.hard.min + t * (l.hard.max - l.hard.min);
             EXPECT_EQ(ruleFor(p, x), "") << x;
         }
+        // No slider value that is not a number is allowed (a NaN compares false with both
+        // ends, so a range check alone would let it through).
+        EXPECT_NE(ruleFor(p, kNaN), "");
+        EXPECT_FALSE(l.hard.contains(kNaN));
     }
 }
 
