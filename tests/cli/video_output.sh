@@ -30,14 +30,29 @@ python3 -c 'print("мама " * 3000)' >"$tmp/long.txt"
 mkdir -p "$tmp/k"
 "$articula" render -f "$tmp/long.txt" --library "$lib" --size 64x64 -o "$tmp/k/talk.mp4" 2>/dev/null &
 pid=$!
-for _ in $(seq 1 1000); do [ -n "$(temps "$tmp/k")" ] && break; sleep 0.01; done
+# The render's ffmpeg (a child of one of its threads), once it runs.
+ffmpeg_child() {
+    local c
+    for c in $(cat /proc/"$pid"/task/*/children 2>/dev/null); do
+        [ "$(cat /proc/"$c"/comm 2>/dev/null)" = ffmpeg ] && { echo "$c"; return; }
+    done
+}
+ff=""
+for _ in $(seq 1 1000); do
+    [ -n "$(temps "$tmp/k")" ] && ff=$(ffmpeg_child) && [ -n "$ff" ] && break
+    sleep 0.01
+done
 kill -9 $pid
 wait $pid 2>/dev/null
 left=$(temps "$tmp/k")
-# Its ffmpeg sees the end of its input, finishes the file and exits.
-for _ in $(seq 1 100); do
-    [ -n "$left" ] && find /proc/[0-9]*/fd -lname "$left*" 2>/dev/null | grep -q . || break
-    sleep 0.1
+[ -n "$ff" ] || fail "the render's ffmpeg did not start"
+# Its ffmpeg sees the end of its input, finishes the file and exits (a zombie counts as gone:
+# a container's init may never reap it). Waiting for the process, not for the file's open
+# descriptors: those are not seen while ffmpeg is still being exec'd.
+for _ in $(seq 1 200); do
+    state=$(awk '{print $3}' /proc/"$ff"/stat 2>/dev/null)
+    [ -n "$state" ] && [ "$state" != Z ] || break
+    sleep 0.05
 done
 [ -n "$left" ] || fail "no temporary video while rendering"
 case $left in *"/.talk.mp4.tmp.$pid."*) ;; *) fail "the temporary video's name: $left" ;; esac
