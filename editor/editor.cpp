@@ -219,7 +219,7 @@ void Editor::advancePlayback(double dt) {
 bool Editor::animating() const {
     return playback_.playing || videoJob_ || layout_.pendingScale || view_.dragging ||
            modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
-           dialog_.opening || poses_.recordOpening;
+           modals_.takeConfirmOpening || dialog_.opening || poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
@@ -239,7 +239,8 @@ void Editor::setFrameTime(double ms) {
 }
 
 void Editor::onCloseRequest() {
-    guardUnsaved("quitting", [this] { exit_ = true; });
+    // The library, then the take (two documents, each with its own prompt).
+    guardUnsaved("quitting", [this] { guardUnsavedTake("quitting", [this] { exit_ = true; }); });
 }
 
 void Editor::startDemo(const std::string& text) {
@@ -413,6 +414,7 @@ void Editor::cancelDragOnEscape() {
     if (!ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || io.WantTextInput) return;
     if (ImGui::GetActiveID() == 0 || !ImGui::IsAnyMouseDown()) return;
     if (doc_.inGroup()) doc_.cancelGroup();
+    cancelTakeDrag();
     if (view_.gesture.kind == ViewportGesture::Kind::Orbit ||
         view_.gesture.kind == ViewportGesture::Kind::Pan)
         view_.camera = view_.gesture.camera;
@@ -703,8 +705,10 @@ void Editor::drawModals() {
         ui::endPopup();
     }
 
+    drawUnsavedTakeModal();
+
     if (modals_.errorOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
-        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+        !modals_.takeConfirmOpening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         ImGui::OpenPopup("Error");
         modals_.errorOpening = false;
     }

@@ -244,6 +244,14 @@ class Editor {
     void drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<float(double)>& xOf,
                             double secondsPerPixel, bool activated, bool active, bool deactivated,
                             bool hovered);
+    // The word row over the waveform band [min, max]: a word's start or end dragged.
+    void drawTakeWords(ImVec2 min, ImVec2 max, const std::function<float(double)>& xOf,
+                       double secondsPerPixel, bool activated, bool active, bool deactivated,
+                       bool hovered);
+    bool cancelTakeDrag();  // Esc: the boundary drag undone, no step left (false: none)
+    // `action` now, or after asking Save / Don't save / Cancel when the take has unsaved edits.
+    void guardUnsavedTake(const std::string& what, std::function<void()> action);
+    void drawUnsavedTakeModal();
     bool undoesTake() const;  // Undo / Redo act on the take (edited last) rather than the library
     bool redoesTake() const;
 

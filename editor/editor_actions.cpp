@@ -105,14 +105,23 @@ void Editor::buildActions() {
     t.add({.id = "file.openAudio",
            .name = "Open audio…",
            .menu = "File",
-           .run = [this] { openFileDialog(FileDialogMode::OpenAudio); },
+           .run =
+               [this] {
+                   guardUnsavedTake("opening a recording",
+                                    [this] { openFileDialog(FileDialogMode::OpenAudio); });
+               },
            .separatorBefore = true,
-           .help = "A recording as a new take of the text field's phrase"});
+           .help = "A recording as a new take of the text field's phrase (asks to save the "
+                   "open take's unsaved edits)"});
     t.add({.id = "file.openTake",
            .name = "Open take…",
            .menu = "File",
-           .run = [this] { openFileDialog(FileDialogMode::OpenTake); },
-           .help = "Open a *.take.json"});
+           .run =
+               [this] {
+                   guardUnsavedTake("opening another take",
+                                    [this] { openFileDialog(FileDialogMode::OpenTake); });
+               },
+           .help = "Open a *.take.json (asks to save the open take's unsaved edits)"});
     t.add({.id = "file.saveTake",
            .name = "Save take",
            .menu = "File",
@@ -160,7 +169,7 @@ void Editor::buildActions() {
            .shortcuts = {ctrl(GLFW_KEY_Q, "Ctrl+Q", false, true)},
            .run = [this] { onCloseRequest(); },
            .separatorBefore = true,
-           .help = "Quit (asks to save unsaved changes)"});
+           .help = "Quit (asks to save the library's and the take's unsaved changes)"});
 
     // ---- Edit
     t.add({.id = "edit.undo",

@@ -154,7 +154,7 @@ void Editor::rebuildTimeline() {
 
 std::optional<Editor::PlaybackSound> Editor::playbackSound() const {
     // A take's recording: the timeline is its time.
-    if (take_.recording && take_.take && take_.take->alignment && playback_.timeline)
+    if (take_.recording && take_.take && playback_.timeline)
         return PlaybackSound{take_.recording, {0.0, take_.recording->duration()}};
     // eSpeak's audio lies on the timeline's clock (Speech::audio): from 0 to its end.
     if (!playback_.audio || !playback_.timeline) return std::nullopt;
@@ -172,8 +172,8 @@ bool Editor::espeakUsable(std::string* whyNot) const {
 }
 
 void Editor::speak() {
-    if (take_.take && take_.take->alignment) {
-        // The timeline is the recording's while a take is open.
+    if (take_.take) {
+        // The timeline is the recording's while a take is open (aligned or not).
         setStatus(
             "A take is open: its timeline is the recording's (File › Close take to speak "
             "the text)");

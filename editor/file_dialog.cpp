@@ -333,10 +333,17 @@ void Editor::acceptFileDialog() {
         }
         case FileDialogMode::SaveTake: {
             std::string error;
-            if (saveTake(path, &error))
+            if (saveTake(path, &error)) {
                 dialog_.mode = FileDialogMode::None;
-            else
+                if (modals_.runPendingAfterSave && modals_.pendingAction) {
+                    auto action = std::move(modals_.pendingAction);  // the unsaved-take prompt's
+                    modals_.pendingAction = nullptr;
+                    modals_.runPendingAfterSave = false;
+                    action();
+                }
+            } else {
                 dialog_.error = error;
+            }
             return;
         }
         case FileDialogMode::None:

@@ -152,9 +152,12 @@ struct TakeState {
     std::shared_ptr<const AudioClip> recording;  // the take's recording, read
     std::uint64_t revision = 0;                  // bumped on every change (derived keys)
     bool lastEdited = false;  // the take was edited after the library: Undo undoes it first
-    // A boundary dragged on the waveform: the scale and the time are taken when it starts.
+    // A boundary dragged on the waveform (a phoneme's) or on the word row over it (a word's):
+    // the scale and the time are taken when it starts.
     struct Drag {
         int phoneme = -1;  // -1: none
+        int word = -1;     // -1: none
+        bool active() const { return phoneme >= 0 || word >= 0; }
         BoundaryCorrection::Edge edge = BoundaryCorrection::Edge::Start;
         float mouseX = 0.0f;
         double secondsPerPixel = 0.0, startTime = 0.0, asked = -1.0;
@@ -183,6 +186,7 @@ struct ModalState {
     std::function<void()> pendingAction;  // what waits for the unsaved-changes answer
     std::string pendingWhat;              // "quitting"
     bool confirmOpening = false;
+    bool takeConfirmOpening = false;   // the take's own prompt (take_panel.cpp)
     bool runPendingAfterSave = false;  // Save As of an untitled library, then the action
     std::optional<RecoveryFile> recovery;
     bool recoveryOpening = false;

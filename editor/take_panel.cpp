@@ -3,6 +3,7 @@
 // undo history (TakeHistory, align/take_commands.hpp), saved to *.take.json atomically; the
 // library stays a separate file. The timeline of an aligned take is the recording's time
 // (AlignedRecordingSource, no rest padding), and its sound is the recording.
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "articula/align/aligned_source.hpp"
 #include "articula/audio/audio_file.hpp"
+#include "articula/io/terminal_text.hpp"
 #include "audio_player.hpp"
 #include "editor.hpp"
 #include "widgets.hpp"
@@ -131,12 +133,26 @@ void Editor::alignTake() {
 }
 
 bool Editor::takeTimeline() {
-    if (!take_.take || !take_.take->alignment) return false;
+    if (!take_.take) return false;
     // The recording's time: no padding, the alignment tiles [0, duration].
     // Timed by what is heard: poses reached while heard, min_hold off (docs/TRACKS.md).
     SpeechOptions options = speechOptions();
     options.source = SoundSourceKind::Recording;
     options.restPadding = 0.0;
+    if (!take_.take->alignment) {
+        // Not aligned yet: the recording's length at rest, so its waveform shows, scrubs and
+        // plays before Align.
+        Sound rest;
+        rest.kind = Sound::Kind::Pause;
+        rest.key = kRestPoseKey;
+        rest.pose = doc_.library().poseIndex(kRestPoseKey);
+        rest.duration = std::max(take_.recording ? take_.recording->duration() : 0.0, 1e-3);
+        playback_.textReports.clear();
+        playback_.timeline.emplace(doc_.library(), std::vector<Sound>{rest},
+                                   options.timelineOptions());
+        playback_.spokenText = take_.take->transcript;
+        return true;
+    }
     const AlignedRecordingSource source(*take_.take->alignment, take_.take->transcript);
     Speech speech = articula::speak(take_.take->transcript, doc_.library(), options, source);
     playback_.textReports.clear();
@@ -167,6 +183,13 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
             if (c.phoneme == k && c.edge == e) return true;
         return false;
     };
+    TakeState::Drag& drag = take_.drag;
+    // The pose spoken at t (the timeline's sound there), "" for a pause.
+    auto poseAt = [&](double t) -> std::string {
+        if (!playback_.timeline) return "";
+        const Sound& sound = playback_.timeline->sounds()[playback_.timeline->soundAt(t)].sound;
+        return sound.kind == Sound::Kind::Letter ? sound.key : "";
+    };
     int index = 0;
     for (std::size_t k = 0; k < al.phonemes.size(); ++k) {
         const AlignedPhoneme& p = al.phonemes[k];
@@ -192,16 +215,31 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
             if (hovered && std::abs(mouse.x - x) <= r && mouse.y >= min.y && mouse.y <= max.y)
                 hit = Hit{k, edge};
         }
-        // The mnemonic over its span, where it fits.
+        // The phoneme over its span and the pose it speaks ("m → м"), where that fits, else the
+        // mnemonic alone; hovering the span says all of it.
         const float a = xOf(p.start), b = xOf(p.end);
-        const ImVec2 ts = ImGui::CalcTextSize(p.mnemonic.c_str());
-        if (ts.x + 4 * s < b - a)
-            dl->AddText({(a + b - ts.x) * 0.5f, min.y}, IM_COL32(220, 230, 220, 255),
-                        p.mnemonic.c_str());
+        const std::string pose = poseAt(0.5 * (p.start + p.end));
+        const std::string full =
+            pose.empty() || pose == p.mnemonic ? p.mnemonic : p.mnemonic + " → " + pose;
+        std::string shown;
+        for (const std::string* c : {&full, &p.mnemonic})
+            if (ImGui::CalcTextSize(c->c_str()).x + 4 * s < b - a) {
+                shown = *c;
+                break;
+            }
+        if (!shown.empty())
+            dl->AddText({(a + b - ImGui::CalcTextSize(shown.c_str()).x) * 0.5f, min.y},
+                        IM_COL32(220, 230, 220, 255), shown.c_str());
+        ui::recordRect("phoneme " + std::to_string(k), p.mnemonic, "phoneme", {a, min.y},
+                       {b, max.y}, {{"label", full}, {"shown", shown}, {"pose", pose}});
+        if (hovered && !hit && !drag.active() && mouse.x >= a && mouse.x < b && mouse.y >= min.y &&
+            mouse.y <= max.y)
+            ImGui::SetTooltip("phoneme %s%s\n%.3f – %.3f s, confidence %.2f%s", p.mnemonic.c_str(),
+                              pose.empty() ? "" : (" → pose " + pose).c_str(), p.start, p.end,
+                              p.confidence, p.lowConfidence ? " (low)" : "");
     }
-    TakeState::Drag& drag = take_.drag;
     if (hit || drag.phoneme >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-    if (activated && hit) {
+    if (activated && hit && !drag.active()) {
         drag = {};
         drag.phoneme = int(hit->phoneme);
         drag.edge = hit->edge;
@@ -225,6 +263,151 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
     }
 }
 
+// The word row over the waveform (Papagayo's word bars): each word of the alignment as a
+// box over its span, its text inside. Dragging a box's start or end moves the word's edge:
+// its phonemes (and a touching neighbour word's) scale along (moveWordBoundary), one
+// undoable take step per drag, recorded as a correction re-align passes through.
+void Editor::drawTakeWords(ImVec2 min, ImVec2 max, const std::function<float(double)>& xOf,
+                           double secondsPerPixel, bool activated, bool active, bool deactivated,
+                           bool hovered) {
+    if (!take_.take || !take_.take->alignment) return;
+    const Alignment& al = *take_.take->alignment;
+    const float s = float(scale_), r = kBoundaryRadius * s;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    TakeState::Drag& drag = take_.drag;
+    struct Hit {
+        std::size_t word = 0;
+        BoundaryCorrection::Edge edge = BoundaryCorrection::Edge::Start;
+        double distance = 0;
+    };
+    std::optional<Hit> hit;
+    for (std::size_t w = 0; w < al.words.size(); ++w) {
+        const AlignedWord& word = al.words[w];
+        if (!wordPhonemes(al, w)) continue;  // merged into a neighbour by eSpeak: no span
+        const float a = xOf(word.start), b = xOf(word.end);
+        const bool dragged = drag.word == int(w);
+        dl->AddRectFilled({a, min.y}, {std::max(b, a + 1.0f), max.y},
+                          dragged ? IM_COL32(120, 100, 60, 255) : IM_COL32(64, 84, 110, 255));
+        dl->AddRect({a, min.y}, {std::max(b, a + 1.0f), max.y}, IM_COL32(150, 170, 200, 255));
+        const ImVec2 ts = ImGui::CalcTextSize(word.text.c_str());
+        if (ts.x + 4 * s < b - a)
+            dl->AddText({(a + b - ts.x) * 0.5f, (min.y + max.y - ts.y) * 0.5f},
+                        IM_COL32(235, 235, 240, 255), word.text.c_str());
+        ui::recordRect("word " + std::to_string(w), word.text, "word", {a, min.y}, {b, max.y},
+                       {{"word", w}, {"start", word.start}, {"end", word.end}});
+        for (int e = 0; e < 2; ++e) {
+            const auto edge =
+                e == 0 ? BoundaryCorrection::Edge::Start : BoundaryCorrection::Edge::End;
+            const double t = e == 0 ? word.start : word.end;
+            const float x = e == 0 ? a : b;
+            ui::recordRect("word " + std::string(e == 0 ? "start " : "end ") + std::to_string(w),
+                           word.text, "word boundary", {x - r, min.y}, {x + r, max.y},
+                           {{"word", w}, {"edge", e == 0 ? "start" : "end"}, {"time", t}});
+            // Where a word's end meets the next one's start, the pointer's side of the line
+            // decides: the start right of it (and on it), the end left of it.
+            const double d = double(mouse.x - x) * (e == 0 ? -1.0 : 1.0);
+            if (hovered && std::abs(mouse.x - x) <= r && mouse.y >= min.y && mouse.y <= max.y &&
+                (!hit || d < hit->distance || (d == hit->distance && e == 0)))
+                hit = Hit{w, edge, d};
+        }
+    }
+    if (hit || drag.word >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (activated && hit && !drag.active()) {
+        const AlignedWord& word = al.words[hit->word];
+        drag = {};
+        drag.word = int(hit->word);
+        drag.edge = hit->edge;
+        drag.mouseX = mouse.x;
+        drag.secondsPerPixel = secondsPerPixel;
+        drag.startTime = hit->edge == BoundaryCorrection::Edge::Start ? word.start : word.end;
+        if (take_.history.inGroup()) take_.history.endGroup();
+        take_.history.beginGroup(
+            "Move " + std::string(hit->edge == BoundaryCorrection::Edge::Start ? "start" : "end") +
+            " of word " + word.text);
+    }
+    if (active && drag.word >= 0) {
+        const double wanted = drag.startTime + double(mouse.x - drag.mouseX) * drag.secondsPerPixel;
+        if (wanted != drag.asked) {
+            drag.asked = wanted;
+            pushTake(makeMoveWordBoundary(std::size_t(drag.word), drag.edge, wanted));
+        }
+    }
+    if (deactivated && drag.word >= 0) {
+        if (take_.history.inGroup()) take_.history.endGroup();
+        drag = {};
+    }
+}
+
+// Esc during a boundary drag: what the drag moved goes back, and no undo step is left.
+bool Editor::cancelTakeDrag() {
+    if (!take_.drag.active()) return false;
+    if (take_.take && take_.history.inGroup()) take_.history.cancelGroup(*take_.take);
+    take_.drag = {};
+    ++take_.revision;
+    rebuildTimeline();
+    return true;
+}
+
+// Before what would drop the take (quitting, opening another take or recording): a take with
+// edits since it was saved asks Save / Don't save / Cancel, as the library does.
+void Editor::guardUnsavedTake(const std::string& what, std::function<void()> action) {
+    if (!take_.take || !take_.history.isDirty()) {
+        action();
+        return;
+    }
+    modals_.pendingWhat = what;
+    modals_.pendingAction = std::move(action);
+    modals_.takeConfirmOpening = true;
+}
+
+void Editor::drawUnsavedTakeModal() {
+    const float s = float(scale_);
+    if (modals_.takeConfirmOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
+        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+        ImGui::OpenPopup("Unsaved take");
+        modals_.takeConfirmOpening = false;
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            {0.5f, 0.5f});
+    if (!ui::beginPopupModal("Unsaved take", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    openModal_ = "Unsaved take";
+    const std::string name =
+        take_.path.empty() ? std::string("The new take") : fs::path(take_.path).filename().string();
+    ImGui::Text("%s has unsaved edits.", printable(name).c_str());
+    ImGui::Text("Save them before %s?", modals_.pendingWhat.c_str());
+    auto runPending = [this] {
+        auto action = std::move(modals_.pendingAction);
+        modals_.pendingAction = nullptr;
+        if (action) action();
+    };
+    if (ui::button("Save", {120 * s, 0})) {
+        ImGui::CloseCurrentPopup();
+        std::string error;
+        if (take_.path.empty()) {
+            modals_.runPendingAfterSave = true;  // after the Save take dialog
+            openFileDialog(FileDialogMode::SaveTake);
+        } else if (saveTake(take_.path, &error)) {
+            runPending();
+        } else {
+            modals_.pendingAction = nullptr;
+            showError("Cannot save the take", error);
+        }
+    }
+    ImGui::SameLine();
+    if (ui::button("Don't save", {120 * s, 0})) {
+        ImGui::CloseCurrentPopup();
+        if (take_.history.inGroup()) take_.history.endGroup();
+        runPending();
+    }
+    ImGui::SameLine();
+    if (ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+        modals_.pendingAction = nullptr;
+        ImGui::CloseCurrentPopup();
+    }
+    ui::endPopup();
+}
+
 nlohmann::json Editor::takeState() const {
     if (!take_.take) return nullptr;
     nlohmann::json phonemes = nlohmann::json::array();
@@ -233,7 +416,12 @@ nlohmann::json Editor::takeState() const {
             phonemes.push_back({{"mnemonic", p.mnemonic},
                                 {"start", p.start},
                                 {"end", p.end},
+                                {"word", p.word},
                                 {"low_confidence", p.lowConfidence}});
+    nlohmann::json words = nlohmann::json::array();
+    if (take_.take->alignment)
+        for (const AlignedWord& w : take_.take->alignment->words)
+            words.push_back({{"text", w.text}, {"start", w.start}, {"end", w.end}});
     return {{"path", take_.path},
             {"recording", take_.take->recording},
             {"seconds", take_.recording ? take_.recording->duration() : 0.0},
@@ -242,6 +430,7 @@ nlohmann::json Editor::takeState() const {
             {"aligned", take_.take->alignment.has_value()},
             {"phonemes", phonemes},
             {"corrections", take_.take->corrections.size()},
+            {"words", words},
             {"dirty", take_.history.isDirty()},
             {"undo", take_.history.undoName()}};
 }

@@ -207,6 +207,10 @@ void Editor::drawTimelineCanvas() {
     // The waveform band (where the phrase has a sound) and, for an aligned take, its
     // boundaries: a drag there moves a boundary instead of scrubbing.
     float curvesTop = segBottom + 6.0f * s;
+    // An aligned take's word row (its words' boxes, their edges to drag) over the waveform.
+    const bool wordRow = take_.take && take_.take->alignment && playbackSound();
+    const ImVec2 wordMin{x0, curvesTop}, wordMax{x1, curvesTop + (wordRow ? 18.0f * s : 0.0f)};
+    if (wordRow) curvesTop = wordMax.y + 2.0f * s;
     ImVec2 waveMin{x0, curvesTop}, waveMax{x1, curvesTop};
     if (playbackSound()) {
         waveMax.y =
@@ -214,12 +218,15 @@ void Editor::drawTimelineCanvas() {
         curvesTop = waveMax.y + 4.0f * s;
     }
     if (playbackSound()) drawWaveform(waveMin, waveMax, 0.0, duration);
+    if (wordRow)
+        drawTakeWords(wordMin, wordMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
+                      deactivated, hovered);
     drawTakeBoundaries(waveMin, waveMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
                        deactivated, hovered);
-    const bool boundaryDrag = take_.drag.phoneme >= 0;
+    const bool boundaryDrag = take_.drag.active();
 
     TimelineDrag::Retime& drag = timelineDrag_.retime;
-    if (activated && take_.drag.phoneme >= 0) {
+    if (activated && take_.drag.active()) {
         // A boundary drag (drawTakeBoundaries) took the click.
     } else if (activated) {
         if (hoveredEnd >= 0) {

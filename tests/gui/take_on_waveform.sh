@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # A take in the real editor window under Xvfb: File > Open audio reads a recording (an eSpeak
-# "recording" of the phrase) as a new take of the text field's phrase, Align aligns it, the
-# waveform is drawn under the timeline with the phonemes' boundaries, a boundary dragged on the
-# waveform moves (one undo step: undo puts it back, redo again), Save take writes the
-# *.take.json, and a fresh editor's File > Open take shows the boundary where it was dropped.
+# "recording" of the phrase) as a new take of the text field's phrase and draws its waveform at
+# once (before any alignment); Align aligns it, the waveform shows the phonemes' boundaries,
+# each phoneme labelled with the pose it speaks ("m → м"), and a word row over it; a phoneme
+# boundary dragged on the waveform moves (one undo step: undo puts it back, redo again); Esc
+# during a drag puts the boundary back and leaves no undo step; a word's start dragged on the
+# word row moves the word's edge, its phonemes and the touching neighbour's scaling along (one
+# step). Save take writes the *.take.json (read back here: the word's number is in it). Then
+# unsaved take edits ask before they are lost: Open take (Cancel), Open audio (Don't save: the
+# dialog opens, Esc closes it), Quit (Save: saved, then quit). A fresh editor's File > Open take
+# shows the phoneme and both word boundaries where they were dropped.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
 espeak-ng -v ru -s 150 -w "$work/line.wav" "мама мыла раму"
 
 drive <<'PY'
-import json, os, sys
+import json, os, sys, time
 from ui_driver import Editor, fail
 
 work = os.environ["WORK"]
@@ -31,6 +37,11 @@ take = m["state"]["take"]
 print("take: %.2f s of %r, voice %s" % (take["seconds"], take["transcript"], take["voice"]))
 if take["transcript"] != "мама мыла раму" or take["aligned"]:
     fail("the new take should hold the phrase and no alignment yet: %r" % take)
+# The recording's waveform shows before Align, on the recording's time.
+m = ed.wait(lambda m: "Timeline/waveform" in m["widgets"], "the waveform before Align")
+if abs(m["widgets"]["Timeline/waveform"]["value"]["seconds"] - take["seconds"]) > 1e-6 or \
+        abs(m["state"]["duration"] - take["seconds"]) > 1e-3:
+    fail("the unaligned waveform is not the recording: %r" % m["widgets"]["Timeline/waveform"])
 
 ed.click("Menu/Playback")
 ed.click("Menu/Playback/Align")
@@ -42,6 +53,13 @@ if len(phonemes) < 8:
     fail("too few phonemes aligned: %r" % phonemes)
 if abs(m["state"]["duration"] - m["state"]["take"]["seconds"]) > 1e-6:
     fail("the timeline is not the recording's time")
+# Each phoneme on the waveform is labelled "mnemonic → pose" (where it speaks a pose).
+labels = [w["value"]["label"] for k, w in sorted(m["widgets"].items())
+          if k.startswith("Timeline/phoneme ")]
+print("labels:", ", ".join(labels))
+if len(labels) != len(phonemes) or "m → м" not in labels or \
+        any(" → " in l and l.split(" → ")[1] not in "аылмру" for l in labels):
+    fail("the phonemes are not labelled with their poses: %r" % labels)
 
 # Drag the start of the third phoneme 25 px to the right.
 boundaries = {k: w for k, w in m["widgets"].items() if k.startswith("Timeline/boundary ")}
@@ -71,7 +89,62 @@ m = ed.wait(lambda m: m["state"]["take"]["corrections"] == 1, "redo of the drag"
 if abs(m["state"]["take"]["phonemes"][2]["start"] - after) > 1e-9:
     fail("redo did not move the boundary again")
 
-# Save the take, then open it in a fresh editor.
+# Esc during a boundary drag: the boundary goes back, no undo step is left.
+m = ed.fresh()
+k5 = next(k for k, w in m["widgets"].items() if k.startswith("Timeline/boundary ") and
+          w["value"]["phoneme"] == 5 and w["value"]["edge"] == "start")
+was5, undo_before = m["state"]["take"]["phonemes"][5]["start"], m["state"]["undo"]
+x, y = ed.centre(k5, fy=0.7)
+ed.move(x, y)
+ed.xdo("mousedown", "1")
+time.sleep(0.25)
+for step in range(1, 7):
+    ed.move(x + 20 * step // 6, y)
+held = ed.wait(lambda m: m["state"]["take"]["phonemes"][5]["start"] > was5 + 5 * seconds_per_px,
+               "the boundary held in a drag")["state"]["take"]["phonemes"][5]["start"]
+ed.key("Escape")
+time.sleep(0.3)
+ed.xdo("mouseup", "1")
+m = ed.fresh()
+print("Esc: phoneme 5 start %.3f -> held %.3f -> %.3f after Esc" %
+      (was5, held, m["state"]["take"]["phonemes"][5]["start"]))
+if m["state"]["take"]["phonemes"][5]["start"] != was5 or m["state"]["undo"] != undo_before or \
+        m["state"]["take"]["corrections"] != 1:
+    fail("Esc did not cancel the boundary drag: %r, undo %r" %
+         (m["state"]["take"]["phonemes"][5], m["state"]["undo"]))
+
+# A word's start dragged on the word row: 20 px right, its phonemes scale into the new span.
+def word_phonemes(take, w):
+    return [p for p in take["phonemes"] if p["word"] == w]
+
+take0 = m["state"]["take"]
+w0, w1 = take0["words"][0], take0["words"][1]
+touching = abs(w0["end"] - w1["start"]) < 1e-9
+fractions = lambda take: [(p["start"] - take["words"][1]["start"]) /
+                          (take["words"][1]["end"] - take["words"][1]["start"])
+                          for p in word_phonemes(take, 1)]
+before_fractions = fractions(take0)
+ed.drag("Timeline/word start 1", 20, fx=0.6)
+m = ed.wait(lambda m: m["state"]["undo"].startswith("Move start of word"),
+            "the word drag, one undo step")
+take1 = m["state"]["take"]
+moved = take1["words"][1]["start"]
+print("word %r starts at %.3f s -> %.3f s (20 px = %.3f s), %s" %
+      (w1["text"], w1["start"], moved, 20 * seconds_per_px,
+       "touching %r" % w0["text"] if touching else "after a pause"))
+if w1["text"] != "мыла" or abs((moved - w1["start"]) - 20 * seconds_per_px) > 3 * seconds_per_px:
+    fail("the word's start did not follow the mouse: %r -> %r" % (w1, take1["words"][1]))
+if max(abs(a - b) for a, b in zip(before_fractions, fractions(take1))) > 1e-6:
+    fail("the word's phonemes did not scale with it: %r -> %r" %
+         (before_fractions, fractions(take1)))
+if touching and abs(take1["words"][0]["end"] - moved) > 1e-9:
+    fail("the touching neighbour's end did not follow: %r" % take1["words"][0])
+if take1["corrections"] != 2:
+    fail("the word drag should add one correction: %d" % take1["corrections"])
+first1 = next(k for k, p in enumerate(take1["phonemes"]) if p["word"] == 1)
+p2 = take1["phonemes"][2]["start"]  # phoneme 2 is in the touching word "мама": it moved
+
+# Save the take; the file holds the moved word.
 ed.click("Menu/File")
 ed.click("Menu/File/Save take")
 ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Save take dialog")
@@ -79,10 +152,44 @@ ed.type_into("file dialog/##path", takefile, lambda m: m["widgets"]["file dialog
 ed.key("Return")
 m = ed.wait(lambda m: m["state"]["take"]["path"] == takefile and not m["state"]["take"]["dirty"],
             "the take saved")
+saved = json.load(open(takefile, encoding="utf-8"))
+print("saved take: %d corrections, word 1 from %.6f s" %
+      (len(saved["corrections"]), saved["alignment"]["words"][1]["start"]))
+if abs(saved["alignment"]["words"][1]["start"] - moved) > 2e-6 or \
+        abs(saved["alignment"]["phonemes"][first1]["start"] - moved) > 2e-6 or \
+        not any(c["phoneme"] == first1 and c["edge"] == "start" and abs(c["time"] - moved) < 2e-6
+                for c in saved["corrections"]):
+    fail("the saved take does not hold the word's start: %r" % saved["corrections"])
+
+# An edit after saving (the word's end 15 px left), then what would lose it asks first.
+ed.drag("Timeline/word end 1", -15, fx=0.4)
+m = ed.wait(lambda m: m["state"]["take"]["dirty"] and
+            m["state"]["undo"].startswith("Move end of word"), "the word's end dragged")
+end1 = m["state"]["take"]["words"][1]["end"]
+ed.click("Menu/File")
+ed.click("Menu/File/Open take…")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question (Open take)")
+ed.click("Unsaved take/Cancel")
+m = ed.wait(lambda m: m["state"]["modal"] == "", "Cancel")
+if not m["state"]["take"]["dirty"] or m["state"]["take"]["words"][1]["end"] != end1:
+    fail("Cancel should leave the take as it was")
+ed.click("Menu/File")
+ed.click("Menu/File/Open audio…")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question (Open audio)")
+ed.click("Unsaved take/Don't save")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Open audio dialog after Don't save")
+ed.key("Escape")
+m = ed.wait(lambda m: m["state"]["modal"] == "", "the dialog closed")
+if not m["state"]["take"]["dirty"]:
+    fail("closing the dialog should leave the take open")
 ed.key("ctrl+q")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question (Quit)")
+ed.click("Unsaved take/Save")
 ed.wait_exit()
 saved = json.load(open(takefile, encoding="utf-8"))
-print("saved take: %d corrections" % len(saved.get("corrections", [])))
+print("saved on quit: word 1 ends at %.6f s" % saved["alignment"]["words"][1]["end"])
+if abs(saved["alignment"]["words"][1]["end"] - end1) > 2e-6:
+    fail("Save on quit did not save the take")
 
 os.remove(os.path.join(work, "ui.json"))
 ed = Editor(os.environ["EDITOR_BIN"], [lib], work, env)
@@ -96,9 +203,14 @@ ed.key("Return")
 m = ed.wait(lambda m: m["state"]["take"] and m["state"]["take"]["aligned"] and
             "Timeline/waveform" in m["widgets"], "the reopened take on the waveform")
 again = m["state"]["take"]["phonemes"][2]["start"]
-print("reopened: phoneme 2 starts at %.3f s" % again)
-if abs(again - after) > 1e-6 or m["state"]["take"]["corrections"] != 1:
-    fail("the dropped boundary did not stick")
+word1 = m["state"]["take"]["words"][1]
+print("reopened: phoneme 2 starts at %.3f s, word 1 spans %.3f-%.3f s" %
+      (again, word1["start"], word1["end"]))
+if abs(word1["start"] - moved) > 2e-6 or abs(word1["end"] - end1) > 2e-6 or \
+        m["state"]["take"]["corrections"] != 3:
+    fail("the word's dropped boundaries did not stick: %r" % word1)
+if abs(again - p2) > 1e-6:
+    fail("the dropped phoneme boundary did not stick")
 ed.key("ctrl+q")
 ed.wait_exit()
 print("ok")

@@ -65,8 +65,10 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
         at = std::max(at, t);
     };
     auto letter = [&](const std::string& key, int pose, double duration, std::size_t offset,
-                      std::size_t length, const std::string& text) {
+                      std::size_t length, const std::string& text,
+                      const std::string& phoneme = {}) {
         Sound s;
+        s.phoneme = phoneme;  // the segment's label: "m → м" (the editor's timeline)
         s.key = key;
         s.kind = Sound::Kind::Letter;
         s.pose = pose;
@@ -97,7 +99,8 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
                             p.mnemonic + "'; spoken as the previous pose";
                 out.reports.push_back(std::move(r));
             }
-            letter(key, pose, p.end - std::max(at, p.start), offset, length, w ? w->text : "");
+            letter(key, pose, p.end - std::max(at, p.start), offset, length, w ? w->text : "",
+                   p.mnemonic);
             previousPose = pose;
             previousKey = key;
             at = p.end;
@@ -133,7 +136,7 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
                     const std::string key =
                         pose >= 0 ? library.poses[static_cast<std::size_t>(pose)].key : "rest";
                     letter(key, pose, p.end - std::max(at, p.start), w.textOffset, w.textLength,
-                           w.text);
+                           w.text, p.mnemonic);
                     previousPose = pose;
                     at = p.end;
                 }

@@ -1,6 +1,7 @@
 #include "articula/align/forced_alignment.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -69,6 +70,88 @@ FeatureMatrix slice(const FeatureMatrix& m, std::size_t from, std::size_t to) {
 struct SegmentPoint {
     std::size_t rec = 0, ref = 0;  // frames
 };
+
+// The transcript's words in bytes [from, to): runs between ASCII spaces with a letter or a
+// digit (any non-ASCII byte counts: UTF-8 letters), ASCII punctuation trimmed off.
+std::vector<std::pair<std::size_t, std::size_t>> wordsIn(std::string_view text, std::size_t from,
+                                                         std::size_t to) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    auto isSpace = [](unsigned char c) { return std::isspace(c) != 0; };
+    auto isPunct = [](unsigned char c) { return c < 0x80 && std::ispunct(c) != 0; };
+    std::size_t k = from;
+    while (k < to) {
+        while (k < to && isSpace(static_cast<unsigned char>(text[k]))) ++k;
+        std::size_t a = k;
+        while (k < to && !isSpace(static_cast<unsigned char>(text[k]))) ++k;
+        std::size_t b = k;
+        while (a < b && isPunct(static_cast<unsigned char>(text[a]))) ++a;
+        while (b > a && isPunct(static_cast<unsigned char>(text[b - 1]))) --b;
+        if (b > a) out.push_back({a, b - a});
+    }
+    return out;
+}
+
+std::size_t characters(std::string_view utf8) {
+    std::size_t n = 0;
+    for (unsigned char c : utf8) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+// eSpeak reads some unstressed words together ("to be": one word event for "to" whose
+// phonemes are "t@bi"), so the words after it until the next event have no event of their own.
+// Each such run of transcript words shares its event's phonemes, in order, in proportion to
+// the words' letters (at least one each while there are phonemes), so every word gets a span.
+void splitMergedWords(Alignment& a, std::string_view transcript) {
+    std::vector<std::vector<std::size_t>> byWord(a.words.size());  // phonemes in time order
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k)
+        if (a.phonemes[k].word >= 0 && static_cast<std::size_t>(a.phonemes[k].word) < byWord.size())
+            byWord[static_cast<std::size_t>(a.phonemes[k].word)].push_back(k);
+    std::vector<int> newWord(a.phonemes.size(), -1);
+    std::vector<AlignedWord> words;
+    for (std::size_t w = 0; w < a.words.size(); ++w) {
+        const AlignedWord& word = a.words[w];
+        const std::size_t next =
+            w + 1 < a.words.size() ? a.words[w + 1].textOffset : transcript.size();
+        const std::size_t after = word.textOffset + word.textLength;
+        const auto extra = after < next ? wordsIn(transcript, after, next)
+                                        : std::vector<std::pair<std::size_t, std::size_t>>{};
+        const std::size_t base = words.size();
+        const std::vector<std::size_t>& own = byWord[w];
+        for (std::size_t k : own) newWord[k] = static_cast<int>(base);
+        words.push_back(word);
+        if (extra.empty()) continue;
+        std::vector<std::size_t> letters{std::max<std::size_t>(1, characters(word.text))};
+        for (const auto& [offset, length] : extra) {
+            AlignedWord added;
+            added.textOffset = offset;
+            added.textLength = length;
+            added.text = std::string(transcript.substr(offset, length));
+            letters.push_back(std::max<std::size_t>(1, characters(added.text)));
+            words.push_back(std::move(added));
+        }
+        // Phonemes own[cut[j]] .. own[cut[j + 1] - 1] go to the j-th word of the run.
+        double total = 0;
+        for (std::size_t l : letters) total += static_cast<double>(l);
+        const std::size_t n = letters.size(), m = own.size();
+        std::vector<std::size_t> cut(n + 1, m);
+        cut[0] = 0;
+        double sum = 0;
+        for (std::size_t j = 1; j < n; ++j) {
+            sum += static_cast<double>(letters[j - 1]);
+            const auto wanted =
+                static_cast<std::size_t>(std::lround(sum / total * static_cast<double>(m)));
+            // At least one phoneme a word while there are enough.
+            const std::size_t lo = std::min(cut[j - 1] + 1, m);
+            const std::size_t hi = m > n - j ? m - (n - j) : lo;
+            cut[j] = std::clamp(wanted, lo, std::max(lo, hi));
+        }
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = cut[j]; i < cut[j + 1]; ++i)
+                newWord[own[i]] = static_cast<int>(base + j);
+    }
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) a.phonemes[k].word = newWord[k];
+    a.words = std::move(words);
+}
 
 }  // namespace
 
@@ -286,6 +369,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         }
     }
     for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
+    splitMergedWords(out, transcript);
     std::vector<bool> seen(out.words.size(), false);
     for (std::size_t k = 0; k < out.phonemes.size(); ++k) {
         const AlignedPhoneme& p = out.phonemes[k];

@@ -330,6 +330,79 @@ double moveBoundary(Alignment& a, std::size_t k, BoundaryCorrection::Edge edge, 
         }
         p.end = time;
     }
+    updateWordSpans(a);
+    return time;
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> wordPhonemes(const Alignment& a,
+                                                                std::size_t word) {
+    std::optional<std::pair<std::size_t, std::size_t>> range;
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k)
+        if (a.phonemes[k].word == static_cast<int>(word)) {
+            if (!range) range = std::pair{k, k};
+            range->second = k;
+        }
+    return range;
+}
+
+namespace {
+
+// Maps phonemes [first, last] from the span [a0, a1] onto [b0, b1], each edge at the same
+// fraction of it (a span of no length: the phonemes share the new one evenly).
+void rescale(Alignment& al, std::size_t first, std::size_t last, double a0, double a1, double b0,
+             double b1) {
+    const double n = static_cast<double>(last - first + 1);
+    auto map = [&](double t, double even) {
+        const double f = a1 - a0 > 1e-12 ? (t - a0) / (a1 - a0) : even;
+        return b0 + std::clamp(f, 0.0, 1.0) * (b1 - b0);
+    };
+    for (std::size_t k = first; k <= last; ++k) {
+        AlignedPhoneme& p = al.phonemes[k];
+        p.start = map(p.start, static_cast<double>(k - first) / n);
+        p.end = map(p.end, static_cast<double>(k - first + 1) / n);
+    }
+}
+
+}  // namespace
+
+double moveWordBoundary(Alignment& a, std::size_t word, BoundaryCorrection::Edge edge,
+                        double time) {
+    const auto range = wordPhonemes(a, word);
+    if (!range) return time;
+    const auto [first, last] = *range;
+    auto& ps = a.phonemes;
+    const double start = ps[first].start, end = ps[last].end;
+    // The neighbour across the moved edge, when it touches it: the phonemes of its word (or
+    // the one phoneme of no word) scale too; across a pause only the pause changes.
+    auto sameWord = [&](std::size_t k, std::size_t j) {
+        return ps[k].word >= 0 && ps[k].word == ps[j].word;
+    };
+    if (edge == BoundaryCorrection::Edge::Start) {
+        std::optional<std::size_t> from;
+        if (first > 0 && std::abs(ps[first - 1].end - start) < 1e-9) {
+            from = first - 1;
+            while (*from > 0 && sameWord(*from - 1, first - 1)) --*from;
+        }
+        const double lo = from ? ps[*from].start : first > 0 ? ps[first - 1].end : 0.0;
+        time = std::clamp(time, lo, end);
+        if (from) rescale(a, *from, first - 1, lo, start, lo, time);
+        rescale(a, first, last, start, end, time, end);
+    } else {
+        std::optional<std::size_t> to;
+        if (last + 1 < ps.size() && std::abs(ps[last + 1].start - end) < 1e-9) {
+            to = last + 1;
+            while (*to + 1 < ps.size() && sameWord(*to + 1, last + 1)) ++*to;
+        }
+        const double hi = to ? ps[*to].end : last + 1 < ps.size() ? ps[last + 1].start : a.duration;
+        time = std::clamp(time, start, hi);
+        rescale(a, first, last, start, end, start, time);
+        if (to) rescale(a, last + 1, *to, end, hi, time, hi);
+    }
+    updateWordSpans(a);
+    return time;
+}
+
+void updateWordSpans(Alignment& a) {
     for (AlignedWord& w : a.words) w.start = w.end = -1;
     for (const AlignedPhoneme& q : a.phonemes) {
         if (q.word < 0 || static_cast<std::size_t>(q.word) >= a.words.size()) continue;
@@ -339,7 +412,6 @@ double moveBoundary(Alignment& a, std::size_t k, BoundaryCorrection::Edge edge, 
     }
     for (AlignedWord& w : a.words)
         if (w.start < 0) w.start = w.end = 0;
-    return time;
 }
 
 void applyCorrections(Alignment& a, const std::vector<BoundaryCorrection>& corrections) {

@@ -73,6 +73,67 @@ class MoveBoundary final : public SnapshotCommand {
     double time_;
 };
 
+// A word's edge dragged (moveWordBoundary, take.hpp): the correction is its first phoneme's
+// start or last phoneme's end, as a drag of that phoneme edge would record, so "re-align
+// around fixes" treats both alike; the corrections of phonemes the drag rescaled follow them.
+class MoveWordBoundary final : public SnapshotCommand {
+  public:
+    MoveWordBoundary(std::size_t word, BoundaryCorrection::Edge edge, double time)
+        : word_(word), edge_(edge), time_(time) {}
+    std::string name() const override {
+        return std::string("Move ") + (edge_ == BoundaryCorrection::Edge::Start ? "start" : "end") +
+               " of word " + std::to_string(word_);
+    }
+    bool canRun(const Take& take, std::string* whyNot) const override {
+        auto fail = [&](std::string why) {
+            if (whyNot) *whyNot = std::move(why);
+            return false;
+        };
+        if (!take.alignment) return fail("The take is not aligned yet.");
+        if (word_ >= take.alignment->words.size())
+            return fail("The take has no word " + std::to_string(word_) + ".");
+        if (!wordPhonemes(*take.alignment, word_))
+            return fail("Word " + std::to_string(word_) + " has no phonemes of its own.");
+        if (!std::isfinite(time_)) return fail("The time is not a number.");
+        return true;
+    }
+    void apply(Take& take) override {
+        remember(take);
+        const std::vector<AlignedPhoneme> before = take.alignment->phonemes;
+        const double used = moveWordBoundary(*take.alignment, word_, edge_, time_);
+        const auto [first, last] = *wordPhonemes(*take.alignment, word_);
+        const std::size_t phoneme = edge_ == BoundaryCorrection::Edge::Start ? first : last;
+        const auto& now = take.alignment->phonemes;
+        auto& c = take.corrections;
+        c.erase(std::remove_if(c.begin(), c.end(),
+                               [&](const BoundaryCorrection& x) {
+                                   return x.phoneme == phoneme && x.edge == edge_;
+                               }),
+                c.end());
+        for (BoundaryCorrection& x : c) {
+            const bool start = x.edge == BoundaryCorrection::Edge::Start;
+            const double was = start ? before[x.phoneme].start : before[x.phoneme].end;
+            const double is = start ? now[x.phoneme].start : now[x.phoneme].end;
+            if (was != is) x.time = is;
+        }
+        c.push_back({phoneme, edge_, used});
+        std::sort(c.begin(), c.end(), [](const BoundaryCorrection& a, const BoundaryCorrection& b) {
+            return a.phoneme != b.phoneme ? a.phoneme < b.phoneme : a.edge < b.edge;
+        });
+    }
+    bool mergeWith(const TakeCommand& next) override {
+        const auto* move = dynamic_cast<const MoveWordBoundary*>(&next);
+        if (!move || move->word_ != word_ || move->edge_ != edge_) return false;
+        time_ = move->time_;  // revert() of this still restores the state before both
+        return true;
+    }
+
+  private:
+    std::size_t word_;
+    BoundaryCorrection::Edge edge_;
+    double time_;
+};
+
 class SetAlignment final : public SnapshotCommand {
   public:
     SetAlignment(std::string name, Alignment alignment, bool keepCorrections)
@@ -120,21 +181,9 @@ std::unique_ptr<TakeCommand> makeMoveBoundary(std::size_t phoneme, BoundaryCorre
     return std::make_unique<MoveBoundary>(phoneme, edge, time);
 }
 
-std::unique_ptr<TakeCommand> makeMoveWordBoundary(const Take& take, std::size_t word,
-                                                  BoundaryCorrection::Edge edge, double time) {
-    std::size_t phoneme = static_cast<std::size_t>(-1);
-    if (take.alignment) {
-        const auto& ps = take.alignment->phonemes;
-        for (std::size_t k = 0; k < ps.size(); ++k) {
-            if (ps[k].word != static_cast<int>(word)) continue;
-            if (edge == BoundaryCorrection::Edge::Start) {
-                phoneme = k;
-                break;
-            }
-            phoneme = k;
-        }
-    }
-    return std::make_unique<MoveBoundary>(phoneme, edge, time);
+std::unique_ptr<TakeCommand> makeMoveWordBoundary(std::size_t word, BoundaryCorrection::Edge edge,
+                                                  double time) {
+    return std::make_unique<MoveWordBoundary>(word, edge, time);
 }
 
 std::unique_ptr<TakeCommand> makeClearCorrections() {
@@ -170,6 +219,13 @@ bool TakeHistory::push(Take& take, std::unique_ptr<TakeCommand> command, std::st
     steps_.push_back(std::move(step));
     ++position_;
     return true;
+}
+
+void TakeHistory::cancelGroup(Take& take) {
+    if (!group_) throw std::logic_error("TakeHistory: no group is open");
+    std::unique_ptr<Step> group = std::move(group_);
+    for (auto it = group->commands.rbegin(); it != group->commands.rend(); ++it)
+        (*it)->revert(take);
 }
 
 bool TakeHistory::undo(Take& take) {

@@ -145,6 +145,37 @@ TEST(ForcedAlignment, RealignAroundACorrectionIsOneUndoableStep) {
     EXPECT_EQ(takeToJson(take), beforeRealign);
 }
 
+TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
+    // eSpeak reads "to be" as one word event ("to": t@bi), "be" gets none of its own.
+    const std::string text = "I want to be there";
+    const Synthesis plain = synthesize(text, SynthesisOptions{"en", 1.0, -1});
+    ASSERT_LT(plain.words.size(), 5u) << "eSpeak gave every word an event: nothing to split";
+    const Recording r = makeRecording("I want to be there", "for you.");
+    AlignOptions o;
+    o.voice = "en";
+    const std::string transcript = "I want to be there for you.";
+    const Alignment a = alignRecording(r.clip, transcript, o);
+    std::vector<std::string> words;
+    for (const AlignedWord& w : a.words) {
+        words.push_back(w.text);
+        EXPECT_EQ(transcript.substr(w.textOffset, w.textLength), w.text);
+    }
+    EXPECT_EQ(words, (std::vector<std::string>{"I", "want", "to", "be", "there", "for", "you"}));
+    // "to" and "be" split t@bi between them, in order, each its own span.
+    ASSERT_EQ(a.words.size(), 7u);
+    const AlignedWord &to = a.words[2], &be = a.words[3];
+    EXPECT_LT(to.start, to.end);
+    EXPECT_LT(be.start, be.end);
+    EXPECT_LE(to.end, be.start + 1e-9);
+    std::string toPhonemes, bePhonemes;
+    for (const AlignedPhoneme& p : a.phonemes) {
+        if (p.word == 2) toPhonemes += p.mnemonic;
+        if (p.word == 3) bePhonemes += p.mnemonic;
+    }
+    EXPECT_EQ(toPhonemes, "t@");
+    EXPECT_EQ(bePhonemes, "bi");
+}
+
 TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
     SKIP_WITHOUT_ESPEAK();
     const Recording r = makeRecording("Hello there", "my friend.");
@@ -173,6 +204,8 @@ TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
         if (p.mnemonic == "m" && p.end > p.start) {
             const double t = 0.5 * (p.start + p.end);
             EXPECT_EQ(speech.timeline.sounds()[speech.timeline.soundAt(t)].sound.pose, test::kM);
+            // Labelled with its phoneme (the editor shows "m → м").
+            EXPECT_EQ(speech.timeline.sounds()[speech.timeline.soundAt(t)].sound.phoneme, "m");
         }
     EXPECT_TRUE(speech.reports.empty());
 }

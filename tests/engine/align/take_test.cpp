@@ -107,7 +107,7 @@ TEST(TakeCommands, MoveBoundaryUndoRedoAndDragMerging) {
     ASSERT_TRUE(h.push(t, makeMoveBoundary(1, BoundaryCorrection::Edge::Start, 0.1)));
     EXPECT_DOUBLE_EQ(t.alignment->phonemes[1].start, 0.30);
     // A word's end is its last phoneme's end; the words' spans follow.
-    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(t, 1, BoundaryCorrection::Edge::End, 1.5)));
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(1, BoundaryCorrection::Edge::End, 1.5)));
     EXPECT_DOUBLE_EQ(t.alignment->phonemes[3].end, 1.5);
     EXPECT_DOUBLE_EQ(t.alignment->words[1].end, 1.5);
     std::string why;
@@ -116,6 +116,95 @@ TEST(TakeCommands, MoveBoundaryUndoRedoAndDragMerging) {
     while (h.undo(t)) {
     }
     EXPECT_EQ(takeToJson(t), before);
+}
+
+// "hi you" with no pause between the words: "you" starts where "hi" ends (0.60).
+Take touchingWords() {
+    Take t = sampleTake();
+    t.alignment->phonemes[2].start = 0.60;
+    t.alignment->words[1].start = 0.60;
+    t.alignment->pauses = {{0.0, 0.30}, {1.30, 2.0}};
+    t.corrections.clear();
+    return t;
+}
+
+TEST(TakeCommands, AWordDragScalesItsPhonemesAndTheTouchingNeighbour) {
+    Take t = touchingWords();
+    const std::string before = takeToJson(t);
+    TakeHistory h;
+    h.beginGroup("Move word boundary");
+    for (double x : {0.62, 0.66, 0.70})
+        ASSERT_TRUE(h.push(t, makeMoveWordBoundary(1, BoundaryCorrection::Edge::Start, x)));
+    EXPECT_TRUE(h.endGroup());
+    const auto& p = t.alignment->phonemes;
+    // "hi" [0.30, 0.60] -> [0.30, 0.70]: h keeps a third of it.
+    EXPECT_DOUBLE_EQ(p[0].start, 0.30);
+    EXPECT_NEAR(p[0].end, 0.30 + 0.40 / 3.0, 1e-12);
+    EXPECT_NEAR(p[1].start, p[0].end, 1e-12);
+    EXPECT_NEAR(p[1].end, 0.70, 1e-12);
+    // "you" [0.60, 1.30] -> [0.70, 1.30]: j kept half of it (0.35 of 0.70).
+    EXPECT_NEAR(p[2].start, 0.70, 1e-12);
+    EXPECT_NEAR(p[2].end, 1.00, 1e-12);
+    EXPECT_NEAR(p[3].start, 1.00, 1e-12);
+    EXPECT_DOUBLE_EQ(p[3].end, 1.30);
+    EXPECT_NEAR(t.alignment->words[0].end, 0.70, 1e-12);
+    EXPECT_NEAR(t.alignment->words[1].start, 0.70, 1e-12);
+    // One correction, the word's first phoneme's start: an anchor for re-align.
+    ASSERT_EQ(t.corrections.size(), 1u);
+    EXPECT_EQ(t.corrections[0].phoneme, 2u);
+    EXPECT_EQ(t.corrections[0].edge, BoundaryCorrection::Edge::Start);
+    EXPECT_NEAR(t.corrections[0].time, 0.70, 1e-12);
+    ASSERT_EQ(anchorsOf(t.corrections).size(), 1u);
+    EXPECT_NEAR(anchorsOf(t.corrections)[0].time, 0.70, 1e-12);
+    EXPECT_EQ(h.undoName(), "Move word boundary");
+    ASSERT_TRUE(h.undo(t));
+    EXPECT_EQ(takeToJson(t), before);  // one step undoes the whole drag
+    EXPECT_FALSE(h.canUndo());
+    // Clamped to the neighbour's far edge (its start), and to the word's own end.
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(1, BoundaryCorrection::Edge::Start, 0.1)));
+    EXPECT_DOUBLE_EQ(t.alignment->phonemes[2].start, 0.30);
+    EXPECT_DOUBLE_EQ(t.alignment->phonemes[0].start, 0.30);
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(0, BoundaryCorrection::Edge::End, 9.0)));
+    EXPECT_DOUBLE_EQ(t.alignment->phonemes[1].end, 1.30);
+    // A corrected phoneme inside a rescaled word keeps its correction on its new time.
+    Take c = touchingWords();
+    TakeHistory hc;
+    ASSERT_TRUE(hc.push(c, makeMoveBoundary(3, BoundaryCorrection::Edge::Start, 1.10)));
+    ASSERT_TRUE(hc.push(c, makeMoveWordBoundary(1, BoundaryCorrection::Edge::End, 1.50)));
+    ASSERT_EQ(c.corrections.size(), 2u);
+    EXPECT_NEAR(c.corrections[0].time, c.alignment->phonemes[3].start, 1e-12);
+    EXPECT_NEAR(c.alignment->phonemes[3].start, 0.60 + 0.50 / 0.70 * 0.90, 1e-12);
+    std::string why;
+    EXPECT_FALSE(hc.push(c, makeMoveWordBoundary(5, BoundaryCorrection::Edge::End, 1.0), &why));
+    EXPECT_EQ(why, "The take has no word 5.");
+}
+
+TEST(TakeCommands, AWordDragAcrossAPauseMovesOnlyThePause) {
+    Take t = sampleTake();
+    TakeHistory h;
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(1, BoundaryCorrection::Edge::Start, 0.70)));
+    const auto& p = t.alignment->phonemes;
+    EXPECT_DOUBLE_EQ(p[1].end, 0.60);  // "hi" stays
+    EXPECT_NEAR(p[2].start, 0.70, 1e-12);
+    EXPECT_NEAR(p[2].end, 0.70 + 0.15 / 0.50 * 0.60, 1e-12);
+    // Not past the previous phoneme's end.
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(1, BoundaryCorrection::Edge::Start, 0.2)));
+    EXPECT_DOUBLE_EQ(p[2].start, 0.60);
+    EXPECT_DOUBLE_EQ(p[1].end, 0.60);
+}
+
+TEST(TakeCommands, CancellingAGroupLeavesNoStep) {
+    Take t = sampleTake();
+    const std::string before = takeToJson(t);
+    TakeHistory h;
+    h.beginGroup("Move boundary");
+    ASSERT_TRUE(h.push(t, makeMoveBoundary(1, BoundaryCorrection::Edge::Start, 0.5)));
+    ASSERT_TRUE(h.push(t, makeMoveWordBoundary(0, BoundaryCorrection::Edge::End, 0.7)));
+    h.cancelGroup(t);
+    EXPECT_EQ(takeToJson(t), before);
+    EXPECT_FALSE(h.inGroup());
+    EXPECT_FALSE(h.canUndo());
+    EXPECT_FALSE(h.isDirty());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "articula/align/forced_alignment.hpp"
@@ -67,5 +68,18 @@ void applyCorrections(Alignment& alignment, const std::vector<BoundaryCorrection
 // edge touched this one moves with it; words' spans follow. Returns the time used.
 double moveBoundary(Alignment& alignment, std::size_t phoneme, BoundaryCorrection::Edge edge,
                     double time);
+// Moves a word's start (its first phoneme's start) or end (its last phoneme's end) to `time`,
+// Papagayo-style: the word's phonemes scale proportionally into its new span, and a
+// neighbour word touching the moved edge scales into what is left of its own (its far edge
+// stays); across a pause only the pause changes. Clamped to [the neighbour's far edge or the
+// previous phoneme's end, the word's other edge] (mirrored for the end). Returns the time
+// used; a word without phonemes changes nothing.
+double moveWordBoundary(Alignment& alignment, std::size_t word, BoundaryCorrection::Edge edge,
+                        double time);
+// The first and last index of word `word`'s phonemes, none when it has none.
+std::optional<std::pair<std::size_t, std::size_t>> wordPhonemes(const Alignment& alignment,
+                                                                std::size_t word);
+// Each word's span from its phonemes (0, 0 for a word without phonemes).
+void updateWordSpans(Alignment& alignment);
 
 }  // namespace articula

@@ -38,9 +38,13 @@ class TakeCommand {
 // in a group merge into one step. Refused without an alignment or for a phoneme past the end.
 std::unique_ptr<TakeCommand> makeMoveBoundary(std::size_t phoneme, BoundaryCorrection::Edge edge,
                                               double time);
-// A word's start (its first phoneme's start) or end (its last phoneme's end).
-std::unique_ptr<TakeCommand> makeMoveWordBoundary(const Take& take, std::size_t word,
-                                                  BoundaryCorrection::Edge edge, double time);
+// Moves word `word`'s start or end (moveWordBoundary, take.hpp: its phonemes and a touching
+// neighbour word's scale along) and records the correction of that edge's phoneme (its first
+// phoneme's start, its last one's end) as makeMoveBoundary would; corrections of phonemes it
+// rescaled follow them. Consecutive moves of the same word edge in a group merge. Refused
+// without an alignment, for a word past the end or one without phonemes of its own.
+std::unique_ptr<TakeCommand> makeMoveWordBoundary(std::size_t word, BoundaryCorrection::Edge edge,
+                                                  double time);
 // Removes every correction (the boundaries stay where they are until the next re-align).
 std::unique_ptr<TakeCommand> makeClearCorrections();
 // Replaces the alignment (e.g. the first Align) and drops corrections that no longer name a
@@ -64,6 +68,8 @@ class TakeHistory {
     // Groups do not nest (std::logic_error).
     void beginGroup(std::string name);
     bool endGroup();
+    // Esc during a drag: reverts what the open group applied and drops it (no step left).
+    void cancelGroup(Take& take);
     bool inGroup() const { return group_ != nullptr; }
     void markSaved() { saved_ = static_cast<long long>(position_); }
     bool isDirty() const { return saved_ != static_cast<long long>(position_); }
