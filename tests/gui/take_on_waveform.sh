@@ -60,6 +60,10 @@ print("labels:", ", ".join(labels))
 if len(labels) != len(phonemes) or "m → м" not in labels or \
         any(" → " in l and l.split(" → ")[1] not in "аылмру" for l in labels):
     fail("the phonemes are not labelled with their poses: %r" % labels)
+# "мама" has a letter per phoneme: its segments on the timeline are the phonemes' too.
+segments = [w["value"] for k, w in m["widgets"].items() if k.startswith("Timeline/segment ")]
+if not any(v["phoneme"] == "m" and v["key"] == "м" for v in segments):
+    fail("no timeline segment is the phoneme m spoken as м: %r" % segments)
 
 # Drag the start of the third phoneme 25 px to the right.
 boundaries = {k: w for k, w in m["widgets"].items() if k.startswith("Timeline/boundary ")}

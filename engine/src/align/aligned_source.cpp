@@ -146,6 +146,22 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
                 r.offset += w.textOffset;
                 out.reports.push_back(std::move(r));
             }
+            // As many letters as phonemes ("мама": m A m a#): each letter in its phoneme's own
+            // aligned time, labelled with it, rather than spread evenly over the word.
+            std::vector<const AlignedPhoneme*> own;
+            for (const AlignedPhoneme& p : alignment_.phonemes)
+                if (p.word == static_cast<int>(k) && p.end > p.start) own.push_back(&p);
+            if (own.size() == spoken.size()) {
+                for (std::size_t j = 0; j < own.size(); ++j) {
+                    const AlignedPhoneme& p = *own[j];
+                    const Sound& s = *spoken[j];
+                    gapTo(p.start, w.textOffset);
+                    letter(s.key, s.pose, p.end - std::max(at, p.start), w.textOffset + s.offset,
+                           s.length, s.text, p.mnemonic);
+                    at = p.end;
+                }
+                continue;
+            }
             double total = 0;
             for (const auto& [a, b] : pieces) total += b - a;
             const double each = spoken.empty() ? total : total / spoken.size();

@@ -176,6 +176,35 @@ TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
     EXPECT_EQ(bePhonemes, "bi");
 }
 
+TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
+    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3: letters spread there.
+    Alignment a;
+    a.duration = 1.0;
+    a.words = {{"мама", 0, 8, 0.10, 0.50, 1.0}, {"мыла", 9, 8, 0.50, 0.80, 1.0}};
+    a.phonemes = {{"m", 0.10, 0.20, 0, 1, false}, {"A", 0.20, 0.35, 0, 1, false},
+                  {"m", 0.35, 0.40, 0, 1, false}, {"a#", 0.40, 0.50, 0, 1, false},
+                  {"m", 0.50, 0.60, 1, 1, false}, {"y", 0.60, 0.70, 1, 1, false},
+                  {"la", 0.70, 0.80, 1, 1, false}};
+    SpeechOptions options;
+    options.restPadding = 0;
+    const std::string text = "мама мыла";
+    const Speech speech =
+        speak(text, test::speechTestLibrary(), options, AlignedRecordingSource(a, text));
+    const auto& sounds = speech.timeline.sounds();
+    ASSERT_GE(sounds.size(), 9u);
+    const int poses[] = {test::kM, test::kA, test::kM, test::kA};
+    for (int j = 0; j < 4; ++j) {
+        const TimedSound& s = sounds[std::size_t(1 + j)];
+        EXPECT_EQ(s.sound.pose, poses[j]) << j;
+        EXPECT_NEAR(s.start, a.phonemes[std::size_t(j)].start, 1e-9) << j;
+        EXPECT_NEAR(s.end, a.phonemes[std::size_t(j)].end, 1e-9) << j;
+        EXPECT_EQ(s.sound.phoneme, a.phonemes[std::size_t(j)].mnemonic) << j;
+    }
+    // "мыла": 4 letters over 0.3 s, 0.075 s each, no phoneme to name.
+    EXPECT_NEAR(sounds[5].end - sounds[5].start, 0.075, 1e-9);
+    EXPECT_EQ(sounds[5].sound.phoneme, "");
+}
+
 TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
     SKIP_WITHOUT_ESPEAK();
     const Recording r = makeRecording("Hello there", "my friend.");

@@ -10,9 +10,11 @@
 //       * the library's eSpeak phoneme map (library.espeak->phonemes, poses/FORMAT.md) when
 //         it has one: mnemonic -> pose key; a mnemonic it lacks is reported and spoken as
 //         the previous pose (or rest), never silently dropped;
-//       * otherwise the library's letter rules on the phoneme's word: the word's letters
-//         spread evenly over the word's aligned span (a rougher fallback for letter-only
-//         libraries such as the shipped Russian one);
+//       * otherwise the library's letter rules on the phoneme's word: a word with as many
+//         letters as phonemes ("мама": m A m a#) speaks each letter in its phoneme's aligned
+//         time (labelled with the phoneme); other words' letters spread evenly over the word's
+//         aligned span (a rougher fallback for letter-only libraries such as the shipped
+//         Russian one);
 //       * and for a word those letters cannot spell (English with the Russian library),
 //         each phoneme in its own aligned time with the pose of its nearest letter shape
 //         (m -> м/m, o -> о/o, S -> ш, ...; Cyrillic first, then Latin keys).
