@@ -36,6 +36,13 @@ def aligned_take(ed):
     ed.click("Menu/Playback/Align")
     return ed.wait(lambda m: m["state"]["take"]["aligned"], "the alignment", timeout=60)
 
+def quit_without_saving(ed):
+    # The alignment is an unsaved edit of the take: quitting asks first.
+    ed.key("ctrl+q")
+    ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question")
+    ed.click("Unsaved take/Don't save")
+    ed.wait_exit()
+
 def peak_of(path):
     """The largest |sample| (full scale 1) and the length of a WAV the wave writer made (its
     WAVE_FORMAT_EXTENSIBLE header, 16-bit PCM or 32-bit float, which Python's wave refuses)."""
@@ -86,8 +93,7 @@ if m["state"]["playhead"] != m["state"]["duration"]:
 if m["state"]["audio"]["sounding"]:
     fail("the sound did not stop with the timeline")
 print("waveform draw: %.3f ms" % m["state"]["audio"]["waveform_draw_ms"])
-ed.key("ctrl+q")
-ed.wait_exit()
+quit_without_saving(ed)
 peak, seconds = peak_of(os.path.join(work, "heard.wav"))
 print("heard.wav: %.2f s, peak %.3f" % (seconds, peak))
 if peak < 0.05:
@@ -111,8 +117,7 @@ ed.click("Menu/Help/Keys and actions…")
 m = ed.wait(lambda m: "Help/sound" in m["widgets"], "the Help window")
 if "no audio device" not in m["widgets"]["Help/sound"]["value"]:
     fail("Help does not say there is no sound: %r" % m["widgets"]["Help/sound"]["value"])
-ed.key("ctrl+q")
-ed.wait_exit()
+quit_without_saving(ed)
 log = open(os.path.join(work, "editor.log"), encoding="utf-8", errors="replace").read()
 if "ALSA lib" in log or "AL lib" in log:
     fail("the device probe printed on stderr:\n" + log)
