@@ -145,6 +145,66 @@ TEST(ForcedAlignment, RealignAroundACorrectionIsOneUndoableStep) {
     EXPECT_EQ(takeToJson(take), beforeRealign);
 }
 
+TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
+    // eSpeak reads "to be" as one word event ("to": t@bi), "be" gets none of its own.
+    const std::string text = "I want to be there";
+    const Synthesis plain = synthesize(text, SynthesisOptions{"en", 1.0, -1});
+    ASSERT_LT(plain.words.size(), 5u) << "eSpeak gave every word an event: nothing to split";
+    const Recording r = makeRecording("I want to be there", "for you.");
+    AlignOptions o;
+    o.voice = "en";
+    const std::string transcript = "I want to be there for you.";
+    const Alignment a = alignRecording(r.clip, transcript, o);
+    std::vector<std::string> words;
+    for (const AlignedWord& w : a.words) {
+        words.push_back(w.text);
+        EXPECT_EQ(transcript.substr(w.textOffset, w.textLength), w.text);
+    }
+    EXPECT_EQ(words, (std::vector<std::string>{"I", "want", "to", "be", "there", "for", "you"}));
+    // "to" and "be" split t@bi between them, in order, each its own span.
+    ASSERT_EQ(a.words.size(), 7u);
+    const AlignedWord &to = a.words[2], &be = a.words[3];
+    EXPECT_LT(to.start, to.end);
+    EXPECT_LT(be.start, be.end);
+    EXPECT_LE(to.end, be.start + 1e-9);
+    std::string toPhonemes, bePhonemes;
+    for (const AlignedPhoneme& p : a.phonemes) {
+        if (p.word == 2) toPhonemes += p.mnemonic;
+        if (p.word == 3) bePhonemes += p.mnemonic;
+    }
+    EXPECT_EQ(toPhonemes, "t@");
+    EXPECT_EQ(bePhonemes, "bi");
+}
+
+TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
+    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3: letters spread there.
+    Alignment a;
+    a.duration = 1.0;
+    a.words = {{"мама", 0, 8, 0.10, 0.50, 1.0}, {"мыла", 9, 8, 0.50, 0.80, 1.0}};
+    a.phonemes = {{"m", 0.10, 0.20, 0, 1, false}, {"A", 0.20, 0.35, 0, 1, false},
+                  {"m", 0.35, 0.40, 0, 1, false}, {"a#", 0.40, 0.50, 0, 1, false},
+                  {"m", 0.50, 0.60, 1, 1, false}, {"y", 0.60, 0.70, 1, 1, false},
+                  {"la", 0.70, 0.80, 1, 1, false}};
+    SpeechOptions options;
+    options.restPadding = 0;
+    const std::string text = "мама мыла";
+    const Speech speech =
+        speak(text, test::speechTestLibrary(), options, AlignedRecordingSource(a, text));
+    const auto& sounds = speech.timeline.sounds();
+    ASSERT_GE(sounds.size(), 9u);
+    const int poses[] = {test::kM, test::kA, test::kM, test::kA};
+    for (int j = 0; j < 4; ++j) {
+        const TimedSound& s = sounds[std::size_t(1 + j)];
+        EXPECT_EQ(s.sound.pose, poses[j]) << j;
+        EXPECT_NEAR(s.start, a.phonemes[std::size_t(j)].start, 1e-9) << j;
+        EXPECT_NEAR(s.end, a.phonemes[std::size_t(j)].end, 1e-9) << j;
+        EXPECT_EQ(s.sound.phoneme, a.phonemes[std::size_t(j)].mnemonic) << j;
+    }
+    // "мыла": 4 letters over 0.3 s, 0.075 s each, no phoneme to name.
+    EXPECT_NEAR(sounds[5].end - sounds[5].start, 0.075, 1e-9);
+    EXPECT_EQ(sounds[5].sound.phoneme, "");
+}
+
 TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
     SKIP_WITHOUT_ESPEAK();
     const Recording r = makeRecording("Hello there", "my friend.");
@@ -173,6 +233,8 @@ TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
         if (p.mnemonic == "m" && p.end > p.start) {
             const double t = 0.5 * (p.start + p.end);
             EXPECT_EQ(speech.timeline.sounds()[speech.timeline.soundAt(t)].sound.pose, test::kM);
+            // Labelled with its phoneme (the editor shows "m → м").
+            EXPECT_EQ(speech.timeline.sounds()[speech.timeline.soundAt(t)].sound.phoneme, "m");
         }
     EXPECT_TRUE(speech.reports.empty());
 }
