@@ -2,6 +2,7 @@
 # waveform's columns): a library of its own so the unit tests (and the sanitizer build, which
 # has no editor) can test it.
 add_library(articula_editor_model STATIC editor_settings.cpp frame_stats.cpp slider_range.cpp
+  ui_damage.cpp
   actions.cpp playback_clock.cpp waveform.cpp)
 target_include_directories(articula_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(articula_editor_model PUBLIC articula_engine)
@@ -11,7 +12,7 @@ if(ARTICULA_BUILD_EDITOR)
   list(REMOVE_ITEM EDITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/editor_settings.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/frame_stats.cpp ${CMAKE_CURRENT_SOURCE_DIR}/slider_range.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/actions.cpp ${CMAKE_CURRENT_SOURCE_DIR}/playback_clock.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/waveform.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/waveform.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ui_damage.cpp)
   find_package(CLI11 REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

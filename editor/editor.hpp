@@ -44,6 +44,7 @@
 #include "mesh_export_job.hpp"
 #include "name_prompt.hpp"
 #include "panel_state.hpp"
+#include "ui_damage.hpp"
 #include "ui_map.hpp"
 #include "view_cache.hpp"
 #include "waveform.hpp"
@@ -104,12 +105,18 @@ class Editor {
     Editor(const Editor&) = delete;
     Editor& operator=(const Editor&) = delete;
 
-    void beforeFrame();                           // between frames: font/scale rebuilds
-    void frame(double dt);                        // between ImGui::NewFrame and Render
-    void renderScene(int fbWidth, int fbHeight);  // after ImGui::Render, before its draw
-    void afterFrame(double now);                  // after the swap: ui-map, autosave
-    bool animating() const;  // true while something moves without input (playback, jobs)
-    void onCloseRequest();   // the window manager's close button / Ctrl+Q
+    void beforeFrame();     // between frames: font/scale rebuilds
+    void frame(double dt);  // between ImGui::NewFrame and Render
+    // After ImGui::Render, before its draw: the panels' background and the head, only inside
+    // `clip` (framebuffer pixels, y down) when given.
+    void renderScene(int fbWidth, int fbHeight, const DamageRect* clip = nullptr);
+    // The viewport's canvas in ImGui's coordinates (empty when it is not shown).
+    DamageRect viewportCanvas() const {
+        return {view_.canvasMin.x, view_.canvasMin.y, view_.canvasMax.x, view_.canvasMax.y};
+    }
+    void afterFrame(double now);  // after the swap: ui-map, autosave
+    bool animating() const;       // true while something moves without input (playback, jobs)
+    void onCloseRequest();        // the window manager's close button / Ctrl+Q
     bool shouldExit() const { return exit_; }
     void setFrameTime(double ms);
     // Types `text` into the text field, speaks it and loops playback (--bench).
@@ -201,7 +208,7 @@ class Editor {
     int nearestControlPoint(ImVec2 mouse, float radius) const;
     void updateMarkers();
     void frameFace();
-    void drawHead(int x, int y, int w, int h);
+    void drawHead(int x, int y, int w, int h, const int* scissor = nullptr);
     // The tessellation for the viewport's size in pixels and the camera (at most
     // --tessellation; half that while dragging).
     render::Sampling viewSampling();

@@ -13,6 +13,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <string_view>
 #include <vector>
 
 #include "articula/render/gl.hpp"
@@ -20,6 +22,8 @@
 #include "crash_report.hpp"
 #include "editor.hpp"
 #include "frame_stats.hpp"
+#include "partial_present.hpp"
+#include "ui_damage.hpp"
 
 namespace {
 
@@ -56,6 +60,11 @@ void noteEnter(GLFWwindow*, int) {
 }
 void noteSize(GLFWwindow*, int, int) {
     gInput = true;
+}
+
+std::atomic<bool> gExposed{true};  // the window's contents were lost (or never drawn)
+void noteRefresh(GLFWwindow*) {
+    gExposed = true;
 }
 
 void onScreenshotSignal(int) {
@@ -109,6 +118,142 @@ bool writeScreenshot(const std::string& path, int width, int height) {
     }
     std::fprintf(stderr, "articula-editor: wrote %s (%dx%d)\n", path.c_str(), width, height);
     return true;
+}
+
+// ImGui's draw lists as damage layers (ui_damage.hpp), in framebuffer pixels, each with the
+// run of vertices that differs from the same list's last frame: ImGui's vertices are absolute
+// positions, so a changed label changes only its own glyphs' vertices (the ones after it keep
+// theirs, even when the label's length changes).
+class DrawListDamage {
+  public:
+    std::vector<DamageLayer> layers(const ImDrawData& dd) {
+        std::vector<DamageLayer> out;
+        std::vector<Memory> memory;
+        scale_ = dd.FramebufferScale;
+        origin_ = dd.DisplayPos;
+        for (int l = 0; l < dd.CmdListsCount; ++l) {
+            const ImDrawList& list = *dd.CmdLists[l];
+            Memory now;
+            now.name = list._OwnerName ? list._OwnerName : "";
+            now.vertices.assign(list.VtxBuffer.begin(), list.VtxBuffer.end());
+            now.indices.assign(list.IdxBuffer.begin(), list.IdxBuffer.end());
+            for (const ImDrawCmd& c : list.CmdBuffer)
+                now.commands.push_back({c.ClipRect, c.TextureId, c.UserCallback != nullptr});
+            DamageLayer layer;
+            layer.name = now.name;
+            layer.bounds = bounds(now, 0, now.vertices.size());
+            layer.hash = hash(now);
+            const Memory* last = std::size_t(l) < last_.size() ? &last_[l] : nullptr;
+            if (last && last->name == now.name) layer.changed = changedRun(*last, now);
+            out.push_back(std::move(layer));
+            memory.push_back(std::move(now));
+        }
+        last_ = std::move(memory);
+        return out;
+    }
+
+  private:
+    struct Command {
+        ImVec4 clip;
+        ImTextureID texture;
+        bool callback;
+    };
+    struct Memory {
+        std::string name;
+        std::vector<ImDrawVert> vertices;
+        std::vector<ImDrawIdx> indices;
+        std::vector<Command> commands;
+    };
+
+    static bool same(const ImDrawVert& a, const ImDrawVert& b) {
+        return a.pos.x == b.pos.x && a.pos.y == b.pos.y && a.uv.x == b.uv.x && a.uv.y == b.uv.y &&
+               a.col == b.col;
+    }
+
+    static std::uint64_t hash(const Memory& m) {
+        const auto bytes = [](const void* p, std::size_t n) {
+            return std::uint64_t(std::hash<std::string_view>{}({static_cast<const char*>(p), n}));
+        };
+        std::uint64_t h = bytes(m.vertices.data(), m.vertices.size() * sizeof(ImDrawVert));
+        h = h * 1099511628211ull ^ bytes(m.indices.data(), m.indices.size() * sizeof(ImDrawIdx));
+        for (const Command& c : m.commands) {
+            const float clip[] = {c.clip.x, c.clip.y, c.clip.z, c.clip.w};
+            h = h * 1099511628211ull ^ bytes(clip, sizeof clip);
+            h = h * 1099511628211ull ^ std::uint64_t(reinterpret_cast<std::uintptr_t>(c.texture));
+            h = h * 1099511628211ull ^ std::uint64_t(c.callback);
+        }
+        return h;
+    }
+
+    // Where vertices [from, to) may draw: their box (a pixel wider, for anti-aliasing) inside
+    // the union of the list's clip rectangles.
+    DamageRect bounds(const Memory& m, std::size_t from, std::size_t to) const {
+        DamageRect clip{1e30f, 1e30f, -1e30f, -1e30f}, box = clip;
+        for (const Command& c : m.commands) {
+            clip.x0 = std::min(clip.x0, c.clip.x), clip.y0 = std::min(clip.y0, c.clip.y);
+            clip.x1 = std::max(clip.x1, c.clip.z), clip.y1 = std::max(clip.y1, c.clip.w);
+        }
+        for (std::size_t k = from; k < to; ++k) {
+            const ImVec2 p = m.vertices[k].pos;
+            box.x0 = std::min(box.x0, p.x), box.y0 = std::min(box.y0, p.y);
+            box.x1 = std::max(box.x1, p.x), box.y1 = std::max(box.y1, p.y);
+        }
+        DamageRect r{(std::max(clip.x0, box.x0 - 1) - origin_.x) * scale_.x,
+                     (std::max(clip.y0, box.y0 - 1) - origin_.y) * scale_.y,
+                     (std::min(clip.x1, box.x1 + 1) - origin_.x) * scale_.x,
+                     (std::min(clip.y1, box.y1 + 1) - origin_.y) * scale_.y};
+        return r.empty() ? DamageRect{} : r;
+    }
+
+    // The vertices between the longest common prefix and suffix, in the old list and the new.
+    // Nothing (meaning: all of it) when the commands differ, or only the indices do.
+    std::vector<DamageRect> changedRun(const Memory& last, const Memory& now) const {
+        if (last.commands.size() != now.commands.size()) return {};
+        for (std::size_t k = 0; k < now.commands.size(); ++k) {
+            const Command &a = last.commands[k], &b = now.commands[k];
+            if (a.clip.x != b.clip.x || a.clip.y != b.clip.y || a.clip.z != b.clip.z ||
+                a.clip.w != b.clip.w || a.texture != b.texture || a.callback || b.callback)
+                return {};
+        }
+        const std::size_t n0 = last.vertices.size(), n1 = now.vertices.size();
+        std::size_t p = 0, q = 0;
+        while (p < n0 && p < n1 && same(last.vertices[p], now.vertices[p])) ++p;
+        while (q < n0 - p && q < n1 - p &&
+               same(last.vertices[n0 - 1 - q], now.vertices[n1 - 1 - q]))
+            ++q;
+        if (p + q == n0 && p + q == n1) {
+            if (last.indices == now.indices) return {DamageRect{}};  // nothing changed
+            return {};
+        }
+        std::vector<DamageRect> rects;
+        for (const DamageRect& r : {bounds(last, p, n0 - q), bounds(now, p, n1 - q)})
+            if (!r.empty()) rects.push_back(r);
+        if (rects.empty()) rects.push_back(DamageRect{});
+        return rects;
+    }
+
+    std::vector<Memory> last_;
+    ImVec2 scale_{1, 1}, origin_{0, 0};
+};
+
+// Draws ImGui's frame only inside r (framebuffer pixels): every command's clip rectangle is
+// narrowed to it for the call, then restored.
+void renderImGuiInside(const DamageRect& r) {
+    ImDrawData* dd = ImGui::GetDrawData();
+    const ImVec2 scale = dd->FramebufferScale, origin = dd->DisplayPos;
+    const ImVec4 box{r.x0 / scale.x + origin.x, r.y0 / scale.y + origin.y,
+                     r.x1 / scale.x + origin.x, r.y1 / scale.y + origin.y};
+    std::vector<ImVec4> saved;
+    for (int l = 0; l < dd->CmdListsCount; ++l)
+        for (ImDrawCmd& c : dd->CmdLists[l]->CmdBuffer) {
+            saved.push_back(c.ClipRect);
+            c.ClipRect = {std::max(c.ClipRect.x, box.x), std::max(c.ClipRect.y, box.y),
+                          std::min(c.ClipRect.z, box.z), std::min(c.ClipRect.w, box.w)};
+        }
+    ImGui_ImplOpenGL3_RenderDrawData(dd);
+    std::size_t k = 0;
+    for (int l = 0; l < dd->CmdListsCount; ++l)
+        for (ImDrawCmd& c : dd->CmdLists[l]->CmdBuffer) c.ClipRect = saved[k++];
 }
 
 bool parseSize(const std::string& s, int& w, int& h, int lo, int hi) {
@@ -206,6 +351,7 @@ int main(int argc, char** argv) {
     glfwSetWindowFocusCallback(window, noteFocus);
     glfwSetCursorEnterCallback(window, noteEnter);
     glfwSetFramebufferSizeCallback(window, noteSize);
+    glfwSetWindowRefreshCallback(window, noteRefresh);
     std::signal(SIGUSR1, onScreenshotSignal);
 
     IMGUI_CHECKVERSION();
@@ -223,89 +369,136 @@ int main(int argc, char** argv) {
         const char* phasesEnv = std::getenv("ARTICULA_BENCH_PHASES");
         const bool phasesTimed = o.benchFrames > 0 && phasesEnv && std::string(phasesEnv) == "1";
         constexpr int kBenchWarmup = 5;
-        int frame = 0, quiet = 0;
+        int frame = 0, quiet = 0, fbw = 0, fbh = 0;
         double last = glfwGetTime(), lastEnd = last;
-        for (;;) {
-            const bool scripted = o.benchFrames || o.quitAfterFrames;
-            if (!scripted && !editor.animating() && quiet > 3)
-                glfwWaitEventsTimeout(0.25);
-            else
-                glfwPollEvents();
-            quiet = gInput.exchange(false) ? 0 : quiet + 1;
-            if (glfwWindowShouldClose(window)) {
-                glfwSetWindowShouldClose(window, GLFW_FALSE);
-                editor.onCloseRequest();
-            }
-            const double start = glfwGetTime();
-            const double dt = std::min(start - last, 0.1);
-            last = start;
-
-            // ARTICULA_BENCH_PHASES=1 with --bench times each phase (with glFinish, so GL work
-            // is counted where it is issued, which itself costs a few ms): building the UI,
-            // drawing the head, drawing ImGui, the swap.
-            const bool timing = phasesTimed;
-            editor.beforeFrame();
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ImGui::NewFrame();
-            editor.frame(dt);
-            const double tUi = glfwGetTime();
-            ImGui::Render();
-            int fbw = 0, fbh = 0;
-            glfwGetFramebufferSize(window, &fbw, &fbh);
-            editor.renderScene(fbw, fbh);
-            if (timing) glFinish();
-            const double tHead = glfwGetTime();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            if (timing) glFinish();
-            const double tImgui = glfwGetTime();
-            ++frame;
-
+        double start = last, tUi = last, tHead = last, tImgui = last;  // the submitted frame's
+        bool submitted = false;  // a frame is drawn (or being drawn) but not yet on screen
+        // Only what changed is drawn and copied to the screen where the back buffer keeps its
+        // contents (Mesa's software rasterizers); ARTICULA_FULL_REDRAW=1 turns that off.
+        const char* fullEnv = std::getenv("ARTICULA_FULL_REDRAW");
+        PartialPresent partial(window);
+        const bool partialOn = partial.available() && !(fullEnv && std::string(fullEnv) == "1");
+        UiDamage uiDamage;
+        DrawListDamage drawListDamage;
+        Damage damage, shownDamage;  // this frame's; the submitted frame's
+        bool benchDone = false;
+        // Puts the submitted frame on screen: the screenshot it is due for, the swap (which
+        // waits for llvmpipe's threads to finish it), the frame-time bookkeeping.
+        auto present = [&] {
+            if (!submitted) return;
+            submitted = false;
             const int measured = frame - kBenchWarmup - 1;
-            const bool benchDone = o.benchFrames && measured >= o.benchFrames;
+            benchDone = o.benchFrames && measured >= o.benchFrames;
             if (!o.screenshot.empty() &&
                 (gScreenshot || frame == screenshotFrame || (screenshotFrame < 0 && benchDone))) {
                 gScreenshot = 0;
                 writeScreenshot(o.screenshot, fbw, fbh);
             }
-            glfwSwapBuffers(window);
+            const double tSwap = glfwGetTime();
+            if (shownDamage.full)
+                glfwSwapBuffers(window);
+            else
+                partial.present(shownDamage.rects, fbh);
             const double end = glfwGetTime();
-            editor.setFrameTime((end - start) * 1000.0);
-            if (o.benchFrames) {
-                if (frame == 1) editor.startDemo(kDemoPhrase);
-                if (measured > 0) {
-                    benchTimes.push_back((end - lastEnd) * 1000.0);
-                    phases[0] += tUi - start;
-                    phases[1] += tHead - tUi;
-                    phases[2] += tImgui - tHead;
-                    phases[3] += end - tImgui;
-                }
+            editor.setFrameTime((end - lastEnd) * 1000.0);
+            if (o.benchFrames && measured > 0) {
+                benchTimes.push_back((end - lastEnd) * 1000.0);
+                phases[0] += tUi - start;
+                phases[1] += tHead - tUi;
+                phases[2] += tImgui - tHead;
+                phases[3] += end - tSwap;
             }
             lastEnd = end;
-            editor.afterFrame(end);
-            releaseDeferredKeys(window);
+        };
+        for (;;) {
+            const bool scripted = o.benchFrames || o.quitAfterFrames;
+            if (!scripted && !editor.animating() && quiet > 3) {
+                present();  // nothing may wait behind the sleep
+                glfwWaitEventsTimeout(0.25);
+            } else {
+                glfwPollEvents();
+            }
+            quiet = gInput.exchange(false) ? 0 : quiet + 1;
+            if (glfwWindowShouldClose(window)) {
+                glfwSetWindowShouldClose(window, GLFW_FALSE);
+                editor.onCloseRequest();
+            }
+            const double now = glfwGetTime();
+            const double dt = std::min(now - last, 0.1);
+            last = now;
 
-            if (editor.shouldExit()) break;
-            if (o.quitAfterFrames && frame >= o.quitAfterFrames) break;
-            if (benchDone) {
-                const FrameTimeSummary s = summarizeFrameTimes(benchTimes);
-                std::printf(
-                    "articula-editor --bench: %zu frames of \"%s\" at %dx%d (framebuffer), "
-                    "tessellation %s, UI scale %.2f\n"
-                    "frame time: p50 %.2f ms, p95 %.2f ms, max %.2f ms (mean %.2f ms, %.1f fps; "
-                    "the first %d frames not counted)\n",
-                    s.count, kDemoPhrase, fbw, fbh, editor.tessellationInfo().c_str(),
-                    editor.uiScale(), s.p50, s.p95, s.max, s.mean,
-                    s.mean > 0 ? 1000.0 / s.mean : 0.0, kBenchWarmup + 1);
-                const double n = std::max<double>(1, double(s.count)) / 1000.0;
-                if (phasesTimed)
-                    std::printf(
-                        "mean per phase: UI and face %.2f ms, head %.2f ms, ImGui %.2f ms, "
-                        "swap %.2f ms\n",
-                        phases[0] / n, phases[1] / n, phases[2] / n, phases[3] / n);
-                std::fflush(stdout);
+            // The UI of this frame is built while llvmpipe's threads still draw the previous
+            // one (flushed below), and only then is that one swapped: the two overlap instead of
+            // taking turns on the two cores. ARTICULA_BENCH_PHASES=1 with --bench times each
+            // phase (with glFinish, so GL work is counted where it is issued, which itself costs
+            // a few ms): building the UI, drawing the head, drawing ImGui, the swap.
+            const bool timing = phasesTimed;
+            const double buildStart = now;
+            editor.beforeFrame();
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            editor.frame(dt);
+            ImGui::Render();
+            const double buildEnd = glfwGetTime();
+
+            present();  // the previous frame
+            if (benchDone) break;
+            glfwGetFramebufferSize(window, &fbw, &fbh);
+            damage = Damage{};
+            if (partialOn) {
+                const ImDrawData& dd = *ImGui::GetDrawData();
+                const DamageRect c = editor.viewportCanvas();
+                const DamageRect canvas{c.x0 * dd.FramebufferScale.x, c.y0 * dd.FramebufferScale.y,
+                                        c.x1 * dd.FramebufferScale.x, c.y1 * dd.FramebufferScale.y};
+                const std::vector<DamageLayer> layers = drawListDamage.layers(dd);
+                damage = uiDamage.update(layers, {&canvas, 1}, float(fbw), float(fbh),
+                                         gExposed.exchange(false));
+            }
+            shownDamage = damage;
+            start = buildStart;
+            tUi = buildEnd;
+            if (damage.full) {
+                editor.renderScene(fbw, fbh);
+                if (timing) glFinish();
+                tHead = glfwGetTime();
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            } else {
+                for (const DamageRect& r : damage.rects) editor.renderScene(fbw, fbh, &r);
+                if (timing) glFinish();
+                tHead = glfwGetTime();
+                for (const DamageRect& r : damage.rects) renderImGuiInside(r);
+            }
+            glFlush();  // let llvmpipe's threads draw it while the next frame's UI is built
+            if (timing) glFinish();
+            tImgui = glfwGetTime();
+            submitted = true;
+            ++frame;
+            if (o.benchFrames && frame == 1) editor.startDemo(kDemoPhrase);
+
+            editor.afterFrame(glfwGetTime());
+            releaseDeferredKeys(window);
+            if (editor.shouldExit() || (o.quitAfterFrames && frame >= o.quitAfterFrames)) {
+                present();
                 break;
             }
+        }
+        if (o.benchFrames) {
+            const FrameTimeSummary s = summarizeFrameTimes(benchTimes);
+            std::printf(
+                "articula-editor --bench: %zu frames of \"%s\" at %dx%d (framebuffer), "
+                "tessellation %s, UI scale %.2f\n"
+                "frame time: p50 %.2f ms, p95 %.2f ms, max %.2f ms (mean %.2f ms, %.1f fps; "
+                "the first %d frames not counted)\n",
+                s.count, kDemoPhrase, fbw, fbh, editor.tessellationInfo().c_str(), editor.uiScale(),
+                s.p50, s.p95, s.max, s.mean, s.mean > 0 ? 1000.0 / s.mean : 0.0, kBenchWarmup + 1);
+            const double n = std::max<double>(1, double(s.count)) / 1000.0;
+            if (phasesTimed)
+                std::printf(
+                    "mean per phase: UI and face %.2f ms, head %.2f ms, ImGui %.2f ms, "
+                    "swap %.2f ms\n",
+                    phases[0] / n, phases[1] / n, phases[2] / n, phases[3] / n);
+            std::fflush(stdout);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "articula-editor: %s\n", e.what());

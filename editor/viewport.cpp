@@ -360,11 +360,12 @@ render::Sampling Editor::viewSampling() {
               h = int((view_.canvasMax.y - view_.canvasMin.y) * fs.y);
     render::Sampling want = viewSampling_.su > 0 ? viewSampling_ : finest;
     if (w >= 16 && h >= 16 && !net_.empty()) {
-        // Samples ~6 px apart on screen: the colours are a texture, so only the silhouette and
+        // Samples ~9 px apart on screen: the colours are a texture, so only the silhouette and
         // the shading follow the mesh, and both look the same as at the finest sampling
-        // (tests/render/video_quality_test.cpp).
-        want =
-            render::samplingForScreen(doc_.library().head.spec, net_, view_.camera, w, h, finest);
+        // (tests/render/viewport_quality_test.cpp).
+        want = render::samplingForScreen(doc_.library().head.spec, net_, view_.camera, w, h, finest,
+                                         render::kViewportPixelsPerSample,
+                                         render::kViewportMinSamplesPerSpan);
         // Zooming changes the face's size a little every frame: keep the sampling until it
         // is 1/8 off (a new one re-uploads the topology).
         const render::Sampling& last = viewSampling_;
@@ -379,14 +380,22 @@ render::Sampling Editor::viewSampling() {
             std::min(want.sv, std::max(16, want.sv / 2))};
 }
 
-void Editor::drawHead(int x, int y, int w, int h) {
+// `scissor` (x, y, w, h in GL's window coordinates) narrows what is drawn to part of it.
+void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
     render::DrawOptions o;
     o.controlNet = view_.showNet || view_.tool == Tool::Grid;
     o.markers = true;
     o.overlay = view_.showHeat && muscles_.selected >= 0;
     o.background = kBackground;
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x, y, w, h);
+    if (scissor) {
+        const int x0 = std::max(x, scissor[0]), y0 = std::max(y, scissor[1]);
+        const int x1 = std::min(x + w, scissor[0] + scissor[2]);
+        const int y1 = std::min(y + h, scissor[1] + scissor[3]);
+        glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    } else {
+        glScissor(x, y, w, h);
+    }
     glViewport(x, y, w, h);
     scene_->draw(view_.camera, w, h, o);
     if (compare_.mode == CompareMode::Onion && compareScene_ && onionShown_) {
@@ -399,13 +408,24 @@ void Editor::drawHead(int x, int y, int w, int h) {
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Editor::renderScene(int fbWidth, int fbHeight) {
+void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbWidth, fbHeight);
+    // Only the damaged part of the window, as a scissor box in GL's window coordinates.
+    int box[4] = {0, 0, fbWidth, fbHeight};
+    if (clip) {
+        box[0] = int(std::floor(clip->x0));
+        box[1] = fbHeight - int(std::ceil(clip->y1));
+        box[2] = int(std::ceil(clip->x1)) - box[0];
+        box[3] = int(std::ceil(clip->y1)) - int(std::floor(clip->y0));
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(box[0], box[1], box[2], box[3]);
+    }
     // The panels' background (they draw none of their own: see Editor::layoutWindows).
     const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
     if (!scene_ || view_.canvasMax.x - view_.canvasMin.x < 2 ||
         view_.canvasMax.y - view_.canvasMin.y < 2)
         return;
@@ -415,6 +435,10 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     const int top = int(std::floor(view_.canvasMin.y * fs.y));
     const int h = int(std::ceil(view_.canvasMax.y * fs.y)) - top;
     updateMarkers();
+    const int* scissor = clip ? box : nullptr;
+    if (clip && (box[0] >= x + w || box[0] + box[2] <= x || box[1] >= fbHeight - top ||
+                 box[1] + box[3] <= fbHeight - top - h))
+        return;  // the damage misses the viewport: its pixels are still right
     // Everything the image depends on; the same key means the cached image is still right.
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const ViewKey key{sceneVersion_,
@@ -445,7 +469,12 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
                 drawHead(0, 0, w, h);
                 viewCached_.update(key);
             }
+            if (scissor) {
+                glEnable(GL_SCISSOR_TEST);
+                glScissor(box[0], box[1], box[2], box[3]);
+            }
             viewCache_.blitToWindow(x, fbHeight - top - h);
+            glDisable(GL_SCISSOR_TEST);
             drawn = true;
         } catch (const std::exception& e) {
             setStatus(e.what());  // no offscreen framebuffer: always draw into the window
@@ -454,7 +483,7 @@ void Editor::renderScene(int fbWidth, int fbHeight) {
     }
     if (!drawn) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        drawHead(x, fbHeight - top - h, w, h);
+        drawHead(x, fbHeight - top - h, w, h, scissor);
     }
     glViewport(0, 0, fbWidth, fbHeight);
     // llvmpipe rasterizes on its worker threads once commands are flushed: flushing the head

@@ -10,7 +10,7 @@ namespace articula::render {
 
 Sampling samplingForScreen(const SurfaceSpec& spec, std::span<const glm::dvec3> net,
                            const Camera& camera, int width, int height, Sampling finest,
-                           double pixelsPerSample) {
+                           double pixelsPerSample, int minSamplesPerSpan) {
     if (net.empty() || width < 1 || height < 1) return finest;
     const glm::mat4 pv = camera.projection(float(width) / float(height)) * camera.view();
     double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
@@ -30,8 +30,9 @@ Sampling samplingForScreen(const SurfaceSpec& spec, std::span<const glm::dvec3> 
     const double sv = std::numbers::pi / 2 * h / pixelsPerSample;
     const double f = std::clamp(std::max(su / finest.su, sv / finest.sv), 0.0, 1.0);
     Sampling s;
-    s.su = std::clamp(int(std::ceil(finest.su * f)), std::min(finest.su, 3 * spec.nu), finest.su);
-    s.sv = std::clamp(int(std::ceil(finest.sv * f)), std::min(finest.sv, 3 * spec.nv), finest.sv);
+    const int k = std::max(1, minSamplesPerSpan);
+    s.su = std::clamp(int(std::ceil(finest.su * f)), std::min(finest.su, k * spec.nu), finest.su);
+    s.sv = std::clamp(int(std::ceil(finest.sv * f)), std::min(finest.sv, k * spec.nv), finest.sv);
     return s;
 }
 
