@@ -120,10 +120,10 @@ bool writeScreenshot(const std::string& path, int width, int height) {
     return true;
 }
 
-// ImGui's draw lists as damage layers (ui_damage.hpp), in framebuffer pixels, each with the
-// run of vertices that differs from the same list's last frame: ImGui's vertices are absolute
-// positions, so a changed label changes only its own glyphs' vertices (the ones after it keep
-// theirs, even when the label's length changes).
+// ImGui's draw lists as damage layers (ui_damage.hpp), in framebuffer pixels, each with where
+// it differs from the same list's last frame: ImGui's vertices are absolute positions, so a
+// changed label changes only its own glyphs' vertices (the ones after it keep theirs, even
+// when the label's length changes), and a moved playhead only its own.
 class DrawListDamage {
   public:
     std::vector<DamageLayer> layers(const ImDrawData& dd) {
@@ -138,7 +138,8 @@ class DrawListDamage {
             now.vertices.assign(list.VtxBuffer.begin(), list.VtxBuffer.end());
             now.indices.assign(list.IdxBuffer.begin(), list.IdxBuffer.end());
             for (const ImDrawCmd& c : list.CmdBuffer)
-                now.commands.push_back({c.ClipRect, c.TextureId, c.UserCallback != nullptr});
+                now.commands.push_back(
+                    {c.ClipRect, c.TextureId, c.UserCallback != nullptr, c.VtxOffset});
             DamageLayer layer;
             layer.name = now.name;
             layer.bounds = bounds(now, 0, now.vertices.size());
@@ -157,6 +158,7 @@ class DrawListDamage {
         ImVec4 clip;
         ImTextureID texture;
         bool callback;
+        unsigned vertexOffset;
     };
     struct Memory {
         std::string name;
@@ -205,31 +207,93 @@ class DrawListDamage {
         return r.empty() ? DamageRect{} : r;
     }
 
-    // The vertices between the longest common prefix and suffix, in the old list and the new.
-    // Nothing (meaning: all of it) when the commands differ, or only the indices do.
+    // Where the triangles that use a changed vertex were and are, a rectangle per run of such
+    // triangles (the playhead, a label, a highlighted segment: a few small rectangles rather
+    // than the box around them all). Changed vertices: those that differ when the count is the
+    // same, else those between the longest common prefix and suffix. Nothing (meaning: all of
+    // it) when the commands differ, or the indices do while no vertex did.
     std::vector<DamageRect> changedRun(const Memory& last, const Memory& now) const {
         if (last.commands.size() != now.commands.size()) return {};
         for (std::size_t k = 0; k < now.commands.size(); ++k) {
             const Command &a = last.commands[k], &b = now.commands[k];
             if (a.clip.x != b.clip.x || a.clip.y != b.clip.y || a.clip.z != b.clip.z ||
-                a.clip.w != b.clip.w || a.texture != b.texture || a.callback || b.callback)
+                a.clip.w != b.clip.w || a.texture != b.texture || a.callback || b.callback ||
+                a.vertexOffset != 0 || b.vertexOffset != 0)
                 return {};
         }
         const std::size_t n0 = last.vertices.size(), n1 = now.vertices.size();
-        std::size_t p = 0, q = 0;
-        while (p < n0 && p < n1 && same(last.vertices[p], now.vertices[p])) ++p;
-        while (q < n0 - p && q < n1 - p &&
-               same(last.vertices[n0 - 1 - q], now.vertices[n1 - 1 - q]))
-            ++q;
-        if (p + q == n0 && p + q == n1) {
+        std::vector<char> changed0(n0, 0), changed1(n1, 0);
+        bool any = false;
+        if (n0 == n1) {
+            for (std::size_t k = 0; k < n0; ++k)
+                any |= changed0[k] = changed1[k] = !same(last.vertices[k], now.vertices[k]);
+        } else {
+            std::size_t p = 0, q = 0;
+            while (p < n0 && p < n1 && same(last.vertices[p], now.vertices[p])) ++p;
+            while (q < n0 - p && q < n1 - p &&
+                   same(last.vertices[n0 - 1 - q], now.vertices[n1 - 1 - q]))
+                ++q;
+            std::fill(changed0.begin() + std::ptrdiff_t(p), changed0.end() - std::ptrdiff_t(q), 1);
+            std::fill(changed1.begin() + std::ptrdiff_t(p), changed1.end() - std::ptrdiff_t(q), 1);
+            any = true;
+        }
+        if (!any) {
             if (last.indices == now.indices) return {DamageRect{}};  // nothing changed
             return {};
         }
         std::vector<DamageRect> rects;
-        for (const DamageRect& r : {bounds(last, p, n0 - q), bounds(now, p, n1 - q)})
-            if (!r.empty()) rects.push_back(r);
+        for (const Memory* m : {&last, &now}) {
+            const std::vector<char>& changed = m == &last ? changed0 : changed1;
+            std::size_t runEnd = 0;  // triangles after the last damaged one, in the run
+            DamageRect run{1e30f, 1e30f, -1e30f, -1e30f};
+            bool open = false;
+            for (std::size_t t = 0; t + 2 < m->indices.size(); t += 3) {
+                const ImDrawIdx i = m->indices[t], j = m->indices[t + 1], k = m->indices[t + 2];
+                if (i >= m->vertices.size() || j >= m->vertices.size() || k >= m->vertices.size())
+                    return {};
+                if (!(changed[i] || changed[j] || changed[k])) {
+                    if (open && ++runEnd > 2) {  // a run ends after 2 unchanged triangles
+                        rects.push_back(toPixels(run, *m));
+                        run = {1e30f, 1e30f, -1e30f, -1e30f};
+                        open = false;
+                    }
+                    continue;
+                }
+                for (const ImDrawIdx v : {i, j, k}) {
+                    const ImVec2 p = m->vertices[v].pos;
+                    run.x0 = std::min(run.x0, p.x), run.y0 = std::min(run.y0, p.y);
+                    run.x1 = std::max(run.x1, p.x), run.y1 = std::max(run.y1, p.y);
+                }
+                open = true;
+                runEnd = 0;
+            }
+            if (open) rects.push_back(toPixels(run, *m));
+        }
+        rects = mergeOverlapping(std::move(rects));
+        if (rects.size() > 8) {  // many: one box around them
+            DamageRect all = rects.front();
+            for (const DamageRect& r : rects)
+                all = {std::min(all.x0, r.x0), std::min(all.y0, r.y0), std::max(all.x1, r.x1),
+                       std::max(all.y1, r.y1)};
+            rects = {all};
+        }
         if (rects.empty()) rects.push_back(DamageRect{});
         return rects;
+    }
+
+    // A box of ImGui coordinates as pixels, a pixel wider (anti-aliasing), inside the list's
+    // clip rectangles.
+    DamageRect toPixels(const DamageRect& box, const Memory& m) const {
+        DamageRect clip{1e30f, 1e30f, -1e30f, -1e30f};
+        for (const Command& c : m.commands) {
+            clip.x0 = std::min(clip.x0, c.clip.x), clip.y0 = std::min(clip.y0, c.clip.y);
+            clip.x1 = std::max(clip.x1, c.clip.z), clip.y1 = std::max(clip.y1, c.clip.w);
+        }
+        DamageRect r{(std::max(clip.x0, box.x0 - 1) - origin_.x) * scale_.x,
+                     (std::max(clip.y0, box.y0 - 1) - origin_.y) * scale_.y,
+                     (std::min(clip.x1, box.x1 + 1) - origin_.x) * scale_.x,
+                     (std::min(clip.y1, box.y1 + 1) - origin_.y) * scale_.y};
+        return r.empty() ? DamageRect{} : r;
     }
 
     std::vector<Memory> last_;
