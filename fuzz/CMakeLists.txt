@@ -1,7 +1,8 @@
 # libFuzzer targets, one per reader of outside data (ARTICULA_FUZZ=ON, clang only: the
 # top-level CMakeLists.txt then instruments the whole build for coverage, ASan and UBSan).
 # fuzz/run runs them: a short fixed budget from ./test, longer with fuzz/run-long.
-set(ARTICULA_FUZZ_TARGETS fuzz_library fuzz_text fuzz_font fuzz_editor_settings fuzz_recovery)
+set(ARTICULA_FUZZ_TARGETS fuzz_library fuzz_text fuzz_font fuzz_editor_settings fuzz_recovery
+  fuzz_audio fuzz_take fuzz_cues)
 
 function(articula_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})
@@ -34,5 +35,15 @@ articula_fuzzer(fuzz_editor_settings)
 target_link_libraries(fuzz_editor_settings PRIVATE articula_editor_model)
 articula_fuzzer(fuzz_recovery)
 target_link_libraries(fuzz_recovery PRIVATE articula_editing)
+
+# Recordings (libsndfile: WAV, FLAC, Ogg, ...), takes (*.take.json) and lip-sync cue files
+# (Rhubarb TSV/XML/JSON, Moho .dat, Papagayo .pgo, ours), the cues spoken through the pipeline.
+# glTF is only written (exchange/gltf_export.hpp), so it has no reader to fuzz.
+articula_fuzzer(fuzz_audio)
+target_link_libraries(fuzz_audio PRIVATE articula_audio)
+articula_fuzzer(fuzz_take)
+target_link_libraries(fuzz_take PRIVATE articula_align)
+articula_fuzzer(fuzz_cues)
+target_link_libraries(fuzz_cues PRIVATE articula_speech articula_library)
 
 add_custom_target(fuzz DEPENDS ${ARTICULA_FUZZ_TARGETS})

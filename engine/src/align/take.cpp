@@ -9,11 +9,13 @@
 #include "articula/io/atomic_file.hpp"
 #include "articula/io/json_reader.hpp"
 #include "articula/io/strict_json.hpp"
+#include "articula/io/terminal_text.hpp"
 
 namespace articula {
 namespace {
 
 constexpr std::uintmax_t kMaxTakeBytes = 64u << 20;
+constexpr double kMaxTakeSeconds = 1e9;
 
 double micro(double t) {
     return std::round(t * 1e6) / 1e6;
@@ -27,10 +29,34 @@ const char* edgeName(BoundaryCorrection::Edge e) {
     return e == BoundaryCorrection::Edge::Start ? "start" : "end";
 }
 
+// A time in seconds, kept to the microsecond as takeToJson writes it: what is checked is
+// what a save writes, so a take that reads once reads again after a save.
+// Times beyond kMaxTakeSeconds (far past any recording) are refused: they would not stay
+// finite in microseconds.
+bool readTime(JsonReader& r, const OrderedJson& v, const std::string& at, double& out) {
+    double t = 0;
+    if (!r.number(v, at, t)) return false;
+    if (!(std::fabs(t) <= kMaxTakeSeconds)) {
+        r.error(at, "must be a time of at most " + jsonNumberText(kMaxTakeSeconds) +
+                        " seconds, got " + jsonNumberText(t));
+        return false;
+    }
+    out = micro(t);
+    return true;
+}
+
+// A word's or a phoneme's confidence, in 0..1.
+void readConfidence(JsonReader& r, const OrderedJson& v, const std::string& at, double& out) {
+    r.numberBy(
+        v, at,
+        [](double c) { return c >= 0 && c <= 1 ? std::string() : std::string("must be in 0..1"); },
+        out);
+}
+
 bool readSpan(JsonReader& r, const OrderedJson& v, const std::string& at, TimeSpan& out) {
     if (!r.tuple(v, at, 2, "[start, end]")) return false;
-    bool ok = r.number(v[0], pointerAt(at, std::size_t{0}), out.start) &&
-              r.number(v[1], pointerAt(at, std::size_t{1}), out.end);
+    bool ok = readTime(r, v[0], pointerAt(at, std::size_t{0}), out.start) &&
+              readTime(r, v[1], pointerAt(at, std::size_t{1}), out.end);
     if (ok && !(out.start >= 0 && out.end >= out.start)) {
         r.error(at, "must be [start, end] with 0 <= start <= end");
         return false;
@@ -42,7 +68,11 @@ void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, c
                    Alignment& a) {
     JsonFields f;
     if (!r.object(v, at, {"duration", "phonemes", "words", "pauses", "low_confidence"}, f)) return;
-    if (auto* d = r.required(f, "duration", at)) r.positive(*d, at + "/duration", a.duration);
+    if (auto* d = r.required(f, "duration", at);
+        d && r.positive(*d, at + "/duration", a.duration) &&
+        readTime(r, *d, at + "/duration", a.duration) && !(a.duration > 0))
+        r.error(at + "/duration", "must be at least a microsecond (0.000001), got " +
+                                      jsonNumberText(d->get<double>()));
     if (auto* words = r.required(f, "words", at)) {
         if (!words->is_array()) {
             r.error(at + "/words", "must be an array, got " + describeJson(*words));
@@ -57,8 +87,8 @@ void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, c
                 long long offset = 0, length = 0;
                 if (auto* x = r.required(wf, "offset", wp)) r.integer(*x, wp + "/offset", offset);
                 if (auto* x = r.required(wf, "length", wp)) r.integer(*x, wp + "/length", length);
-                if (offset < 0 || length < 0 ||
-                    static_cast<unsigned long long>(offset + length) > take.transcript.size())
+                const auto size = static_cast<long long>(take.transcript.size());
+                if (offset < 0 || length < 0 || offset > size || length > size - offset)
                     r.error(wp, "offset and length must lie inside the transcript (" +
                                     std::to_string(take.transcript.size()) + " bytes)");
                 else {
@@ -71,9 +101,10 @@ void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, c
                     r.error(wp + "/text", "is not the transcript's bytes at offset " +
                                               std::to_string(offset) + " (" +
                                               quoteForMessage(w.text) + ")");
-                if (auto* x = r.required(wf, "start", wp)) r.number(*x, wp + "/start", w.start);
-                if (auto* x = r.required(wf, "end", wp)) r.number(*x, wp + "/end", w.end);
-                if (auto* x = wf.get("confidence")) r.number(*x, wp + "/confidence", w.confidence);
+                if (auto* x = r.required(wf, "start", wp)) readTime(r, *x, wp + "/start", w.start);
+                if (auto* x = r.required(wf, "end", wp)) readTime(r, *x, wp + "/end", w.end);
+                if (auto* x = wf.get("confidence"))
+                    readConfidence(r, *x, wp + "/confidence", w.confidence);
                 a.words.push_back(std::move(w));
             }
         }
@@ -95,8 +126,9 @@ void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, c
                     r.string(*x, pp + "/phoneme", p.mnemonic);
                 bool times = true;
                 if (auto* x = r.required(pf, "start", pp))
-                    times &= r.number(*x, pp + "/start", p.start);
-                if (auto* x = r.required(pf, "end", pp)) times &= r.number(*x, pp + "/end", p.end);
+                    times &= readTime(r, *x, pp + "/start", p.start);
+                if (auto* x = r.required(pf, "end", pp))
+                    times &= readTime(r, *x, pp + "/end", p.end);
                 if (times && !(p.start >= previousEnd - 1e-6 && p.end >= p.start &&
                                p.end <= a.duration + 1e-6))
                     r.error(pp, "must start at or after the previous phoneme's end (" +
@@ -115,13 +147,7 @@ void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, c
                     }
                 }
                 if (auto* x = pf.get("confidence"))
-                    r.numberBy(
-                        *x, pp + "/confidence",
-                        [](double c) {
-                            return c >= 0 && c <= 1 ? std::string()
-                                                    : std::string("must be in 0..1");
-                        },
-                        p.confidence);
+                    readConfidence(r, *x, pp + "/confidence", p.confidence);
                 if (auto* x = pf.get("low_confidence"))
                     r.boolean(*x, pp + "/low_confidence", p.lowConfidence);
                 a.phonemes.push_back(std::move(p));
@@ -202,7 +228,7 @@ Take parseTake(std::string_view json, const std::string& name) {
                                     "must be \"start\" or \"end\", got " + quoteForMessage(edge));
                     }
                     if (auto* x = r.required(cf, "time", cp)) {
-                        if (r.number(*x, cp + "/time", c.time) &&
+                        if (readTime(r, *x, cp + "/time", c.time) &&
                             (c.time < 0 ||
                              (take.alignment && c.time > take.alignment->duration + 1e-6)))
                             r.error(cp + "/time", "must lie inside the recording");
@@ -218,10 +244,12 @@ Take parseTake(std::string_view json, const std::string& name) {
         if (!p.fatal) continue;
         fatal = true;
         if (!message.empty()) message += '\n';
-        message += name + ":";
+        // The pointer and the message quote the file's keys and values: one problem a line,
+        // shown, never obeyed (a key may hold a newline or a terminal escape).
+        message += printable(name) + ":";
         if (p.line > 0) message += std::to_string(p.line) + ":" + std::to_string(p.column) + ":";
-        if (!p.pointer.empty()) message += " " + p.pointer + ":";
-        message += " " + p.message;
+        if (!p.pointer.empty()) message += " " + printable(p.pointer) + ":";
+        message += " " + printable(p.message);
     }
     if (fatal) throw TakeError(message);
     return take;

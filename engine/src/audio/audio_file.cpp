@@ -68,6 +68,9 @@ AudioClip readAudioFile(const std::string& path, int targetRate) {
         fail(path, "huge: " + std::to_string(static_cast<long long>(seconds)) +
                        " s of sound, more than the limit of " +
                        std::to_string(static_cast<int>(kMaxAudioSeconds)) + " s");
+    if (info.frames > kMaxAudioFrames)
+        fail(path, "huge: " + std::to_string(info.frames) + " frames, more than the limit of " +
+                       std::to_string(kMaxAudioFrames) + " (an hour at 48 kHz)");
     // libsndfile clips a data length that runs past the end of the file and only says so in
     // its log: a cut-off download would otherwise pass as a shorter recording.
     if (headerPromisesMore(logOf(file.get())))
@@ -75,13 +78,15 @@ AudioClip readAudioFile(const std::string& path, int targetRate) {
 
     AudioClip clip;
     clip.sampleRate = info.samplerate;
-    clip.samples.resize(static_cast<std::size_t>(info.frames));
+    // The samples grow as they are decoded: a header's frame count is a claim (a 300-byte
+    // FLAC may announce an hour), so memory follows what the file really holds.
+    const std::size_t frames = static_cast<std::size_t>(info.frames);
     const std::size_t channels = static_cast<std::size_t>(info.channels);
+    clip.samples.reserve(std::min<std::size_t>(frames, std::size_t{1} << 16));
     std::vector<float> block(4096 * channels);
     std::size_t done = 0;
-    while (done < clip.samples.size()) {
-        const sf_count_t want =
-            static_cast<sf_count_t>(std::min<std::size_t>(4096, clip.samples.size() - done));
+    while (done < frames) {
+        const sf_count_t want = static_cast<sf_count_t>(std::min<std::size_t>(4096, frames - done));
         const sf_count_t got = sf_readf_float(file.get(), block.data(), want);
         if (got <= 0) break;
         for (sf_count_t f = 0; f < got; ++f) {
@@ -90,13 +95,13 @@ AudioClip readAudioFile(const std::string& path, int targetRate) {
             const float mono = sum / static_cast<float>(channels);
             if (!std::isfinite(mono))
                 fail(path, "bad sample at " + std::to_string(done + f) + ": not a finite number");
-            clip.samples[done + static_cast<std::size_t>(f)] = mono;
+            clip.samples.push_back(mono);
         }
         done += static_cast<std::size_t>(got);
     }
-    if (done < clip.samples.size())
-        fail(path, "truncated: read " + std::to_string(done) + " of the " +
-                       std::to_string(clip.samples.size()) + " frames the header gives" +
+    if (done < frames)
+        fail(path, "truncated: read " + std::to_string(done) + " of the " + std::to_string(frames) +
+                       " frames the header gives" +
                        (sf_error(file.get()) ? std::string(" (") + sf_strerror(file.get()) + ")"
                                              : std::string()));
     if (targetRate > 0 && targetRate != clip.sampleRate) {

@@ -129,8 +129,11 @@ CueTrack readTsv(const LineFile& file, std::size_t columns) {
                                                             std::string(line.fields[0].text) +
                                                             " is before the previous line's " +
                                                             std::string(previous->fields[0].text));
-            if (previous && start > previousTime)
-                track.cues.push_back(cueOf(previousTime, start, previous->fields[1]));
+            // A line at the time of the one before still has its shape checked (an empty cue,
+            // dropped once the set is known), as the last line's.
+            if (previous)
+                track.cues.push_back(
+                    cueOf(previousTime, std::max(start, previousTime), previous->fields[1]));
             previous = &line;
             previousTime = std::max(start, previousTime);
             track.duration = previousTime;
@@ -348,11 +351,12 @@ CueTrack readJson(std::string_view bytes) {
             throw CueError(ptr + "/start", "the cue starts (" + jsonNumberText(start) +
                                                ") before the previous one ends (" +
                                                jsonNumberText(track.cues.back().end) + ")");
-        if (end == start) continue;
+        // An empty cue is kept until its shape is checked (resolveSet), then dropped.
         track.cues.push_back(
             MouthCue{start, end, c["value"].get<std::string>(), 0, 0, ptr + "/value"});
     }
-    if (!track.cues.empty()) track.duration = std::max(track.duration, track.cues.back().end);
+    for (const MouthCue& c : track.cues)  // the last cue that lasts (empty ones are dropped)
+        if (c.end > c.start) track.duration = std::max(track.duration, c.end);
     return track;
 }
 
@@ -434,14 +438,14 @@ CueTrack readXml(std::string_view bytes) {
             throw file.at(cue, "the cue starts (" + jsonNumberText(start) +
                                    ") before the previous one ends (" +
                                    jsonNumberText(track.cues.back().end) + ")");
-        if (end == start) continue;
         const pugi::xml_node text = cue.first_child();
         const std::size_t offset =
             text ? static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, text.offset_debug()))
                  : static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, cue.offset_debug()));
         track.cues.push_back(MouthCue{start, end, value, offset, value.size(), {}});
     }
-    if (!track.cues.empty()) track.duration = std::max(track.duration, track.cues.back().end);
+    for (const MouthCue& c : track.cues)  // the last cue that lasts (empty ones are dropped)
+        if (c.end > c.start) track.duration = std::max(track.duration, c.end);
     return track;
 }
 

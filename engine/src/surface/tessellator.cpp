@@ -55,51 +55,54 @@ template <int L>
     std::memcpy(p, &v, sizeof v);
 }
 
-template <int L, const auto& kMask, std::size_t... Is>
+template <int L>
+struct Mask {
+    int m[L];
+};
+
+// The mask is a template argument by value (a structural type): computed by a constexpr
+// function, with no variable templates (clang warns about the ones a build instantiates
+// nowhere: the 16-lane masks when there is no AVX-512 kernel).
+template <int L, Mask<L> kMask, std::size_t... Is>
 [[gnu::always_inline]] inline typename Vec<L>::F shuffle(const typename Vec<L>::F& a,
                                                          const typename Vec<L>::F& b,
                                                          std::index_sequence<Is...>) {
     return __builtin_shufflevector(a, b, kMask.m[Is]...);
 }
 
-template <int L>
-struct Mask {
-    int m[L];
-};
-
 // Lane j of every 128-bit group g takes element 4g + E of a (S = 0) or b (S = 1): the
 // in-lane shuffles (unpcklps, shufps) every x86 vector width has.
 template <int L, int S0, int E0, int S1, int E1, int S2, int E2, int S3, int E3>
-inline constexpr Mask<L> kInLane = [] {
+consteval Mask<L> inLaneMask() {
     Mask<L> r{};
     const int s[4] = {S0, S1, S2, S3}, e[4] = {E0, E1, E2, E3};
     for (int g = 0; g < L / 4; ++g)
         for (int j = 0; j < 4; ++j) r.m[4 * g + j] = s[j] * L + 4 * g + e[j];
     return r;
-}();
+}
 
 template <int L, int S0, int E0, int S1, int E1, int S2, int E2, int S3, int E3>
 [[gnu::always_inline]] inline typename Vec<L>::F inLane(const typename Vec<L>::F& a,
                                                         const typename Vec<L>::F& b) {
-    return shuffle<L, kInLane<L, S0, E0, S1, E1, S2, E2, S3, E3>>(a, b,
-                                                                  std::make_index_sequence<L>{});
+    return shuffle<L, inLaneMask<L, S0, E0, S1, E1, S2, E2, S3, E3>()>(
+        a, b, std::make_index_sequence<L>{});
 }
 
 // 128-bit group g of the result is group SC[2g + 1] of a (SC[2g] = 0) or b (SC[2g] = 1).
 template <int L, int... SC>
-inline constexpr Mask<L> kGroups = [] {
+consteval Mask<L> groupsMask() {
     static_assert(sizeof...(SC) == 2 * (L / 4));
     const int sc[] = {SC...};
     Mask<L> r{};
     for (int g = 0; g < L / 4; ++g)
         for (int j = 0; j < 4; ++j) r.m[4 * g + j] = sc[2 * g] * L + 4 * sc[2 * g + 1] + j;
     return r;
-}();
+}
 
 template <int L, int... SC>
 [[gnu::always_inline]] inline typename Vec<L>::F groups(const typename Vec<L>::F& a,
                                                         const typename Vec<L>::F& b) {
-    return shuffle<L, kGroups<L, SC...>>(a, b, std::make_index_sequence<L>{});
+    return shuffle<L, groupsMask<L, SC...>()>(a, b, std::make_index_sequence<L>{});
 }
 
 // Writes L samples of (px, py, pz, nx, ny, nz) interleaved: 6*L floats at out.

@@ -6,9 +6,9 @@
 // Refused with an AudioFileError whose message starts with the file's path:
 //   - a file that cannot be opened or is no sound libsndfile knows ("unreadable"),
 //   - a file with no samples ("empty"),
-//   - more than kMaxAudioSeconds of sound, or more than kMaxAudioChannels channels, or a rate
-//     outside [kMinAudioRate, kMaxAudioRate] ("huge" / "bad header"): checked from the header,
-//     before any sample is read,
+//   - more than kMaxAudioSeconds of sound or kMaxAudioFrames frames, or more than
+//     kMaxAudioChannels channels, or a rate outside [kMinAudioRate, kMaxAudioRate] ("huge" /
+//     "bad header"): checked from the header, before any sample is read,
 //   - a file whose data ends before its header says ("truncated": fewer frames read than
 //     announced, or libsndfile's log saying the header's data length is past the file's end),
 //   - samples that are not finite (a float WAV with NaN or Inf).
@@ -24,6 +24,10 @@ inline constexpr double kMaxAudioSeconds = 3600.0;  // one hour: a long take, no
 inline constexpr int kMaxAudioChannels = 64;
 inline constexpr int kMinAudioRate = 1000;
 inline constexpr int kMaxAudioRate = 768000;
+// An hour at 48 kHz: the clip (one float a frame once mixed to mono) stays within 691 MB, and
+// reading needs at most twice that. Memory follows the frames decoded, not the header's
+// count, so a short file that claims to be long costs only what it holds.
+inline constexpr long long kMaxAudioFrames = 3600LL * 48000;
 
 struct AudioFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
