@@ -8,10 +8,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <string_view>
 
 #include "articula/io/atomic_file.hpp"
+#include "audio_file_riff.hpp"
 
 namespace articula {
 namespace {
@@ -53,6 +55,11 @@ void appendLe(std::string& out, std::uint32_t value, int bytes) {
 }  // namespace
 
 AudioClip readAudioFile(const std::string& path, int targetRate) {
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (const std::string problem = detail::riffLayoutProblem(in); !problem.empty())
+            fail(path, "bad header: " + problem);
+    }
     SF_INFO info{};
     std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(path.c_str(), SFM_READ, &info));
     if (!file) fail(path, std::string("unreadable: ") + sf_strerror(nullptr));

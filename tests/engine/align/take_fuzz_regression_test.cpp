@@ -42,9 +42,9 @@ TEST(TakeFuzzRegression, TimesAreCheckedAsTheyWillBeWritten) {
     EXPECT_EQ(errorOf(withAlignment(R"({"duration": 1e-7, "phonemes": [], "words": []})")),
               "t.take.json: /alignment/duration: must be at least a microsecond (0.000001), got "
               "1e-07");
-    EXPECT_EQ(errorOf(withAlignment(R"({"duration": 1e300, "phonemes": [], "words": []})")),
-              "t.take.json: /alignment/duration: must be a time of at most 1000000000 seconds, "
-              "got 1e+300");
+    EXPECT_EQ(
+        errorOf(withAlignment(R"({"duration": 1e300, "phonemes": [], "words": []})")),
+        "t.take.json: /alignment/duration: must be a time of at most 1e+09 seconds, got 1e+300");
     const Take t = parseTake(withAlignment(R"({"duration": 1.0000004, "phonemes": [
                       {"phoneme": "h", "start": 0.1234564, "end": 1.0000014}], "words": []})"),
                              "t.take.json");

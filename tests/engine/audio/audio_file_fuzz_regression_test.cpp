@@ -77,6 +77,15 @@ TEST(AudioFileFuzzRegression, MoreFramesThanAnHourAt48kHzAreRefusedFromTheHeader
                                  "(an hour at 48 kHz)");
 }
 
+// A WAV whose LIST chunk holds a sub-chunk of 4294967287 bytes: libsndfile 1.2.0's count of
+// the LIST's bytes wraps around and sf_open never returns. Refused before it is opened.
+TEST(AudioFileFuzzRegression, ALISTSubChunkPastItsChunkIsRefusedBeforeLibsndfileLoops) {
+    const auto file = kCorpus / "list_subchunk_wraps.wav";
+    EXPECT_EQ(errorOf(file), file.string() +
+                                 ": bad header: chunk \"LIST\" at byte 36: its sub-chunk \"IS?T\" "
+                                 "at byte 48 runs past the end of the LIST (4294967287 bytes)");
+}
+
 TEST(AudioFileFuzzRegression, EveryCorpusFileReadsOrIsRefusedNamingIt) {
     std::size_t files = 0, read = 0;
     for (const auto& entry : std::filesystem::directory_iterator(kCorpus)) {
@@ -91,7 +100,7 @@ TEST(AudioFileFuzzRegression, EveryCorpusFileReadsOrIsRefusedNamingIt) {
             EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": ", 0), 0u) << e.what();
         }
     }
-    EXPECT_GE(files, 9u);
+    EXPECT_GE(files, 10u);
     EXPECT_GE(read, 6u);  // the seeds of every container
 }
 

@@ -44,8 +44,8 @@ TEST(CueReaderFuzzRegression, EmptyJsonAndXmlCuesHaveTheirShapeCheckedAndAddNoDu
               "/mouthCues/1/value: unknown mouth shape \"");
     EXPECT_EQ(errorOf("<rhubarbResult><mouthCues><mouthCue start=\"0\" end=\"1\">A</mouthCue>"
                       "<mouthCue start=\"1\" end=\"1\">nope</mouthCue></mouthCues></rhubarbResult>")
-                  .substr(0, 27),
-              "1:101: unknown mouth shape ");
+                  .substr(0, 32),
+              "1:95: unknown mouth shape \"nope\"");
     const CueTrack t = readCueFile(R"({"mouthCues": [{"start": 0, "end": 1, "value": "A"},
                                                    {"start": 5, "end": 5, "value": "B"}]})");
     ASSERT_EQ(t.cues.size(), 1u);
