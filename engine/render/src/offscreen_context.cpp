@@ -2,6 +2,8 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <dlfcn.h>
+#include <link.h>
 
 #include <stdexcept>
 
@@ -15,6 +17,31 @@ std::string eglError(const char* what) {
     std::snprintf(code, sizeof code, "0x%04x", eglGetError());
     return std::string("EGL: ") + what + " failed (error " + code +
            "); headless rendering needs Mesa's EGL (libegl-mesa0)";
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ARTICULA_LEAK_CHECKED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARTICULA_LEAK_CHECKED 1
+#endif
+#endif
+
+// Under AddressSanitizer only: every shared object loaded now (Mesa's driver, LLVM, ...) stays
+// mapped after eglTerminate unloads it. LeakSanitizer runs at exit, after the unload: the
+// driver's allocations would then be leaks from an <unknown module> that no suppression can
+// name; mapped, they stay reachable from its globals, so our own leaks can be checked.
+void keepLoadedObjectsMapped() {
+#ifdef ARTICULA_LEAK_CHECKED
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            if (info->dlpi_name && *info->dlpi_name)
+                if (void* h = dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE))
+                    dlclose(h);
+            return 0;
+        },
+        nullptr);
+#endif
 }
 
 }  // namespace
@@ -50,6 +77,7 @@ OffscreenContext::~OffscreenContext() {
     if (display_) {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_) eglDestroyContext(display_, context_);
+        keepLoadedObjectsMapped();
         eglTerminate(display_);
     }
 }
