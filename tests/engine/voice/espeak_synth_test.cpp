@@ -72,14 +72,18 @@ double medianPitch(const AudioClip& clip) {
 }
 
 // Same phonemes at the same times: eSpeak's times jitter by a millisecond or two between
-// runs (its noise sources are random), so times are compared within 5 ms.
+// runs (its noise sources are random), and after a female variant (en+f3, en+f4: the
+// aligner's second reference) eSpeak NG 1.51 keeps something of it: the base voice's
+// phonemes then start up to 12 ms off from a fresh process's (measured with the C API alone,
+// outside articula). So times are compared within 15 ms; a rate that leaked would move them
+// by hundreds.
 void expectSameTiming(const Synthesis& a, const Synthesis& b) {
     ASSERT_EQ(a.phonemes.size(), b.phonemes.size());
     for (std::size_t i = 0; i < a.phonemes.size(); ++i) {
         EXPECT_EQ(a.phonemes[i].mnemonic, b.phonemes[i].mnemonic) << i;
-        EXPECT_NEAR(a.phonemes[i].start, b.phonemes[i].start, 0.005) << i;
+        EXPECT_NEAR(a.phonemes[i].start, b.phonemes[i].start, 0.015) << i;
     }
-    EXPECT_NEAR(a.audio.duration(), b.audio.duration(), 0.005);
+    EXPECT_NEAR(a.audio.duration(), b.audio.duration(), 0.015);
 }
 
 bool isPause(const PhonemeEvent& p) {

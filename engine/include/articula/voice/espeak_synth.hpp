@@ -10,7 +10,9 @@
 // eSpeak keeps global state (the voice, the parameters, one callback), so every call is
 // serialised by one mutex inside; the library is initialised once, on the first call, in
 // synchronous mode with phoneme events. Calls from several threads are safe (and run one
-// after the other).
+// after the other). Each call sets the voice, rate and pitch it asks for, but eSpeak NG 1.51
+// keeps a trace of a female variant voice (en+f3): the next call with the base voice may
+// time some phonemes up to ~12 ms differently from a fresh process.
 #include <cstddef>
 #include <string>
 #include <string_view>
