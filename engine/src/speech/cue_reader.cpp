@@ -537,6 +537,22 @@ std::string_view rhubarbShapeOfPrestonBlair(std::string_view name) {
     return name;
 }
 
+namespace {
+
+// No time past kMaxCueSeconds (a cue at 1e308 s made the timeline's ends infinite).
+void checkTimes(std::string_view bytes, const CueTrack& track) {
+    const std::string limit = std::to_string(static_cast<long>(kMaxCueSeconds)) + " s (48 hours)";
+    for (const MouthCue& c : track.cues)
+        if (!(c.end <= kMaxCueSeconds))
+            throw cueErrorAt(bytes, c,
+                             "the cue ends at " + jsonNumberText(c.end) + " s, past " + limit);
+    if (!(track.duration <= kMaxCueSeconds))
+        throw CueError(
+            "", "the track lasts " + jsonNumberText(track.duration) + " s, longer than " + limit);
+}
+
+}  // namespace
+
 CueTrack readCueFile(std::string_view bytes, double datFps) {
     if (bytes.size() > kMaxCueFileBytes)
         throw CueError("", "the file is larger than " + std::to_string(kMaxCueFileBytes >> 20) +
@@ -590,8 +606,12 @@ CueTrack readCueFile(std::string_view bytes, double datFps) {
             }
         if (columns == 0) throw CueError(1, 1, "no cues: the file is empty");
         track = readTsv(file, columns);
-        if (columns == 3) return track;  // pose keys, no mouth set
+        if (columns == 3) {  // pose keys, no mouth set
+            checkTimes(bytes, track);
+            return track;
+        }
     }
+    checkTimes(bytes, track);
     if (track.cues.empty()) throw CueError("", "no cues in the file");
     resolveSet(bytes, track);
     std::erase_if(track.cues, [](const MouthCue& c) { return !(c.end > c.start); });

@@ -52,6 +52,17 @@ TEST(CueReaderFuzzRegression, EmptyJsonAndXmlCuesHaveTheirShapeCheckedAndAddNoDu
     EXPECT_DOUBLE_EQ(t.duration, 1.0);
 }
 
+// "1e308 X": a finite time, but the timeline made of it ended at infinity. Times are bounded
+// by the longest track now, in every format, and refused at their cue.
+TEST(CueReaderFuzzRegression, TimesPastTheLongestTrackAreRefusedAtTheirCue) {
+    EXPECT_EQ(errorOf("1e308\tX\n"), "1:7: the cue ends at 1e+308 s, past 172800 s (48 hours)");
+    EXPECT_EQ(errorOf("0\t172801\tа\n"),
+              "1:10: the cue ends at 172801 s, past 172800 s (48 hours)");
+    EXPECT_EQ(errorOf(R"({"mouthCues": [{"start": 0, "end": 1e300, "value": "A"}]})").substr(0, 30),
+              "/mouthCues/0/value: the cue en");
+    EXPECT_NO_THROW(readCueFile("0\tA\n172800\tX\n"));
+}
+
 TEST(CueReaderFuzzRegression, EveryCorpusFileReadsOrIsRefusedWithAPlace) {
     const std::filesystem::path dir =
         std::filesystem::path(ARTICULA_TEST_DATA) / "../../fuzz/corpus/fuzz_cues";

@@ -43,6 +43,9 @@ std::string cueErrorMessage(const std::string& file, const CueError& error);
 
 // Files larger than this are refused before they are parsed (hours of cues are ~1 MB).
 inline constexpr std::size_t kMaxCueFileBytes = 64u << 20;
+// Cue times past this are refused, located at their cue (48 hours: the longest track the
+// CLI makes, cli/phrase.cpp), so the timeline's sums stay finite.
+inline constexpr double kMaxCueSeconds = 48 * 3600.0;
 
 // `datFps`: frames per second of a .dat file (which does not say; Papagayo's .pgo does).
 CueTrack readCueFile(std::string_view bytes, double datFps = 24.0);
