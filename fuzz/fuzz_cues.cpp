@@ -18,19 +18,13 @@
 #include "articula/library/library_io.hpp"
 #include "articula/speech/cue_reader.hpp"
 #include "articula/speech/pipeline.hpp"
+#include "fuzz_support.hpp"
 
 namespace {
 
 using namespace articula;
 
-const PoseLibrary& shippedLibrary() {
-    static const PoseLibrary library = [] {
-        LoadResult r = loadLibrary(std::string(ARTICULA_POSES_DIR) + "/ru.json");
-        if (!r.ok()) std::abort();
-        return *r.library;
-    }();
-    return library;
-}
+using fuzz::shippedLibrary;
 
 void check(bool condition) {
     if (!condition) std::abort();

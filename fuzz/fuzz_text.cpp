@@ -21,19 +21,13 @@
 #include "articula/library/library_io.hpp"
 #include "articula/library/library_rules.hpp"
 #include "articula/speech/pipeline.hpp"
+#include "fuzz_support.hpp"
 
 namespace {
 
 using namespace articula;
 
-const PoseLibrary& shippedLibrary() {
-    static const PoseLibrary library = [] {
-        LoadResult r = loadLibrary(std::string(ARTICULA_POSES_DIR) + "/ru.json");
-        if (!r.ok()) std::abort();
-        return *r.library;
-    }();
-    return library;
-}
+using fuzz::shippedLibrary;
 
 // The library of the fuzzed keys, or nothing when the loader would refuse it: the loader's
 // rules for keys and aliases (library_reader.cpp readAliases, library_rules.hpp checkName),

@@ -12,6 +12,7 @@
 #include "articula/render/offscreen_renderer.hpp"
 #include "articula/render/screen_sampling.hpp"
 #include "articula/render/video_render.hpp"
+#include "image_difference.hpp"
 
 namespace articula::render {
 namespace {
@@ -21,27 +22,8 @@ constexpr int kWidth = 634, kHeight = 351;
 // The editor's finest sampling (--tessellation's default).
 constexpr Sampling kEditorFinest{160, 120};
 
-struct Difference {
-    double mean = 0;   // mean absolute difference per channel, in 8-bit levels
-    double share = 0;  // fraction of pixels with a channel more than 24 levels off
-};
-
-Difference compare(const Image& a, const Image& b) {
-    Difference d;
-    std::size_t far = 0;
-    for (std::size_t k = 0; k < a.rgb.size(); k += 3) {
-        int worst = 0;
-        for (int c = 0; c < 3; ++c) {
-            const int e = std::abs(int(a.rgb[k + c]) - int(b.rgb[k + c]));
-            d.mean += e;
-            worst = std::max(worst, e);
-        }
-        far += worst > 24;
-    }
-    d.mean /= double(a.rgb.size());
-    d.share = double(far) / double(a.rgb.size() / 3);
-    return d;
-}
+using test::compare;
+using test::Difference;
 
 Image renderAt(const HeadModel& head, const std::vector<glm::dvec3>& net, Sampling s) {
     OffscreenRenderer r(head, kWidth, kHeight, s.su, s.sv, 0);
