@@ -7,6 +7,7 @@
 
 #include "articula/io/pending_temp_files.hpp"
 #include "articula/io/terminal_text.hpp"
+#include "articula/render/software_rasterizer.hpp"
 #include "command_registry.hpp"
 
 namespace articula::cli {
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
     std::setlocale(LC_CTYPE, "");
     // Ctrl+C during `say -o` or `render -o` leaves no temporary file (exit 128 + signal).
     articula::removePendingTempFilesOnSignals();
+    // Before any thread or GL context (render/software_rasterizer.hpp).
+    articula::render::useSingleThreadedSoftwareRasterizer();
     using namespace articula::cli;
     CLI::App app{"articula: a B-spline face that speaks text (headless tool)", "articula"};
     app.require_subcommand(1);

@@ -19,6 +19,7 @@
 
 #include "articula/render/gl.hpp"
 #include "articula/render/image.hpp"
+#include "articula/render/software_rasterizer.hpp"
 #include "crash_report.hpp"
 #include "draw_list_damage.hpp"
 #include "editor.hpp"
@@ -186,6 +187,8 @@ int main(int argc, char** argv) {
         installCrashReport("");
     }
 #endif
+    // Before any GL context, the window's or a video export's (software_rasterizer.hpp).
+    render::useSingleThreadedSoftwareRasterizer();
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) {
         std::fprintf(stderr,
@@ -248,7 +251,7 @@ int main(int argc, char** argv) {
         Damage damage, shownDamage;  // this frame's; the submitted frame's
         bool benchDone = false;
         // Puts the submitted frame on screen: the screenshot it is due for, the swap (which
-        // waits for llvmpipe's threads to finish it), the frame-time bookkeeping.
+        // waits for the frame's GL work to finish), the frame-time bookkeeping.
         auto present = [&] {
             if (!submitted) return;
             submitted = false;
@@ -292,9 +295,9 @@ int main(int argc, char** argv) {
             const double dt = std::min(now - last, 0.1);
             last = now;
 
-            // The UI of this frame is built while llvmpipe's threads still draw the previous
-            // one (flushed below), and only then is that one swapped: the two overlap instead of
-            // taking turns on the two cores. ARTICULA_BENCH_PHASES=1 with --bench times each
+            // The UI of this frame is built while the GPU (or, on llvmpipe, the X server's copy)
+            // still works on the previous one (flushed below), and only then is that one
+            // swapped: the two overlap. ARTICULA_BENCH_PHASES=1 with --bench times each
             // phase (with glFinish, so GL work is counted where it is issued, which itself costs
             // a few ms): building the UI, drawing the head, drawing ImGui, the swap.
             const bool timing = phasesTimed;
@@ -334,7 +337,7 @@ int main(int argc, char** argv) {
                 tHead = glfwGetTime();
                 for (const DamageRect& r : damage.rects) renderImGuiInside(r);
             }
-            glFlush();  // let llvmpipe's threads draw it while the next frame's UI is built
+            glFlush();  // let the GPU draw it while the next frame's UI is built
             if (timing) glFinish();
             tImgui = glfwGetTime();
             submitted = true;

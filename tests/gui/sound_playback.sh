@@ -87,6 +87,18 @@ ed.key("Home", "space")
 m = ed.wait(lambda m: m["state"]["playing"] and m["state"]["audio"]["clock"] == "sound",
             "the playhead on the sound's clock")
 print("on the sound's clock at %.3f s of %.3f s" % (m["state"]["playhead"], m["state"]["duration"]))
+# While it plays, llvmpipe draws on the editor's own thread: its worker threads free fences
+# they still hold (engine/render/include/articula/render/software_rasterizer.hpp).
+task = "/proc/%d/task" % ed.proc.pid
+threads = []
+for t in os.listdir(task):
+    try:
+        with open(os.path.join(task, t, "comm")) as f:
+            threads.append(f.read().strip())
+    except OSError:  # a thread that ended meanwhile
+        pass
+if any(t.startswith("llvmpipe") for t in threads):
+    fail("the editor runs llvmpipe's rasterizer threads: %r" % threads)
 m = ed.wait(lambda m: not m["state"]["playing"], "the end of the take")
 if m["state"]["playhead"] != m["state"]["duration"]:
     fail("playback did not reach the end")

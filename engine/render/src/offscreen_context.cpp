@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "articula/render/gl.hpp"
+#include "articula/render/software_rasterizer.hpp"
 
 namespace articula::render {
 namespace {
@@ -47,6 +48,7 @@ void keepLoadedObjectsMapped() {
 }  // namespace
 
 std::unique_ptr<OffscreenContext> OffscreenContext::create() {
+    useSingleThreadedSoftwareRasterizer();  // a no-op where the program already did
     std::unique_ptr<OffscreenContext> ctx(new OffscreenContext);
     EGLDisplay dpy = EGL_NO_DISPLAY;
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
