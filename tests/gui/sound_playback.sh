@@ -87,8 +87,8 @@ ed.key("Home", "space")
 m = ed.wait(lambda m: m["state"]["playing"] and m["state"]["audio"]["clock"] == "sound",
             "the playhead on the sound's clock")
 print("on the sound's clock at %.3f s of %.3f s" % (m["state"]["playhead"], m["state"]["duration"]))
-# While it plays, llvmpipe draws on the editor's own thread: its worker threads free fences
-# they still hold (engine/render/include/articula/render/software_rasterizer.hpp).
+# While it plays, llvmpipe draws on the editor's own thread: with worker threads it frees fences
+# they are still signalling (engine/render/include/articula/render/software_rasterizer.hpp).
 task = "/proc/%d/task" % ed.proc.pid
 threads = []
 for t in os.listdir(task):

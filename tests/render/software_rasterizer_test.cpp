@@ -1,6 +1,6 @@
 // Mesa's llvmpipe must rasterize on the thread that draws (render/software_rasterizer.hpp):
-// its worker threads free fences they still hold (a heap corruption ThreadSanitizer showed in
-// every editor run). After a real frame, the process has no llvmpipe thread.
+// with worker threads, it frees fences they are still signalling (a heap corruption ThreadSanitizer
+// showed in every editor run). After a real frame, the process has no llvmpipe thread.
 #include "articula/render/software_rasterizer.hpp"
 
 #include <gtest/gtest.h>
