@@ -2,6 +2,7 @@
 // A head ready to draw: its tessellation, its colours (a texture over (u, v), made once) and
 // the GL renderer, re-tessellated whenever the control net changes. Needs a current GL context.
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -18,6 +19,14 @@ inline constexpr int kDefaultSamplesV = 240;
 inline constexpr int kAlbedoTexelsU = 1280;
 inline constexpr int kAlbedoTexelsV = 960;
 
+// A box of a viewport's pixels in GL's window convention: x to the right and y up from the
+// viewport's lower left corner, [x0, x1) x [y0, y1).
+struct PixelBox {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    bool operator==(const PixelBox&) const = default;
+};
+
 class HeadScene {
   public:
     explicit HeadScene(const HeadModel& head, int su = kDefaultSamplesU, int sv = kDefaultSamplesV);
@@ -25,8 +34,23 @@ class HeadScene {
     void setNet(std::span<const glm::dvec3> net);
     // Changes the sampling (e.g. coarser while dragging); keeps the last net.
     void setSampling(int su, int sv);
-    // Draws with the renderer, culling back faces whenever the camera cannot see inside.
-    void draw(const Camera& camera, int width, int height, DrawOptions options);
+    // Draws with the renderer, culling back faces whenever the camera cannot see inside. With
+    // `only` (under a scissor box the caller set to it), only the triangles whose screen bounds
+    // reach into that box: the same pixels inside it, for a fraction of the triangles.
+    void draw(const Camera& camera, int width, int height, DrawOptions options,
+              const PixelBox* only = nullptr);
+
+    // What changed on screen since it was last drawn, for a width x height viewport seen by
+    // camera, and from now on taken as drawn: the bounds of every triangle with a moved vertex,
+    // at its old and its new place, 2 px wider, clipped to the viewport. A vertex has moved
+    // when it is 0.05 px off on screen or its normal is off by a quarter of a colour level
+    // (smaller moves add up until they count, so the screen is never further off). None when
+    // nothing moved (or nothing on screen did); the whole viewport when nothing was marked
+    // shown, the sampling changed since, or such a triangle reaches behind the camera. Only
+    // the surface: markers and the control net are the caller's.
+    std::optional<PixelBox> changedSinceShown(const Camera& camera, int width, int height);
+    // The surface as it is now is what the screen shows (after drawing all of it).
+    void markShown();
 
     HeadRenderer& renderer() { return *renderer_; }
     const Tessellator& tessellator() const { return tessellator_; }
@@ -40,6 +64,11 @@ class HeadScene {
     std::unique_ptr<HeadRenderer> renderer_;
     std::vector<float> vertices_;
     std::vector<glm::dvec3> net_;
+    std::vector<std::uint32_t> indices_;         // the sampling's triangles, 3 vertices each
+    std::vector<float> shown_;                   // vertices_ at markShown() (empty: none)
+    std::vector<char> moved_;                    // scratch: changedSinceShown's vertices
+    mutable std::vector<glm::vec4> clip_;        // scratch: the vertices in clip space
+    mutable std::vector<std::uint32_t> subset_;  // scratch: the triangles draw(only) picks
 };
 
 }  // namespace articula::render
