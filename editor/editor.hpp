@@ -110,10 +110,12 @@ class Editor {
     // After ImGui::Render, before its draw: the panels' background and the head, only inside
     // `clip` (framebuffer pixels, y down) when given.
     void renderScene(int fbWidth, int fbHeight, const DamageRect* clip = nullptr);
-    // The viewport's canvas in ImGui's coordinates (empty when it is not shown).
-    DamageRect viewportCanvas() const {
-        return {view_.canvasMin.x, view_.canvasMin.y, view_.canvasMax.x, view_.canvasMax.y};
-    }
+    // Once a frame, after ImGui::Render and before renderScene: where the viewport's image
+    // will differ from what the window shows (framebuffer pixels, y down). The whole canvas
+    // when anything but the face's surface and markers changed (camera, size, sampling, heat
+    // map, net drawn, onion skin...); only where the surface or a marker moved when that is
+    // all; nothing when the face stands still. What it returns is then taken as drawn.
+    std::vector<DamageRect> viewportDamage();
     void afterFrame(double now);  // after the swap: ui-map, autosave
     bool animating() const;       // true while something moves without input (playback, jobs)
     void onCloseRequest();        // the window manager's close button / Ctrl+Q
@@ -323,9 +325,14 @@ class Editor {
     // The viewport's GPU scenes and what is derived from them.
     std::unique_ptr<render::HeadScene> scene_, compareScene_;
     // Bumped whenever what the scenes hold on the GPU changes (net, sampling, heat map,
-    // markers): part of the view cache's key.
-    std::uint64_t sceneVersion_ = 0;
+    // markers): part of the view cache's key. structureVersion_ counts the changes that are
+    // not only the shown surface or its markers moving (those the viewport can redraw where
+    // they happened: viewportDamage).
+    std::uint64_t sceneVersion_ = 0, structureVersion_ = 0;
+    void sceneChanged() { ++sceneVersion_, ++structureVersion_; }
+    void surfaceMoved() { ++sceneVersion_; }
     std::vector<render::Marker> markers_;
+    std::vector<render::Marker> movedMarkers_;  // old and new places since viewportDamage
     // Occlusion by the shown net's tessellation (per scene version), and the control points
     // seen (per scene version and eye).
     mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
@@ -336,7 +343,13 @@ class Editor {
     using ViewKey = std::tuple<std::uint64_t, int, int, float, float, float, float, float, float,
                                float, double, bool, bool, bool, int>;
     ViewCache viewCache_;
-    DerivedKey<ViewKey> viewShown_;   // what the previous frame's viewport showed
+    DerivedKey<ViewKey> viewShown_;  // what the previous frame's viewport showed
+    bool viewMoving_ = false;        // this frame's image differs from the last one's
+    // What the window's canvas shows, but for the surface and markers (structureVersion_
+    // instead of sceneVersion_) and with the canvas's place: while it stays, the window's
+    // pixels need redrawing only where the face moved.
+    using WindowViewKey = std::tuple<ViewKey, int, int>;
+    DerivedKey<WindowViewKey> windowView_;
     DerivedKey<ViewKey> viewCached_;  // what viewCache_'s image shows
     bool viewCacheFailed_ = false;
     render::Sampling viewSampling_;  // what viewSampling() last chose

@@ -59,7 +59,7 @@ void Editor::ensureScene() {
         overlayKey_.reset();
         netKey_.reset();
         markers_.clear();
-        ++sceneVersion_;
+        sceneChanged();
     }
     // The sampling the viewport needs (viewport.cpp: from its size in pixels, coarser while
     // a drag changes the face every frame).
@@ -73,7 +73,7 @@ void Editor::ensureScene() {
         // draw must never read past its end); updateOverlay() makes a new one if shown.
         scene_->renderer().setOverlay({});
         overlayKey_.reset();
-        ++sceneVersion_;
+        sceneChanged();
     }
 }
 
@@ -259,7 +259,7 @@ void Editor::updateFace() {
     }
     if (changed) {
         scene_->setNet(net_);
-        ++sceneVersion_;
+        surfaceMoved();
         try {
             surface_.emplace(lib.head.spec, net_);
         } catch (const std::exception&) {
@@ -291,7 +291,7 @@ void Editor::updateFace() {
                 compareNet_ = toCartesian(lib.head.rest);
             }
             compareScene_->setNet(compareNet_);
-            ++sceneVersion_;
+            sceneChanged();
         }
     } else {
         compareNetKey_.reset();
@@ -304,7 +304,7 @@ void Editor::updateOverlay() {
     if (!view_.showHeat || muscles_.selected < 0 || muscles_.selected >= int(lib.muscles.size())) {
         if (!overlayKey_.empty()) {
             scene_->renderer().setOverlay({});
-            ++sceneVersion_;
+            sceneChanged();
         }
         overlayKey_.reset();
         return;
@@ -321,7 +321,7 @@ void Editor::updateOverlay() {
     try {
         scene_->renderer().setOverlay(
             muscleSurfaceInfluence(lib, muscles_.selected, scene_->tessellator(), sigma));
-        ++sceneVersion_;
+        sceneChanged();
     } catch (const std::exception& e) {
         setStatus(e.what());
     }

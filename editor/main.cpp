@@ -314,13 +314,11 @@ int main(int argc, char** argv) {
             if (benchDone) break;
             glfwGetFramebufferSize(window, &fbw, &fbh);
             damage = Damage{};
+            const std::vector<DamageRect> viewport = editor.viewportDamage();
             if (partialOn) {
-                const ImDrawData& dd = *ImGui::GetDrawData();
-                const DamageRect c = editor.viewportCanvas();
-                const DamageRect canvas{c.x0 * dd.FramebufferScale.x, c.y0 * dd.FramebufferScale.y,
-                                        c.x1 * dd.FramebufferScale.x, c.y1 * dd.FramebufferScale.y};
-                const std::vector<DamageLayer> layers = drawListDamage.layers(dd);
-                damage = uiDamage.update(layers, {&canvas, 1}, float(fbw), float(fbh),
+                const std::vector<DamageLayer> layers =
+                    drawListDamage.layers(*ImGui::GetDrawData());
+                damage = uiDamage.update(layers, viewport, float(fbw), float(fbh),
                                          gExposed.exchange(false));
             }
             shownDamage = damage;

@@ -348,9 +348,11 @@ void Editor::updateMarkers() {
     if (markers.size() == markers_.size() &&
         std::equal(markers.begin(), markers.end(), markers_.begin(), same))
         return;
+    for (const std::vector<render::Marker>* m : {&markers_, &markers})
+        movedMarkers_.insert(movedMarkers_.end(), m->begin(), m->end());
     markers_ = std::move(markers);
     scene_->renderer().setMarkers(markers_);
-    ++sceneVersion_;
+    surfaceMoved();
 }
 
 render::Sampling Editor::viewSampling() {
@@ -388,24 +390,106 @@ void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
     o.overlay = view_.showHeat && muscles_.selected >= 0;
     o.background = kBackground;
     glEnable(GL_SCISSOR_TEST);
+    // Under a scissor box, only the triangles reaching into it are drawn (HeadScene::draw).
+    render::PixelBox only{0, 0, w, h};
     if (scissor) {
         const int x0 = std::max(x, scissor[0]), y0 = std::max(y, scissor[1]);
         const int x1 = std::min(x + w, scissor[0] + scissor[2]);
         const int y1 = std::min(y + h, scissor[1] + scissor[3]);
         glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+        only = {x0 - x, y0 - y, x1 - x, y1 - y};
     } else {
         glScissor(x, y, w, h);
     }
     glViewport(x, y, w, h);
-    scene_->draw(view_.camera, w, h, o);
+    const render::PixelBox* part = scissor ? &only : nullptr;
+    scene_->draw(view_.camera, w, h, o, part);
     if (compare_.mode == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
         g.surfaceAlpha = 0.35f;
-        compareScene_->draw(view_.camera, w, h, g);
+        compareScene_->draw(view_.camera, w, h, g, part);
     }
     glDisable(GL_SCISSOR_TEST);
+}
+
+namespace {
+
+// The viewport's canvas in framebuffer pixels: left, top (y down), width, height.
+struct Canvas {
+    int x = 0, top = 0, w = 0, h = 0;
+};
+
+}  // namespace
+
+std::vector<DamageRect> Editor::viewportDamage() {
+    const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
+    Canvas c;
+    c.x = int(std::floor(view_.canvasMin.x * fs.x));
+    c.w = int(std::ceil(view_.canvasMax.x * fs.x)) - c.x;
+    c.top = int(std::floor(view_.canvasMin.y * fs.y));
+    c.h = int(std::ceil(view_.canvasMax.y * fs.y)) - c.top;
+    if (!scene_ || view_.canvasMax.x - view_.canvasMin.x < 2 ||
+        view_.canvasMax.y - view_.canvasMin.y < 2) {
+        windowView_.reset();
+        viewMoving_ = false;
+        return {};
+    }
+    updateMarkers();
+    const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
+    const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;
+    ViewKey key{sceneVersion_,
+                c.w,
+                c.h,
+                view_.camera.target.x,
+                view_.camera.target.y,
+                view_.camera.target.z,
+                view_.camera.yaw,
+                view_.camera.pitch,
+                view_.camera.distance,
+                view_.camera.fovY,
+                scale_,
+                netDrawn,
+                view_.showHeat && muscles_.selected >= 0,
+                onion,
+                int(view_.tool)};
+    // An image that changes every frame (playback, a drag) is drawn straight into the window;
+    // one that stands still comes from the view cache (renderScene).
+    viewMoving_ = viewShown_.update(key);
+    std::get<0>(key) = structureVersion_;
+    const std::vector<render::Marker> moved = std::move(movedMarkers_);
+    movedMarkers_.clear();
+    const DamageRect whole{float(c.x), float(c.top), float(c.x + c.w), float(c.top + c.h)};
+    // The control net's lines follow the net too: with them drawn, any change is the whole.
+    if (windowView_.update({key, c.x, c.top}) || netDrawn || onion) {
+        scene_->markShown();
+        return {whole};
+    }
+    std::vector<DamageRect> rects;
+    const std::optional<render::PixelBox> surface =
+        scene_->changedSinceShown(view_.camera, c.w, c.h);
+    if (surface)  // y up in the canvas -> y down in the window
+        rects.push_back({float(c.x + surface->x0), float(c.top + c.h - surface->y1),
+                         float(c.x + surface->x1), float(c.top + c.h - surface->y0)});
+    if (!moved.empty()) {  // each marker's square, where it was and where it is
+        const float aspect = float(c.w) / float(c.h);
+        const glm::mat4 m = view_.camera.projection(aspect) * view_.camera.view();
+        DamageRect box{1e30f, 1e30f, -1e30f, -1e30f};
+        for (const render::Marker& k : moved) {
+            const glm::vec4 p = m * glm::vec4(k.position, 1.0f);
+            if (!(p.w > 1e-6f)) return {whole};
+            const float px = float(c.x) + (p.x / p.w * 0.5f + 0.5f) * float(c.w);
+            const float py = float(c.top) + (0.5f - p.y / p.w * 0.5f) * float(c.h);
+            const float r = k.size * 0.5f + 2.0f;
+            box = {std::min(box.x0, px - r), std::min(box.y0, py - r), std::max(box.x1, px + r),
+                   std::max(box.y1, py + r)};
+        }
+        box = {std::max(box.x0, whole.x0), std::max(box.y0, whole.y0), std::min(box.x1, whole.x1),
+               std::min(box.y1, whole.y1)};
+        if (!box.empty()) rects.push_back(box);
+    }
+    return rects;
 }
 
 void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
@@ -434,12 +518,12 @@ void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
     const int w = int(std::ceil(view_.canvasMax.x * fs.x)) - x;
     const int top = int(std::floor(view_.canvasMin.y * fs.y));
     const int h = int(std::ceil(view_.canvasMax.y * fs.y)) - top;
-    updateMarkers();
     const int* scissor = clip ? box : nullptr;
     if (clip && (box[0] >= x + w || box[0] + box[2] <= x || box[1] >= fbHeight - top ||
                  box[1] + box[3] <= fbHeight - top - h))
         return;  // the damage misses the viewport: its pixels are still right
-    // Everything the image depends on; the same key means the cached image is still right.
+    // Everything the image depends on (viewportDamage's key); the same key means the cached
+    // image is still right.
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const ViewKey key{sceneVersion_,
                       w,
@@ -459,9 +543,8 @@ void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
     // An image that changes every frame (playback, a drag) is drawn straight into the window:
     // going through the cache would add a copy (~2.5 ms a frame on llvmpipe). Once it stands
     // still for a frame, it is drawn into the cache, and later frames only copy it.
-    const bool moving = viewShown_.update(key);
     bool drawn = false;
-    if (!moving && !viewCacheFailed_) {
+    if (!viewMoving_ && !viewCacheFailed_) {
         try {
             if (viewCache_.resize(w, h)) viewCached_.reset();  // a new, undefined image
             if (!viewCached_.current(key)) {
@@ -486,9 +569,6 @@ void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
         drawHead(x, fbHeight - top - h, w, h, scissor);
     }
     glViewport(0, 0, fbWidth, fbHeight);
-    // llvmpipe rasterizes on its worker threads once commands are flushed: flushing the head
-    // now lets them draw it while this thread submits the UI (measured: ~28 -> ~17 ms a frame).
-    glFlush();
 }
 
 }  // namespace articula::editor
