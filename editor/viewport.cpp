@@ -390,26 +390,22 @@ void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
     o.overlay = view_.showHeat && muscles_.selected >= 0;
     o.background = kBackground;
     glEnable(GL_SCISSOR_TEST);
-    // Under a scissor box, only the triangles reaching into it are drawn (HeadScene::draw).
-    render::PixelBox only{0, 0, w, h};
     if (scissor) {
         const int x0 = std::max(x, scissor[0]), y0 = std::max(y, scissor[1]);
         const int x1 = std::min(x + w, scissor[0] + scissor[2]);
         const int y1 = std::min(y + h, scissor[1] + scissor[3]);
         glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
-        only = {x0 - x, y0 - y, x1 - x, y1 - y};
     } else {
         glScissor(x, y, w, h);
     }
     glViewport(x, y, w, h);
-    const render::PixelBox* part = scissor ? &only : nullptr;
-    scene_->draw(view_.camera, w, h, o, part);
+    scene_->draw(view_.camera, w, h, o);
     if (compare_.mode == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;
         g.markers = false;
         g.surfaceAlpha = 0.35f;
-        compareScene_->draw(view_.camera, w, h, g, part);
+        compareScene_->draw(view_.camera, w, h, g);
     }
     glDisable(GL_SCISSOR_TEST);
 }

@@ -1,7 +1,7 @@
 // The editor's viewport during playback redraws only where the face moved
-// (HeadScene::changedSinceShown, and draw() with only the triangles reaching into that box,
-// under a scissor). Frame after frame of a spoken phrase, that image must stay the one a
-// whole redraw makes, while drawing far fewer pixels.
+// (HeadScene::changedSinceShown, drawn again under a scissor box). Frame after frame of a
+// spoken phrase, that image must stay the one a whole redraw makes, while drawing far fewer
+// pixels.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -36,7 +36,7 @@ void drawInto(Framebuffer& fb, HeadScene& scene, const Camera& camera, const Pix
         glScissor(box->x0, box->y0, box->x1 - box->x0, box->y1 - box->y0);
     else
         glScissor(0, 0, kWidth, kHeight);
-    scene.draw(camera, kWidth, kHeight, o, box);
+    scene.draw(camera, kWidth, kHeight, o);
     glDisable(GL_SCISSOR_TEST);
 }
 

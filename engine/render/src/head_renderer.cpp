@@ -190,8 +190,8 @@ HeadRenderer::HeadRenderer() {
 }
 
 HeadRenderer::~HeadRenderer() {
-    const unsigned buffers[] = {vbo_, overlayVbo_, ibo_, netVbo_, netIbo_, markerVbo_, subsetIbo_};
-    glDeleteBuffers(7, buffers);  // 0s are ignored
+    const unsigned buffers[] = {vbo_, overlayVbo_, ibo_, netVbo_, netIbo_, markerVbo_};
+    glDeleteBuffers(6, buffers);
     glDeleteTextures(1, &albedoTexture_);
     const unsigned arrays[] = {vao_, netVao_, markerVao_};
     glDeleteVertexArrays(3, arrays);
@@ -328,18 +328,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
             glDepthMask(GL_FALSE);
         }
         glBindVertexArray(vao_);
-        if (o.triangles.empty()) {
-            glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
-        } else {
-            // The subset in its own buffer, bound to the VAO only for this draw (a new store
-            // each time: a few KB, and no wait for a draw still reading the last one).
-            if (!subsetIbo_) glGenBuffers(1, &subsetIbo_);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, subsetIbo_);
-            glBufferData(GL_ELEMENT_ARRAY_BUFFER, long(o.triangles.size_bytes()),
-                         o.triangles.data(), GL_STREAM_DRAW);
-            glDrawElements(GL_TRIANGLES, int(o.triangles.size()), GL_UNSIGNED_INT, nullptr);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
-        }
+        glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);

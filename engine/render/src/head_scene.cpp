@@ -61,28 +61,8 @@ glm::mat4 viewProjection(const Camera& camera, int width, int height) {
 
 }  // namespace
 
-void HeadScene::draw(const Camera& camera, int width, int height, DrawOptions options,
-                     const PixelBox* only) {
+void HeadScene::draw(const Camera& camera, int width, int height, DrawOptions options) {
     options.cullBackFaces = !interiorVisibleFrom(head_.spec, net_, glm::dvec3(camera.eye()));
-    if (only && options.triangles.empty()) {
-        const glm::mat4 m = viewProjection(camera, width, height);
-        const std::size_t n = vertices_.size() / kFloatsPerVertex;
-        clip_.resize(n);
-        for (std::size_t k = 0; k < n; ++k) clip_[k] = toClip(m, vertices_, std::uint32_t(k));
-        subset_.clear();
-        for (std::size_t t = 0; t + 2 < indices_.size(); t += 3) {
-            const glm::vec4 c[3] = {clip_[indices_[t]], clip_[indices_[t + 1]],
-                                    clip_[indices_[t + 2]]};
-            float box[4] = {1e30f, 1e30f, -1e30f, -1e30f};
-            // A pixel is drawn when its centre is inside: one pixel of slack either way.
-            const bool inside = !addTriangle(c, width, height, box) ||
-                                (box[2] >= float(only->x0) - 1 && box[0] <= float(only->x1) + 1 &&
-                                 box[3] >= float(only->y0) - 1 && box[1] <= float(only->y1) + 1);
-            if (inside) subset_.insert(subset_.end(), &indices_[t], &indices_[t] + 3);
-        }
-        if (subset_.empty()) options.surface = false;  // nothing of the face in the box
-        options.triangles = subset_;
-    }
     renderer_->draw(camera, width, height, options);
 }
 
@@ -99,7 +79,6 @@ std::optional<PixelBox> HeadScene::changedSinceShown(const Camera& camera, int w
     // kMovedNormal off (a quarter of a colour level) from where it was last drawn.
     constexpr float kMovedPixels = 0.05f, kMovedNormal = 5e-4f;
     moved_.assign(n, 0);
-    clip_.resize(n);
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
         const float* a = &vertices_[k * kFloatsPerVertex];

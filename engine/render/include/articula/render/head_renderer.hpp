@@ -34,9 +34,6 @@ struct DrawOptions {
     // Skip the surface's back faces; right only when the inside cannot show (HeadScene::draw
     // decides with interiorVisibleFrom). Halves the triangles llvmpipe sets up.
     bool cullBackFaces = false;
-    // Only these of the topology's triangles (3 indices each, from setTopology's list; empty:
-    // all of them). HeadScene::draw picks the ones reaching into a scissored box.
-    std::span<const std::uint32_t> triangles;
 };
 
 class HeadRenderer {
@@ -62,7 +59,6 @@ class HeadRenderer {
   private:
     unsigned program_ = 0, lineProgram_ = 0;
     unsigned vao_ = 0, vbo_ = 0, overlayVbo_ = 0, ibo_ = 0, albedoTexture_ = 0;
-    unsigned subsetIbo_ = 0;  // DrawOptions::triangles, uploaded for each draw that has them
     float albedoScale_[2] = {1, 0}, albedoOffset_[2] = {0.5f, 0.5f};
     int su_ = 1, sv_ = 1;
     unsigned netVao_ = 0, netVbo_ = 0, netIbo_ = 0;

@@ -34,11 +34,10 @@ class HeadScene {
     void setNet(std::span<const glm::dvec3> net);
     // Changes the sampling (e.g. coarser while dragging); keeps the last net.
     void setSampling(int su, int sv);
-    // Draws with the renderer, culling back faces whenever the camera cannot see inside. With
-    // `only` (under a scissor box the caller set to it), only the triangles whose screen bounds
-    // reach into that box: the same pixels inside it, for a fraction of the triangles.
-    void draw(const Camera& camera, int width, int height, DrawOptions options,
-              const PixelBox* only = nullptr);
+    // Draws with the renderer, culling back faces whenever the camera cannot see inside.
+    // (Under a scissor box llvmpipe rasterizes only the triangles reaching into it: sending
+    // only those was measured and gained nothing.)
+    void draw(const Camera& camera, int width, int height, DrawOptions options);
 
     // What changed on screen since it was last drawn, for a width x height viewport seen by
     // camera, and from now on taken as drawn: the bounds of every triangle with a moved vertex,
@@ -64,11 +63,9 @@ class HeadScene {
     std::unique_ptr<HeadRenderer> renderer_;
     std::vector<float> vertices_;
     std::vector<glm::dvec3> net_;
-    std::vector<std::uint32_t> indices_;         // the sampling's triangles, 3 vertices each
-    std::vector<float> shown_;                   // vertices_ at markShown() (empty: none)
-    std::vector<char> moved_;                    // scratch: changedSinceShown's vertices
-    mutable std::vector<glm::vec4> clip_;        // scratch: the vertices in clip space
-    mutable std::vector<std::uint32_t> subset_;  // scratch: the triangles draw(only) picks
+    std::vector<std::uint32_t> indices_;  // the sampling's triangles, 3 vertices each
+    std::vector<float> shown_;            // vertices_ at markShown() (empty: none)
+    std::vector<char> moved_;             // scratch: changedSinceShown's vertices
 };
 
 }  // namespace articula::render
