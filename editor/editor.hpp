@@ -337,12 +337,13 @@ class Editor {
     // seen (per scene version and eye).
     mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
     mutable Derived<std::vector<char>, std::uint64_t, float, float, float, std::size_t> seen_;
-    // Everything the viewport's image depends on (renderScene): scene version, size in pixels,
+    // Everything the viewport's image depends on (viewportDamage): scene version, size in pixels,
     // camera (target, yaw, pitch, distance, field of view), UI scale, net drawn, heat map drawn,
     // onion skin drawn, tool.
     using ViewKey = std::tuple<std::uint64_t, int, int, float, float, float, float, float, float,
                                float, double, bool, bool, bool, int>;
     ViewCache viewCache_;
+    ViewKey viewKey_{};              // this frame's (viewportDamage)
     DerivedKey<ViewKey> viewShown_;  // what the previous frame's viewport showed
     bool viewMoving_ = false;        // this frame's image differs from the last one's
     // What the window's canvas shows, but for the surface and markers (structureVersion_

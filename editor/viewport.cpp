@@ -435,7 +435,7 @@ std::vector<DamageRect> Editor::viewportDamage() {
     updateMarkers();
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;
-    ViewKey key{sceneVersion_,
+    viewKey_ = {sceneVersion_,
                 c.w,
                 c.h,
                 view_.camera.target.x,
@@ -452,7 +452,8 @@ std::vector<DamageRect> Editor::viewportDamage() {
                 int(view_.tool)};
     // An image that changes every frame (playback, a drag) is drawn straight into the window;
     // one that stands still comes from the view cache (renderScene).
-    viewMoving_ = viewShown_.update(key);
+    viewMoving_ = viewShown_.update(viewKey_);
+    ViewKey key = viewKey_;
     std::get<0>(key) = structureVersion_;
     const std::vector<render::Marker> moved = std::move(movedMarkers_);
     movedMarkers_.clear();
@@ -518,24 +519,9 @@ void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
     if (clip && (box[0] >= x + w || box[0] + box[2] <= x || box[1] >= fbHeight - top ||
                  box[1] + box[3] <= fbHeight - top - h))
         return;  // the damage misses the viewport: its pixels are still right
-    // Everything the image depends on (viewportDamage's key); the same key means the cached
+    // viewportDamage's key: everything the image depends on; the same key means the cached
     // image is still right.
-    const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
-    const ViewKey key{sceneVersion_,
-                      w,
-                      h,
-                      view_.camera.target.x,
-                      view_.camera.target.y,
-                      view_.camera.target.z,
-                      view_.camera.yaw,
-                      view_.camera.pitch,
-                      view_.camera.distance,
-                      view_.camera.fovY,
-                      scale_,
-                      view_.showNet || view_.tool == Tool::Grid,
-                      view_.showHeat && muscles_.selected >= 0,
-                      onion,
-                      int(view_.tool)};
+    const ViewKey& key = viewKey_;
     // An image that changes every frame (playback, a drag) is drawn straight into the window:
     // going through the cache would add a copy (~2.5 ms a frame on llvmpipe). Once it stands
     // still for a frame, it is drawn into the cache, and later frames only copy it.
