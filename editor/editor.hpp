@@ -211,6 +211,12 @@ class Editor {
     void updateMarkers();
     void frameFace();
     void drawHead(int x, int y, int w, int h, const int* scissor = nullptr);
+    // The viewport's canvas in framebuffer pixels: left, top (y down), width, height.
+    struct CanvasPixels {
+        int x = 0, top = 0, w = 0, h = 0;
+        bool shown = false;  // at least 2 x 2 (ImGui) pixels: something to draw into
+    };
+    CanvasPixels canvasPixels() const;
     // The tessellation for the viewport's size in pixels and the camera (at most
     // --tessellation; half that while dragging).
     render::Sampling viewSampling();

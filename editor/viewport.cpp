@@ -410,24 +410,21 @@ void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
     glDisable(GL_SCISSOR_TEST);
 }
 
-namespace {
-
-// The viewport's canvas in framebuffer pixels: left, top (y down), width, height.
-struct Canvas {
-    int x = 0, top = 0, w = 0, h = 0;
-};
-
-}  // namespace
-
-std::vector<DamageRect> Editor::viewportDamage() {
+Editor::CanvasPixels Editor::canvasPixels() const {
     const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
-    Canvas c;
+    CanvasPixels c;
     c.x = int(std::floor(view_.canvasMin.x * fs.x));
     c.w = int(std::ceil(view_.canvasMax.x * fs.x)) - c.x;
     c.top = int(std::floor(view_.canvasMin.y * fs.y));
     c.h = int(std::ceil(view_.canvasMax.y * fs.y)) - c.top;
-    if (!scene_ || view_.canvasMax.x - view_.canvasMin.x < 2 ||
-        view_.canvasMax.y - view_.canvasMin.y < 2) {
+    c.shown =
+        view_.canvasMax.x - view_.canvasMin.x >= 2 && view_.canvasMax.y - view_.canvasMin.y >= 2;
+    return c;
+}
+
+std::vector<DamageRect> Editor::viewportDamage() {
+    const CanvasPixels c = canvasPixels();
+    if (!scene_ || !c.shown) {
         windowView_.reset();
         viewMoving_ = false;
         return {};
@@ -470,15 +467,12 @@ std::vector<DamageRect> Editor::viewportDamage() {
         rects.push_back({float(c.x + surface->x0), float(c.top + c.h - surface->y1),
                          float(c.x + surface->x1), float(c.top + c.h - surface->y0)});
     if (!moved.empty()) {  // each marker's square, where it was and where it is
-        const float aspect = float(c.w) / float(c.h);
-        const glm::mat4 m = view_.camera.projection(aspect) * view_.camera.view();
+        const render::ViewportRect pixels{double(c.x), double(c.top), double(c.w), double(c.h)};
         DamageRect box{1e30f, 1e30f, -1e30f, -1e30f};
         for (const render::Marker& k : moved) {
-            const glm::vec4 p = m * glm::vec4(k.position, 1.0f);
-            if (!(p.w > 1e-6f)) return {whole};
-            const float px = float(c.x) + (p.x / p.w * 0.5f + 0.5f) * float(c.w);
-            const float py = float(c.top) + (0.5f - p.y / p.w * 0.5f) * float(c.h);
-            const float r = k.size * 0.5f + 2.0f;
+            const render::Projection q = view_.camera.project(glm::dvec3(k.position), pixels);
+            if (!q.inFront) return {whole};
+            const float px = float(q.pixel.x), py = float(q.pixel.y), r = k.size * 0.5f + 2.0f;
             box = {std::min(box.x0, px - r), std::min(box.y0, py - r), std::max(box.x1, px + r),
                    std::max(box.y1, py + r)};
         }
@@ -507,14 +501,9 @@ void Editor::renderScene(int fbWidth, int fbHeight, const DamageRect* clip) {
     glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    if (!scene_ || view_.canvasMax.x - view_.canvasMin.x < 2 ||
-        view_.canvasMax.y - view_.canvasMin.y < 2)
-        return;
-    const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
-    const int x = int(std::floor(view_.canvasMin.x * fs.x));
-    const int w = int(std::ceil(view_.canvasMax.x * fs.x)) - x;
-    const int top = int(std::floor(view_.canvasMin.y * fs.y));
-    const int h = int(std::ceil(view_.canvasMax.y * fs.y)) - top;
+    const CanvasPixels c = canvasPixels();
+    if (!scene_ || !c.shown) return;
+    const int x = c.x, w = c.w, top = c.top, h = c.h;
     const int* scissor = clip ? box : nullptr;
     if (clip && (box[0] >= x + w || box[0] + box[2] <= x || box[1] >= fbHeight - top ||
                  box[1] + box[3] <= fbHeight - top - h))

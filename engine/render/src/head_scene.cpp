@@ -36,27 +36,15 @@ void HeadScene::setNet(std::span<const glm::dvec3> net) {
 
 namespace {
 
-// Vertex k of a 6-floats-a-vertex array in clip space.
-glm::vec4 toClip(const glm::mat4& m, const std::vector<float>& v, std::uint32_t k) {
-    const float* p = &v[std::size_t(k) * kFloatsPerVertex];
-    return m * glm::vec4(p[0], p[1], p[2], 1.0f);
-}
-
-// Grows `box` (pixels, y up) by a triangle's corners in clip space; false when a corner is
-// behind the camera (its projection would be meaningless).
-bool addTriangle(const glm::vec4 (&c)[3], int width, int height, float (&box)[4]) {
-    for (const glm::vec4& p : c) {
-        if (!(p.w > 1e-6f)) return false;
-        const float x = (p.x / p.w * 0.5f + 0.5f) * float(width);
-        const float y = (p.y / p.w * 0.5f + 0.5f) * float(height);
-        box[0] = std::min(box[0], x), box[1] = std::min(box[1], y);
-        box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
-    }
+// Vertex k of a 6-floats-a-vertex array in a width x height viewport's pixels (y up); false
+// when it is behind the camera (its projection would be meaningless).
+bool toPixels(const glm::mat4& m, const std::vector<float>& v, std::size_t k, int width, int height,
+              glm::vec2& pixel) {
+    const float* p = &v[k * kFloatsPerVertex];
+    const glm::vec4 c = m * glm::vec4(p[0], p[1], p[2], 1.0f);
+    if (!(c.w > 1e-6f)) return false;
+    pixel = {(c.x / c.w * 0.5f + 0.5f) * float(width), (c.y / c.w * 0.5f + 0.5f) * float(height)};
     return true;
-}
-
-glm::mat4 viewProjection(const Camera& camera, int width, int height) {
-    return camera.projection(height > 0 ? float(width) / float(height) : 1.0f) * camera.view();
 }
 
 }  // namespace
@@ -72,42 +60,44 @@ std::optional<PixelBox> HeadScene::changedSinceShown(const Camera& camera, int w
         markShown();
         return all;
     }
-    const glm::mat4 m = viewProjection(camera, width, height);
+    const glm::mat4 m =
+        camera.projection(height > 0 ? float(width) / float(height) : 1.0f) * camera.view();
     const std::size_t n = vertices_.size() / kFloatsPerVertex;
     // A muscle's bell never quite reaches zero, so every vertex moves a little with every
     // frame: a vertex counts as moved once it is kMovedPixels off on screen or its normal
     // kMovedNormal off (a quarter of a colour level) from where it was last drawn.
     constexpr float kMovedPixels = 0.05f, kMovedNormal = 5e-4f;
     moved_.assign(n, 0);
+    inFront_.assign(n, 0);
+    now_.resize(n);
+    before_.resize(n);
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
+        inFront_[k] = toPixels(m, vertices_, k, width, height, now_[k]) &&
+                      toPixels(m, shown_, k, width, height, before_[k]);
         const float* a = &vertices_[k * kFloatsPerVertex];
         const float* b = &shown_[k * kFloatsPerVertex];
         if (std::equal(a, a + kFloatsPerVertex, b)) continue;
-        bool far = false;
+        bool far = !inFront_[k];
         for (int d = 3; d < 6; ++d) far |= std::abs(a[d] - b[d]) > kMovedNormal;
-        const glm::vec4 p = toClip(m, vertices_, std::uint32_t(k));
-        const glm::vec4 q = toClip(m, shown_, std::uint32_t(k));
-        if (!(p.w > 1e-6f && q.w > 1e-6f)) {
-            far = true;
-        } else {
-            const float dx = (p.x / p.w - q.x / q.w) * 0.5f * float(width);
-            const float dy = (p.y / p.w - q.y / q.w) * 0.5f * float(height);
-            far |= std::abs(dx) > kMovedPixels || std::abs(dy) > kMovedPixels;
-        }
+        const glm::vec2 d = now_[k] - before_[k];
+        far |= std::abs(d.x) > kMovedPixels || std::abs(d.y) > kMovedPixels;
         if (far) moved_[k] = 1, any = true;
     }
     if (!any) return std::nullopt;
+    // Every triangle with a moved corner: its three corners, where they were and where they are.
     float box[4] = {1e30f, 1e30f, -1e30f, -1e30f};
     bool behind = false;
-    for (std::size_t t = 0; t + 2 < indices_.size() && !behind; t += 3) {
-        const std::uint32_t i = indices_[t], j = indices_[t + 1], k = indices_[t + 2];
-        if (!(moved_[i] || moved_[j] || moved_[k])) continue;
-        const glm::vec4 now[3] = {toClip(m, vertices_, i), toClip(m, vertices_, j),
-                                  toClip(m, vertices_, k)};
-        const glm::vec4 before[3] = {toClip(m, shown_, i), toClip(m, shown_, j),
-                                     toClip(m, shown_, k)};
-        behind = !addTriangle(now, width, height, box) || !addTriangle(before, width, height, box);
+    for (std::size_t t = 0; t + 2 < indices_.size(); t += 3) {
+        const std::uint32_t c[3] = {indices_[t], indices_[t + 1], indices_[t + 2]};
+        if (!(moved_[c[0]] || moved_[c[1]] || moved_[c[2]])) continue;
+        for (const std::uint32_t k : c) {
+            behind |= !inFront_[k];
+            for (const glm::vec2& p : {now_[k], before_[k]}) {
+                box[0] = std::min(box[0], p.x), box[1] = std::min(box[1], p.y);
+                box[2] = std::max(box[2], p.x), box[3] = std::max(box[3], p.y);
+            }
+        }
     }
     // What is drawn again is drawn where it is now; the rest stays as it was drawn.
     for (std::size_t k = 0; k < n; ++k)

@@ -1,6 +1,7 @@
 #pragma once
 // A head ready to draw: its tessellation, its colours (a texture over (u, v), made once) and
 // the GL renderer, re-tessellated whenever the control net changes. Needs a current GL context.
+#include <glm/vec2.hpp>
 #include <memory>
 #include <optional>
 #include <span>
@@ -65,7 +66,10 @@ class HeadScene {
     std::vector<glm::dvec3> net_;
     std::vector<std::uint32_t> indices_;  // the sampling's triangles, 3 vertices each
     std::vector<float> shown_;            // vertices_ at markShown() (empty: none)
-    std::vector<char> moved_;             // scratch: changedSinceShown's vertices
+    // changedSinceShown's scratch, per vertex: moved, in front of the camera (now and as
+    // shown), its pixel now and as shown.
+    std::vector<char> moved_, inFront_;
+    std::vector<glm::vec2> now_, before_;
 };
 
 }  // namespace articula::render
