@@ -83,10 +83,12 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 # Captions and labels: FreeType reads the fonts ($ARTICULA_FONT may be any file).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+# A character's textures: WebP (EXT_texture_webp) through libwebp; PNG and JPEG through stb.
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/src/*.cpp)
 add_library(articula_render STATIC ${RENDER_SOURCES})
 target_include_directories(articula_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include
   /usr/include/stb)
 target_link_libraries(articula_render PUBLIC articula_speech articula_head articula_surface
   articula_io PkgConfig::OPENGL
-  PRIVATE PkgConfig::EGL PkgConfig::FREETYPE stb)
+  PRIVATE PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::WEBP stb)

@@ -17,7 +17,10 @@ gtest_discover_tests(articula_engine_tests DISCOVERY_TIMEOUT 60)
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 if(RENDER_TESTS)
   add_executable(articula_render_tests ${RENDER_TESTS})
+  # libwebp: the texture tests encode WebP images to decode them back.
+  pkg_check_modules(TEST_WEBP REQUIRED IMPORTED_TARGET libwebp)
   target_link_libraries(articula_render_tests PRIVATE articula_render articula_library
+    PkgConfig::TEST_WEBP
     GTest::gtest_main)
   target_compile_definitions(articula_render_tests PRIVATE
     ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")

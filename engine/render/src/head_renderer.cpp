@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 #include <string>
 
 #include "articula/head/head_material.hpp"
 #include "articula/render/gl.hpp"
+#include "gl_program.hpp"
 
 namespace articula::render {
 namespace {
@@ -104,53 +104,13 @@ void main() {
     fragColour = vec4(vColour, 1.0);
 })";
 
-unsigned compile(unsigned type, const char* source) {
-    const unsigned s = glCreateShader(type);
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    int ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        throw std::runtime_error(std::string("shader compilation failed: ") + log);
-    }
-    return s;
-}
-
-unsigned link(const char* vs, const char* fs) {
-    const unsigned p = glCreateProgram();
-    const unsigned v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
-    glAttachShader(p, v);
-    glAttachShader(p, f);
-    glLinkProgram(p);
-    glDeleteShader(v);
-    glDeleteShader(f);
-    int ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        throw std::runtime_error(std::string("shader link failed: ") + log);
-    }
-    return p;
-}
-
-void setMatrices(unsigned program, const Camera& camera, float aspect) {
-    glUseProgram(program);
-    glUniformMatrix4fv(glGetUniformLocation(program, "uView"), 1, GL_FALSE,
-                       glm::value_ptr(camera.view()));
-    glUniformMatrix4fv(glGetUniformLocation(program, "uProj"), 1, GL_FALSE,
-                       glm::value_ptr(camera.projection(aspect)));
-}
-
 }  // namespace
 
 HeadRenderer::HeadRenderer() {
     if (!glGetString(GL_VERSION))
         throw std::runtime_error("no current OpenGL context for the head renderer");
-    program_ = link(kSurfaceVs, kSurfaceFs);
-    lineProgram_ = link(kLineVs, kLineFs);
+    program_ = linkProgram(kSurfaceVs, kSurfaceFs);
+    lineProgram_ = linkProgram(kLineVs, kLineFs);
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
     glGenBuffers(1, &vbo_);
@@ -312,7 +272,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
             glCullFace(GL_BACK);
             glFrontFace(GL_CCW);
         }
-        setMatrices(program_, camera, aspect);
+        setCameraUniforms(program_, camera, aspect);
         glUniform1f(glGetUniformLocation(program_, "uOverlayOn"), o.overlay ? 1.0f : 0.0f);
         glUniform1f(glGetUniformLocation(program_, "uAlpha"), o.surfaceAlpha);
         glUniform1i(glGetUniformLocation(program_, "uSu"), su_);
@@ -334,7 +294,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
         glDepthMask(GL_TRUE);
     }
     if (o.controlNet && netIndexCount_ > 0) {
-        setMatrices(lineProgram_, camera, aspect);
+        setCameraUniforms(lineProgram_, camera, aspect);
         glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 0.0f);
         glUniform1f(glGetUniformLocation(lineProgram_, "uDepthBias"), kNetDepthBias);
         glBindVertexArray(netVao_);
@@ -344,7 +304,7 @@ void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawO
         glEnableVertexAttribArray(1);
     }
     if (o.markers && markerCount_ > 0) {
-        setMatrices(lineProgram_, camera, aspect);
+        setCameraUniforms(lineProgram_, camera, aspect);
         glUniform1f(glGetUniformLocation(lineProgram_, "uRound"), 1.0f);
         glUniform1f(glGetUniformLocation(lineProgram_, "uDepthBias"), kNetDepthBias);
         glDisable(GL_DEPTH_TEST);

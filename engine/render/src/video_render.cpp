@@ -1,12 +1,9 @@
 #include "articula/render/video_render.hpp"
 
 #include <chrono>
-#include <memory>
 
-#include "articula/render/caption.hpp"
-#include "articula/render/gl.hpp"
 #include "articula/render/offscreen_renderer.hpp"
-#include "articula/render/queued_frame_sink.hpp"
+#include "frame_loop.hpp"
 
 namespace articula::render {
 namespace {
@@ -40,7 +37,12 @@ bool renderVideo(const HeadModel& head, const VideoSettings& s, std::size_t fram
     const Camera camera = videoCamera(s.view);
     const Sampling finest{kDefaultSamplesU, kDefaultSamplesV};
     VideoFrameContent content;
-    if (frames > 0) sampler(0, content);
+    FrameLoop loop;
+    if (frames > 0) {
+        sampler(0, content);
+        loop.firstSampled = true;
+        loop.firstCaption = {content.captionOffset, content.captionLength};
+    }
     // The face's size on screen hardly changes while it speaks: one sampling for the video,
     // from the first frame.
     t.sampling = s.sampling
@@ -48,43 +50,18 @@ bool renderVideo(const HeadModel& head, const VideoSettings& s, std::size_t fram
                      : samplingForScreen(head.spec, content.net, camera, s.width, s.height, finest);
     OffscreenRenderer renderer(head, s.width, s.height, t.sampling.su, t.sampling.sv,
                                s.multisamples);
-    std::unique_ptr<CaptionPainter> caption;
-    if (s.caption) caption = std::make_unique<CaptionPainter>(s.captionText);
-    std::unique_ptr<QueuedFrameSink> queue;
-    if (s.queueDepth > 0) queue = std::make_unique<QueuedFrameSink>(sink, s.queueDepth);
     DrawOptions draw;
     draw.controlNet = s.controlNet;
+    loop.sample = [&](std::size_t k) {
+        sampler(k, content);
+        return CaptionSpan{content.captionOffset, content.captionLength};
+    };
+    loop.draw = [&] { renderer.draw(content.net, camera, draw); };
     t.sample += since(mark);
-    for (std::size_t k = 0; k < frames; ++k) {
-        if (k > 0) {
-            sampler(k, content);
-            t.sample += since(mark);
-        }
-        renderer.draw(content.net, camera, draw);
-        if (times) glFinish();  // llvmpipe draws on its threads: count that as drawing
-        t.draw += since(mark);
-        Image frame = renderer.read();
-        t.readBack += since(mark);
-        if (caption) caption->draw(frame, content.captionOffset, content.captionLength);
-        t.caption += since(mark);
-        if (queue)
-            queue->write(std::move(frame));
-        else
-            sink.write(frame);
-        t.queueWait += since(mark);
-        if (progress && !progress(k + 1, frames)) {
-            t.total = std::chrono::duration<double>(Clock::now() - start).count();
-            return false;
-        }
-        mark = Clock::now();
-    }
-    if (queue)
-        queue->finish();
-    else
-        sink.finish();
-    t.finish += since(mark);
+    const bool complete =
+        runFrameLoop(s, renderer.framebuffer(), frames, loop, sink, progress, t, times != nullptr);
     t.total = std::chrono::duration<double>(Clock::now() - start).count();
-    return true;
+    return complete;
 }
 
 }  // namespace articula::render

@@ -22,6 +22,7 @@ class OffscreenRenderer {
               const DrawOptions& options = {});
     Image read();
     HeadScene& scene() { return *scene_; }
+    Framebuffer& framebuffer() { return *framebuffer_; }
     int width() const { return framebuffer_->width(); }
     int height() const { return framebuffer_->height(); }
 

@@ -35,6 +35,7 @@ struct VideoSettings {
     // to the default 320x240; set it to force one (the benchmark's "before").
     std::optional<Sampling> sampling;
     int multisamples = 4;        // MSAA samples (0: none)
+    glm::vec3 background{0.20f, 0.22f, 0.25f};  // behind a character's mesh (renderMeshVideo)
     std::size_t queueDepth = 3;  // frames waiting for the writer; 0 writes on this thread
 };
 

@@ -1,0 +1,94 @@
+#pragma once
+// Draws a character's own triangle meshes (the user's file, deformed by the muscles), lit like
+// the built-in head, each part with its material's base colour: a factor times an optional
+// texture over the part's UVs (KHR_texture_transform applied), into whatever framebuffer is
+// bound. Needs a current OpenGL 3.3 core context; owns its GL objects.
+//
+// Positions change every frame; normals follow them: the caller gives each part's rest normals
+// (the file's, smooth across UV seams) and the renderer adds to them how the face normals'
+// average moved (area-weighted vertex normals of the posed minus the rest positions), so at
+// rest the file's shading is exact and a moving lip turns its shading with it.
+#include <cstdint>
+#include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <span>
+#include <vector>
+
+#include "articula/render/camera.hpp"
+
+namespace articula::render {
+
+// An RGBA8 image, rows top to bottom as glTF's UV origin (0, 0) is the top-left corner.
+struct MeshTexture {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  // width*height*4, display (sRGB) values
+};
+
+enum class MeshAlpha { Opaque, Mask, Blend };  // glTF's alphaMode
+
+struct MeshMaterial {
+    glm::vec4 baseColour{1.0f};  // display values (glTF's linear factor is converted by the caller)
+    int texture = -1;            // index from MeshRenderer::addTexture, or -1
+    glm::mat3 uvTransform{1.0f};  // KHR_texture_transform: uv' = (M * (u, v, 1)).xy
+    MeshAlpha alpha = MeshAlpha::Opaque;
+    float alphaCutoff = 0.5f;  // for Mask
+    bool doubleSided = false;
+};
+
+// One drawable part: fixed topology and UVs, positions set per frame.
+struct MeshPartData {
+    std::span<const glm::vec3> positions;      // rest positions, n
+    std::span<const glm::vec3> normals;        // n, or empty: computed from the rest positions
+    std::span<const glm::vec2> uvs;            // n, or empty (the material's factor alone)
+    std::span<const std::uint32_t> triangles;  // 3 per triangle, each < n
+    MeshMaterial material;
+};
+
+struct MeshDrawOptions {
+    glm::vec3 background{0.20f, 0.22f, 0.25f};
+    bool clear = true;
+};
+
+// The area-weighted vertex normals of a triangle mesh (unit length; a vertex on no
+// triangle gets (0, 0, 0)). Triangles must index < positions.size().
+std::vector<glm::vec3> vertexNormals(std::span<const glm::vec3> positions,
+                                     std::span<const std::uint32_t> triangles);
+
+class MeshRenderer {
+  public:
+    MeshRenderer();
+    ~MeshRenderer();
+    MeshRenderer(const MeshRenderer&) = delete;
+    MeshRenderer& operator=(const MeshRenderer&) = delete;
+
+    // Throws std::invalid_argument when the sizes do not match (rgba != width*height*4).
+    int addTexture(const MeshTexture& texture);
+    // Throws std::invalid_argument for mismatched arrays, an index out of range, or a texture
+    // index that was not added. Returns the part's index.
+    int addPart(const MeshPartData& part);
+    // New positions for a part (same count as its rest positions); normals follow them.
+    void setPositions(int part, std::span<const glm::vec3> positions);
+    int partCount() const { return static_cast<int>(parts_.size()); }
+
+    // Opaque and masked parts first, then blended ones without depth writes.
+    void draw(const Camera& camera, int width, int height, const MeshDrawOptions& options = {});
+
+  private:
+    struct Part {
+        unsigned vao = 0, positionVbo = 0, normalVbo = 0, uvVbo = 0, ibo = 0;
+        int indexCount = 0;
+        bool hasUv = false;
+        MeshMaterial material;
+        std::vector<std::uint32_t> triangles;
+        std::vector<glm::vec3> restNormals, restFaceNormals;  // file normals; computed at rest
+        std::vector<glm::vec3> normals;                       // scratch
+    };
+    void drawPart(const Part& part);
+    unsigned program_ = 0;
+    std::vector<unsigned> textures_;
+    std::vector<Part> parts_;
+};
+
+}  // namespace articula::render

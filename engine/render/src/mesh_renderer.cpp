@@ -1,0 +1,257 @@
+#include "articula/render/mesh_renderer.hpp"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "articula/render/gl.hpp"
+#include "gl_program.hpp"
+
+namespace articula::render {
+namespace {
+
+const char* kMeshVs = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+uniform mat4 uView, uProj;
+uniform mat3 uUvTransform;
+out vec3 vPos, vNormal;
+out vec2 vUv;
+void main() {
+    vec4 p = uView * vec4(aPos, 1.0);
+    vPos = p.xyz;
+    vNormal = mat3(uView) * aNormal;
+    vUv = (uUvTransform * vec3(aUv, 1.0)).xy;
+    gl_Position = uProj * p;
+})";
+
+// The head's lighting (head_renderer.cpp): a warm key from the upper left, a cool fill, a rim
+// from behind, soft specular; linear with a gamma of 2 (squared in, sqrt out).
+const char* kMeshFs = R"(#version 330 core
+in vec3 vPos, vNormal;
+in vec2 vUv;
+uniform vec4 uBaseColour;
+uniform int uTextured, uMask;
+uniform float uCutoff;
+uniform sampler2D uTexture;
+out vec4 fragColour;
+void main() {
+    vec4 base = uBaseColour;
+    if (uTextured != 0) base *= texture(uTexture, vUv);
+    if (uMask != 0 && base.a < uCutoff) discard;
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(-vPos);
+    vec3 albedo = base.rgb * base.rgb;
+    vec3 keyDir = normalize(vec3(-0.5, 0.6, 0.65));
+    vec3 fillDir = normalize(vec3(0.7, 0.1, 0.5));
+    vec3 rimDir = normalize(vec3(0.0, 0.4, -1.0));
+    float key = max(dot(n, keyDir), 0.0);
+    float fill = max(dot(n, fillDir), 0.0);
+    float facing = 1.0 - max(dot(n, v), 0.0);
+    float rim = facing * facing * facing * max(dot(n, rimDir) + 0.6, 0.0);
+    vec3 h = normalize(keyDir + v);
+    float s8 = max(dot(n, h), 0.0);
+    s8 *= s8;
+    s8 *= s8;
+    s8 *= s8;
+    float spec = s8 * s8 * s8 * s8 * s8 * 0.12;  // power 40
+    vec3 c = albedo * (0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0))
+           + spec * vec3(1.0) + rim * 0.2 * vec3(0.9, 0.95, 1.0);
+    fragColour = vec4(sqrt(c), uMask != 0 ? 1.0 : base.a);
+})";
+
+void upload(unsigned vbo, std::span<const float> data, unsigned usage) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<long>(data.size_bytes()), data.data(), usage);
+}
+
+std::span<const float> floats(std::span<const glm::vec3> v) {
+    return {reinterpret_cast<const float*>(v.data()), v.size() * 3};
+}
+
+}  // namespace
+
+std::vector<glm::vec3> vertexNormals(std::span<const glm::vec3> positions,
+                                     std::span<const std::uint32_t> triangles) {
+    std::vector<glm::vec3> n(positions.size(), glm::vec3(0.0f));
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const auto a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
+        // The cross product's length is twice the area: an area-weighted sum.
+        const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
+        n[a] += face;
+        n[b] += face;
+        n[c] += face;
+    }
+    for (auto& v : n) {
+        const float length = glm::length(v);
+        v = length > 0.0f ? v / length : glm::vec3(0.0f);
+    }
+    return n;
+}
+
+MeshRenderer::MeshRenderer() {
+    if (!glGetString(GL_VERSION))
+        throw std::runtime_error("no current OpenGL context for the mesh renderer");
+    program_ = linkProgram(kMeshVs, kMeshFs);
+}
+
+MeshRenderer::~MeshRenderer() {
+    for (auto& p : parts_) {
+        const unsigned buffers[] = {p.positionVbo, p.normalVbo, p.uvVbo, p.ibo};
+        glDeleteBuffers(4, buffers);
+        glDeleteVertexArrays(1, &p.vao);
+    }
+    if (!textures_.empty()) glDeleteTextures(static_cast<int>(textures_.size()), textures_.data());
+    glDeleteProgram(program_);
+}
+
+int MeshRenderer::addTexture(const MeshTexture& t) {
+    if (t.width < 1 || t.height < 1 || t.width > 16384 || t.height > 16384 ||
+        t.rgba.size() != std::size_t(t.width) * t.height * 4)
+        throw std::invalid_argument("mesh texture: " + std::to_string(t.rgba.size()) +
+                                    " bytes for " + std::to_string(t.width) + "x" +
+                                    std::to_string(t.height) + " RGBA texels");
+    unsigned id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Row 0 is the image's top, which glTF's v = 0 names: uploaded as GL's first row, so
+    // (u, v) samples the image as the file means it, with no flip.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 t.rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    textures_.push_back(id);
+    return static_cast<int>(textures_.size()) - 1;
+}
+
+int MeshRenderer::addPart(const MeshPartData& data) {
+    const std::size_t n = data.positions.size();
+    if (!data.normals.empty() && data.normals.size() != n)
+        throw std::invalid_argument("mesh part: " + std::to_string(data.normals.size()) +
+                                    " normals for " + std::to_string(n) + " positions");
+    if (!data.uvs.empty() && data.uvs.size() != n)
+        throw std::invalid_argument("mesh part: " + std::to_string(data.uvs.size()) + " UVs for " +
+                                    std::to_string(n) + " positions");
+    if (data.triangles.size() % 3 != 0)
+        throw std::invalid_argument("mesh part: " + std::to_string(data.triangles.size()) +
+                                    " indices are not whole triangles");
+    for (const auto i : data.triangles)
+        if (i >= n)
+            throw std::invalid_argument("mesh part: index " + std::to_string(i) + " of " +
+                                        std::to_string(n) + " vertices");
+    if (data.material.texture >= static_cast<int>(textures_.size()))
+        throw std::invalid_argument("mesh part: texture " + std::to_string(data.material.texture) +
+                                    " was not added");
+    Part p;
+    p.material = data.material;
+    p.triangles.assign(data.triangles.begin(), data.triangles.end());
+    p.indexCount = static_cast<int>(data.triangles.size());
+    p.restFaceNormals = vertexNormals(data.positions, data.triangles);
+    p.restNormals = data.normals.empty()
+                        ? p.restFaceNormals
+                        : std::vector<glm::vec3>(data.normals.begin(), data.normals.end());
+    p.hasUv = !data.uvs.empty();
+    glGenVertexArrays(1, &p.vao);
+    glBindVertexArray(p.vao);
+    glGenBuffers(1, &p.positionVbo);
+    upload(p.positionVbo, floats(data.positions), GL_DYNAMIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(0);
+    glGenBuffers(1, &p.normalVbo);
+    upload(p.normalVbo, floats(p.restNormals), GL_DYNAMIC_DRAW);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(1);
+    if (p.hasUv) {
+        glGenBuffers(1, &p.uvVbo);
+        upload(p.uvVbo, {reinterpret_cast<const float*>(data.uvs.data()), n * 2}, GL_STATIC_DRAW);
+        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glEnableVertexAttribArray(2);
+    }
+    glGenBuffers(1, &p.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<long>(data.triangles.size_bytes()),
+                 data.triangles.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    parts_.push_back(std::move(p));
+    return static_cast<int>(parts_.size()) - 1;
+}
+
+void MeshRenderer::setPositions(int index, std::span<const glm::vec3> positions) {
+    if (index < 0 || index >= partCount())
+        throw std::invalid_argument("mesh part " + std::to_string(index) + " does not exist");
+    Part& p = parts_[index];
+    if (positions.size() != p.restNormals.size())
+        throw std::invalid_argument("mesh part " + std::to_string(index) + ": " +
+                                    std::to_string(positions.size()) + " positions for " +
+                                    std::to_string(p.restNormals.size()) + " vertices");
+    const auto posed = vertexNormals(positions, p.triangles);
+    p.normals.resize(posed.size());
+    for (std::size_t k = 0; k < posed.size(); ++k) {
+        const glm::vec3 turned = p.restNormals[k] + (posed[k] - p.restFaceNormals[k]);
+        const float length = glm::length(turned);
+        p.normals[k] = length > 1e-12f ? turned / length : p.restNormals[k];
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, p.positionVbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<long>(positions.size_bytes()),
+                    positions.data());
+    glBindBuffer(GL_ARRAY_BUFFER, p.normalVbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<long>(p.normals.size() * sizeof(glm::vec3)),
+                    p.normals.data());
+}
+
+void MeshRenderer::drawPart(const Part& p) {
+    const MeshMaterial& m = p.material;
+    if (m.doubleSided)
+        glDisable(GL_CULL_FACE);
+    else
+        glEnable(GL_CULL_FACE);
+    glUniform4fv(glGetUniformLocation(program_, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
+    const bool textured = m.texture >= 0 && p.hasUv;
+    glUniform1i(glGetUniformLocation(program_, "uTextured"), textured ? 1 : 0);
+    glUniform1i(glGetUniformLocation(program_, "uMask"), m.alpha == MeshAlpha::Mask ? 1 : 0);
+    glUniform1f(glGetUniformLocation(program_, "uCutoff"), m.alphaCutoff);
+    glUniformMatrix3fv(glGetUniformLocation(program_, "uUvTransform"), 1, GL_FALSE,
+                       glm::value_ptr(m.uvTransform));
+    if (textured) glBindTexture(GL_TEXTURE_2D, textures_[m.texture]);
+    glBindVertexArray(p.vao);
+    if (!p.hasUv) glVertexAttrib2f(2, 0.0f, 0.0f);
+    glDrawElements(GL_TRIANGLES, p.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshDrawOptions& o) {
+    const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
+    if (o.clear) {
+        glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    setCameraUniforms(program_, camera, aspect);
+    glUniform1i(glGetUniformLocation(program_, "uTexture"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    for (const auto& p : parts_)
+        if (p.material.alpha != MeshAlpha::Blend) drawPart(p);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const auto& p : parts_)
+        if (p.material.alpha == MeshAlpha::Blend) drawPart(p);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+}  // namespace articula::render
