@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "articula/render/caption.hpp"
+#include "articula/render/edge_smoothing.hpp"
 #include "articula/render/gl.hpp"
 #include "articula/render/queued_frame_sink.hpp"
 
@@ -39,6 +40,7 @@ bool runFrameLoop(const VideoSettings& s, Framebuffer& framebuffer, std::size_t 
         if (timed) glFinish();  // count the driver's work as drawing
         t.draw += since(mark);
         Image frame = framebuffer.read();
+        if (s.smoothEdges) frame = smoothEdges(frame);
         t.readBack += since(mark);
         if (caption) caption->draw(frame, span.offset, span.length);
         t.caption += since(mark);

@@ -34,7 +34,10 @@ struct VideoSettings {
     // The tessellation: by default from the face's size on screen (screen_sampling.hpp) up
     // to the default 320x240; set it to force one (the benchmark's "before").
     std::optional<Sampling> sampling;
-    int multisamples = 4;        // MSAA samples (0: none)
+    int multisamples = 4;  // MSAA samples (0: none)
+    // FXAA on each read-back frame (edge_smoothing.hpp): the cheap antialiasing, with
+    // multisamples = 0, for a character's mesh.
+    bool smoothEdges = false;
     glm::vec3 background{0.20f, 0.22f, 0.25f};  // behind a character's mesh (renderMeshVideo)
     std::size_t queueDepth = 3;  // frames waiting for the writer; 0 writes on this thread
 };

@@ -1,0 +1,79 @@
+// FXAA on the CPU (render/edge_smoothing.hpp): flat areas and soft gradients are left alone; a
+// staircase edge becomes a ramp; and on a real render of the head, the aliased frame comes out
+// closer to the 4x multisampled one than it went in.
+#include "articula/render/edge_smoothing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "articula/render/offscreen_renderer.hpp"
+
+namespace articula::render {
+namespace {
+
+Image grey(int w, int h, std::uint8_t v) {
+    return Image(w, h, v);
+}
+
+// The mean difference from `reference` over the channels where `aliased` is off by more than
+// 8 levels: the edges (inside, shading differs by a level or so either way).
+double edgeDifference(const Image& image, const Image& aliased, const Image& reference) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < reference.rgb.size(); ++k)
+        if (std::abs(int(aliased.rgb[k]) - int(reference.rgb[k])) > 8) {
+            sum += std::abs(int(image.rgb[k]) - int(reference.rgb[k]));
+            ++n;
+        }
+    return n ? sum / n : 0.0;
+}
+
+TEST(EdgeSmoothing, FlatAndSoftImagesAreLeftAlone) {
+    const Image flat = grey(16, 12, 90);
+    EXPECT_EQ(smoothEdges(flat).rgb, flat.rgb);
+    Image ramp(32, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 3; ++c) ramp.pixel(x, y)[c] = std::uint8_t(60 + 2 * x);
+    EXPECT_EQ(smoothEdges(ramp).rgb, ramp.rgb) << "a gentle gradient is no edge";
+    const Image tiny = grey(2, 2, 0);
+    EXPECT_EQ(smoothEdges(tiny).rgb, tiny.rgb);
+}
+
+TEST(EdgeSmoothing, AStaircaseBecomesARamp) {
+    // A dark shape whose upper edge climbs one pixel every 8 columns: aliased, two levels only.
+    Image stairs(64, 16, 230);
+    for (int x = 0; x < 64; ++x)
+        for (int y = 8 - x / 8 + 4; y < 16; ++y)
+            for (int c = 0; c < 3; ++c) stairs.pixel(x, y)[c] = 20;
+    const Image smooth = smoothEdges(stairs);
+    int between = 0, farChanged = 0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const int v = smooth.pixel(x, y)[0];
+            if (v > 25 && v < 225) ++between;
+            const int edgeRow = 8 - x / 8 + 4;
+            if (std::abs(y - edgeRow) > 2 && v != stairs.pixel(x, y)[0]) ++farChanged;
+        }
+    EXPECT_GT(between, 30) << "intermediate levels along the steps";
+    EXPECT_EQ(farChanged, 0) << "pixels away from the edge are untouched";
+}
+
+TEST(EdgeSmoothing, AnAliasedHeadComesCloserToItsMultisampledRender) {
+    unsetenv("DISPLAY");
+    const HeadModel head = makeDefaultHead();
+    const auto net = toCartesian(head.rest);
+    const Camera camera = Camera::preset(ViewPreset::ThreeQuarter);
+    const Image reference = OffscreenRenderer(head, 320, 240, 160, 120, 4).render(net, camera);
+    const Image aliased = OffscreenRenderer(head, 320, 240, 160, 120, 0).render(net, camera);
+    const Image smoothed = smoothEdges(aliased);
+    const double before = edgeDifference(aliased, aliased, reference),
+                 after = edgeDifference(smoothed, aliased, reference);
+    EXPECT_GT(before, 20.0);
+    // Measured: 35.6 levels off before, 16.7 after.
+    EXPECT_LT(after, 0.6 * before) << "before " << before << ", after " << after;
+}
+
+}  // namespace
+}  // namespace articula::render
