@@ -67,6 +67,13 @@ if(ARTICULA_SANITIZE OR ARTICULA_FUZZ)
   set_source_files_properties(src/exchange/tinygltf_implementation.cpp PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
+# The user's own character (docs/CHARACTER.md): glTF / GLB / VRM read decoded (Debian's
+# meshoptimizer for EXT_meshopt_compression, draco for KHR_draco_mesh_compression) and
+# written back with morph targets.
+articula_module(character DEPENDS exchange speech library head surface io)
+find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
+target_link_libraries(articula_character PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(articula_library PRIVATE
   ARTICULA_SOURCE_POSES="${ARTICULA_SOURCE_POSES}")
 # Forced alignment of a recording to its transcript (align/forced_alignment.hpp), takes.
@@ -74,7 +81,7 @@ articula_module(align DEPENDS speech voice audio head io)
 
 # Everything the programs and tests use, in one name.
 add_library(articula_engine INTERFACE)
-target_link_libraries(articula_engine INTERFACE articula_align articula_exchange
+target_link_libraries(articula_engine INTERFACE articula_character articula_align articula_exchange
   articula_editing articula_library articula_speech articula_voice articula_audio articula_head
   articula_surface articula_io)
 
