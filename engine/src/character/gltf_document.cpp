@@ -12,7 +12,7 @@
 #include <memory>
 #include <set>
 
-namespace articula {
+namespace articula::character {
 namespace {
 
 using nlohmann::json;
@@ -977,4 +977,4 @@ GltfDocument readGltfDocument(const std::filesystem::path& path) {
     return doc;
 }
 
-}  // namespace articula
+}  // namespace articula::character

@@ -9,7 +9,7 @@
 #include "character/gltf_test_files.hpp"
 #include "test_files.hpp"
 
-namespace articula {
+namespace articula::character {
 namespace {
 
 using test::QuadGltf;
@@ -170,4 +170,4 @@ TEST_F(GltfDocumentHostile, NotJson) {
 }
 
 }  // namespace
-}  // namespace articula
+}  // namespace articula::character

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-namespace articula {
+namespace articula::character {
 
 struct CharacterFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -74,4 +74,4 @@ std::vector<glm::vec2> readVec2Accessor(const GltfDocument& doc, int index);
 std::vector<std::uint32_t> readIndices(const GltfDocument& doc,
                                        const tinygltf::Primitive& primitive);
 
-}  // namespace articula
+}  // namespace articula::character
