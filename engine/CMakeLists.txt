@@ -72,9 +72,16 @@ target_compile_definitions(articula_library PRIVATE
 # Forced alignment of a recording to its transcript (align/forced_alignment.hpp), takes.
 articula_module(align DEPENDS speech voice audio head io)
 
+# The user's character (character/): fitted, bound and deformed. Assimp reads OBJ, FBX and DAE;
+# Eigen solves the fit's least squares.
+articula_module(character DEPENDS exchange speech library head surface io)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(articula_character PRIVATE assimp::assimp Eigen3::Eigen)
+
 # Everything the programs and tests use, in one name.
 add_library(articula_engine INTERFACE)
-target_link_libraries(articula_engine INTERFACE articula_align articula_exchange
+target_link_libraries(articula_engine INTERFACE articula_character articula_align articula_exchange
   articula_editing articula_library articula_speech articula_voice articula_audio articula_head
   articula_surface articula_io)
 

@@ -1,0 +1,24 @@
+#include "articula/character/mesh_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "articula/character/assimp_mesh.hpp"
+
+namespace articula::character {
+
+CharacterMesh readCharacterMeshFile(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (isAssimpMeshPath(path)) return readAssimpMesh(path);
+    if (ext == ".glb" || ext == ".gltf" || ext == ".vrm")
+        throw CharacterError(
+            path +
+            ": glTF characters are read once the glTF reader is in (not yet on this branch)");
+    throw CharacterError(path + ": unknown mesh format \"" + ext +
+                         "\" (glTF .glb/.gltf/.vrm, or .obj/.fbx/.dae)");
+}
+
+}  // namespace articula::character
