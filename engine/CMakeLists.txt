@@ -67,13 +67,6 @@ if(ARTICULA_SANITIZE OR ARTICULA_FUZZ)
   set_source_files_properties(src/exchange/tinygltf_implementation.cpp PROPERTIES
     COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
-# The user's own character (docs/CHARACTER.md): glTF / GLB / VRM read decoded (Debian's
-# meshoptimizer for EXT_meshopt_compression, draco for KHR_draco_mesh_compression) and
-# written back with morph targets.
-articula_module(character DEPENDS exchange speech library head surface io)
-find_package(meshoptimizer REQUIRED)
-find_package(draco REQUIRED)
-target_link_libraries(articula_character PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(articula_library PRIVATE
   ARTICULA_SOURCE_POSES="${ARTICULA_SOURCE_POSES}")
 # Forced alignment of a recording to its transcript (align/forced_alignment.hpp), takes.
@@ -85,6 +78,11 @@ articula_module(character DEPENDS exchange speech library head surface io)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(articula_character PRIVATE assimp::assimp Eigen3::Eigen)
+# Its glTF / GLB / VRM are read decoded: Debian's meshoptimizer for EXT_meshopt_compression,
+# draco for KHR_draco_mesh_compression (character/gltf_document.hpp).
+find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
+target_link_libraries(articula_character PRIVATE meshoptimizer::meshoptimizer draco::draco)
 
 # Everything the programs and tests use, in one name.
 add_library(articula_engine INTERFACE)
