@@ -55,6 +55,9 @@ std::vector<TargetRecipe> oculusTargets(const PoseLibrary& library, bool vrchat)
         r.pose = *pose;
         r.pose.key = r.name;
         r.madeOf = "library pose \"" + pose->key + "\" (Oculus " + n.shape + ")";
+        r.set = vrchat ? VisemeSet::VRChat : VisemeSet::Oculus;
+        for (const auto& [key, shape] : mapping->shapeOfPose)
+            if (shape == n.shape) r.speaks.push_back(key);
         out.push_back(std::move(r));
     }
     return out;
@@ -67,6 +70,8 @@ std::vector<TargetRecipe> poseTargets(const PoseLibrary& library) {
         r.name = pose.key;
         r.pose = pose;
         r.madeOf = "library pose \"" + pose.key + "\"";
+        r.set = VisemeSet::Poses;
+        r.speaks = {pose.key};
         out.push_back(std::move(r));
     }
     return out;
@@ -132,6 +137,7 @@ std::vector<TargetRecipe> arkitTargets(const PoseLibrary& library) {
         r.name = shape.name;
         r.pose.key = shape.name;
         r.side = shape.side;
+        r.set = VisemeSet::ArkitMouth;
         r.madeOf = "muscles:";
         for (const Activation& a : shape.muscles) {
             if (library.muscleIndex(a.muscle) < 0)

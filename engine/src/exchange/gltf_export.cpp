@@ -57,6 +57,26 @@ std::vector<double> frameTimes(const Timeline& timeline, double fps) {
     return times;
 }
 
+// The key times of the timeline's weights and their glTF interpolation, by blend mode.
+std::string chooseKeys(const Timeline& timeline, double fps, std::vector<double>& keyTimes) {
+    switch (timeline.blend()) {
+        case BlendMode::Linear:  // piecewise linear between sound boundaries: exact
+            keyTimes = boundaryTimes(timeline);
+            return "LINEAR";
+        case BlendMode::Hold:  // constant within a sound
+            keyTimes = boundaryTimes(timeline);
+            return "STEP";
+        case BlendMode::Eased:  // smoothstep is the cubic Hermite with zero tangents: exact
+            keyTimes = boundaryTimes(timeline);
+            return "CUBICSPLINE";
+        case BlendMode::Dominance:  // no closed form: sampled at fps
+            keyTimes = frameTimes(timeline, fps);
+            return "LINEAR";
+    }
+    keyTimes = frameTimes(timeline, fps);
+    return "LINEAR";
+}
+
 Plan makePlan(const PoseLibrary& library, const Timeline& timeline, const GltfExportOptions& o) {
     checkOptions(o);
     const SeamedMesh probe(library.head.spec, o.su, o.sv);  // validates su, sv
@@ -76,24 +96,7 @@ Plan makePlan(const PoseLibrary& library, const Timeline& timeline, const GltfEx
             s.targetNames.push_back(name);
         }
     } else {
-        switch (timeline.blend()) {
-            case BlendMode::Linear:  // piecewise linear between sound boundaries: exact
-                plan.keyTimes = boundaryTimes(timeline);
-                s.interpolation = "LINEAR";
-                break;
-            case BlendMode::Hold:  // constant within a sound
-                plan.keyTimes = boundaryTimes(timeline);
-                s.interpolation = "STEP";
-                break;
-            case BlendMode::Eased:  // smoothstep is the cubic Hermite with zero tangents: exact
-                plan.keyTimes = boundaryTimes(timeline);
-                s.interpolation = "CUBICSPLINE";
-                break;
-            case BlendMode::Dominance:  // no closed form: sampled at fps
-                plan.keyTimes = frameTimes(timeline, o.fps);
-                s.interpolation = "LINEAR";
-                break;
-        }
+        s.interpolation = chooseKeys(timeline, o.fps, plan.keyTimes);
         std::set<int> used;
         std::vector<PoseWeight> state;
         for (double t : plan.keyTimes) {
@@ -354,6 +357,27 @@ GltfExportSummary writeGltf(std::ostream& out, const PoseLibrary& library, const
         throw std::runtime_error("glTF export: writing the file failed");
     report(o, 1.0);
     return plan.summary;
+}
+
+PoseWeightTrack poseWeightTrack(const PoseLibrary& library, const Timeline& timeline, double fps) {
+    if (!(std::isfinite(fps) && fps >= 1.0 && fps <= 1000.0))
+        throw std::invalid_argument("glTF export: fps must be a finite number in [1, 1000]");
+    PoseWeightTrack track;
+    track.interpolation = chooseKeys(timeline, fps, track.times);
+    const std::size_t poses = library.poses.size();
+    const bool cubic = track.interpolation == "CUBICSPLINE";
+    if (poses && track.times.size() > kMaxGltfWeightValues / (poses * (cubic ? 3 : 1)))
+        throw std::length_error("glTF export: the animation's weights exceed the limit of " +
+                                std::to_string(kMaxGltfWeightValues));
+    track.weights.assign(track.times.size() * poses * (cubic ? 3 : 1), 0.0f);
+    std::vector<PoseWeight> state;
+    for (std::size_t key = 0; key < track.times.size(); ++key) {
+        timeline.stateAt(track.times[key], state);
+        float* values = &track.weights[(cubic ? 3 * key + 1 : key) * poses];
+        for (const PoseWeight& w : state)
+            if (w.pose >= 0 && std::size_t(w.pose) < poses) values[w.pose] += float(w.weight);
+    }
+    return track;
 }
 
 std::string gltfAnimationName(std::string_view text) {

@@ -47,6 +47,11 @@ struct TargetRecipe {
     Pose pose;         // the muscles it shows (pose.key == name)
     TargetSide side = TargetSide::Both;
     std::string madeOf;  // for people: "library pose \"m\" (Oculus PP)", "muscles: ..."
+    VisemeSet set = VisemeSet::Oculus;
+    // The library poses whose weight in a speech animation goes to this target (oculus and
+    // vrchat: every pose the cue map shows as this shape; poses: the pose itself; arkit-mouth:
+    // none, it is not animated by speech).
+    std::vector<std::string> speaks;
 };
 
 // The targets of `set` for `library`, in the set's documented order. Throws

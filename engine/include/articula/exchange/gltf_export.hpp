@@ -70,6 +70,19 @@ GltfExportSummary planGltf(const PoseLibrary& library, const Timeline& timeline,
 GltfExportSummary writeGltf(std::ostream& out, const PoseLibrary& library, const Timeline& timeline,
                             const GltfExportOptions& options);
 
+// The timeline as keyed weights of the library's poses, as writeGltf animates them (and the
+// character export, character/character_export.hpp): the key times and glTF interpolation
+// its blend mode calls for (LINEAR at the sounds' boundaries for Linear, STEP for Hold,
+// CUBICSPLINE with zero tangents for Eased: all exact; LINEAR sampled at `fps` for Dominance)
+// and, per key, one weight per library pose (CUBICSPLINE: in-tangents, values, out-tangents,
+// each one value per pose). Throws as planGltf.
+struct PoseWeightTrack {
+    std::vector<double> times;
+    std::string interpolation;
+    std::vector<float> weights;
+};
+PoseWeightTrack poseWeightTrack(const PoseLibrary& library, const Timeline& timeline, double fps);
+
 // An animation name for a phrase, so several exported phrases keep their names side by side
 // (Blender names the action after it): the text with every run of white space one space,
 // trimmed, cut at a character boundary to at most 64 bytes ("…" marks a cut); "speech" when
