@@ -31,10 +31,13 @@
 #include <string>
 #include <vector>
 
+#include "articula/character/character_mesh.hpp"
+
 namespace articula::character {
 
-struct CharacterFileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+// A file that cannot be read; a CharacterError (character_mesh.hpp), so callers catch one type.
+struct CharacterFileError : CharacterError {
+    using CharacterError::CharacterError;
 };
 
 // Limits of the reader (README's limits table).
