@@ -2,7 +2,7 @@
 # top-level CMakeLists.txt then instruments the whole build for coverage, ASan and UBSan).
 # fuzz/run runs them: a short fixed budget from ./test, longer with fuzz/run-long.
 set(ARTICULA_FUZZ_TARGETS fuzz_library fuzz_text fuzz_font fuzz_editor_settings fuzz_recovery
-  fuzz_audio fuzz_take fuzz_cues)
+  fuzz_audio fuzz_take fuzz_cues fuzz_mesh)
 
 function(articula_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})
@@ -38,12 +38,16 @@ target_link_libraries(fuzz_recovery PRIVATE articula_editing)
 
 # Recordings (libsndfile: WAV, FLAC, Ogg, ...), takes (*.take.json) and lip-sync cue files
 # (Rhubarb TSV/XML/JSON, Moho .dat, Papagayo .pgo, ours), the cues spoken through the pipeline.
-# glTF is only written (exchange/gltf_export.hpp), so it has no reader to fuzz.
 articula_fuzzer(fuzz_audio)
 target_link_libraries(fuzz_audio PRIVATE articula_audio)
 articula_fuzzer(fuzz_take)
 target_link_libraries(fuzz_take PRIVATE articula_align)
 articula_fuzzer(fuzz_cues)
 target_link_libraries(fuzz_cues PRIVATE articula_speech articula_library)
+
+# The character's glTF / GLB / VRM reader (meshopt and draco decoding included), and the
+# export it round-trips through.
+articula_fuzzer(fuzz_mesh)
+target_link_libraries(fuzz_mesh PRIVATE articula_character)
 
 add_custom_target(fuzz DEPENDS ${ARTICULA_FUZZ_TARGETS})

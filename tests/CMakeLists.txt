@@ -12,6 +12,10 @@ target_link_libraries(articula_engine_tests PRIVATE articula_engine articula_edi
 target_compile_definitions(articula_engine_tests PRIVATE
   ARTICULA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")
+# The character's compressed-glTF tests encode their files with the decoders' own libraries.
+find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
+target_link_libraries(articula_engine_tests PRIVATE meshoptimizer::meshoptimizer draco::draco)
 gtest_discover_tests(articula_engine_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)

@@ -171,3 +171,22 @@ TEST_F(GltfDocumentHostile, NotJson) {
 
 }  // namespace
 }  // namespace articula::character
+
+namespace articula::character {
+namespace {
+
+// tests/data/gltf/quantized_sparse.gltf: positions as normalized shorts (stride 8, padded),
+// node scale 0.01, one morph target as a sparse accessor moving vertices 1 and 2 by 0.1 in z.
+TEST(GltfDocument, QuantizedPositionsAndSparseTargetsAreRead) {
+    const GltfDocument doc =
+        readGltfDocument(std::filesystem::path(ARTICULA_TEST_DATA) / "gltf/quantized_sparse.gltf");
+    const std::vector<glm::vec3> p = readVec3Accessor(doc, 0);
+    ASSERT_EQ(p.size(), 4u);
+    EXPECT_EQ(p[2], glm::vec3(1.0f, 1.0f, 0.0f));  // 32767 / 32767
+    const std::vector<glm::vec3> t = readVec3Accessor(doc, 2);
+    EXPECT_EQ(t, (std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0.1f}, {0, 0, 0.1f}, {0, 0, 0}}));
+    EXPECT_EQ(doc.json["extensionsRequired"], nlohmann::json::array({"KHR_mesh_quantization"}));
+}
+
+}  // namespace
+}  // namespace articula::character

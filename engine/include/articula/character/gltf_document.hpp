@@ -63,6 +63,10 @@ struct GltfDocument {
 
 // Reads and decodes the file. Throws CharacterFileError "<path>: <place>: <what>".
 GltfDocument readGltfDocument(const std::filesystem::path& path);
+// The same for a file's bytes already in memory: `path` names it in messages and is where
+// relative URIs (external buffers) are resolved from.
+GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
+                                   const std::filesystem::path& path);
 
 // Accessor `index` as float triples / pairs: float, or (KHR_mesh_quantization) signed and
 // unsigned byte / short, normalized when the accessor says so; sparse accessors applied.
