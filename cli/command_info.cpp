@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "articula/character/character.hpp"
 #include "articula/io/terminal_text.hpp"
 #include "articula/io/utf8.hpp"
 #include "articula/library/library_io.hpp"
@@ -145,6 +146,24 @@ void printJson(const std::string& file, const PoseLibrary& lib) {
 }
 
 int runInfo(const InfoOptions& o) {
+    if (character::isCharacterFile(o.file)) {
+        // A character file: its library (the head fitted to the character).
+        try {
+            const auto c = character::readCharacterFile(o.file);
+            if (o.json)
+                printJson(o.file, c.library);
+            else {
+                printText(o.file, c.library);
+                std::printf("%-10s %s, fitted: mean %.3g %%, p95 %.3g %% of the head height\n", "character:",
+                            printable(c.meshPath).c_str(), c.figures.meanPercent, c.figures.p95Percent);
+            }
+        } catch (const character::CharacterError& e) {
+            std::fprintf(stderr, "%s\n", printable(e.what(), Newlines::Keep).c_str());
+            return 1;
+        }
+        std::fflush(stdout);
+        return 0;
+    }
     const LoadResult r = loadLibrary(o.file);
     std::fputs(r.formatted().c_str(), stderr);
     if (!r.ok()) return 1;

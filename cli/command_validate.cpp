@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "articula/character/character.hpp"
 #include "articula/io/strict_json.hpp"
+#include "articula/io/terminal_text.hpp"
 #include "articula/library/library_io.hpp"
 #include "command_registry.hpp"
 
@@ -34,7 +36,20 @@ int runValidate(const std::vector<std::string>& files) {
         // the one every other command gets.
         std::string text;
         LoadResult r;
-        if (readLibraryFile(file, text, r)) r = parseLibrary(text, file);
+        const bool read = readLibraryFile(file, text, r);
+        if (read && character::isCharacterText(text)) {
+            // A character file: its library by the library's rules, and the rest of it.
+            try {
+                const auto c = character::parseCharacterFile(text, file);
+                std::printf("%s: ok (character; %zu poses, %zu muscles)\n", file.c_str(), c.library.poses.size(),
+                            c.library.muscles.size());
+            } catch (const character::CharacterError& e) {
+                std::fprintf(stderr, "%s\n", printable(e.what(), Newlines::Keep).c_str());
+                status = 1;
+            }
+            continue;
+        }
+        if (read) r = parseLibrary(text, file);
         if (!r.ok() && isJsonSchema(text)) {
             std::printf("%s: skipped (a JSON Schema, not a pose library)\n", file.c_str());
             continue;

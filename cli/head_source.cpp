@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "articula/character/character.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/io/atomic_file.hpp"
 #include "articula/library/library_io.hpp"
@@ -16,6 +17,15 @@ void addHeadSourceOptions(CLI::App& sub, HeadSourceOptions& o) {
 }
 
 PoseLibrary loadLibraryOrThrow(const std::string& path) {
+    // A character file (docs/CHARACTER.md) stands for its library: the head fitted to the
+    // character, in the library's own units.
+    if (character::isCharacterFile(path)) {
+        try {
+            return character::readCharacterFile(path).library;
+        } catch (const character::CharacterError& e) {
+            throw LibraryLoadFailure(e.what());
+        }
+    }
     LoadResult r = loadLibrary(path);
     if (!r.ok()) {
         std::string text = r.formatted();

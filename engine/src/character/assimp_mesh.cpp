@@ -33,8 +33,9 @@ CharacterMesh readAssimpMesh(const std::string& path) {
     // Lines and points are dropped; only triangles matter here.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_LINE | aiPrimitiveType_POINT);
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    const aiScene* scene =
+        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                    aiProcess_PreTransformVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode)
         throw CharacterError(path + ": cannot read the mesh: " + importer.GetErrorString());
     CharacterMesh mesh;

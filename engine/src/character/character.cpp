@@ -181,11 +181,19 @@ void saveCharacterFile(const CharacterFile& c, const std::string& path) {
 }
 
 bool isCharacterFile(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        return false;  // a FIFO is read once, by the library reader
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;
     std::string head(4096, '\0');
     in.read(head.data(), head.size());
     head.resize(std::size_t(in.gcount()));
+    return isCharacterText(head);
+}
+
+bool isCharacterText(std::string_view head) {
+    head = head.substr(0, 4096);
     const auto brace = head.find_first_not_of(" \t\r\n");
     if (brace == std::string::npos || head[brace] != '{') return false;
     return head.find(std::string("\"format\": \"") + kCharacterFormat + "\"") !=
@@ -201,11 +209,17 @@ CharacterFile readCharacterFile(const std::string& path) {
     if (size > kMaxCharacterFileBytes)
         throw CharacterError(path + ": larger than a character file may be");
     std::ifstream in(path, std::ios::binary);
+    if (!in) throw CharacterError(path + ": cannot open");
     std::stringstream text;
     text << in.rdbuf();
+    return parseCharacterFile(text.str(), path);
+}
+
+CharacterFile parseCharacterFile(std::string_view text, const std::string& path) {
+    const Reader R{path};
     Json doc;
     try {
-        doc = Json::parse(text.str());
+        doc = Json::parse(text);
     } catch (const Json::parse_error& e) {
         throw CharacterError(path + ": byte " + std::to_string(e.byte) + ": not JSON (" + e.what() +
                              ")");

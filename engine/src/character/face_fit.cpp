@@ -246,9 +246,13 @@ FitResult fitHead(const CharacterMesh& mesh, const FaceLandmarks& l, const FaceR
     std::vector<glm::dvec3> net = warped;
     const double dataWeight = 1.0 / double(data.size());
     const double pinWeight = 0.3 / double(pins.size());
-    const double smooth = 2e-4, anchor = 2e-6;
+    const double smooth = 2e-6, anchor = 2e-6;
     std::vector<Projection> proj(data.size());
-    for (int round = 0; round < 4; ++round) {
+    // Project, solve, again: each round moves the closest points a little further; stop when
+    // the mean distance gains less than 1 % a round (at most kMaxRounds).
+    constexpr int kMaxRounds = 30;
+    double lastMean = 1e300;
+    for (int round = 0; round < kMaxRounds; ++round) {
         const BSplineSurface surface(spec, net);
         const SurfaceProjector projector(surface);
         for (std::size_t k = 0; k < data.size(); ++k) {
@@ -256,6 +260,11 @@ FitResult fitHead(const CharacterMesh& mesh, const FaceLandmarks& l, const FaceR
             const double vmax = data[k].region == FaceRegion::LowerLip ? vLine : 1.0;
             proj[k] = projector.project(data[k].p, vmin, vmax);
         }
+        double mean = 0;
+        for (const auto& pr : proj) mean += pr.distance;
+        mean /= double(proj.size());
+        if (mean > 0.99 * lastMean) break;
+        lastMean = mean;
         std::vector<Eigen::Triplet<double>> rows;
         std::vector<glm::dvec3> b;
         int row = 0;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <glm/geometric.hpp>
 
 #include "mesh_topology.hpp"
 
@@ -92,16 +93,21 @@ void classifyByName(CharacterMesh& mesh, const std::vector<PartOverride>& overri
     }
 }
 
-void classifyTeeth(CharacterMesh& mesh, double mouthHeight,
+void classifyTeeth(CharacterMesh& mesh, const FaceLandmarks& l,
                    const std::vector<PartOverride>& overrides) {
+    const double mouthHeight = 0.5 * (l.mouthCornerLeft.y + l.mouthCornerRight.y);
+    const double mouthWidth = glm::length(l.mouthCornerLeft - l.mouthCornerRight);
     for (auto& p : mesh.primitives) {
         if (findOverride(p, overrides) || !isUnsidedTeeth(lower(p.name + " " + p.material)))
             continue;
         // Any piece below the mouth line makes the primitive the lower jaw's; the deformer
         // then moves only its pieces below that line (ICT's one primitive of 32 teeth).
-        const auto pieces = connectedPieces(p);
         bool below = false;
-        for (const auto& piece : pieces) below = below || piece.centroid.y < mouthHeight;
+        for (const auto& piece : connectedPieces(p)) {
+            double lo = 1e300;
+            for (auto v : piece.vertices) lo = std::min(lo, double(p.positions[v].y));
+            below = below || piece.centroid.y < mouthHeight || lo < mouthHeight - 0.3 * mouthWidth;
+        }
         p.role = below ? PartRole::LowerTeeth : PartRole::UpperTeeth;
     }
 }

@@ -4,6 +4,7 @@
 // the landmarks, the head-to-mesh similarity and the fit figures. Saved atomically; read with
 // located errors ("<file>: /fit/mean_percent: must be a number").
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "articula/character/character_mesh.hpp"
@@ -37,6 +38,8 @@ struct CharacterFile {
 // Reads and checks; throws CharacterError naming the file and the JSON pointer. The library is
 // validated by the library's own rules (its issues come out under "/library").
 CharacterFile readCharacterFile(const std::string& path);
+// The same from bytes already read; `path` is what errors name and where the mesh is resolved from.
+CharacterFile parseCharacterFile(std::string_view text, const std::string& path);
 // Atomic save (writeFileAtomically). Throws std::runtime_error when it cannot write.
 void saveCharacterFile(const CharacterFile& character, const std::string& path);
 std::string serializeCharacterFile(const CharacterFile& character);
@@ -44,6 +47,8 @@ std::string serializeCharacterFile(const CharacterFile& character);
 // True when the file at `path` looks like a character file (a JSON object whose "format" is
 // kCharacterFormat), read from its first bytes; false for a library or anything else.
 bool isCharacterFile(const std::string& path);
+// The same test on a file's first bytes.
+bool isCharacterText(std::string_view head);
 
 // The mesh path resolved against the character file's folder.
 std::string resolvedMeshPath(const CharacterFile& character, const std::string& characterPath);

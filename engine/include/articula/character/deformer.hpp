@@ -5,6 +5,7 @@
 // that is exactly 0 outside the face. Upper-lip vertices bind only above the surface's lip line,
 // lower-lip ones only below; the mouth interior blends the two lips' motion; lower teeth (and
 // tongue) move rigidly with the jaw; everything else stays.
+#include <array>
 #include <map>
 #include <span>
 #include <string>
@@ -14,6 +15,8 @@
 #include "articula/character/character.hpp"
 #include "articula/character/character_mesh.hpp"
 #include "articula/head/muscle_field.hpp"
+#include "articula/surface/bspline_basis.hpp"
+#include "articula/surface/bspline_surface.hpp"
 
 namespace articula::character {
 
@@ -47,33 +50,56 @@ class Deformer {
     std::size_t boundVertices() const;
 
   private:
-    struct Bound {
-        std::uint32_t vertex;
-        float u, v;
-        glm::vec3 offset;  // in (du, n x du, n) of the rest surface
-        float weight;      // falloff, (0, 1]
+    struct Stencil {  // the non-zero basis values at one (u, v) (floats: a frame reads many)
+        int iu = 0, jv = 0;
+        std::array<float, kMaxOrder> nu{}, dnu{}, mv{}, dmv{};
     };
-    struct Blended {  // the mouth interior: a mix of two lip points' motion
-        std::uint32_t vertex;
-        float u, vUpper, vLower, t, weight;
+
+  public:
+    // Where a skin vertex sits on the rest surface: (u, v) and its offset in the local frame
+    // (unit du, n x du, n), head units; the mouth interior's blended vertices have offset 0.
+    struct SurfaceBinding {
+        float u = 0, v = 0;
+        glm::vec3 offset{0.0f};
     };
+
+  private:
     struct Moving {
-        int primitive;
-        bool rigidJaw;
-        std::vector<Bound> bound;
-        std::vector<Blended> blended;
-        std::vector<glm::vec3> rest;  // rigid parts: positions (fit space)
-        glm::mat3 toAccessor;
+        int primitive = -1, mesh = -1, primitiveIndex = -1;
+        std::size_t vertexCount = 0;
+        glm::mat3 toAccessor{1.0f};
+        bool rigidJaw = false;
+        // Skin: bound vertices, their falloff, and their weights over the control points
+        // (compressed rows: vertex k uses control[start[k] .. start[k + 1])).
+        std::vector<std::uint32_t> vertices;
+        std::vector<float> falloff;
+        std::vector<SurfaceBinding> bindings;
+        std::vector<std::uint32_t> start, control;
+        std::vector<float> weight;
+        std::vector<std::uint32_t> jawVertices;
+        std::vector<glm::vec3> jawRest;  // their positions (fit space)
+        std::vector<float> jawWeight;    // 1 on the jaw, less across a gum-and-tongue piece
     };
+    Stencil stencil(double u, double v) const;
+    void addStencil(std::vector<std::pair<int, float>>& out, double u, double v,
+                    double share) const;
+    void smoothWeights(const CharacterPrimitive& p, const std::vector<std::uint32_t>& vertices,
+                       std::vector<std::vector<std::pair<int, float>>>& weights) const;
+    glm::dvec3 place(const Stencil& s, const glm::dvec3& offset,
+                     const std::vector<glm::dvec3>& net) const;
     void evaluate(const std::vector<glm::dvec3>& net,
                   std::vector<std::vector<glm::vec3>>& out) const;
 
     const CharacterFile* character_;
     PoseField field_;
+    SurfaceSpec spec_;
+    PeriodicBasis basisU_;
+    ClampedBasis basisV_;
     std::vector<glm::dvec3> restNet_;
     std::vector<Moving> parts_;
     std::vector<int> moving_;
-    std::vector<std::pair<float, float>> jawSamples_;  // (u, v) the jaw's rigid motion is fitted to
+    std::vector<Stencil> jawSamples_;  // the lower face the jaw's motion is fitted to
+    std::vector<glm::dvec3> jawRest_;
 };
 
 }  // namespace articula::character

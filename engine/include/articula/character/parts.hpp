@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "articula/character/character_mesh.hpp"
+#include "articula/character/landmarks.hpp"
 
 namespace articula::character {
 
@@ -22,10 +23,11 @@ PartOverride parsePartOverride(const std::string& text);
 // landmarks are known). Overrides win; an override that matches nothing throws CharacterError.
 void classifyByName(CharacterMesh& mesh, const std::vector<PartOverride>& overrides);
 
-// The second pass, once the mouth is known: teeth not told apart by name are upper when they
-// lie above the mouth-corner line, lower otherwise. `mouthHeight` is the corners' mean height
-// (y) in the fit space. Overrides are kept.
-void classifyTeeth(CharacterMesh& mesh, double mouthHeight,
+// The second pass, once the mouth is known: teeth, gums and tongue not told apart by name are
+// lower_teeth when a piece of them lies below the mouth corners' line (or reaches far below it),
+// upper_teeth otherwise; the deformer then moves only what lies below (deformer.hpp). Overrides
+// are kept.
+void classifyTeeth(CharacterMesh& mesh, const FaceLandmarks& landmarks,
                    const std::vector<PartOverride>& overrides);
 
 }  // namespace articula::character
