@@ -12,6 +12,7 @@
 #include "articula/exchange/gltf_export.hpp"
 #include "articula/io/atomic_output_stream.hpp"
 #include "command_registry.hpp"
+#include "export_character.hpp"
 #include "export_cues.hpp"
 #include "finite_range.hpp"
 #include "phrase.hpp"
@@ -29,6 +30,7 @@ struct ExportOptions {
     double fps = 30.0;
     int su = 160;
     int sv = 120;
+    CharacterExportCliOptions character;  // --character: the user's own file (export_character.hpp)
 };
 
 // Writes through `write` to the output: a file atomically, "-" standard output. Returns 0,
@@ -116,6 +118,21 @@ const std::vector<ExportFormat>& exportFormats() {
 constexpr long long kMaxMeshSamples = 512 * 512;
 
 int runExport(const ExportOptions& o) {
+    if (!o.character.character.empty()) {
+        if (o.bake || o.allPoses || o.format != "glb") {
+            std::fprintf(stderr,
+                         "articula export: --character writes the character's own file: --format, --bake and "
+                         "--all-poses do not apply (the output's extension picks .glb, .gltf or .vrm)\n");
+            return 2;
+        }
+        CharacterExportCliOptions c = o.character;
+        c.fps = o.fps;
+        return exportCharacter(c, o.phrase, o.output);
+    }
+    if (!o.character.visemes.empty() || o.character.replace) {
+        std::fprintf(stderr, "articula export: --visemes and --replace need --character\n");
+        return 2;
+    }
     if (isCueExportFormat(o.format))
         return exportCues(o.format, o.phrase, o.cues, o.output.empty() ? "-" : o.output);
     if (o.output.empty()) {  // a binary glb must not pour onto a terminal by default
@@ -171,6 +188,7 @@ const bool registered = registerCommand(
                        "file to write (atomically); - is stdout (required for glb and gltf; the "
                        "cue formats go to stdout without it)");
         addCueExportOptions(sub, o->cues);
+        addCharacterExportOptions(sub, o->character);
         sub.add_flag("--all-poses", o->allPoses,
                      "glTF: a morph target for every pose of the library (named by key), not "
                      "only those the text uses (not with --bake)");

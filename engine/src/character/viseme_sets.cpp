@@ -56,6 +56,7 @@ std::vector<TargetRecipe> oculusTargets(const PoseLibrary& library, bool vrchat)
         r.pose.key = r.name;
         r.madeOf = "library pose \"" + pose->key + "\" (Oculus " + n.shape + ")";
         r.set = vrchat ? VisemeSet::VRChat : VisemeSet::Oculus;
+        r.poses = {{pose->key, 1.0}};
         for (const auto& [key, shape] : mapping->shapeOfPose)
             if (shape == n.shape) r.speaks.push_back(key);
         out.push_back(std::move(r));
@@ -71,6 +72,7 @@ std::vector<TargetRecipe> poseTargets(const PoseLibrary& library) {
         r.pose = pose;
         r.madeOf = "library pose \"" + pose.key + "\"";
         r.set = VisemeSet::Poses;
+        r.poses = {{pose.key, 1.0}};
         r.speaks = {pose.key};
         out.push_back(std::move(r));
     }

@@ -45,6 +45,9 @@ enum class TargetSide { Both, Left, Right };
 struct TargetRecipe {
     std::string name;  // the morph target's name in the file
     Pose pose;         // the muscles it shows (pose.key == name)
+    // The library poses it is (key, weight), for the deformer (TargetSpec::poses): one for
+    // oculus, vrchat and poses; empty for arkit-mouth, whose `pose.muscles` are the target.
+    std::vector<std::pair<std::string, double>> poses;
     TargetSide side = TargetSide::Both;
     std::string madeOf;  // for people: "library pose \"m\" (Oculus PP)", "muscles: ..."
     VisemeSet set = VisemeSet::Oculus;
