@@ -66,6 +66,12 @@ CharacterMesh readAssimpMesh(const std::string& path) {
                                      " is not a finite position");
             p.positions[k] = {v.x, v.y, v.z};
         }
+        p.materialIndex = int(in->mMaterialIndex);
+        if (in->mTextureCoords[0]) {
+            p.uv.resize(in->mNumVertices);
+            for (unsigned k = 0; k < in->mNumVertices; ++k)
+                p.uv[k] = {in->mTextureCoords[0][k].x, in->mTextureCoords[0][k].y};
+        }
         p.triangles.reserve(std::size_t(in->mNumFaces) * 3);
         for (unsigned f = 0; f < in->mNumFaces; ++f) {
             const aiFace& face = in->mFaces[f];

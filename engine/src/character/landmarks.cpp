@@ -272,11 +272,16 @@ FaceLandmarks findLandmarks(const CharacterMesh& mesh) {
     int cornerRow[2] = {mid.minRow, mid.minRow};
     for (int side = 0; side < 2; ++side) {
         const int step = side == 0 ? 1 : -1;
-        int row = mid.minRow;
+        int row = mid.minRow, weak = 0;
+        // The crease fades towards the corner with noise: it ends after three weak columns.
         for (int c = nc + step;
              c > 0 && c < map.width - 1 && std::abs(c - nc) * map.pixel < 0.35 * width; c += step) {
             const SeamColumn s = seamIn(map, c, row, upper.row - lower.row);
-            if (!s.found || s.strength < threshold) break;
+            if (!s.found || s.strength < threshold) {
+                if (++weak >= 3) break;
+                continue;
+            }
+            weak = 0;
             row = s.minRow;
             corner[side] = c;
             cornerRow[side] = row;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "articula/character/assimp_mesh.hpp"
+#include "articula/character/gltf_mesh.hpp"
 
 namespace articula::character {
 
@@ -14,9 +15,7 @@ CharacterMesh readCharacterMeshFile(const std::string& path) {
                    [](unsigned char c) { return std::tolower(c); });
     if (isAssimpMeshPath(path)) return readAssimpMesh(path);
     if (ext == ".glb" || ext == ".gltf" || ext == ".vrm")
-        throw CharacterError(
-            path +
-            ": glTF characters are read once the glTF reader is in (not yet on this branch)");
+        return characterMeshFromGltf(readGltfDocument(path));
     throw CharacterError(path + ": unknown mesh format \"" + ext +
                          "\" (glTF .glb/.gltf/.vrm, or .obj/.fbx/.dae)");
 }

@@ -9,6 +9,7 @@
 // the face's direction).
 #include <cstdint>
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <stdexcept>
@@ -40,10 +41,12 @@ struct CharacterPrimitive {
     std::vector<glm::vec3>
         positions;  // in the fit space (world, bind pose, node transforms applied)
     std::vector<std::uint32_t> triangles;  // 3 per triangle, each < positions.size()
-    glm::mat3 toAccessor{1.0f};            // linear map from fit-space deltas to the POSITION
-                                           // accessor's own space (inverse node/skin linear
-                                           // part, dequantization), so a delta d in fit space
-                                           // is toAccessor * d in the file
+    std::vector<glm::vec2> uv;   // TEXCOORD_0 (glTF) / the first UV set (Assimp), or empty
+    int materialIndex = -1;      // the file's material index (glTF /materials/N, Assimp's)
+    glm::mat3 toAccessor{1.0f};  // linear map from fit-space deltas to the POSITION
+                                 // accessor's own space (inverse node/skin linear
+                                 // part, dequantization), so a delta d in fit space
+                                 // is toAccessor * d in the file
 };
 
 // The whole character: every triangle primitive of the file, in file order.
