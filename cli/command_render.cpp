@@ -29,6 +29,8 @@ struct RenderOptions {
     int columns = 6;
     double fps = 30.0;
     bool noCaption = false;
+    std::string character;
+    std::string antialias = "default";
     HeadSourceOptions source;
     PhraseOptions phrase;
 };
@@ -80,6 +82,16 @@ int runRender(RenderOptions& o) {
         MotionOptions m;
         m.phrase = o.phrase;
         m.phrase.library = o.source.library;
+        if (!o.character.empty()) {
+            if (!o.source.library.empty())
+                return usage("--character brings its own library: drop --library");
+            m.character = o.character;
+            m.phrase.library = o.character;  // the fitted library speaks
+        }
+        m.antialias = o.antialias == "msaa"   ? Antialias::Msaa
+                      : o.antialias == "fxaa" ? Antialias::Fxaa
+                      : o.antialias == "none" ? Antialias::None
+                                              : Antialias::Default;
         m.output = o.output;
         std::tie(m.width, m.height) = parseSize(o.size.empty() ? "720x720" : o.size);
         m.view = view;
@@ -99,6 +111,8 @@ int runRender(RenderOptions& o) {
             return e.code;
         }
     }
+    if (!o.character.empty())
+        return usage("--character renders a phrase: give TEXT, --cues or --audio");
     if (o.contactSheet) {
         if (!o.source.pose.empty()) return usage("--pose and --contact-sheet exclude each other");
         const PoseLibrary library =
@@ -163,6 +177,14 @@ const bool registered = registerCommand(
             ->capture_default_str();
         sub.add_option("--fps", o->fps, "video frames per second (frame k at t = k/fps)")
             ->check(finiteRange(1.0, 240.0))
+            ->capture_default_str();
+        sub.add_option("--character", o->character,
+                       "a character file (articula character fit): the user's own mesh speaks "
+                       "the phrase, lit, with its base-colour textures");
+        sub.add_option("--antialias", o->antialias,
+                       "video edges: msaa (4x, the built-in head's default), fxaa (on each "
+                       "frame, a character's default: far cheaper on a software GL), none")
+            ->check(CLI::IsMember({"default", "msaa", "fxaa", "none"}))
             ->capture_default_str();
         sub.add_flag("--no-caption", o->noCaption,
                      "video: no subtitle of the phrase with the current sound highlighted");

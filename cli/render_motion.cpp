@@ -14,9 +14,11 @@
 #include "articula/audio/wav_writer.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/io/pending_temp_files.hpp"
+#include "articula/io/terminal_text.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/phrase_frames.hpp"
 #include "articula/render/video_render.hpp"
+#include "character_video.hpp"
 
 namespace articula::cli {
 namespace {
@@ -58,6 +60,16 @@ class TemporaryWav {
 
 int renderMotion(const MotionOptions& o) {
     Phrase phrase = preparePhrase(o.phrase, "render");
+    std::optional<CharacterVideo> character;
+    if (!o.character.empty()) {
+        try {
+            character.emplace(loadCharacterVideo(o.character, o.view));
+        } catch (const character::CharacterError& e) {
+            throw PhraseError(1, e.what());
+        }
+        for (const auto& note : character->notes)
+            std::fprintf(stderr, "articula render: %s\n", printable(note).c_str());
+    }
     const Timeline& timeline = *phrase.timeline;
     const PoseField field(phrase.library);
     // A video carries what is heard (the espeak speech, the recording); PNG frames cannot, so
@@ -80,6 +92,11 @@ int renderMotion(const MotionOptions& o) {
     settings.controlNet = o.net;
     settings.caption = o.caption && o.phrase.cues.empty();  // a cue file has no text to show
     settings.captionText = phrase.input.bytes;
+    const Antialias aa = o.antialias != Antialias::Default ? o.antialias
+                         : character                       ? Antialias::Fxaa
+                                                           : Antialias::Msaa;
+    settings.multisamples = aa == Antialias::Msaa ? 4 : 0;
+    settings.smoothEdges = aa == Antialias::Fxaa;
     const std::size_t frames = frameCount(timeline.duration(), o.fps);
     const bool tty = o.progress && isatty(STDERR_FILENO);
     const auto start = std::chrono::steady_clock::now();
@@ -87,16 +104,21 @@ int renderMotion(const MotionOptions& o) {
     const char* phasesEnv = std::getenv("ARTICULA_RENDER_PHASES");
     const bool phases = phasesEnv && std::string(phasesEnv) == "1";
     render::VideoTimes times;
-    render::renderVideo(
-        phrase.library.head, settings, frames, render::phraseFrames(timeline, field, o.fps), *sink,
-        [&](std::size_t done, std::size_t total) {
-            if (tty && (done % 5 == 0 || done == total))
-                drawProgress(done, total,
-                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                                 .count());
-            return true;
-        },
-        phases ? &times : nullptr);
+    const auto progress = [&](std::size_t done, std::size_t total) {
+        if (tty && (done % 5 == 0 || done == total))
+            drawProgress(
+                done, total,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        return true;
+    };
+    const render::VideoSampler head = render::phraseFrames(timeline, field, o.fps);
+    if (character)
+        render::renderMeshVideo(character->scene, character->camera, settings, frames,
+                                characterFrames(*character, head), *sink, progress,
+                                phases ? &times : nullptr);
+    else
+        render::renderVideo(phrase.library.head, settings, frames, head, *sink, progress,
+                            phases ? &times : nullptr);
     if (tty) std::fputc('\n', stderr);
     std::fprintf(stderr,
                  "articula render: wrote %s (%zu frames, %.2f s at %g fps, %dx%d%s%s%s)%s\n",

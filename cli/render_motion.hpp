@@ -7,6 +7,11 @@
 
 namespace articula::cli {
 
+// How edges are smoothed: 4x multisampling (the built-in head's default), FXAA on the
+// read-back frame (a character's default: llvmpipe's multisampling costs more than its whole
+// frame), or not at all.
+enum class Antialias { Default, Msaa, Fxaa, None };
+
 struct MotionOptions {
     PhraseOptions phrase;
     std::string output;
@@ -16,6 +21,10 @@ struct MotionOptions {
     bool caption = true;
     bool net = false;
     bool progress = true;  // only drawn when stderr is a terminal
+    // A character file (docs/CHARACTER.md): its own mesh speaks instead of the built-in head
+    // (phrase.library is then the character file too: its fitted library).
+    std::string character;
+    Antialias antialias = Antialias::Default;
 };
 
 int renderMotion(const MotionOptions& options);

@@ -1,0 +1,177 @@
+#include "character_video.hpp"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <map>
+#include <optional>
+
+#include "articula/character/assimp_mesh.hpp"
+#include "articula/character/gltf_document.hpp"
+#include "articula/character/gltf_material.hpp"
+#include "articula/render/texture_decode.hpp"
+
+namespace articula::cli {
+namespace {
+
+// Display colours for parts whose file gives none (OBJ without its .mtl, FBX, DAE): by role,
+// and by name for the usual dark bits (lashes, brows, hair).
+glm::vec4 roleColour(const character::CharacterPrimitive& p) {
+    using character::PartRole;
+    std::string name = p.name + " " + p.material;
+    for (auto& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const bool dark = name.find("lash") != std::string::npos ||
+                      name.find("brow") != std::string::npos ||
+                      name.find("hair") != std::string::npos;
+    switch (p.role) {
+        case PartRole::Skin:
+            return {0.87f, 0.72f, 0.63f, 1.0f};
+        case PartRole::Eyes:
+            return {0.93f, 0.93f, 0.91f, 1.0f};
+        case PartRole::UpperTeeth:
+            return {0.94f, 0.92f, 0.85f, 1.0f};
+        case PartRole::LowerTeeth:
+            return {0.80f, 0.50f, 0.50f, 1.0f};  // gums and tongue
+        case PartRole::Other:
+            break;
+    }
+    return dark ? glm::vec4{0.18f, 0.13f, 0.10f, 1.0f} : glm::vec4{0.62f, 0.62f, 0.64f, 1.0f};
+}
+
+// Shells over the eyes that real-time heads carry for shading (ICT's EyeOcclusion, EyeBlend,
+// the lacrimal fluid, tear lines): meant to be nearly transparent, never grey skins.
+bool eyeShell(const character::CharacterPrimitive& p) {
+    std::string name = p.name + " " + p.material;
+    for (auto& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* word : {"occlusion", "eyeblend", "lacrimal", "tearline", "tear_line"})
+        if (name.find(word) != std::string::npos) return true;
+    return false;
+}
+
+// glTF's factor is linear; the renderer takes display values (gamma 2, as it shades).
+glm::vec4 display(const glm::vec4& linear) {
+    return {std::sqrt(std::max(linear.r, 0.0f)), std::sqrt(std::max(linear.g, 0.0f)),
+            std::sqrt(std::max(linear.b, 0.0f)), linear.a};
+}
+
+// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * (u, v, 1), its matrices
+// column by column as the extension writes them.
+glm::mat3 uvTransform(const character::GltfBaseColor& c) {
+    const float cs = std::cos(c.rotation), sn = std::sin(c.rotation);
+    const glm::mat3 t(1, 0, 0, 0, 1, 0, c.offset.x, c.offset.y, 1);
+    const glm::mat3 r(cs, sn, 0, -sn, cs, 0, 0, 0, 1);
+    const glm::mat3 s(c.scale.x, 0, 0, 0, c.scale.y, 0, 0, 0, 1);
+    return t * r * s;
+}
+
+// The materials of a glTF character: its own base colours and textures (each image decoded
+// once, however many parts use it).
+void gltfMaterials(const std::string& meshPath, CharacterVideo& v) {
+    const character::GltfDocument doc = character::readGltfDocument(meshPath);
+    std::map<int, int> textureOfImage;
+    for (std::size_t k = 0; k < v.mesh->primitives.size(); ++k) {
+        const auto& p = v.mesh->primitives[k];
+        render::MeshMaterial& m = v.scene.parts[k].material;
+        const character::GltfBaseColor c = character::baseColorOf(doc, p.materialIndex);
+        m.baseColour = display(c.factor);
+        if (p.materialIndex >= 0) {
+            const auto& material = doc.model.materials[p.materialIndex];
+            m.doubleSided = material.doubleSided;
+            m.alphaCutoff = float(material.alphaCutoff);
+            m.alpha = material.alphaMode == "MASK"    ? render::MeshAlpha::Mask
+                      : material.alphaMode == "BLEND" ? render::MeshAlpha::Blend
+                                                      : render::MeshAlpha::Opaque;
+        }
+        if (c.image < 0) continue;
+        if (c.texCoord != 0 || p.uv.empty()) {
+            v.notes.push_back(p.name + ": its texture's UV set " + std::to_string(c.texCoord) +
+                              " is not read; drawn in its base colour");
+            continue;
+        }
+        auto [at, added] = textureOfImage.try_emplace(c.image, -1);
+        if (added) {
+            const std::string what = meshPath + ": /images/" + std::to_string(c.image);
+            try {
+                v.scene.textures.push_back(
+                    render::decodeTexture(character::imageBytes(doc, c.image), c.mimeType, what));
+                at->second = static_cast<int>(v.scene.textures.size()) - 1;
+            } catch (const std::runtime_error& e) {
+                // A texture that cannot be shown is not a reason to show nothing.
+                v.notes.push_back(std::string(e.what()) + "; drawn in its base colour");
+            }
+        }
+        m.texture = at->second;
+        m.uvTransform = uvTransform(c);
+    }
+}
+
+bool isGltfFamily(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    for (auto& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".glb" || ext == ".gltf" || ext == ".vrm";
+}
+
+// Frames the face: between the eyes and the mouth, the head's height, seen along the face's
+// forward (the fit's rotation of the head's +z) turned by the view preset's yaw.
+render::Camera faceCameraOf(const character::CharacterFile& c, render::ViewPreset view) {
+    const auto& l = c.landmarks;
+    const glm::dvec3 eyes =
+        0.25 * (l.eyeOuterLeft + l.eyeInnerLeft + l.eyeInnerRight + l.eyeOuterRight);
+    const glm::dvec3 mouth = 0.5 * (l.upperLip + l.lowerLip);
+    const glm::vec3 target = glm::vec3(0.5 * (eyes + mouth));
+    render::Camera camera = render::faceCamera(target, float(l.headHeight()), view);
+    const glm::dvec3 forward = c.headToMesh.rotation * glm::dvec3(0, 0, 1);
+    camera.yaw += float(std::atan2(forward.x, forward.z));
+    return camera;
+}
+
+}  // namespace
+
+CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view) {
+    CharacterVideo v;
+    v.file =
+        std::make_unique<character::CharacterFile>(character::readCharacterFile(characterPath));
+    v.mesh = std::make_unique<character::CharacterMesh>(
+        character::loadCharacterMesh(*v.file, characterPath));
+    v.deformer = std::make_unique<character::Deformer>(*v.file, *v.mesh);
+    for (const auto& p : v.mesh->primitives) {
+        render::MeshScenePart part;
+        part.positions = p.positions;
+        part.uvs = p.uv;
+        part.triangles = p.triangles;
+        part.material.baseColour = roleColour(p);
+        part.material.doubleSided = true;
+        if (p.role == character::PartRole::Other && eyeShell(p)) {
+            part.material.alpha = render::MeshAlpha::Blend;
+            part.material.baseColour = {0.2f, 0.15f, 0.15f, 0.12f};
+        }
+        v.scene.parts.push_back(std::move(part));
+    }
+    const std::string meshPath = character::resolvedMeshPath(*v.file, characterPath);
+    if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
+    v.camera = faceCameraOf(*v.file, view);
+    return v;
+}
+
+render::MeshVideoSampler characterFrames(const CharacterVideo& video,
+                                         const render::VideoSampler& head) {
+    auto net = std::make_shared<render::VideoFrameContent>();
+    auto deltas = std::make_shared<std::vector<std::vector<glm::vec3>>>();
+    return [&video, &head, net, deltas](std::size_t k, render::MeshFrameContent& out) {
+        head(k, *net);
+        out.captionOffset = net->captionOffset;
+        out.captionLength = net->captionLength;
+        video.deformer->deformNet(net->net, *deltas);
+        const auto& moving = video.deformer->movingPrimitives();
+        for (std::size_t m = 0; m < moving.size() && m < deltas->size(); ++m) {
+            const int p = moving[m];
+            const auto& rest = video.mesh->primitives[p].positions;
+            const auto& d = (*deltas)[m];
+            auto& posed = out.positions[p];
+            posed.resize(rest.size());
+            for (std::size_t i = 0; i < rest.size(); ++i) posed[i] = rest[i] + d[i];
+        }
+    };
+}
+
+}  // namespace articula::cli
