@@ -25,36 +25,15 @@
 #include "articula/render/video_render.hpp"
 #include "articula/speech/text_to_sounds.hpp"
 #include "articula/speech/timeline.hpp"
+#include "video_bench_support.hpp"
 
 using namespace articula;
+using bench::childCpuSeconds;
+using bench::cpuSeconds;
+using bench::MemorySink;
+using bench::seconds;
 
 namespace {
-
-class MemorySink : public render::FrameSink {
-  public:
-    void write(const render::Image& frame) override { frames.push_back(frame); }
-    void finish() override {}
-    std::vector<render::Image> frames;
-};
-
-// This process's CPU time, llvmpipe's rasterizer threads included.
-double cpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-// CPU time of the children that ended (ffmpeg).
-double childCpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_CHILDREN, &u);
-    auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
-    return s(u.ru_utime) + s(u.ru_stime);
-}
-
-double seconds(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 struct Row {
     std::string what;

@@ -18,34 +18,13 @@ layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 uniform mat4 uView, uProj;
 uniform mat3 uUvTransform;
-out vec3 vPos, vNormal;
+out vec3 vFront, vBack, vSpecFront, vSpecBack;
 out vec2 vUv;
-void main() {
-    vec4 p = uView * vec4(aPos, 1.0);
-    vPos = p.xyz;
-    vNormal = mat3(uView) * aNormal;
-    vUv = (uUvTransform * vec3(aUv, 1.0)).xy;
-    gl_Position = uProj * p;
-})";
-
 // The head's lighting (head_renderer.cpp): a warm key from the upper left, a cool fill, a rim
-// from behind, soft specular; linear with a gamma of 2 (squared in, sqrt out).
-const char* kMeshFs = R"(#version 330 core
-in vec3 vPos, vNormal;
-in vec2 vUv;
-uniform vec4 uBaseColour;
-uniform int uTextured, uMask;
-uniform float uCutoff;
-uniform sampler2D uTexture;
-out vec4 fragColour;
-void main() {
-    vec4 base = uBaseColour;
-    if (uTextured != 0) base *= texture(uTexture, vUv);
-    if (uMask != 0 && base.a < uCutoff) discard;
-    vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(-vPos);
-    vec3 albedo = base.rgb * base.rgb;
+// from behind, soft specular; linear with a gamma of 2 (squared in, sqrt out). Lit per vertex
+// (a character's mesh is dense: ~1 vertex per few pixels of the face) for both sides, so the
+// fragment shader only looks up the texture: llvmpipe pays for every fragment instruction.
+void light(vec3 n, vec3 v, out vec3 diffuse, out vec3 spec) {
     vec3 keyDir = normalize(vec3(-0.5, 0.6, 0.65));
     vec3 fillDir = normalize(vec3(0.7, 0.1, 0.5));
     vec3 rimDir = normalize(vec3(0.0, 0.4, -1.0));
@@ -58,9 +37,33 @@ void main() {
     s8 *= s8;
     s8 *= s8;
     s8 *= s8;
-    float spec = s8 * s8 * s8 * s8 * s8 * 0.12;  // power 40
-    vec3 c = albedo * (0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0))
-           + spec * vec3(1.0) + rim * 0.2 * vec3(0.9, 0.95, 1.0);
+    diffuse = 0.16 + 1.05 * key * vec3(1.0, 0.96, 0.9) + 0.35 * fill * vec3(0.8, 0.87, 1.0);
+    spec = s8 * s8 * s8 * s8 * s8 * 0.12 * vec3(1.0) + rim * 0.2 * vec3(0.9, 0.95, 1.0);
+}
+void main() {
+    vec4 p = uView * vec4(aPos, 1.0);
+    vec3 n = normalize(mat3(uView) * aNormal);
+    vec3 v = normalize(-p.xyz);
+    light(n, v, vFront, vSpecFront);
+    light(-n, v, vBack, vSpecBack);
+    vUv = (uUvTransform * vec3(aUv, 1.0)).xy;
+    gl_Position = uProj * p;
+})";
+
+const char* kMeshFs = R"(#version 330 core
+in vec3 vFront, vBack, vSpecFront, vSpecBack;
+in vec2 vUv;
+uniform vec4 uBaseColour;
+uniform int uTextured, uMask;
+uniform float uCutoff;
+uniform sampler2D uTexture;
+out vec4 fragColour;
+void main() {
+    vec4 base = uBaseColour;
+    if (uTextured != 0) base *= texture(uTexture, vUv);
+    if (uMask != 0 && base.a < uCutoff) discard;
+    vec3 albedo = base.rgb * base.rgb;
+    vec3 c = gl_FrontFacing ? albedo * vFront + vSpecFront : albedo * vBack + vSpecBack;
     fragColour = vec4(sqrt(c), uMask != 0 ? 1.0 : base.a);
 })";
 
@@ -124,7 +127,7 @@ int MeshRenderer::addTexture(const MeshTexture& t) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  t.rgba.data());
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);

@@ -1,0 +1,132 @@
+// articula-character-render-bench CHAR.json [--size WxH] [--text T]: `articula render TEXT
+// --character CHAR.json` against ffmpeg's own encode of the same frames, in the same run
+// (issue: at most 4x the encode). Passes, wall clock (the machine is shared: run it a few
+// times, and quote `lscpu`'s model):
+//   render only (fxaa)     the character's frames into memory, FXAA on each (the default)
+//   render only (msaa 4x)  the same with 4x multisampling instead, for the comparison
+//   ffmpeg only            the fxaa frames piped into the same ffmpeg command (H.264) alone
+//   render + encode        the whole export, frames rendered while the writer thread encodes
+// The character's mesh and drawing are the CLI's own (cli/character_video.cpp, compiled in).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "../../cli/character_video.hpp"
+#include "articula/character/character_mesh.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/speech/text_to_sounds.hpp"
+#include "articula/speech/timeline.hpp"
+#include "video_bench_support.hpp"
+
+using namespace articula;
+using bench::childCpuSeconds;
+using bench::cpuSeconds;
+using bench::MemorySink;
+using bench::seconds;
+
+int main(int argc, char** argv) {
+    std::string characterPath, text = "Мама мыла раму";
+    int width = 640, height = 480;
+    for (int k = 1; k < argc; ++k) {
+        const std::string a = argv[k];
+        if (a == "--size" && k + 1 < argc) {
+            if (std::sscanf(argv[++k], "%dx%d", &width, &height) != 2) return 2;
+        } else if (a == "--text" && k + 1 < argc) {
+            text = argv[++k];
+        } else {
+            characterPath = a;
+        }
+    }
+    if (characterPath.empty()) {
+        std::fprintf(stderr, "usage: %s CHAR.json [--size WxH] [--text T]\n", argv[0]);
+        return 2;
+    }
+    try {
+        const cli::CharacterVideo video =
+            cli::loadCharacterVideo(characterPath, render::ViewPreset::Front);
+        const PoseLibrary& lib = video.file->library;
+        TextOptions textOptions;
+        textOptions.lenient = true;
+        const Timeline timeline(lib, textToSounds(text, lib, textOptions).sounds,
+                                TimelineOptions{});
+        const PoseField field(lib);
+        const double fps = 30.0;
+        const std::size_t frames = frameCount(timeline.duration(), fps);
+        std::vector<PoseWeight> state;
+        const render::VideoSampler head = [&](std::size_t k, render::VideoFrameContent& c) {
+            const double t = frameTime(k, fps);
+            timeline.stateAt(t, state);
+            field.net(state, c.net);
+            const Sound& s = timeline.sounds()[timeline.soundAt(t)].sound;
+            c.captionOffset = s.offset;
+            c.captionLength = s.length;
+        };
+        const auto sampler = cli::characterFrames(video, head);
+        render::VideoSettings fxaa;
+        fxaa.width = width;
+        fxaa.height = height;
+        fxaa.captionText = text;
+        fxaa.multisamples = 0;
+        fxaa.smoothEdges = true;
+        render::VideoSettings msaa = fxaa;
+        msaa.multisamples = 4;
+        msaa.smoothEdges = false;
+
+        std::printf(
+            "articula-character-render-bench: \"%s\", %zu frames at %dx%d, %zu vertices (%s)\n",
+            text.c_str(), frames, width, height, video.mesh->vertexCount(), characterPath.c_str());
+        MemorySink kept;
+        double renderOnly = 0;
+        for (const auto* s : {&fxaa, &msaa}) {
+            MemorySink memory;
+            render::VideoTimes times;
+            const double cpu0 = cpuSeconds();
+            render::renderMeshVideo(video.scene, video.camera, *s, frames, sampler, memory, {},
+                                    &times);
+            const double n = double(frames) / 1000.0;
+            std::printf(
+                "  render only (%s)       %6.2f s  %5.1f frames/s   CPU %.1f ms a frame; "
+                "wall ms a frame: draw %.1f, read-back + AA %.1f, sample %.2f\n",
+                s == &fxaa ? "fxaa   " : "msaa 4x", times.total, frames / times.total,
+                (cpuSeconds() - cpu0) / n, times.draw / n, times.readBack / n, times.sample / n);
+            if (s == &fxaa) {
+                renderOnly = times.total;
+                kept = std::move(memory);
+            }
+        }
+        const std::string out =
+            (std::filesystem::temp_directory_path() /
+             ("articula-character-bench-" + std::to_string(::getpid()) + ".mp4"))
+                .string();
+        auto start = std::chrono::steady_clock::now();
+        double child0 = childCpuSeconds();
+        {
+            auto sink = render::openFrameSink(out, width, height, fps);
+            for (const auto& f : kept.frames) sink->write(f);
+            sink->finish();
+        }
+        const double encode = seconds(start);
+        std::printf(
+            "  ffmpeg only              %6.2f s  %5.1f frames/s   ffmpeg's CPU %.1f ms a frame\n",
+            encode, frames / encode, (childCpuSeconds() - child0) * 1000.0 / double(frames));
+        start = std::chrono::steady_clock::now();
+        {
+            auto sink = render::openFrameSink(out, width, height, fps);
+            render::renderMeshVideo(video.scene, video.camera, fxaa, frames, sampler, *sink);
+        }
+        const double whole = seconds(start);
+        std::filesystem::remove(out);
+        std::printf("  render + encode (fxaa)   %6.2f s  %5.1f frames/s\n", whole, frames / whole);
+        std::printf(
+            "  ratio to the encode alone: render + encode %.2fx, render only %.2fx "
+            "(goal: at most 4x)\n",
+            whole / encode, renderOnly / encode);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
