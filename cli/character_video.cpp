@@ -8,6 +8,10 @@
 #include "articula/character/assimp_mesh.hpp"
 #include "articula/character/gltf_document.hpp"
 #include "articula/character/gltf_material.hpp"
+#include "articula/character/viseme_sets.hpp"
+#include "articula/head/muscle_field.hpp"
+#include "articula/render/framebuffer.hpp"
+#include "articula/render/offscreen_context.hpp"
 #include "articula/render/texture_decode.hpp"
 
 namespace articula::cli {
@@ -113,13 +117,16 @@ bool isGltfFamily(const std::string& path) {
 
 // Frames the face: between the eyes and the mouth, the head's height, seen along the face's
 // forward (the fit's rotation of the head's +z) turned by the view preset's yaw.
-render::Camera faceCameraOf(const character::CharacterFile& c, render::ViewPreset view) {
+render::Camera faceCameraOf(const character::CharacterFile& c, render::ViewPreset view,
+                            CharacterFraming framing) {
     const auto& l = c.landmarks;
     const glm::dvec3 eyes =
         0.25 * (l.eyeOuterLeft + l.eyeInnerLeft + l.eyeInnerRight + l.eyeOuterRight);
     const glm::dvec3 mouth = 0.5 * (l.upperLip + l.lowerLip);
-    const glm::vec3 target = glm::vec3(0.5 * (eyes + mouth));
-    render::Camera camera = render::faceCamera(target, float(l.headHeight()), view);
+    const bool close = framing == CharacterFraming::Mouth;
+    const glm::vec3 target = glm::vec3(close ? mouth : 0.5 * (eyes + mouth));
+    render::Camera camera =
+        render::faceCamera(target, float(l.headHeight() * (close ? 0.4 : 1.0)), view);
     const glm::dvec3 forward = c.headToMesh.rotation * glm::dvec3(0, 0, 1);
     camera.yaw += float(std::atan2(forward.x, forward.z));
     return camera;
@@ -127,7 +134,8 @@ render::Camera faceCameraOf(const character::CharacterFile& c, render::ViewPrese
 
 }  // namespace
 
-CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view) {
+CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view,
+                                  CharacterFraming framing) {
     CharacterVideo v;
     v.file =
         std::make_unique<character::CharacterFile>(character::readCharacterFile(characterPath));
@@ -149,8 +157,42 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
     }
     const std::string meshPath = character::resolvedMeshPath(*v.file, characterPath);
     if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
-    v.camera = faceCameraOf(*v.file, view);
+    v.camera = faceCameraOf(*v.file, view, framing);
     return v;
+}
+
+Pose characterStillPose(const CharacterVideo& video, const std::string& key) {
+    const PoseLibrary& library = video.file->library;
+    if (const Pose* p = library.findPose(key)) return *p;
+    const std::string viseme = key.rfind("viseme_", 0) == 0 ? key : "viseme_" + key;
+    std::string names;
+    for (const auto& recipe : character::visemeTargets(library, character::VisemeSet::Oculus)) {
+        if (recipe.name == viseme) return recipe.pose;
+        names += (names.empty() ? "" : " ") + recipe.name;
+    }
+    throw character::CharacterError("'" + key + "' is neither a pose of the character's library (" +
+                                    library.name + ") nor an Oculus viseme (" + names + ")");
+}
+
+render::Image renderCharacterStill(const CharacterVideo& video, const Pose& pose, int width,
+                                   int height) {
+    const auto context = render::OffscreenContext::create();
+    render::Framebuffer framebuffer(width, height, 4);
+    render::MeshRenderer renderer;
+    for (const auto& texture : video.scene.textures) renderer.addTexture(texture);
+    for (const auto& p : video.scene.parts)
+        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material});
+    std::vector<std::vector<glm::vec3>> deltas;
+    video.deformer->deformNet(deformedNet(video.file->library, pose), deltas);
+    const auto& moving = video.deformer->movingPrimitives();
+    for (std::size_t m = 0; m < moving.size() && m < deltas.size(); ++m) {
+        std::vector<glm::vec3> posed = video.mesh->primitives[moving[m]].positions;
+        for (std::size_t i = 0; i < posed.size(); ++i) posed[i] += deltas[m][i];
+        renderer.setPositions(moving[m], posed);
+    }
+    framebuffer.bind();
+    renderer.draw(video.camera, width, height);
+    return framebuffer.read();
 }
 
 render::MeshVideoSampler characterFrames(const CharacterVideo& video,

@@ -11,6 +11,7 @@
 
 #include "articula/character/character.hpp"
 #include "articula/character/deformer.hpp"
+#include "articula/render/image.hpp"
 #include "articula/render/mesh_video.hpp"
 
 namespace articula::cli {
@@ -26,8 +27,21 @@ struct CharacterVideo {
     std::vector<std::string> notes;  // what was drawn differently than the file says, for stderr
 };
 
+// What the camera frames: the whole head, or a close-up of the mouth (the lips and chin).
+enum class CharacterFraming { Face, Mouth };
+
 // Throws character::CharacterError (the file, the mesh, a texture: exit 1).
-CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view);
+CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view,
+                                  CharacterFraming framing = CharacterFraming::Face);
+
+// The pose a still shows: a library pose by key, or an Oculus viseme by its name ("viseme_PP",
+// or "PP") through the library's cue map. Throws character::CharacterError naming the key and
+// what there is.
+Pose characterStillPose(const CharacterVideo& video, const std::string& key);
+
+// A still of the character in `pose` (4x multisampled), framed as the videos are.
+render::Image renderCharacterStill(const CharacterVideo& video, const Pose& pose, int width,
+                                   int height);
 
 // Frame k of the character: the head's frame k from `head` (phraseFrames), its net deformed
 // onto the mesh. Keeps a reference to video and head: both must outlive it.

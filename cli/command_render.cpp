@@ -4,6 +4,7 @@
 //   articula render TEXT -o out.mp4 | -o frames/%05d.png
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "articula/io/atomic_file.hpp"
@@ -12,6 +13,7 @@
 #include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
+#include "character_video.hpp"
 #include "command_registry.hpp"
 #include "finite_range.hpp"
 #include "head_source.hpp"
@@ -31,6 +33,7 @@ struct RenderOptions {
     bool noCaption = false;
     std::string character;
     std::string antialias = "default";
+    std::string framing = "face";
     HeadSourceOptions source;
     PhraseOptions phrase;
 };
@@ -86,6 +89,7 @@ int runRender(RenderOptions& o) {
             if (!o.source.library.empty())
                 return usage("--character brings its own library: drop --library");
             m.character = o.character;
+            m.mouthFraming = o.framing == "mouth";
             m.phrase.library = o.character;  // the fitted library speaks
         }
         m.antialias = o.antialias == "msaa"   ? Antialias::Msaa
@@ -111,8 +115,32 @@ int runRender(RenderOptions& o) {
             return e.code;
         }
     }
-    if (!o.character.empty())
-        return usage("--character renders a phrase: give TEXT, --cues or --audio");
+    if (!o.character.empty()) {
+        if (o.contactSheet || !o.source.library.empty())
+            return usage(
+                "--character brings its own mesh and library: drop --contact-sheet and "
+                "--library");
+        int cw = 0, ch = 0;
+        std::tie(cw, ch) = parseSize(o.size.empty() ? "800x800" : o.size);
+        std::optional<CharacterVideo> video;
+        Pose pose;
+        try {
+            video.emplace(loadCharacterVideo(
+                o.character, view,
+                o.framing == "mouth" ? CharacterFraming::Mouth : CharacterFraming::Face));
+            pose = o.source.pose.empty() ? Pose{} : characterStillPose(*video, o.source.pose);
+        } catch (const character::CharacterError& e) {
+            std::fprintf(stderr, "articula render: %s\n", printable(e.what()).c_str());
+            return 1;
+        }
+        return renderOrExit3([&] {
+            const render::Image image = renderCharacterStill(*video, pose, cw, ch);
+            writePngOutput(o.output, image);
+            std::fprintf(stderr, "articula render: wrote %s (%dx%d, %s)\n", o.output.c_str(), cw,
+                         ch, o.source.pose.empty() ? "at rest" : printable(o.source.pose).c_str());
+            return 0;
+        });
+    }
     if (o.contactSheet) {
         if (!o.source.pose.empty()) return usage("--pose and --contact-sheet exclude each other");
         const PoseLibrary library =
@@ -180,7 +208,12 @@ const bool registered = registerCommand(
             ->capture_default_str();
         sub.add_option("--character", o->character,
                        "a character file (articula character fit): the user's own mesh speaks "
-                       "the phrase, lit, with its base-colour textures");
+                       "the phrase, lit, with its base-colour textures; without a phrase a still, "
+                       "--pose KEY a library pose or an Oculus viseme (viseme_PP or PP)");
+        sub.add_option("--framing", o->framing,
+                       "with --character: the whole face, or a close-up of the mouth")
+            ->check(CLI::IsMember({"face", "mouth"}))
+            ->capture_default_str();
         sub.add_option("--antialias", o->antialias,
                        "video edges: msaa (4x, the built-in head's default), fxaa (on each "
                        "frame, a character's default: far cheaper on a software GL), none")

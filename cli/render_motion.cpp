@@ -63,7 +63,9 @@ int renderMotion(const MotionOptions& o) {
     std::optional<CharacterVideo> character;
     if (!o.character.empty()) {
         try {
-            character.emplace(loadCharacterVideo(o.character, o.view));
+            character.emplace(loadCharacterVideo(
+                o.character, o.view,
+                o.mouthFraming ? CharacterFraming::Mouth : CharacterFraming::Face));
         } catch (const character::CharacterError& e) {
             throw PhraseError(1, e.what());
         }

@@ -24,6 +24,7 @@ struct MotionOptions {
     // A character file (docs/CHARACTER.md): its own mesh speaks instead of the built-in head
     // (phrase.library is then the character file too: its fitted library).
     std::string character;
+    bool mouthFraming = false;  // with a character: the mouth close up
     Antialias antialias = Antialias::Default;
 };
 

@@ -53,13 +53,25 @@ else
   cat "$tmp/err"; fail "render --character --phonemizer espeak failed"
 fi
 
+# Stills: at rest and in an Oculus viseme by name; the open jaw changes the lower face only.
+"$articula" render --character "$tmp/valid.json" --size 96x72 -o "$tmp/rest.png" 2>"$tmp/err" \
+  || { cat "$tmp/err"; fail "a still of the character at rest"; }
+"$articula" render --character "$tmp/valid.json" --pose viseme_aa --framing mouth --size 96x72 \
+  -o "$tmp/aa-mouth.png" 2>"$tmp/err" || { cat "$tmp/err"; fail "a still in viseme_aa"; }
+"$articula" render --character "$tmp/valid.json" --pose aa --size 96x72 -o "$tmp/aa.png" 2>/dev/null \
+  || fail "a still in aa (the viseme's short name)"
+cmp -s "$tmp/rest.png" "$tmp/aa.png" && fail "the aa still looks like the rest"
+"$articula" render --character "$tmp/valid.json" --pose nosuch -o "$tmp/n.png" 2>"$tmp/err"
+expect_eq $? 1 "an unknown pose"
+grep -q "'nosuch' is neither a pose" "$tmp/err" || fail "the error names the pose: $(cat "$tmp/err")"
+
 # Usage and bad input.
 "$articula" render "ма" --character "$tmp/valid.json" --library "$src/poses/ru.json" \
   -o "$tmp/x.mp4" 2>"$tmp/err"
 expect_eq $? 2 "--character with --library"
 grep -q "drop --library" "$tmp/err" || fail "the usage error says what to do: $(cat "$tmp/err")"
-"$articula" render --character "$tmp/valid.json" -o "$tmp/x.png" 2>"$tmp/err"
-expect_eq $? 2 "--character without a phrase"
+"$articula" render --character "$tmp/valid.json" --contact-sheet -o "$tmp/x.png" 2>"$tmp/err"
+expect_eq $? 2 "--character with --contact-sheet"
 "$articula" render "ма" --character "$tmp/missing.json" -o "$tmp/x.mp4" 2>"$tmp/err"
 expect_eq $? 1 "a missing character file"
 grep -q "missing.json" "$tmp/err" || fail "the error names the file: $(cat "$tmp/err")"
