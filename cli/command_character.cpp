@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "articula/character/character.hpp"
+#include "articula/character/character_fit.hpp"
 #include "articula/character/deformer.hpp"
 #include "articula/character/mesh_reader.hpp"
 #include "articula/character/parts.hpp"
@@ -61,74 +62,32 @@ int fail(const std::exception& e) {
 }
 
 int runFit(const CharacterOptions& o) {
-    CharacterFile c;
-    CharacterMesh mesh;
+    FittedCharacter fitted;
     try {
-        std::vector<PartOverride> overrides;
-        for (const auto& p : o.parts) overrides.push_back(parsePartOverride(p));
-        mesh = readCharacterMeshFile(o.mesh);
-        classifyByName(mesh, overrides);
-        FaceLandmarks l;
-        if (o.landmarks.empty())
-            l = findLandmarks(mesh);
-        else {
-            std::unique_ptr<FaceLandmarks> found;
-            try {
-                found = std::make_unique<FaceLandmarks>(findLandmarks(mesh));
-            } catch (const CharacterError&) {
-            }
-            l = readLandmarksFile(o.landmarks, mesh, found.get());
-        }
-        if (mouthSealed(mesh, l))
-            throw CharacterError(
-                o.mesh +
-                ": the mouth is sealed: the lips are one surface (no opening between them), so "
-                "they cannot part without tearing the mesh. articula does not cut it: open the lip "
-                "seam in your modeller (split the edge loop between the lips) and fit again");
-        classifyTeeth(mesh, l, overrides);
+        FitOptions options;
+        for (const auto& p : o.parts) options.parts.push_back(parsePartOverride(p));
+        options.landmarksFile = o.landmarks;
+        options.characterPath = o.output;
         const PoseLibrary library =
             loadLibraryOrThrow(o.library.empty() ? defaultLibraryPath() : o.library);
-        const FaceRegions regions = faceRegions(mesh, l);
-        const FitResult fit = fitHead(mesh, l, regions, library.head);
-        c.library = retarget(library, fit.head);
-        const LoadResult check = parseLibrary(serializeLibrary(c.library), o.output);
-        if (!check.ok())
-            throw CharacterError("the fitted library does not pass the library's rules:\n" +
-                                 check.formatted());
-        const std::filesystem::path outDir = std::filesystem::absolute(o.output).parent_path();
-        c.meshPath = std::filesystem::absolute(o.mesh)
-                         .lexically_normal()
-                         .lexically_relative(outDir)
-                         .string();
-        if (c.meshPath.empty()) c.meshPath = std::filesystem::absolute(o.mesh).string();
-        c.meshSha256 = sha256File(o.mesh);
-        for (const auto& p : mesh.primitives)
-            c.parts.push_back(
-                {p.mesh, p.primitive, p.name, p.material, p.role, p.positions.size()});
-        c.landmarks = l;
-        c.headToMesh = fit.headToMesh;
-        c.figures = fit.figures;
-        const Deformer deformer(c, mesh);
-        printParts(c.parts);
-        printLandmarks(l);
-        printFigures(c.figures);
-        std::printf(
-            "bound: %zu vertices move (skin in the face, the mouth interior, the lower jaw's "
-            "pieces)\n",
-            deformer.boundVertices());
+        fitted = fitCharacter(o.mesh, library, options);
     } catch (const LibraryLoadFailure& e) {
         std::fprintf(stderr, "%s\n", printable(e.messages(), Newlines::Keep).c_str());
         return 1;
     } catch (const CharacterError& e) {
         return fail(e);
-    } catch (const std::invalid_argument& e) {
-        return fail(e);
     }
+    const CharacterFile& c = fitted.file;
+    printParts(c.parts);
+    printLandmarks(c.landmarks);
+    printFigures(c.figures);
+    std::printf("bound: %zu vertices move (the face's skin, the mouth interior, the lower jaw)\n",
+                fitted.boundVertices);
     try {
         saveCharacterFile(c, o.output);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "articula character: cannot write %s: %s\n", o.output.c_str(),
-                     e.what());
+        std::fprintf(stderr, "articula character: cannot write %s: %s\n",
+                     printable(o.output).c_str(), e.what());
         return 3;
     }
     std::printf("wrote %s\n", printable(o.output).c_str());

@@ -86,6 +86,7 @@ void Deformer::addStencil(std::vector<std::pair<int, float>>& out, double u, dou
 
 void Deformer::smoothWeights(const CharacterPrimitive& p,
                              const std::vector<std::uint32_t>& vertices,
+                             const std::vector<FaceRegion>& regions,
                              std::vector<std::vector<std::pair<int, float>>>& weights) const {
     // Neighbours among the bound vertices (by edges, and by equal positions across UV seams).
     std::vector<int> slot(p.positions.size(), -1);
@@ -94,6 +95,13 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
     auto link = [&](std::uint32_t a, std::uint32_t b) {
         const int sa = slot[a], sb = slot[b];
         if (sa < 0 || sb < 0 || sa == sb) return;
+        // Never across the lip line: the upper lip's motion stays off the lower lip's, also
+        // through the mouth's inside, whose own blend already parts them.
+        const FaceRegion ra = regions[std::size_t(sa)], rb = regions[std::size_t(sb)];
+        if (ra != rb && (ra == FaceRegion::MouthInterior || rb == FaceRegion::MouthInterior ||
+                         (ra == FaceRegion::UpperLip && rb == FaceRegion::LowerLip) ||
+                         (ra == FaceRegion::LowerLip && rb == FaceRegion::UpperLip)))
+            return;
         next[sa].push_back(sb);
         next[sb].push_back(sa);
     };
@@ -167,6 +175,50 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
     const double xR = l.mouthCornerRight.x, xL = l.mouthCornerLeft.x;
     const double mouthY = 0.5 * (l.mouthCornerLeft.y + l.mouthCornerRight.y);
     const double lipSpan = std::max(1e-9, l.upperLip.y - l.lowerLip.y);
+    const std::size_t ns = l.seamUpper.size();
+    std::vector<double> seamX;
+    for (std::size_t k = 1; k + 1 < ns; ++k) {
+        const double s = (l.seamUpper[k].x - xR) / std::max(1e-12, xL - xR);
+        const double u = cornerR->u + s * (cornerL->u - cornerR->u);
+        SeamSample sample;
+        sample.upper = stencil(u, upperInner->v);
+        sample.lower = stencil(u, lowerInner->v);
+        sample.restUpper = place(sample.upper, glm::dvec3(0.0), restNet_);
+        sample.restLower = place(sample.lower, glm::dvec3(0.0), restNet_);
+        sample.restGap = std::max(0.0, l.seamUpper[k].y - l.seamLower[k].y);
+        seam_.push_back(sample);
+        seamX.push_back(l.seamUpper[k].x);
+    }
+    allowedPress_ = 0.004 * l.headHeight();
+    closingTravel_ = 0.016 * l.headHeight();
+    // The mesh's own gap at each sample: the upper lip's lowest vertex near it minus the lower
+    // lip's highest (the lips are told apart by the mesh, faceRegions), at least 0.
+    {
+        std::vector<double> lowestUpper(seam_.size(), 1e300), highestLower(seam_.size(), -1e300);
+        const double column = seamX.size() > 1 ? std::abs(seamX[1] - seamX[0]) : mouthW;
+        for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+            if (mesh.primitives[pi].role != PartRole::Skin) continue;
+            const auto& pos = mesh.primitives[pi].positions;
+            for (std::size_t k = 0; k < pos.size(); ++k) {
+                const FaceRegion r = regions.of[pi][k];
+                if (r != FaceRegion::UpperLip && r != FaceRegion::LowerLip) continue;
+                for (std::size_t q = 0; q < seam_.size(); ++q) {
+                    const glm::dvec3 sp = 0.5 * (l.seamUpper[q + 1] + l.seamLower[q + 1]);
+                    if (std::abs(pos[k].x - seamX[q]) > 0.75 * column ||
+                        std::abs(pos[k].y - sp.y) > 0.5 * lipSpan ||
+                        pos[k].z < sp.z - 0.05 * mouthW)
+                        continue;
+                    if (r == FaceRegion::UpperLip)
+                        lowestUpper[q] = std::min(lowestUpper[q], double(pos[k].y));
+                    else
+                        highestLower[q] = std::max(highestLower[q], double(pos[k].y));
+                }
+            }
+        }
+        for (std::size_t q = 0; q < seam_.size(); ++q)
+            if (lowestUpper[q] < 1e299 && highestLower[q] > -1e299)
+                seam_[q].restGap = std::max(0.0, lowestUpper[q] - highestLower[q]);
+    }
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const CharacterPrimitive& p = mesh.primitives[pi];
         Moving m;
@@ -175,6 +227,7 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
         m.primitiveIndex = p.primitive;
         m.vertexCount = p.positions.size();
         m.toAccessor = p.toAccessor;
+        m.positions = &p.positions;
         if (p.role == PartRole::Skin) {
             // Each vertex: its closest point (u, v) on the fitted surface (lips on their side
             // of the lip line), so at first the basis weights there; the mouth interior a blend
@@ -182,6 +235,7 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
             // edges, so neighbours that landed on two sides of a fold of the surface move
             // together and nothing tears.
             std::vector<std::vector<std::pair<int, float>>> weights;
+            std::vector<FaceRegion> vertexRegions;
             for (std::size_t k = 0; k < p.positions.size(); ++k) {
                 const float w = regions.falloff[pi][k];
                 if (!(w > 0)) continue;
@@ -217,13 +271,26 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
                                glm::vec3(glm::dot(d, f.e1), glm::dot(d, f.e2), glm::dot(d, f.n))};
                     addStencil(wv, pr.u, pr.v, 1.0);
                 }
+                if ((r == FaceRegion::UpperLip || r == FaceRegion::LowerLip) && !seamX.empty() &&
+                    mp.x > xR && mp.x < xL) {
+                    std::size_t best = 0;
+                    for (std::size_t q = 1; q < seamX.size(); ++q)
+                        if (std::abs(seamX[q] - mp.x) < std::abs(seamX[best] - mp.x)) best = q;
+                    const double seamY = 0.5 * (l.seamUpper[best + 1].y + l.seamLower[best + 1].y);
+                    const double near =
+                        falloff * (1 - smoothstep(0.0, lipSpan, std::abs(mp.y - seamY)));
+                    if (near > 0)
+                        m.contacts.push_back({std::uint32_t(m.vertices.size()), std::uint32_t(best),
+                                              float(r == FaceRegion::UpperLip ? near : -near)});
+                }
                 m.vertices.push_back(std::uint32_t(k));
+                vertexRegions.push_back(r);
                 m.falloff.push_back(falloff);
                 m.bindings.push_back(binding);
                 weights.push_back(std::move(wv));
             }
             if (m.vertices.empty()) continue;
-            smoothWeights(p, m.vertices, weights);
+            smoothWeights(p, m.vertices, vertexRegions, weights);
             m.start.push_back(0);
             for (const auto& wv : weights) {
                 for (const auto& [c, w] : wv) {
@@ -322,6 +389,20 @@ void Deformer::evaluate(const std::vector<glm::dvec3>& net,
         if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0) S(2, 2) = -1;
         R = svd.matrixU() * S * svd.matrixV().transpose();
     }
+    // How far the lips cross beyond a light press, per seam sample (mesh up is y).
+    thread_local std::vector<double> press;
+    press.assign(seam_.size(), 0.0);
+    for (std::size_t k = 0; k < seam_.size(); ++k) {
+        const SeamSample& s = seam_[k];
+        const glm::dvec3 du = toMesh * (place(s.upper, glm::dvec3(0.0), net) - s.restUpper);
+        const glm::dvec3 dl = toMesh * (place(s.lower, glm::dvec3(0.0), net) - s.restLower);
+        // Closing (the surface's lips approach): a mesh whose lips are apart at rest closes
+        // its own gap too, in proportion to the travel the template's lips take to contact.
+        const double dg = du.y - dl.y;
+        const double close = dg < 0 ? std::max(-s.restGap, dg * s.restGap / closingTravel_) : 0.0;
+        const double gap = s.restGap + dg + close;
+        press[k] = close + std::max(0.0, -gap - allowedPress_);
+    }
     for (std::size_t pi = 0; pi < parts_.size(); ++pi) {
         const Moving& m = parts_[pi];
         std::vector<glm::vec3>& d = out[pi];
@@ -332,6 +413,9 @@ void Deformer::evaluate(const std::vector<glm::dvec3>& net,
                 delta += double(m.weight[e]) * moved[m.control[e]];
             d[m.vertices[k]] = glm::vec3(double(m.falloff[k]) * delta) + glm::vec3(0.0f);
         }
+        for (const auto& c : m.contacts)
+            if (press[c.sample] != 0)
+                d[m.vertices[c.slot]].y += float(0.5 * press[c.sample] * double(c.share));
         if (m.rigidJaw && jawMoves) {
             for (std::size_t k = 0; k < m.jawVertices.size(); ++k) {
                 const std::uint32_t v = m.jawVertices[k];
@@ -342,6 +426,18 @@ void Deformer::evaluate(const std::vector<glm::dvec3>& net,
             }
         }
     }
+}
+
+MorphTargets Deformer::targets(const std::vector<TargetRecipe>& recipes) const {
+    std::vector<TargetSpec> specs;
+    for (const auto& r : recipes) {
+        TargetSpec s;
+        s.name = r.name;
+        s.muscles = r.pose.muscles;
+        s.side = r.side;
+        specs.push_back(std::move(s));
+    }
+    return targets(specs);
 }
 
 MorphTargets Deformer::targets(const std::vector<TargetSpec>& specs) const {
@@ -383,11 +479,27 @@ MorphTargets Deformer::targets(const std::vector<TargetSpec>& specs) const {
         }
         evaluate(toCartesian(spherical), frame);
         out.names.push_back(spec.name);
+        const Similarity& sim = character_->headToMesh;
+        const double midX = 0.5 * (character_->landmarks.mouthCornerLeft.x +
+                                   character_->landmarks.mouthCornerRight.x);
+        const double ramp = 0.25 * glm::length(character_->landmarks.mouthCornerLeft -
+                                               character_->landmarks.mouthCornerRight);
         for (std::size_t pi = 0; pi < parts_.size(); ++pi) {
             std::vector<glm::vec3> deltas = std::move(frame[pi]);
             const glm::mat3& A = parts_[pi].toAccessor;
-            for (auto& d : deltas)
-                if (d != glm::vec3(0.0f)) d = A * d + glm::vec3(0.0f);
+            const auto& positions = *parts_[pi].positions;
+            for (std::size_t v = 0; v < deltas.size(); ++v) {
+                glm::vec3& d = deltas[v];
+                if (d == glm::vec3(0.0f)) continue;
+                if (spec.side != TargetSide::Both) {
+                    // The head's own left is +x of the head frame.
+                    const double x = sim.toHead(glm::dvec3(positions[v])).x -
+                                     sim.toHead(glm::dvec3(midX, 0, 0)).x;
+                    const double left = smoothstep(-ramp / sim.scale, ramp / sim.scale, x);
+                    d *= float(spec.side == TargetSide::Left ? left : 1 - left);
+                }
+                d = A * d + glm::vec3(0.0f);
+            }
             out.primitives[pi].deltas.push_back(std::move(deltas));
         }
     }

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "articula/surface/bspline_basis.hpp"
+#include "skin_graph.hpp"
 #include "surface_projection.hpp"
 
 namespace articula::character {
@@ -138,6 +139,39 @@ FaceRegions faceRegions(const CharacterMesh& mesh, const FaceLandmarks& l) {
                     e.z - v.z > 0.15 * eyeW)
                     r = FaceRegion::Eye;
             region[k] = r;
+        }
+    }
+    // The lips by the mesh, not by height (touching lips overlap the seam line): walking
+    // the skin from the upper lip's middle and from the lower lip's, through the lips and
+    // around the corners but not through the mouth's inside, each lip vertex belongs to the
+    // seed it reaches first.
+    const SkinGraph graph(mesh);
+    std::vector<char> allowed(graph.size(), 0);
+    for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+        if (mesh.primitives[pi].role != PartRole::Skin) continue;
+        for (std::size_t k = 0; k < mesh.primitives[pi].positions.size(); ++k) {
+            const FaceRegion r = out.of[pi][k];
+            if (r == FaceRegion::UpperLip || r == FaceRegion::LowerLip)
+                allowed[graph.id(pi, k)] = 1;
+        }
+    }
+    auto seedNear = [&](const glm::dvec3& q) {
+        std::size_t best = 0;
+        double bestD = 1e300;
+        for (std::size_t w = 0; w < graph.size(); ++w)
+            if (allowed[w] && glm::length(graph.point(w) - q) < bestD)
+                bestD = glm::length(graph.point(w) - q), best = w;
+        return best;
+    };
+    const std::vector<int> label =
+        graph.nearestSeed({seedNear(l.upperLip), seedNear(l.lowerLip)}, allowed);
+    for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+        if (mesh.primitives[pi].role != PartRole::Skin) continue;
+        for (std::size_t k = 0; k < mesh.primitives[pi].positions.size(); ++k) {
+            FaceRegion& r = out.of[pi][k];
+            if (r != FaceRegion::UpperLip && r != FaceRegion::LowerLip) continue;
+            const int s = label[graph.id(pi, k)];
+            if (s >= 0) r = s == 0 ? FaceRegion::UpperLip : FaceRegion::LowerLip;
         }
     }
     return out;

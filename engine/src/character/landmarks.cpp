@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <queue>
 #include <sstream>
@@ -217,8 +218,15 @@ void traceSeam(const DepthMap& map, FaceLandmarks& l) {
             continue;
         }
         const SeamColumn s = seamIn(map, c, guess, std::max(2, int(reach * (0.4 + 0.6 * edge))));
-        l.seamUpper.push_back(pointAt(map, c, s.found ? s.upperRow : guess));
-        l.seamLower.push_back(pointAt(map, c, s.found ? s.lowerRow : guess));
+        // Lips that touch show a shallow crease: both edges are its bottom. An open mouth
+        // shows a deep opening (the view goes into the mouth): the edges are where the lips
+        // turn in.
+        const double mouthWidth = glm::length(l.mouthCornerLeft - l.mouthCornerRight);
+        const bool touching = s.found && s.strength < 0.15 * mouthWidth;
+        const int upperRow = !s.found ? guess : touching ? s.minRow : s.upperRow;
+        const int lowerRow = !s.found ? guess : touching ? s.minRow : s.lowerRow;
+        l.seamUpper.push_back(pointAt(map, c, upperRow));
+        l.seamLower.push_back(pointAt(map, c, lowerRow));
     }
 }
 

@@ -27,8 +27,9 @@ struct KeyHash {
 SkinGraph::SkinGraph(const CharacterMesh& mesh) {
     std::unordered_map<Key, std::size_t, KeyHash> weld;
     for (const auto& p : mesh.primitives) {
+        auto& id = ids_.emplace_back();
         if (p.role != PartRole::Skin) continue;
-        std::vector<std::size_t> id(p.positions.size());
+        id.resize(p.positions.size());
         for (std::size_t k = 0; k < p.positions.size(); ++k) {
             const auto& v = p.positions[k];
             const Key key{v.x + 0.0f, v.y + 0.0f, v.z + 0.0f};
@@ -48,6 +49,34 @@ SkinGraph::SkinGraph(const CharacterMesh& mesh) {
                 }
             }
     }
+}
+
+std::vector<int> SkinGraph::nearestSeed(const std::vector<std::size_t>& seeds,
+                                        const std::vector<char>& allowed) const {
+    std::vector<double> dist(points_.size(), 1e300);
+    std::vector<int> label(points_.size(), -1);
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+    for (std::size_t s = 0; s < seeds.size(); ++s) {
+        dist[seeds[s]] = 0;
+        label[seeds[s]] = int(s);
+        q.push({0, seeds[s]});
+    }
+    while (!q.empty()) {
+        auto [d, v] = q.top();
+        q.pop();
+        if (d > dist[v]) continue;
+        for (std::size_t w : next_[v]) {
+            if (!allowed[w]) continue;
+            const double nd = d + glm::length(points_[w] - points_[v]);
+            if (nd < dist[w]) {
+                dist[w] = nd;
+                label[w] = label[v];
+                q.push({nd, w});
+            }
+        }
+    }
+    return label;
 }
 
 std::size_t SkinGraph::nearest(const glm::dvec3& p) const {

@@ -14,6 +14,8 @@
 
 #include "articula/character/character.hpp"
 #include "articula/character/character_mesh.hpp"
+#include "articula/character/face_fit.hpp"
+#include "articula/character/viseme_sets.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/surface/bspline_basis.hpp"
 #include "articula/surface/bspline_surface.hpp"
@@ -26,15 +28,20 @@ struct TargetSpec {
     std::string name;
     std::vector<std::pair<std::string, double>> poses;  // pose key -> weight
     std::map<std::string, MuscleActivation> muscles;    // muscle name -> amplitudes
+    TargetSide side = TargetSide::Both;
 };
 
 class Deformer {
   public:
-    // Binds `mesh` (roles set) to the character's fitted head. Throws CharacterError.
+    // Binds `mesh` (roles set) to the character's fitted head; both must outlive the deformer.
+    // Throws CharacterError.
     Deformer(const CharacterFile& character, const CharacterMesh& mesh);
 
     // Evaluates each spec; unknown pose keys or muscle names throw CharacterError naming them.
     MorphTargets targets(const std::vector<TargetSpec>& specs) const;
+    // The viseme sets' recipes (viseme_sets.hpp): each recipe's pose, on one side of the face
+    // for Left/Right (a smooth ramp across the midline, 1 on that side, 0 on the other).
+    MorphTargets targets(const std::vector<TargetRecipe>& recipes) const;
 
     // One frame of a pose mix: per moving primitive (as movingPrimitives()), a delta per
     // vertex in the fit space, into `out` (resized; no allocation once sized).
@@ -68,6 +75,7 @@ class Deformer {
         int primitive = -1, mesh = -1, primitiveIndex = -1;
         std::size_t vertexCount = 0;
         glm::mat3 toAccessor{1.0f};
+        const std::vector<glm::vec3>* positions = nullptr;  // the mesh's (it outlives the deformer)
         bool rigidJaw = false;
         // Skin: bound vertices, their falloff, and their weights over the control points
         // (compressed rows: vertex k uses control[start[k] .. start[k + 1])).
@@ -76,6 +84,13 @@ class Deformer {
         std::vector<SurfaceBinding> bindings;
         std::vector<std::uint32_t> start, control;
         std::vector<float> weight;
+        // Lip vertices near the seam, for the contact (see Deformer::Contact).
+        struct LipContact {
+            std::uint32_t slot;  // index into vertices
+            std::uint32_t sample;
+            float share;  // +w upper lip, -w lower lip
+        };
+        std::vector<LipContact> contacts;
         std::vector<std::uint32_t> jawVertices;
         std::vector<glm::vec3> jawRest;  // their positions (fit space)
         std::vector<float> jawWeight;    // 1 on the jaw, less across a gum-and-tongue piece
@@ -84,6 +99,7 @@ class Deformer {
     void addStencil(std::vector<std::pair<int, float>>& out, double u, double v,
                     double share) const;
     void smoothWeights(const CharacterPrimitive& p, const std::vector<std::uint32_t>& vertices,
+                       const std::vector<FaceRegion>& regions,
                        std::vector<std::vector<std::pair<int, float>>>& weights) const;
     glm::dvec3 place(const Stencil& s, const glm::dvec3& offset,
                      const std::vector<glm::dvec3>& net) const;
@@ -98,6 +114,17 @@ class Deformer {
     std::vector<glm::dvec3> restNet_;
     std::vector<Moving> parts_;
     std::vector<int> moving_;
+    // Lips do not pass through each other: at samples along the seam, how far the surface's
+    // two contact rows cross beyond a light press (posed gap below -allowed) is taken back,
+    // half from each lip, from the lip vertices near the seam. Zero at rest by construction.
+    struct SeamSample {
+        Stencil upper, lower;
+        glm::dvec3 restUpper{0.0}, restLower{0.0};
+        double restGap = 0;  // the mesh's own gap there (>= 0)
+    };
+    std::vector<SeamSample> seam_;
+    double allowedPress_ = 0;          // mesh units: 0.4 % of the head height
+    double closingTravel_ = 0;         // mesh units: 1.6 % of the head height
     std::vector<Stencil> jawSamples_;  // the lower face the jaw's motion is fitted to
     std::vector<glm::dvec3> jawRest_;
 };
