@@ -3,6 +3,8 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(articula-bench ${BENCH_SOURCES})
 target_link_libraries(articula-bench PRIVATE articula_engine articula_editor_model
   benchmark::benchmark)
+# The character benchmarks read the real heads of tests/data/heads.
+target_compile_definitions(articula-bench PRIVATE ARTICULA_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 if(ARTICULA_BENCH_OCCT)
   find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData)
   target_compile_definitions(articula-bench PRIVATE ARTICULA_BENCH_OCCT=1)
