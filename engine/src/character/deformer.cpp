@@ -86,7 +86,8 @@ void Deformer::addStencil(std::vector<std::pair<int, float>>& out, double u, dou
 
 void Deformer::smoothWeights(const CharacterPrimitive& p,
                              const std::vector<std::uint32_t>& vertices,
-                             const std::vector<FaceRegion>& regions,
+                             const std::vector<FaceRegion>& regions, double mouthMidX,
+                             double mouthHalfWidth,
                              std::vector<std::vector<std::pair<int, float>>>& weights) const {
     // Neighbours among the bound vertices (by edges, and by equal positions across UV seams).
     std::vector<int> slot(p.positions.size(), -1);
@@ -97,10 +98,13 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
         if (sa < 0 || sb < 0 || sa == sb) return;
         // Never across the lip line: the upper lip's motion stays off the lower lip's, also
         // through the mouth's inside, whose own blend already parts them.
+        // Near the corners, where the lips join, the two lips' motions blend (no tear).
         const FaceRegion ra = regions[std::size_t(sa)], rb = regions[std::size_t(sb)];
+        const bool acrossLips = (ra == FaceRegion::UpperLip && rb == FaceRegion::LowerLip) ||
+                                (ra == FaceRegion::LowerLip && rb == FaceRegion::UpperLip);
+        const bool nearCorner = std::abs(p.positions[a].x - mouthMidX) > 0.75 * mouthHalfWidth;
         if (ra != rb && (ra == FaceRegion::MouthInterior || rb == FaceRegion::MouthInterior ||
-                         (ra == FaceRegion::UpperLip && rb == FaceRegion::LowerLip) ||
-                         (ra == FaceRegion::LowerLip && rb == FaceRegion::UpperLip)))
+                         (acrossLips && !nearCorner)))
             return;
         next[sa].push_back(sb);
         next[sb].push_back(sa);
@@ -290,7 +294,7 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
                 weights.push_back(std::move(wv));
             }
             if (m.vertices.empty()) continue;
-            smoothWeights(p, m.vertices, vertexRegions, weights);
+            smoothWeights(p, m.vertices, vertexRegions, 0.5 * (xL + xR), 0.5 * (xL - xR), weights);
             m.start.push_back(0);
             for (const auto& wv : weights) {
                 for (const auto& [c, w] : wv) {

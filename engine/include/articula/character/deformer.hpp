@@ -99,7 +99,8 @@ class Deformer {
     void addStencil(std::vector<std::pair<int, float>>& out, double u, double v,
                     double share) const;
     void smoothWeights(const CharacterPrimitive& p, const std::vector<std::uint32_t>& vertices,
-                       const std::vector<FaceRegion>& regions,
+                       const std::vector<FaceRegion>& regions, double mouthMidX,
+                       double mouthHalfWidth,
                        std::vector<std::vector<std::pair<int, float>>>& weights) const;
     glm::dvec3 place(const Stencil& s, const glm::dvec3& offset,
                      const std::vector<glm::dvec3>& net) const;
