@@ -63,6 +63,20 @@ expect_eq "$?" "1" "no face exits 1"
 grep -q "no face found" "$tmp/err" || fail "no face says so: $(cat "$tmp/err")"
 [ -e "$tmp/x.json" ] && fail "nothing written on failure"
 
+# Hostile meshes through Assimp: each exits 1 naming the file, nothing is written.
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' > "$tmp/index.obj"
+printf 'v 0 0 0\nv 1 0 0\n' > "$tmp/notriangles.obj"
+head -c 3000 "$heads/ict-facekit/generic_neutral_mesh.obj" > "$tmp/truncated.obj"
+printf 'garbage\001\002' > "$tmp/junk.obj"
+echo "<COLLADA>" > "$tmp/bad.dae"
+printf 'Kaydara FBX \001\377 not really' > "$tmp/bad.fbx"
+for bad in index.obj notriangles.obj truncated.obj junk.obj bad.dae bad.fbx missing.obj mesh.stl; do
+    "$articula" character fit "$tmp/$bad" -o "$tmp/h.json" 2>"$tmp/err" >/dev/null
+    expect_eq "$?" "1" "$bad exits 1"
+    grep -q "$tmp/$bad" "$tmp/err" || fail "$bad: the message names the file: $(cat "$tmp/err")"
+    [ -e "$tmp/h.json" ] && fail "$bad: nothing written"
+done
+
 # A character file whose mesh changed is refused where it is used.
 echo "# changed" >> "$tmp/moved/head.obj"
 "$articula" character pose "$tmp/moved/head.char.json" -o "$tmp/x.obj" 2>"$tmp/err" >/dev/null
