@@ -38,6 +38,8 @@ endforeach()
 # Tests of files by other tools (node's glTF-Validator, Blender) exit 77 when the tool is
 # missing: skipped, not passed.
 set_tests_properties(cli.gltf_validator cli.gltf_blender PROPERTIES SKIP_RETURN_CODE 77)
+# The character export's consumers (validator, three.js + three-vrm in node, Blender).
+set_tests_properties(cli.character_consumers PROPERTIES SKIP_RETURN_CODE 77)
 if(ARTICULA_BUILD_EDITOR)
   file(GLOB GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
   foreach(script ${GUI_TESTS})

@@ -1,7 +1,8 @@
 // Loads a character export with three.js's GLTFLoader (and its meshopt decoder) in node, as a
 // web page would, and checks that the mesh named MESH (the glTF mesh's name) has VERTICES
 // vertices and every morph target NAME. With --vrm, @pixiv/three-vrm's VRMLoaderPlugin loads
-// it too, and setting the expression "aa" to 1 must move that mesh's vertices (the lips).
+// it too, and setting the expression "aa" to 1 must set viseme_aa (or vrc.v_aa), and nothing
+// else, to 1 and move that mesh's vertices (the lips, the jaw) by at least 5 mm.
 // Images are removed first: GLTFLoader builds textures with the DOM's Image, which node lacks.
 // Usage: node character_three.mjs TOOLS_THREE_DIR FILE MESH VERTICES [--vrm] NAME...
 // Prints what it found; exits 1 when a check fails, 2 when the file does not load.
@@ -114,8 +115,13 @@ if (vrm) {
     if (m > 1e-4) ++moved;
     most = Math.max(most, m);
   }
-  console.log(`${file}: VRM ${v.meta.metaVersion}, aa = 1 moves ${moved} vertices of ${meshName}, ` +
-              `at most ${(most * 1000).toFixed(2)} mm`);
-  if (moved === 0) bad = 1;
+  // The expression drives exactly the new target it was bound to (viseme_aa or vrc.v_aa).
+  const dict = mesh.morphTargetDictionary;
+  const target = ['viseme_aa', 'vrc.v_aa'].find((n) => n in dict);
+  const driven = Object.keys(dict).filter((n) => mesh.morphTargetInfluences[dict[n]] !== rest[dict[n]]);
+  console.log(`${file}: VRM ${v.meta.metaVersion}, aa = 1 sets ${driven.join(' ') || 'nothing'} and moves ` +
+              `${moved} vertices of ${meshName}, at most ${(most * 1000).toFixed(2)} mm`);
+  if (driven.length !== 1 || driven[0] !== target || mesh.morphTargetInfluences[dict[target]] !== 1) bad = 1;
+  if (most < 0.005) bad = 1;  // the lips open by millimetres, not a rounding error
 }
 process.exit(bad);
