@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <map>
 #include <set>
 
@@ -587,6 +588,38 @@ GltfDocument gltfDocumentFromMesh(const CharacterMesh& mesh) {
                                  {"type", "SCALAR"}});
             json prim = {{"attributes", {{"POSITION", position}}},
                          {"indices", accessors.size() - 1}};
+            // Smooth normals (area-weighted over the triangles), so viewers do not shade it flat.
+            std::vector<glm::vec3> normals(p->positions.size(), glm::vec3(0.0f));
+            for (std::size_t i = 0; i + 2 < p->triangles.size(); i += 3) {
+                const glm::vec3 a = p->positions[p->triangles[i]],
+                                b = p->positions[p->triangles[i + 1]],
+                                c = p->positions[p->triangles[i + 2]];
+                const glm::vec3 n = glm::cross(b - a, c - a);
+                for (int k = 0; k < 3; ++k) normals[p->triangles[i + std::size_t(k)]] += n;
+            }
+            for (glm::vec3& n : normals) {
+                const float length = glm::length(n);
+                n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+            }
+            const std::size_t nv = append(normals.data(), normals.size() * sizeof(glm::vec3),
+                                          TINYGLTF_TARGET_ARRAY_BUFFER);
+            accessors.push_back({{"bufferView", nv},
+                                 {"componentType", TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                 {"count", normals.size()},
+                                 {"type", "VEC3"}});
+            prim["attributes"]["NORMAL"] = accessors.size() - 1;
+            if (p->uv.size() == p->positions.size()) {
+                // glTF's t runs down the image, OBJ's v up it.
+                std::vector<glm::vec2> uv = p->uv;
+                for (glm::vec2& t : uv) t.y = 1.0f - t.y;
+                const std::size_t tv =
+                    append(uv.data(), uv.size() * sizeof(glm::vec2), TINYGLTF_TARGET_ARRAY_BUFFER);
+                accessors.push_back({{"bufferView", tv},
+                                     {"componentType", TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                     {"count", uv.size()},
+                                     {"type", "VEC2"}});
+                prim["attributes"]["TEXCOORD_0"] = accessors.size() - 1;
+            }
             if (!p->material.empty()) prim["extras"] = {{"material", p->material}};
             primitives.push_back(std::move(prim));
             if (name.empty()) name = p->name;

@@ -282,6 +282,7 @@ TEST_F(CharacterExport, AMeshFromAssimpBecomesANewGltf) {
     p.material = "Skin";
     p.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     p.triangles = {0, 1, 2, 0, 2, 3};
+    p.uv = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // OBJ's v up
     mesh.primitives.push_back(p);
     const GltfDocument doc = gltfDocumentFromMesh(mesh);
     writeCharacterGltf(doc, quadTargets(), std::nullopt, {}, out("head.glb"));
@@ -290,6 +291,12 @@ TEST_F(CharacterExport, AMeshFromAssimpBecomesANewGltf) {
     EXPECT_EQ(readVec3Accessor(back, back.model.meshes[0].primitives[0].attributes.at("POSITION")),
               p.positions);
     EXPECT_EQ(namesOf(back.json["meshes"][0]).size(), 5u);
+    // Normals made from the triangles (the quad faces +z); UVs with t down the image.
+    const auto& attributes = back.model.meshes[0].primitives[0].attributes;
+    EXPECT_EQ(readVec3Accessor(back, attributes.at("NORMAL")),
+              std::vector<glm::vec3>(4, glm::vec3(0, 0, 1)));
+    EXPECT_EQ(readVec2Accessor(back, attributes.at("TEXCOORD_0")),
+              (std::vector<glm::vec2>{{0, 1}, {1, 1}, {1, 0}, {0, 0}}));
 }
 
 }  // namespace
