@@ -293,6 +293,45 @@ void bindVrm(json& root, const MorphTargets& targets, const std::map<int, MeshEd
     }
 }
 
+// The file's own animations of the edited meshes' weights: each output had one value per old
+// target a key (x3 for CUBICSPLINE); it gets one per target now, the new ones 0.
+void widenWeightAnimations(json& root, const GltfDocument& doc, BufferBuilder& buffer,
+                           const std::map<int, std::size_t>& oldCounts) {
+    json& animations = arrayAt(root, "animations");
+    const json& nodes = arrayAt(root, "nodes");
+    for (std::size_t a = 0; a < animations.size(); ++a) {
+        json& anim = animations[a];
+        if (!anim.contains("channels") || !anim.contains("samplers")) continue;
+        std::map<std::size_t, int> samplerMesh;  // sampler -> the edited mesh its channel drives
+        for (const json& channel : anim["channels"]) {
+            const json& target = channel.value("target", json::object());
+            if (target.value("path", std::string()) != "weights" || !target.contains("node"))
+                continue;
+            const std::size_t node = target["node"].get<std::size_t>();
+            if (node >= nodes.size() || !nodes[node].contains("mesh")) continue;
+            const int mesh = nodes[node]["mesh"].get<int>();
+            if (oldCounts.count(mesh)) samplerMesh[channel["sampler"].get<std::size_t>()] = mesh;
+        }
+        for (const auto& [sampler, mesh] : samplerMesh) {
+            json& s = anim["samplers"][sampler];
+            const std::size_t before = oldCounts.at(mesh);
+            const std::size_t now = targetCount(root["meshes"][std::size_t(mesh)]);
+            if (before == 0 || now == before) continue;
+            const std::vector<float> old = readScalarAccessor(doc, s["output"].get<int>());
+            if (old.size() % before != 0)
+                refuse(doc.path.string() + ": /animations/" + std::to_string(a) + "/samplers/" +
+                       std::to_string(sampler) + ": the output's " + std::to_string(old.size()) +
+                       " weights are not a whole number of keys of " + std::to_string(before) +
+                       " targets");
+            std::vector<float> wide(old.size() / before * now, 0.0f);
+            for (std::size_t group = 0; group < old.size() / before; ++group)
+                std::copy_n(old.begin() + std::ptrdiff_t(group * before), before,
+                            wide.begin() + std::ptrdiff_t(group * now));
+            s["output"] = addFloatAccessor(root, buffer, wide, "SCALAR", false);
+        }
+    }
+}
+
 void addAnimation(json& root, BufferBuilder& buffer, const WeightAnimation& animation,
                   const MorphTargets& targets, const std::map<int, MeshEdit>& edits,
                   const CharacterExportOptions& options) {
@@ -424,7 +463,11 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
     // Per mesh, where each new target goes: an existing slot of the same name (--replace) or
     // a new one at the end.
     std::map<int, MeshEdit> edits;
-    for (const PrimitiveTargets& p : targets.primitives) edits[p.mesh];
+    std::map<int, std::size_t> oldCounts;  // each edited mesh's target count before
+    for (const PrimitiveTargets& p : targets.primitives) {
+        edits[p.mesh];
+        oldCounts[p.mesh] = targetCount(root["meshes"][std::size_t(p.mesh)]);
+    }
     for (auto& [m, edit] : edits) {
         json& mesh = root["meshes"][std::size_t(m)];
         std::vector<std::string> names = targetNames(mesh);
@@ -499,6 +542,7 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
                     meshLabel(root, m) + " primitive " + std::to_string(p.primitive) + ": " +
                     std::to_string(vertexCount(doc, m, p.primitive)) + " vertices");
     }
+    widenWeightAnimations(root, doc, buffer, oldCounts);
     summary.targets = targets.names.size();
     if (!options.replace) summary.replaced = 0;
     if (animation) {

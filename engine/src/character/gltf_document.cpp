@@ -787,7 +787,10 @@ std::vector<float> readFloats(const GltfDocument& doc, int index, int wantType) 
         fail(doc.path, place, "no such accessor");
     const tinygltf::Accessor& a = doc.model.accessors[std::size_t(index)];
     if (a.type != wantType)
-        fail(doc.path, place + "/type", "must be " + std::string(N == 3 ? "VEC3" : "VEC2"));
+        fail(doc.path, place + "/type",
+             "must be " + std::string(N == 3   ? "VEC3"
+                                      : N == 2 ? "VEC2"
+                                               : "SCALAR"));
     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         fail(doc.path, place + "/componentType", "unsigned int is not an attribute type");
     const std::size_t csize = componentSize(a.componentType);
@@ -831,6 +834,10 @@ std::vector<glm::vec3> readVec3Accessor(const GltfDocument& doc, int index) {
     std::vector<glm::vec3> out(f.size() / 3);
     std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
     return out;
+}
+
+std::vector<float> readScalarAccessor(const GltfDocument& doc, int index) {
+    return readFloats<1>(doc, index, TINYGLTF_TYPE_SCALAR);
 }
 
 std::vector<glm::vec2> readVec2Accessor(const GltfDocument& doc, int index) {

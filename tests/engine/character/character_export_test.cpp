@@ -301,3 +301,64 @@ TEST_F(CharacterExport, AMeshFromAssimpBecomesANewGltf) {
 
 }  // namespace
 }  // namespace articula::character
+
+namespace articula::character {
+namespace {
+
+// The quad with an artist's target "lift" and an animation of its weight (keys 0, 1 s:
+// weights 0.25, 0.75): after the export the animation drives lift as before and the new
+// targets stay 0 (its output widened from 1 to 3 values a key, as glTF requires).
+TEST_F(CharacterExport, TheFilesOwnWeightAnimationsAreWidened) {
+    test::QuadGltf q = test::quadGltf();
+    const float lift[12] = {0, 0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f, 0, 0, 0.1f};
+    const float times[2] = {0.0f, 1.0f};
+    const float weights[2] = {0.25f, 0.75f};
+    const std::size_t at = q.bin.size();  // 108
+    q.bin.resize(at + 48 + 8 + 8);
+    std::memcpy(q.bin.data() + at, lift, 48);
+    std::memcpy(q.bin.data() + at + 48, times, 8);
+    std::memcpy(q.bin.data() + at + 56, weights, 8);
+    q.json["buffers"][0]["byteLength"] = q.bin.size();
+    q.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", 48}});
+    q.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at + 48}, {"byteLength", 8}});
+    q.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at + 56}, {"byteLength", 8}});
+    q.json["accessors"].push_back({{"bufferView", 3},
+                                   {"componentType", 5126},
+                                   {"count", 4},
+                                   {"type", "VEC3"},
+                                   {"min", {0, 0, 0.1}},
+                                   {"max", {0, 0, 0.1}}});
+    q.json["accessors"].push_back({{"bufferView", 4},
+                                   {"componentType", 5126},
+                                   {"count", 2},
+                                   {"type", "SCALAR"},
+                                   {"min", {0.0}},
+                                   {"max", {1.0}}});
+    q.json["accessors"].push_back(
+        {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}});
+    q.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 3}}};
+    q.json["meshes"][0]["extras"] = {{"targetNames", {"lift"}}};
+    q.json["animations"] = {
+        {{"name", "blink"},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}},
+         {"samplers", {{{"input", 4}, {"output", 5}}}}}};
+    test::writeBytes(out("lift.glb"), test::glbBytes(q));
+    const GltfDocument in = readGltfDocument(out("lift.glb"));
+    MorphTargets targets;
+    targets.names = {"viseme_aa", "viseme_PP"};
+    targets.primitives.push_back({0,
+                                  0,
+                                  {std::vector<glm::vec3>(4, glm::vec3(0, -0.1f, 0)),
+                                   std::vector<glm::vec3>(4, glm::vec3(0))}});
+    writeCharacterGltf(in, targets, std::nullopt, {}, out("talking.glb"));
+    const GltfDocument back = readGltfDocument(out("talking.glb"));
+    ASSERT_EQ(back.model.animations.size(), 1u);
+    const int output = back.model.animations[0].samplers[0].output;
+    EXPECT_EQ(readScalarAccessor(back, output), (std::vector<float>{0.25f, 0, 0, 0.75f, 0, 0}));
+    EXPECT_EQ(namesOf(back.json["meshes"][0]),
+              (std::vector<std::string>{"lift", "viseme_aa", "viseme_PP"}));
+    EXPECT_EQ(back.json["meshes"][0]["weights"], nlohmann::json::array({0.0, 0.0, 0.0}));
+}
+
+}  // namespace
+}  // namespace articula::character

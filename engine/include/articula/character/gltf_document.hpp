@@ -74,6 +74,8 @@ GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
 // offset, or a NaN / infinite value.
 std::vector<glm::vec3> readVec3Accessor(const GltfDocument& doc, int index);
 std::vector<glm::vec2> readVec2Accessor(const GltfDocument& doc, int index);
+// A SCALAR accessor (animation times and morph weights, possibly normalized integers).
+std::vector<float> readScalarAccessor(const GltfDocument& doc, int index);
 
 // The primitive's triangles, 3 indices each (TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN are
 // converted; without indices the vertices in order). Throws CharacterFileError for another
