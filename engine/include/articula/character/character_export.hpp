@@ -8,7 +8,8 @@
 // - the names appended to the mesh's extras.targetNames (earlier targets without a name get
 //   "morph_N"), the mesh's and its nodes' default weights extended with 0;
 // - the mesh's other primitives get zero targets, so every primitive has the same count.
-// Optionally one animation of the weights ("speech"), one channel per node showing the mesh.
+// Optionally one animation of the weights ("speech"), one channel per node showing the mesh;
+// the file's own weight animations of an edited mesh are widened (the new targets 0).
 // VRM: the expressions aa, ih, ou, ee, oh (1.0: VRMC_vrm.expressions.preset; 0.x: the
 // blendShapeMaster groups a, i, u, e, o) are bound to the new Oculus / VRChat targets (their
 // earlier binds replaced).
