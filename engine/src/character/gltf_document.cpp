@@ -900,10 +900,18 @@ std::vector<std::uint32_t> readIndices(const GltfDocument& doc,
 }
 
 GltfDocument readGltfDocument(const std::filesystem::path& path) {
+    return readGltfDocumentBytes(readFileBytes(path, path, "file", kMaxGltfFileBytes), path);
+}
+
+GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
+                                   const std::filesystem::path& path) {
     GltfDocument doc;
     doc.path = path;
-    Container container =
-        splitContainer(path, readFileBytes(path, path, "file", kMaxGltfFileBytes));
+    if (bytes.size() > kMaxGltfFileBytes)
+        fail(path, "file",
+             std::to_string(bytes.size()) + " bytes, over the limit " +
+                 std::to_string(kMaxGltfFileBytes));
+    Container container = splitContainer(path, std::move(bytes));
     doc.binary = container.binary;
     json root;
     try {
