@@ -46,6 +46,23 @@ grep -q "VRM expression aa -> viseme_aa" "$tmp/out" || fail "the VRM export does
 run "export ICT" "$articula" export --character "$tmp/ict.json" --visemes oculus --visemes arkit-mouth \
     -o "$tmp/ict.glb"
 
+# A target name already in the file is refused (before the deformer runs) unless --replace;
+# the output keeps the input's family; --visemes needs --character.
+run "fit the export" "$articula" character fit "$tmp/valid.glb" -o "$tmp/again.json"
+"$articula" export --character "$tmp/again.json" --visemes oculus -o "$tmp/twice.glb" 2>"$tmp/err"
+rc=$?
+expect_eq "$rc" 1 "exporting viseme_* onto a file that has them"
+grep -qF 'already has a morph target "viseme_sil" (mesh 0 "H_DDS_HighRes"): use --replace' "$tmp/err" ||
+    fail "the clash message: $(cat "$tmp/err")"
+[ -e "$tmp/twice.glb" ] && fail "a refused export wrote its output"
+run "export --replace" "$articula" export --character "$tmp/again.json" --visemes oculus --replace -o "$tmp/twice.glb"
+grep -q "(30 replaced)" "$tmp/out" || fail "--replace does not say it replaced 15 names on 2 meshes: $(cat "$tmp/out")"
+"$articula" export --character "$tmp/valid.json" -o "$tmp/valid.vrm.out.vrm" 2>"$tmp/err"
+expect_eq "$?" 1 "a .glb character written as .vrm"
+grep -q "keeps the input's format family" "$tmp/err" || fail "the family message: $(cat "$tmp/err")"
+"$articula" export "ма" --visemes oculus -o "$tmp/x.glb" 2>/dev/null
+expect_eq "$?" 2 "--visemes without --character"
+
 node "$src/tests/cli/character_validate.js" "$validator" "$tmp/valid.glb" "$valid" "$tmp/ict.glb" - \
     "$tmp/talking.vrm" "$tmp/valid.vrm" || fail "the glTF-Validator (above)"
 
@@ -61,6 +78,11 @@ node "$src/tests/cli/character_three.mjs" "$three" "$tmp/ict.glb" defaultobject 
 # shellcheck disable=SC2086
 node "$src/tests/cli/character_three.mjs" "$three" "$tmp/talking.vrm" H_DDS_HighRes 22102 --vrm $oculus ||
     fail "three-vrm: the VRM"
+
+# shellcheck disable=SC2086
+node "$src/tests/cli/character_three.mjs" "$three" "$tmp/twice.glb" H_DDS_HighRes 22102 $oculus >"$tmp/out" ||
+    fail "three.js: the replaced export"
+grep -q "95 morph targets" "$tmp/out" || fail "--replace changed the target count: $(cat "$tmp/out")"
 
 python3 "$src/tests/cli/gltf_unrequire.py" "$tmp/valid.glb" "$tmp/valid-blender.glb" EXT_texture_webp
 HOME=$tmp "$blender" -b --factory-startup --python-exit-code 1 --python "$src/tests/cli/gltf_blender.py" -- \
