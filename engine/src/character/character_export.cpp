@@ -433,7 +433,8 @@ std::string firstClashingTarget(const GltfDocument& doc, const MorphTargets& tar
     std::set<int> meshes;
     for (const PrimitiveTargets& p : targets.primitives) meshes.insert(p.mesh);
     for (int m : meshes) {
-        if (m < 0 || std::size_t(m) >= doc.json["meshes"].size()) continue;
+        if (m < 0 || !doc.json.contains("meshes") || std::size_t(m) >= doc.json["meshes"].size())
+            continue;
         for (const std::string& name : targetNames(doc.json["meshes"][std::size_t(m)]))
             if (std::find(targets.names.begin(), targets.names.end(), name) != targets.names.end())
                 return "\"" + name + "\" (" + meshLabel(doc.json, m) + ")";
@@ -441,7 +442,7 @@ std::string firstClashingTarget(const GltfDocument& doc, const MorphTargets& tar
     return "";
 }
 
-CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTargets& targets,
+static CharacterExportSummary writeExport(const GltfDocument& doc, const MorphTargets& targets,
                                           const std::optional<WeightAnimation>& animation,
                                           const CharacterExportOptions& options,
                                           const std::filesystem::path& out) {
@@ -571,6 +572,18 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
     writeFileAtomically(out.string(), bytes);
     summary.bytes = bytes.size();
     return summary;
+}
+
+CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTargets& targets,
+                                          const std::optional<WeightAnimation>& animation,
+                                          const CharacterExportOptions& options,
+                                          const std::filesystem::path& out) {
+    try {
+        return writeExport(doc, targets, animation, options, out);
+    } catch (const nlohmann::json::exception& e) {
+        // A value of a type the reader's checks do not cover (a node's "mesh" a string, ...).
+        refuse(doc.path.string() + ": document: a value of the wrong type: " + e.what());
+    }
 }
 
 GltfDocument gltfDocumentFromMesh(const CharacterMesh& mesh) {

@@ -410,6 +410,7 @@ bool decodeMeshopt(const Checker& check, json& root,
         const std::string place =
             "/bufferViews/" + std::to_string(i) + "/extensions/EXT_meshopt_compression";
         const json& e = *ext;
+        if (!e.is_object()) check.error(place, "must be an object");
         const std::size_t source = std::size_t(check.indexAt(e, "buffer", "buffers", place, true));
         const std::size_t offset = check.unsignedAt(e, "byteOffset", place, 0);
         const std::size_t length = check.unsignedAt(e, "byteLength", place);
@@ -522,6 +523,7 @@ bool decodeDraco(const Checker& check, json& root, std::vector<std::vector<unsig
             const std::string place = "/meshes/" + std::to_string(m) + "/primitives/" +
                                       std::to_string(p) + "/extensions/KHR_draco_mesh_compression";
             const json& e = prim["extensions"]["KHR_draco_mesh_compression"];
+            if (!e.is_object()) check.error(place, "must be an object");
             const std::size_t v =
                 std::size_t(check.indexAt(e, "bufferView", "bufferViews", place, true));
             const ViewInfo& view = views[v];
@@ -673,6 +675,8 @@ void checkMeshes(const Checker& check) {
                                                              std::to_string(count) + " elements");
                     }
             }
+            if (prim.contains("mode") && !prim["mode"].is_number_integer())
+                check.error(pp + "/mode", "must be an integer");
             const long long mode = prim.value("mode", 4LL);
             if (mode < 4 || mode > 6 || position < 0) continue;
             const int indices = check.indexAt(prim, "indices", "accessors", pp, false);
@@ -899,12 +903,28 @@ std::vector<std::uint32_t> readIndices(const GltfDocument& doc,
     return triangles;
 }
 
+namespace {
+GltfDocument readDocument(std::vector<unsigned char> bytes, const std::filesystem::path& path);
+}
+
 GltfDocument readGltfDocument(const std::filesystem::path& path) {
     return readGltfDocumentBytes(readFileBytes(path, path, "file", kMaxGltfFileBytes), path);
 }
 
 GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
                                    const std::filesystem::path& path) {
+    try {
+        return readDocument(std::move(bytes), path);
+    } catch (const nlohmann::json::exception& e) {
+        // A value of a type the checks above did not foresee (they check every index, count
+        // and offset first, so this is a wrong type somewhere): still an error, never a crash.
+        fail(path, "document", std::string("a value of the wrong type: ") + e.what());
+    }
+}
+
+namespace {
+
+GltfDocument readDocument(std::vector<unsigned char> bytes, const std::filesystem::path& path) {
     GltfDocument doc;
     doc.path = path;
     if (bytes.size() > kMaxGltfFileBytes)
@@ -945,6 +965,7 @@ GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
     for (std::size_t i = 0; i < bufferViews.size(); ++i)
         views.push_back(checkBufferView(check, root, i));
     checkAccessors(check, views);
+    checkMeshes(check);  // before the decoders, which walk the meshes
     if (decodeMeshopt(check, root, buffers, views)) {
         doc.decoded.push_back("EXT_meshopt_compression");
         dropExtension(root, "EXT_meshopt_compression");
@@ -953,7 +974,6 @@ GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
         doc.decoded.push_back("KHR_draco_mesh_compression");
         dropExtension(root, "KHR_draco_mesh_compression");
     }
-    checkMeshes(check);
 
     // tinygltf parses the decoded JSON; the buffers reach it from memory.
     MemoryFiles files;
@@ -991,5 +1011,7 @@ GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
         }
     return doc;
 }
+
+}  // namespace
 
 }  // namespace articula::character
