@@ -12,6 +12,10 @@ target_link_libraries(articula_engine_tests PRIVATE articula_engine articula_edi
 target_compile_definitions(articula_engine_tests PRIVATE
   ARTICULA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ARTICULA_POSES_DIR="${CMAKE_SOURCE_DIR}/poses")
+# The character's compressed-glTF tests encode their files with the decoders' own libraries.
+find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
+target_link_libraries(articula_engine_tests PRIVATE meshoptimizer::meshoptimizer draco::draco)
 gtest_discover_tests(articula_engine_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
@@ -34,6 +38,8 @@ endforeach()
 # Tests of files by other tools (node's glTF-Validator, Blender) exit 77 when the tool is
 # missing: skipped, not passed.
 set_tests_properties(cli.gltf_validator cli.gltf_blender PROPERTIES SKIP_RETURN_CODE 77)
+# The character export's consumers (validator, three.js + three-vrm in node, Blender).
+set_tests_properties(cli.character_consumers PROPERTIES SKIP_RETURN_CODE 77)
 if(ARTICULA_BUILD_EDITOR)
   file(GLOB GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
   foreach(script ${GUI_TESTS})

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <map>
 #include <set>
 
@@ -292,6 +293,45 @@ void bindVrm(json& root, const MorphTargets& targets, const std::map<int, MeshEd
     }
 }
 
+// The file's own animations of the edited meshes' weights: each output had one value per old
+// target a key (x3 for CUBICSPLINE); it gets one per target now, the new ones 0.
+void widenWeightAnimations(json& root, const GltfDocument& doc, BufferBuilder& buffer,
+                           const std::map<int, std::size_t>& oldCounts) {
+    json& animations = arrayAt(root, "animations");
+    const json& nodes = arrayAt(root, "nodes");
+    for (std::size_t a = 0; a < animations.size(); ++a) {
+        json& anim = animations[a];
+        if (!anim.contains("channels") || !anim.contains("samplers")) continue;
+        std::map<std::size_t, int> samplerMesh;  // sampler -> the edited mesh its channel drives
+        for (const json& channel : anim["channels"]) {
+            const json& target = channel.value("target", json::object());
+            if (target.value("path", std::string()) != "weights" || !target.contains("node"))
+                continue;
+            const std::size_t node = target["node"].get<std::size_t>();
+            if (node >= nodes.size() || !nodes[node].contains("mesh")) continue;
+            const int mesh = nodes[node]["mesh"].get<int>();
+            if (oldCounts.count(mesh)) samplerMesh[channel["sampler"].get<std::size_t>()] = mesh;
+        }
+        for (const auto& [sampler, mesh] : samplerMesh) {
+            json& s = anim["samplers"][sampler];
+            const std::size_t before = oldCounts.at(mesh);
+            const std::size_t now = targetCount(root["meshes"][std::size_t(mesh)]);
+            if (before == 0 || now == before) continue;
+            const std::vector<float> old = readScalarAccessor(doc, s["output"].get<int>());
+            if (old.size() % before != 0)
+                refuse(doc.path.string() + ": /animations/" + std::to_string(a) + "/samplers/" +
+                       std::to_string(sampler) + ": the output's " + std::to_string(old.size()) +
+                       " weights are not a whole number of keys of " + std::to_string(before) +
+                       " targets");
+            std::vector<float> wide(old.size() / before * now, 0.0f);
+            for (std::size_t group = 0; group < old.size() / before; ++group)
+                std::copy_n(old.begin() + std::ptrdiff_t(group * before), before,
+                            wide.begin() + std::ptrdiff_t(group * now));
+            s["output"] = addFloatAccessor(root, buffer, wide, "SCALAR", false);
+        }
+    }
+}
+
 void addAnimation(json& root, BufferBuilder& buffer, const WeightAnimation& animation,
                   const MorphTargets& targets, const std::map<int, MeshEdit>& edits,
                   const CharacterExportOptions& options) {
@@ -393,7 +433,8 @@ std::string firstClashingTarget(const GltfDocument& doc, const MorphTargets& tar
     std::set<int> meshes;
     for (const PrimitiveTargets& p : targets.primitives) meshes.insert(p.mesh);
     for (int m : meshes) {
-        if (m < 0 || std::size_t(m) >= doc.json["meshes"].size()) continue;
+        if (m < 0 || !doc.json.contains("meshes") || std::size_t(m) >= doc.json["meshes"].size())
+            continue;
         for (const std::string& name : targetNames(doc.json["meshes"][std::size_t(m)]))
             if (std::find(targets.names.begin(), targets.names.end(), name) != targets.names.end())
                 return "\"" + name + "\" (" + meshLabel(doc.json, m) + ")";
@@ -401,7 +442,7 @@ std::string firstClashingTarget(const GltfDocument& doc, const MorphTargets& tar
     return "";
 }
 
-CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTargets& targets,
+static CharacterExportSummary writeExport(const GltfDocument& doc, const MorphTargets& targets,
                                           const std::optional<WeightAnimation>& animation,
                                           const CharacterExportOptions& options,
                                           const std::filesystem::path& out) {
@@ -423,7 +464,11 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
     // Per mesh, where each new target goes: an existing slot of the same name (--replace) or
     // a new one at the end.
     std::map<int, MeshEdit> edits;
-    for (const PrimitiveTargets& p : targets.primitives) edits[p.mesh];
+    std::map<int, std::size_t> oldCounts;  // each edited mesh's target count before
+    for (const PrimitiveTargets& p : targets.primitives) {
+        edits[p.mesh];
+        oldCounts[p.mesh] = targetCount(root["meshes"][std::size_t(p.mesh)]);
+    }
     for (auto& [m, edit] : edits) {
         json& mesh = root["meshes"][std::size_t(m)];
         std::vector<std::string> names = targetNames(mesh);
@@ -498,6 +543,7 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
                     meshLabel(root, m) + " primitive " + std::to_string(p.primitive) + ": " +
                     std::to_string(vertexCount(doc, m, p.primitive)) + " vertices");
     }
+    widenWeightAnimations(root, doc, buffer, oldCounts);
     summary.targets = targets.names.size();
     if (!options.replace) summary.replaced = 0;
     if (animation) {
@@ -526,6 +572,18 @@ CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTa
     writeFileAtomically(out.string(), bytes);
     summary.bytes = bytes.size();
     return summary;
+}
+
+CharacterExportSummary writeCharacterGltf(const GltfDocument& doc, const MorphTargets& targets,
+                                          const std::optional<WeightAnimation>& animation,
+                                          const CharacterExportOptions& options,
+                                          const std::filesystem::path& out) {
+    try {
+        return writeExport(doc, targets, animation, options, out);
+    } catch (const nlohmann::json::exception& e) {
+        // A value of a type the reader's checks do not cover (a node's "mesh" a string, ...).
+        refuse(doc.path.string() + ": document: a value of the wrong type: " + e.what());
+    }
 }
 
 GltfDocument gltfDocumentFromMesh(const CharacterMesh& mesh) {
@@ -587,6 +645,38 @@ GltfDocument gltfDocumentFromMesh(const CharacterMesh& mesh) {
                                  {"type", "SCALAR"}});
             json prim = {{"attributes", {{"POSITION", position}}},
                          {"indices", accessors.size() - 1}};
+            // Smooth normals (area-weighted over the triangles), so viewers do not shade it flat.
+            std::vector<glm::vec3> normals(p->positions.size(), glm::vec3(0.0f));
+            for (std::size_t i = 0; i + 2 < p->triangles.size(); i += 3) {
+                const glm::vec3 a = p->positions[p->triangles[i]],
+                                b = p->positions[p->triangles[i + 1]],
+                                c = p->positions[p->triangles[i + 2]];
+                const glm::vec3 n = glm::cross(b - a, c - a);
+                for (int k = 0; k < 3; ++k) normals[p->triangles[i + std::size_t(k)]] += n;
+            }
+            for (glm::vec3& n : normals) {
+                const float length = glm::length(n);
+                n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+            }
+            const std::size_t nv = append(normals.data(), normals.size() * sizeof(glm::vec3),
+                                          TINYGLTF_TARGET_ARRAY_BUFFER);
+            accessors.push_back({{"bufferView", nv},
+                                 {"componentType", TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                 {"count", normals.size()},
+                                 {"type", "VEC3"}});
+            prim["attributes"]["NORMAL"] = accessors.size() - 1;
+            if (p->uv.size() == p->positions.size()) {
+                // glTF's t runs down the image, OBJ's v up it.
+                std::vector<glm::vec2> uv = p->uv;
+                for (glm::vec2& t : uv) t.y = 1.0f - t.y;
+                const std::size_t tv =
+                    append(uv.data(), uv.size() * sizeof(glm::vec2), TINYGLTF_TARGET_ARRAY_BUFFER);
+                accessors.push_back({{"bufferView", tv},
+                                     {"componentType", TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                     {"count", uv.size()},
+                                     {"type", "VEC2"}});
+                prim["attributes"]["TEXCOORD_0"] = accessors.size() - 1;
+            }
             if (!p->material.empty()) prim["extras"] = {{"material", p->material}};
             primitives.push_back(std::move(prim));
             if (name.empty()) name = p->name;

@@ -410,6 +410,7 @@ bool decodeMeshopt(const Checker& check, json& root,
         const std::string place =
             "/bufferViews/" + std::to_string(i) + "/extensions/EXT_meshopt_compression";
         const json& e = *ext;
+        if (!e.is_object()) check.error(place, "must be an object");
         const std::size_t source = std::size_t(check.indexAt(e, "buffer", "buffers", place, true));
         const std::size_t offset = check.unsignedAt(e, "byteOffset", place, 0);
         const std::size_t length = check.unsignedAt(e, "byteLength", place);
@@ -522,6 +523,7 @@ bool decodeDraco(const Checker& check, json& root, std::vector<std::vector<unsig
             const std::string place = "/meshes/" + std::to_string(m) + "/primitives/" +
                                       std::to_string(p) + "/extensions/KHR_draco_mesh_compression";
             const json& e = prim["extensions"]["KHR_draco_mesh_compression"];
+            if (!e.is_object()) check.error(place, "must be an object");
             const std::size_t v =
                 std::size_t(check.indexAt(e, "bufferView", "bufferViews", place, true));
             const ViewInfo& view = views[v];
@@ -673,6 +675,8 @@ void checkMeshes(const Checker& check) {
                                                              std::to_string(count) + " elements");
                     }
             }
+            if (prim.contains("mode") && !prim["mode"].is_number_integer())
+                check.error(pp + "/mode", "must be an integer");
             const long long mode = prim.value("mode", 4LL);
             if (mode < 4 || mode > 6 || position < 0) continue;
             const int indices = check.indexAt(prim, "indices", "accessors", pp, false);
@@ -787,7 +791,10 @@ std::vector<float> readFloats(const GltfDocument& doc, int index, int wantType) 
         fail(doc.path, place, "no such accessor");
     const tinygltf::Accessor& a = doc.model.accessors[std::size_t(index)];
     if (a.type != wantType)
-        fail(doc.path, place + "/type", "must be " + std::string(N == 3 ? "VEC3" : "VEC2"));
+        fail(doc.path, place + "/type",
+             "must be " + std::string(N == 3   ? "VEC3"
+                                      : N == 2 ? "VEC2"
+                                               : "SCALAR"));
     if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         fail(doc.path, place + "/componentType", "unsigned int is not an attribute type");
     const std::size_t csize = componentSize(a.componentType);
@@ -831,6 +838,10 @@ std::vector<glm::vec3> readVec3Accessor(const GltfDocument& doc, int index) {
     std::vector<glm::vec3> out(f.size() / 3);
     std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
     return out;
+}
+
+std::vector<float> readScalarAccessor(const GltfDocument& doc, int index) {
+    return readFloats<1>(doc, index, TINYGLTF_TYPE_SCALAR);
 }
 
 std::vector<glm::vec2> readVec2Accessor(const GltfDocument& doc, int index) {
@@ -892,11 +903,35 @@ std::vector<std::uint32_t> readIndices(const GltfDocument& doc,
     return triangles;
 }
 
+namespace {
+GltfDocument readDocument(std::vector<unsigned char> bytes, const std::filesystem::path& path);
+}
+
 GltfDocument readGltfDocument(const std::filesystem::path& path) {
+    return readGltfDocumentBytes(readFileBytes(path, path, "file", kMaxGltfFileBytes), path);
+}
+
+GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
+                                   const std::filesystem::path& path) {
+    try {
+        return readDocument(std::move(bytes), path);
+    } catch (const nlohmann::json::exception& e) {
+        // A value of a type the checks above did not foresee (they check every index, count
+        // and offset first, so this is a wrong type somewhere): still an error, never a crash.
+        fail(path, "document", std::string("a value of the wrong type: ") + e.what());
+    }
+}
+
+namespace {
+
+GltfDocument readDocument(std::vector<unsigned char> bytes, const std::filesystem::path& path) {
     GltfDocument doc;
     doc.path = path;
-    Container container =
-        splitContainer(path, readFileBytes(path, path, "file", kMaxGltfFileBytes));
+    if (bytes.size() > kMaxGltfFileBytes)
+        fail(path, "file",
+             std::to_string(bytes.size()) + " bytes, over the limit " +
+                 std::to_string(kMaxGltfFileBytes));
+    Container container = splitContainer(path, std::move(bytes));
     doc.binary = container.binary;
     json root;
     try {
@@ -930,6 +965,7 @@ GltfDocument readGltfDocument(const std::filesystem::path& path) {
     for (std::size_t i = 0; i < bufferViews.size(); ++i)
         views.push_back(checkBufferView(check, root, i));
     checkAccessors(check, views);
+    checkMeshes(check);  // before the decoders, which walk the meshes
     if (decodeMeshopt(check, root, buffers, views)) {
         doc.decoded.push_back("EXT_meshopt_compression");
         dropExtension(root, "EXT_meshopt_compression");
@@ -938,7 +974,6 @@ GltfDocument readGltfDocument(const std::filesystem::path& path) {
         doc.decoded.push_back("KHR_draco_mesh_compression");
         dropExtension(root, "KHR_draco_mesh_compression");
     }
-    checkMeshes(check);
 
     // tinygltf parses the decoded JSON; the buffers reach it from memory.
     MemoryFiles files;
@@ -976,5 +1011,7 @@ GltfDocument readGltfDocument(const std::filesystem::path& path) {
         }
     return doc;
 }
+
+}  // namespace
 
 }  // namespace articula::character

@@ -63,6 +63,10 @@ struct GltfDocument {
 
 // Reads and decodes the file. Throws CharacterFileError "<path>: <place>: <what>".
 GltfDocument readGltfDocument(const std::filesystem::path& path);
+// The same for a file's bytes already in memory: `path` names it in messages and is where
+// relative URIs (external buffers) are resolved from.
+GltfDocument readGltfDocumentBytes(std::vector<unsigned char> bytes,
+                                   const std::filesystem::path& path);
 
 // Accessor `index` as float triples / pairs: float, or (KHR_mesh_quantization) signed and
 // unsigned byte / short, normalized when the accessor says so; sparse accessors applied.
@@ -70,6 +74,8 @@ GltfDocument readGltfDocument(const std::filesystem::path& path);
 // offset, or a NaN / infinite value.
 std::vector<glm::vec3> readVec3Accessor(const GltfDocument& doc, int index);
 std::vector<glm::vec2> readVec2Accessor(const GltfDocument& doc, int index);
+// A SCALAR accessor (animation times and morph weights, possibly normalized integers).
+std::vector<float> readScalarAccessor(const GltfDocument& doc, int index);
 
 // The primitive's triangles, 3 indices each (TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN are
 // converted; without indices the vertices in order). Throws CharacterFileError for another
