@@ -149,3 +149,32 @@ TEST(CharacterBind, ValidRestIsExactlyZeroAndNothingOutsideTheFaceMoves) {
 
 }  // namespace
 }  // namespace articula::character
+
+namespace articula::character {
+namespace {
+
+// A one-sided target (the ARKit _L/_R shapes) moves that side of the face only.
+TEST(CharacterBind, ALeftTargetMovesTheCharactersLeftOnly) {
+    const auto& head = test::fittedHead(test::validHeadPath());
+    const FaceLandmarks& l = head.fitted.file.landmarks;
+    const double mid = 0.5 * (l.mouthCornerLeft.x + l.mouthCornerRight.x);
+    const double ramp = 0.25 * glm::length(l.mouthCornerLeft - l.mouthCornerRight);
+    TargetSpec spec{"u_left", {{"у", 1.0}}, {}, TargetSide::Left};
+    const MorphTargets t = head.deformer->targets(std::vector<TargetSpec>{spec});
+    double left = 0;
+    for (std::size_t k = 0; k < t.primitives.size(); ++k) {
+        const auto& p =
+            head.fitted.mesh.primitives[std::size_t(head.deformer->movingPrimitives()[k])];
+        for (std::size_t v = 0; v < p.positions.size(); ++v) {
+            const glm::vec3 d = t.primitives[k].deltas[0][v];
+            if (p.positions[v].x < mid - 1.01 * ramp) {
+                ASSERT_EQ(d, glm::vec3(0.0f)) << p.name << " vertex " << v;
+            }
+            if (p.positions[v].x > mid + ramp) left = std::max(left, double(glm::length(d)));
+        }
+    }
+    EXPECT_GT(left, 0.001);  // the left corner moves (metres)
+}
+
+}  // namespace
+}  // namespace articula::character
