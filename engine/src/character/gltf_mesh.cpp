@@ -93,7 +93,12 @@ CharacterMesh characterMeshFromGltf(const GltfDocument& doc) {
                                      ? global[std::size_t(parent[std::size_t(n)])] * local
                                      : local;
         order.push_back(n);
-        for (int c : model.nodes[std::size_t(n)].children) stack.push_back(c);
+        for (int c : model.nodes[std::size_t(n)].children) {
+            if (c < 0 || std::size_t(c) >= model.nodes.size())
+                throw CharacterError(file + ": /nodes/" + std::to_string(n) + "/children: node " +
+                                     std::to_string(c) + " does not exist");
+            stack.push_back(c);
+        }
     }
     CharacterMesh mesh;
     mesh.path = file;
