@@ -297,7 +297,7 @@ FitResult fitHead(const CharacterMesh& mesh, const FaceLandmarks& l, const FaceR
         double mean = 0;
         for (const auto& pr : proj) mean += pr.distance;
         mean /= double(proj.size());
-        if (mean > 0.99 * lastMean) break;
+        if (mean > 0.995 * lastMean) break;
         lastMean = mean;
         std::vector<Eigen::Triplet<double>> rows;
         std::vector<glm::dvec3> b;
