@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <map>
 #include <tuple>
 
 #include "mesh_topology.hpp"
@@ -195,33 +196,68 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
     }
     allowedPress_ = 0.004 * l.headHeight();
     closingTravel_ = 0.016 * l.headHeight();
-    // The mesh's own gap at each sample: the upper lip's lowest vertex near it minus the lower
-    // lip's highest (the lips are told apart by the mesh, faceRegions), at least 0.
+    // The mesh's own gap at each sample: near the seam the skin falls into two pieces (the
+    // mouth is open, even where the lips touch); the upper piece's lowest vertex minus the
+    // lower piece's highest, at least 0.
     {
-        std::vector<double> lowestUpper(seam_.size(), 1e300), highestLower(seam_.size(), -1e300);
         const double column = seamX.size() > 1 ? std::abs(seamX[1] - seamX[0]) : mouthW;
-        for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
-            if (mesh.primitives[pi].role != PartRole::Skin) continue;
-            const auto& pos = mesh.primitives[pi].positions;
-            for (std::size_t k = 0; k < pos.size(); ++k) {
-                const FaceRegion r = regions.of[pi][k];
-                if (r != FaceRegion::UpperLip && r != FaceRegion::LowerLip) continue;
-                for (std::size_t q = 0; q < seam_.size(); ++q) {
-                    const glm::dvec3 sp = 0.5 * (l.seamUpper[q + 1] + l.seamLower[q + 1]);
-                    if (std::abs(pos[k].x - seamX[q]) > 0.75 * column ||
-                        std::abs(pos[k].y - sp.y) > 0.5 * lipSpan ||
-                        pos[k].z < sp.z - 0.05 * mouthW)
-                        continue;
-                    if (r == FaceRegion::UpperLip)
-                        lowestUpper[q] = std::min(lowestUpper[q], double(pos[k].y));
-                    else
-                        highestLower[q] = std::max(highestLower[q], double(pos[k].y));
+        for (std::size_t q = 0; q < seam_.size(); ++q) {
+            const glm::dvec3 sp = 0.5 * (l.seamUpper[q + 1] + l.seamLower[q + 1]);
+            for (const auto& p : mesh.primitives) {
+                if (p.role != PartRole::Skin) continue;
+                std::vector<std::uint32_t> near;
+                std::vector<int> slot(p.positions.size(), -1);
+                for (std::uint32_t k = 0; k < p.positions.size(); ++k) {
+                    const glm::dvec3 v(p.positions[k]);
+                    if (std::abs(v.x - seamX[q]) < 0.65 * column &&
+                        std::abs(v.y - sp.y) < 0.4 * lipSpan && v.z > sp.z - 0.05 * mouthW) {
+                        slot[k] = int(near.size());
+                        near.push_back(k);
+                    }
                 }
+                if (near.size() < 4) continue;
+                std::vector<int> parent(near.size());
+                for (std::size_t i = 0; i < near.size(); ++i) parent[i] = int(i);
+                auto root = [&](int i) {
+                    while (parent[std::size_t(i)] != i)
+                        i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
+                    return i;
+                };
+                for (std::size_t t = 0; t + 2 < p.triangles.size(); t += 3)
+                    for (int e = 0; e < 3; ++e) {
+                        const int a = slot[p.triangles[t + e]],
+                                  b = slot[p.triangles[t + (e + 1) % 3]];
+                        if (a >= 0 && b >= 0) parent[std::size_t(root(a))] = root(b);
+                    }
+                for (std::size_t i = 0; i < near.size(); ++i)
+                    for (std::size_t j = i + 1; j < near.size(); ++j)
+                        if (p.positions[near[i]] == p.positions[near[j]])
+                            parent[std::size_t(root(int(i)))] = root(int(j));
+                std::map<int, std::pair<double, int>> mean;
+                for (std::size_t i = 0; i < near.size(); ++i) {
+                    auto& m = mean[root(int(i))];
+                    m.first += p.positions[near[i]].y;
+                    ++m.second;
+                }
+                int top = -1, bottom = -1;
+                double yTop = -1e300, yBottom = 1e300;
+                for (const auto& [r, m] : mean) {
+                    if (m.second < 2) continue;
+                    const double y = m.first / m.second;
+                    if (y > yTop) yTop = y, top = r;
+                    if (y < yBottom) yBottom = y, bottom = r;
+                }
+                if (top < 0 || top == bottom) continue;
+                double lowest = 1e300, highest = -1e300;
+                for (std::size_t i = 0; i < near.size(); ++i) {
+                    const double y = p.positions[near[i]].y;
+                    if (root(int(i)) == top) lowest = std::min(lowest, y);
+                    if (root(int(i)) == bottom) highest = std::max(highest, y);
+                }
+                seam_[q].restGap = std::max(0.0, lowest - highest);
+                break;
             }
         }
-        for (std::size_t q = 0; q < seam_.size(); ++q)
-            if (lowestUpper[q] < 1e299 && highestLower[q] > -1e299)
-                seam_[q].restGap = std::max(0.0, lowestUpper[q] - highestLower[q]);
     }
     for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const CharacterPrimitive& p = mesh.primitives[pi];

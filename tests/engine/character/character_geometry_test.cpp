@@ -163,10 +163,8 @@ TEST(CharacterGeometry, AaOpensTheLipsLikeTheArtistsAeAa) {
     EXPECT_LE(mine, 1.6 * artist);
 }
 
-// At the midline (the measure; at the corners the lips meet by construction). Halfway
-// to the corners the avatar's lips are up to 1.9 mm apart at rest and viseme_PP leaves them
-// about 0.9 mm apart there (the artist's MPB 0.35 mm): printed, and a known limit
-// (docs/CHARACTER.md).
+// At the midline and halfway to each corner (at the corners the lips meet by construction);
+// halfway to the left corner the avatar's lips are 1.9 mm apart at rest, so PP must close them.
 TEST(CharacterGeometry, PpClosesTheLipsToContact) {
     for (double f : {0.0, -0.5, 0.5}) {
         const Contact c = contactAt(midX() + f * halfWidth());
@@ -178,7 +176,6 @@ TEST(CharacterGeometry, PpClosesTheLipsToContact) {
             "viseme_PP gap at %+.1f of the half-width: %.2f mm (rest %.2f mm, the artist's MPB_Up "
             "+ MPB_Down %.2f mm)\n",
             f, 1000 * gap, 1000 * gapAt(c, nullptr), 1000 * gapAt(c, &mpb));
-        if (f != 0.0) continue;
         EXPECT_LE(gap, 0.0005);
         EXPECT_GE(gap, -0.004);
     }
