@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -380,12 +381,15 @@ bool mouthSealed(const CharacterMesh& mesh, const FaceLandmarks& l) {
 
 FaceLandmarks readLandmarksFile(const std::string& path, const CharacterMesh& mesh,
                                 const FaceLandmarks* found) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (ec) throw CharacterError(path + ": cannot read the landmarks file: " + ec.message());
+    if (bytes > (1u << 20))
+        throw CharacterError(path + ": larger than 1 MiB: not a landmarks file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw CharacterError(path + ": cannot open the landmarks file");
     std::stringstream text;
     text << in.rdbuf();
-    if (text.str().size() > (1u << 20))
-        throw CharacterError(path + ": larger than 1 MiB: not a landmarks file");
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text.str());
