@@ -154,8 +154,9 @@ int runInfo(const InfoOptions& o) {
                 printJson(o.file, c.library);
             else {
                 printText(o.file, c.library);
-                std::printf("%-10s %s, fitted: mean %.3g %%, p95 %.3g %% of the head height\n", "character:",
-                            printable(c.meshPath).c_str(), c.figures.meanPercent, c.figures.p95Percent);
+                std::printf("%-10s %s, fitted: mean %.3g %%, p95 %.3g %% of the head height\n",
+                            "character:", printable(c.meshPath).c_str(), c.figures.meanPercent,
+                            c.figures.p95Percent);
             }
         } catch (const character::CharacterError& e) {
             std::fprintf(stderr, "%s\n", printable(e.what(), Newlines::Keep).c_str());

@@ -41,8 +41,8 @@ int runValidate(const std::vector<std::string>& files) {
             // A character file: its library by the library's rules, and the rest of it.
             try {
                 const auto c = character::parseCharacterFile(text, file);
-                std::printf("%s: ok (character; %zu poses, %zu muscles)\n", file.c_str(), c.library.poses.size(),
-                            c.library.muscles.size());
+                std::printf("%s: ok (character; %zu poses, %zu muscles)\n", file.c_str(),
+                            c.library.poses.size(), c.library.muscles.size());
             } catch (const character::CharacterError& e) {
                 std::fprintf(stderr, "%s\n", printable(e.what(), Newlines::Keep).c_str());
                 status = 1;
