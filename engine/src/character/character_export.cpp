@@ -42,6 +42,13 @@ json& arrayAt(json& root, const char* name) {
     return root[name];
 }
 
+// A top-level array to read, never created (an empty array is not valid glTF).
+const json& arrayOf(const json& root, const char* name) {
+    static const json empty = json::array();
+    auto it = root.find(name);
+    return it != root.end() && it->is_array() ? *it : empty;
+}
+
 // The one output buffer, built from the bytes every buffer view uses.
 class BufferBuilder {
   public:
@@ -261,7 +268,7 @@ void bindVrm(json& root, const MorphTargets& targets, const std::map<int, MeshEd
             std::find(targets.names.begin(), targets.names.end(), name) - targets.names.begin());
         if (vrm1) {
             json binds = json::array();
-            const json& nodes = arrayAt(root, "nodes");
+            const json& nodes = arrayOf(root, "nodes");
             for (std::size_t n = 0; n < nodes.size(); ++n) {
                 if (!nodes[n].contains("mesh")) continue;
                 auto edit = edits.find(nodes[n]["mesh"].get<int>());
@@ -297,8 +304,9 @@ void bindVrm(json& root, const MorphTargets& targets, const std::map<int, MeshEd
 // target a key (x3 for CUBICSPLINE); it gets one per target now, the new ones 0.
 void widenWeightAnimations(json& root, const GltfDocument& doc, BufferBuilder& buffer,
                            const std::map<int, std::size_t>& oldCounts) {
-    json& animations = arrayAt(root, "animations");
-    const json& nodes = arrayAt(root, "nodes");
+    if (!root.contains("animations") || !root["animations"].is_array()) return;
+    json& animations = root["animations"];
+    const json& nodes = arrayOf(root, "nodes");
     for (std::size_t a = 0; a < animations.size(); ++a) {
         json& anim = animations[a];
         if (!anim.contains("channels") || !anim.contains("samplers")) continue;
@@ -349,7 +357,7 @@ void addAnimation(json& root, BufferBuilder& buffer, const WeightAnimation& anim
     const int input = addFloatAccessor(root, buffer, animation.times, "SCALAR", true);
     json anim = {
         {"name", animation.name}, {"channels", json::array()}, {"samplers", json::array()}};
-    const json& nodes = arrayAt(root, "nodes");
+    const json& nodes = arrayOf(root, "nodes");
     for (const auto& [mesh, edit] : edits) {
         const std::size_t total = targetCount(root["meshes"][std::size_t(mesh)]);
         std::vector<float> out(keys * per * total, 0.0f);
@@ -492,13 +500,15 @@ static CharacterExportSummary writeExport(const GltfDocument& doc, const MorphTa
             for (std::size_t i = 0; i < mesh["weights"].size() && i < before; ++i)
                 weights[i] = mesh["weights"][i].get<double>();
         if (mesh.contains("weights") || before) mesh["weights"] = weights;
-        for (json& node : arrayAt(root, "nodes"))
-            if (node.contains("mesh") && node["mesh"].get<int>() == m && node.contains("weights")) {
-                std::vector<double> w(names.size(), 0.0);
-                for (std::size_t i = 0; i < node["weights"].size() && i < before; ++i)
-                    w[i] = node["weights"][i].get<double>();
-                node["weights"] = w;
-            }
+        if (root.contains("nodes") && root["nodes"].is_array())
+            for (json& node : root["nodes"])
+                if (node.contains("mesh") && node["mesh"].get<int>() == m &&
+                    node.contains("weights")) {
+                    std::vector<double> w(names.size(), 0.0);
+                    for (std::size_t i = 0; i < node["weights"].size() && i < before; ++i)
+                        w[i] = node["weights"][i].get<double>();
+                    node["weights"] = w;
+                }
         // Every primitive gets the new slots: zeros where it has no deltas of its own.
         for (std::size_t pi = 0; pi < mesh["primitives"].size(); ++pi) {
             json& prim = mesh["primitives"][pi];

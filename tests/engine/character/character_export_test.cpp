@@ -182,6 +182,8 @@ TEST_F(CharacterExport, OutputKeepsTheFormatFamilyAndGltfTextWorks) {
     writeCharacterGltf(in, targets, std::nullopt, {}, out("avatar.gltf"));
     const GltfDocument text = readGltfDocument(out("avatar.gltf"));
     EXPECT_FALSE(text.binary);
+    // No animation asked, none in the input: no (empty, hence invalid) animations array.
+    EXPECT_FALSE(text.json.contains("animations"));
     const int skin = meshNamed(in, "H_DDS_HighRes");
     EXPECT_EQ(
         readVec3Accessor(
