@@ -45,6 +45,12 @@ run "export the VRM" "$articula" export --character "$tmp/vrm.json" --visemes oc
 grep -q "VRM expression aa -> viseme_aa" "$tmp/out" || fail "the VRM export does not bind aa"
 run "export ICT" "$articula" export --character "$tmp/ict.json" --visemes oculus --visemes arkit-mouth \
     -o "$tmp/ict.glb"
+# A cue file drives the animation too, named after the file (the vrchat targets move).
+run "cues" "$articula" export "Мама мыла раму" --format rhubarb-tsv --mouth-set oculus -o "$tmp/mama.tsv"
+run "export ICT with cues" "$articula" export --cues "$tmp/mama.tsv" --character "$tmp/ict.json" --visemes vrchat \
+    -o "$tmp/ict_cues.gltf"
+grep -q 'animation "mama": 17 STEP keys, 2.960 s, driving the vrchat targets' "$tmp/out" ||
+    fail "the cue file's animation: $(cat "$tmp/out")"
 
 # A target name already in the file is refused (before the deformer runs) unless --replace;
 # the output keeps the input's family; --visemes needs --character.
@@ -63,7 +69,7 @@ grep -q "keeps the input's format family" "$tmp/err" || fail "the family message
 "$articula" export "ма" --visemes oculus -o "$tmp/x.glb" 2>/dev/null
 expect_eq "$?" 2 "--visemes without --character"
 
-node "$src/tests/cli/character_validate.js" "$validator" "$tmp/valid.glb" "$valid" "$tmp/ict.glb" - \
+node "$src/tests/cli/character_validate.js" "$validator" "$tmp/valid.glb" "$valid" "$tmp/ict.glb" - "$tmp/ict_cues.gltf" - \
     "$tmp/talking.vrm" "$tmp/valid.vrm" || fail "the glTF-Validator (above)"
 
 # shellcheck disable=SC2086
