@@ -58,6 +58,16 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
     try {
         const CharacterFile c = readCharacterFile(o.character);
         const std::string meshPath = resolvedMeshPath(c, o.character);
+        std::error_code same;
+        if (std::filesystem::equivalent(output, meshPath, same)) {
+            // The fit's own input: overwriting it would lose the user's original and break
+            // the character file's sha256.
+            std::fprintf(stderr,
+                         "articula export: %s is the character's own mesh file (%s): write the "
+                         "export to another file\n",
+                         output.c_str(), meshPath.c_str());
+            return 2;
+        }
         const std::vector<TargetRecipe> recipes = visemeTargets(c.library, sets);
         CharacterMesh mesh = loadCharacterMesh(c, o.character);  // checks the sha256, sets roles
         const GltfDocument doc =

@@ -68,6 +68,10 @@ expect_eq "$?" 1 "a .glb character written as .vrm"
 grep -q "keeps the input's format family" "$tmp/err" || fail "the family message: $(cat "$tmp/err")"
 "$articula" export "ма" --visemes oculus -o "$tmp/x.glb" 2>/dev/null
 expect_eq "$?" 2 "--visemes without --character"
+cp "$valid" "$tmp/mine.glb" && run "fit a copy" "$articula" character fit "$tmp/mine.glb" -o "$tmp/mine.json"
+"$articula" export --character "$tmp/mine.json" -o "$tmp/mine.glb" 2>/dev/null
+expect_eq "$?" 2 "an export over the character's own mesh"
+cmp -s "$valid" "$tmp/mine.glb" || fail "the character's own mesh was overwritten"
 
 node "$src/tests/cli/character_validate.js" "$validator" "$tmp/valid.glb" "$valid" "$tmp/ict.glb" - "$tmp/ict_cues.gltf" - \
     "$tmp/talking.vrm" "$tmp/valid.vrm" || fail "the glTF-Validator (above)"
