@@ -19,9 +19,9 @@ using namespace articula;
 using namespace articula::character;
 
 const std::string kValid =
-    std::string(ARTICULA_BENCH_TEST_DATA) + "/heads/valid-avatar/White_M_1_Casual.glb";
+    std::string(ARTICULA_TEST_DATA) + "/heads/valid-avatar/White_M_1_Casual.glb";
 const std::string kIct =
-    std::string(ARTICULA_BENCH_TEST_DATA) + "/heads/ict-facekit/generic_neutral_mesh.obj";
+    std::string(ARTICULA_TEST_DATA) + "/heads/ict-facekit/generic_neutral_mesh.obj";
 
 const PoseLibrary& library() {
     static const PoseLibrary lib = *loadLibrary(defaultLibraryPath()).library;

@@ -58,6 +58,16 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
     try {
         const CharacterFile c = readCharacterFile(o.character);
         const std::string meshPath = resolvedMeshPath(c, o.character);
+        std::error_code same;
+        if (std::filesystem::equivalent(output, meshPath, same)) {
+            // The fit's own input: overwriting it would lose the user's original and break
+            // the character file's sha256.
+            std::fprintf(stderr,
+                         "articula export: %s is the character's own mesh file (%s): write the "
+                         "export to another file\n",
+                         output.c_str(), meshPath.c_str());
+            return 2;
+        }
         const std::vector<TargetRecipe> recipes = visemeTargets(c.library, sets);
         CharacterMesh mesh = loadCharacterMesh(c, o.character);  // checks the sha256, sets roles
         const GltfDocument doc =
@@ -88,8 +98,14 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
         if (hasPhrase(phrase)) {
             phrase.library = o.character;  // the character's fitted library speaks
             const Phrase p = preparePhrase(phrase, "export");
-            speech = speechAnimation(c.library, *p.timeline, recipes, o.fps,
-                                     gltfAnimationName(p.input.bytes));
+            // Named after the text; after the cue file or recording when there is none (their
+            // bytes are not a name).
+            const std::string source = !phrase.cues.empty() ? phrase.cues : phrase.audio;
+            const std::string name = textGiven(phrase) || !phrase.file.empty() || source.empty()
+                                         ? p.input.bytes
+                                         : std::filesystem::path(source).stem().string();
+            speech =
+                speechAnimation(c.library, *p.timeline, recipes, o.fps, gltfAnimationName(name));
             if (!speech->driver) {
                 std::fprintf(
                     stderr,
