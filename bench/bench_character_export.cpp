@@ -28,7 +28,7 @@ using namespace articula;
 using namespace articula::character;
 
 const std::filesystem::path kAvatar =
-    std::filesystem::path(ARTICULA_BENCH_TEST_DATA) / "heads/valid-avatar/White_M_1_Casual.glb";
+    std::filesystem::path(ARTICULA_TEST_DATA) / "heads/valid-avatar/White_M_1_Casual.glb";
 
 const PoseLibrary& library() {
     static const PoseLibrary lib = [] {
