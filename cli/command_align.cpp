@@ -109,14 +109,7 @@ int runAlign(const AlignCliOptions& o) {
             return write(o.output, roughTsv(clip, o.audio));
         }
         const InputText text = readInput(o.phrase);
-        PoseLibrary library;
-        const std::string libraryPath =
-            o.phrase.library.empty() ? defaultLibraryPath() : o.phrase.library;
-        try {
-            library = loadLibraryOrThrow(libraryPath);
-        } catch (const LibraryLoadFailure& e) {
-            throw PhraseError(1, e.messages());
-        }
+        const PoseLibrary library = chooseLibrary(o.phrase).library;
         Take take;
         take.recording = o.audio;
         if (!o.take.empty()) {
@@ -151,9 +144,11 @@ const bool registered = registerCommand(
         o->phrase.textFlag = sub.add_option("--text", o->phrase.text, "the transcript, as TEXT");
         sub.add_option("-f,--file", o->phrase.file, "read the transcript from FILE (- for stdin)");
         sub.add_option("--library", o->phrase.library,
-                       "pose library JSON: its espeak voice or language picks the voice");
-        sub.add_option("--voice", o->phrase.voice,
-                       "eSpeak NG voice of the transcript (en, ru, uk)");
+                       "pose library JSON: its espeak voice or language picks the voice "
+                       "(default: the shipped library of --voice's language)");
+        addVoiceOptions(sub, o->phrase,
+                        "eSpeak NG voice (language) of the transcript (en, ru, uk); picks the "
+                        "library when there is no --library");
         sub.add_option("--format", o->format, "tsv or json (a take document)")
             ->check(CLI::IsMember({"tsv", "json"}))
             ->capture_default_str();

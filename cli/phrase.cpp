@@ -9,6 +9,7 @@
 #include "articula/io/utf8.hpp"
 #include "articula/library/cue_map_io.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/library/voice_library.hpp"
 #include "articula/speech/cue_reader.hpp"
 #include "articula/speech/pipeline.hpp"
 #include "finite_range.hpp"
@@ -88,7 +89,8 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
     sub.add_option("-f,--file", o.file,
                    "read the text from FILE (- for stdin); at most 1 MiB, 48 h of speech");
     sub.add_option("--library", o.library,
-                   "pose library JSON (default: the shipped Russian poses/ru.json)");
+                   "pose library JSON (default: the shipped library of --voice's language, "
+                   "poses/en.json, ru.json or uk.json; without --voice poses/ru.json)");
     o.blendOption =
         sub.add_option("--blend", o.blend,
                        "linear (the paper), eased, hold or dominance (with --cues: hold)")
@@ -127,9 +129,35 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
     sub.add_option("--audio", o.audio,
                    "a recording (WAV, FLAC, Ogg) to lip-sync to: the text is its transcript, "
                    "aligned with eSpeak NG (docs/ALIGN.md); without a text: rough, by loudness");
-    sub.add_option("--voice", o.voice,
-                   "eSpeak NG voice of the transcript for --audio (default: the library's "
-                   "espeak voice, else its language)");
+    addVoiceOptions(sub, o,
+                    "eSpeak NG voice (language) of the transcript for --audio (default: the "
+                    "library's espeak voice, else its language); picks the library when there "
+                    "is no --library");
+}
+
+void addVoiceOptions(CLI::App& sub, PhraseOptions& o, const std::string& voiceHelp) {
+    sub.add_option("--voice,--language", o.voice, voiceHelp);
+    sub.add_flag("--force", o.force,
+                 "use --library even when its language is not the voice's (--voice/--language)");
+}
+
+ChosenLibrary chooseLibrary(const PhraseOptions& o) {
+    ChosenLibrary chosen;
+    if (!o.library.empty())
+        chosen.path = o.library;
+    else if (const auto shipped = o.voice.empty() ? std::nullopt : shippedLibraryForVoice(o.voice))
+        chosen.path = *shipped;
+    else
+        chosen.path = defaultLibraryPath();
+    try {
+        chosen.library = loadLibraryOrThrow(chosen.path);
+    } catch (const LibraryLoadFailure& e) {
+        throw PhraseError(1, e.messages());
+    }
+    if (!o.voice.empty() && !o.force)
+        if (const auto refusal = libraryVoiceMismatch(chosen.library, chosen.path, o.voice))
+            throw PhraseError(1, *refusal);
+    return chosen;
 }
 
 SpeechOptions speechOptions(const PhraseOptions& o, const PoseLibrary& library) {
@@ -173,12 +201,9 @@ Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {
         throw PhraseError(2, "give the text as TEXT, or -f FILE, or - for stdin");
     Phrase p;
     p.input = cues ? readCueInput(o.cues) : readInput(o);
-    p.libraryPath = o.library.empty() ? defaultLibraryPath() : o.library;
-    try {
-        p.library = loadLibraryOrThrow(p.libraryPath);
-    } catch (const LibraryLoadFailure& e) {
-        throw PhraseError(1, e.messages());
-    }
+    ChosenLibrary chosen = chooseLibrary(o);
+    p.libraryPath = std::move(chosen.path);
+    p.library = std::move(chosen.library);
     if (!o.cueMap.empty()) {
         try {
             p.library.cueMap = loadCueMapFile(o.cueMap, p.library);

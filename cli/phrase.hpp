@@ -35,7 +35,9 @@ struct PhraseOptions {
     // with eSpeak voice `voice` (empty: the library's espeak voice, else its language); no
     // text: the rough audio-only fallback. With --cues the recording is only heard (muxed).
     std::string audio;
-    std::string voice;
+    std::string voice;  // --voice or its alias --language
+    // --force: use --library even when its language is not the voice's.
+    bool force = false;
 };
 
 // Adds TEXT, -f/--file, --library, --blend, --rate, --lenient, --pause-*, --padding,
@@ -73,6 +75,19 @@ void printReports(const std::string& command, const InputText& input,
 // preparePhrase() for --audio (recording_phrase.cpp): reads the recording, aligns the text
 // to it (or, with no text, the rough fallback) and makes the timeline in its time.
 Phrase prepareRecordingPhrase(const PhraseOptions& options, const std::string& command);
+
+// Adds --voice (alias --language) and --force to `sub` (say, render, export, align).
+void addVoiceOptions(CLI::App& sub, PhraseOptions& options, const std::string& voiceHelp);
+
+struct ChosenLibrary {
+    std::string path;
+    PoseLibrary library;
+};
+// The library of a run: --library; else the shipped library of --voice's language
+// (voice_library.hpp: en, ru, uk); else the shipped Russian one. A library whose language
+// is not --voice's is refused naming both (PhraseError 1) unless --force. The library's
+// load errors are PhraseError 1 too.
+ChosenLibrary chooseLibrary(const PhraseOptions& options);
 
 // The flags as the engine's options (blend and phonemizer already checked by the flags'
 // validators); with no --phonemizer the library's sound_source decides.

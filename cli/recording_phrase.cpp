@@ -45,12 +45,9 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
     if (textGiven(o) && !o.file.empty())
         throw PhraseError(2, "give the transcript as TEXT or -f FILE, not both");
     Phrase p;
-    p.libraryPath = o.library.empty() ? defaultLibraryPath() : o.library;
-    try {
-        p.library = loadLibraryOrThrow(p.libraryPath);
-    } catch (const LibraryLoadFailure& e) {
-        throw PhraseError(1, e.messages());
-    }
+    ChosenLibrary chosen = chooseLibrary(o);
+    p.libraryPath = std::move(chosen.path);
+    p.library = std::move(chosen.library);
     AudioClip clip = readRecording(o.audio);
     p.audioPath = o.audio;
     SpeechOptions options = speechOptions(o, p.library);
