@@ -27,6 +27,7 @@ struct ExportOptions {
     bool allPoses = false;
     bool bake = false;
     double fps = 30.0;
+    CLI::Option* fpsOption = nullptr;
     int su = 160;
     int sv = 120;
 };
@@ -116,8 +117,11 @@ const std::vector<ExportFormat>& exportFormats() {
 constexpr long long kMaxMeshSamples = 512 * 512;
 
 int runExport(const ExportOptions& o) {
-    if (isCueExportFormat(o.format))
-        return exportCues(o.format, o.phrase, o.cues, o.output.empty() ? "-" : o.output);
+    if (isCueExportFormat(o.format)) {
+        CueExportOptions cues = o.cues;
+        if (o.fpsOption->count() > 0) cues.fps = o.fps;
+        return exportCues(o.format, o.phrase, cues, o.output.empty() ? "-" : o.output);
+    }
     if (o.output.empty()) {  // a binary glb must not pour onto a terminal by default
         std::fprintf(stderr, "articula export: --format %s needs -o FILE (- for standard output)\n",
                      o.format.c_str());
@@ -177,10 +181,15 @@ const bool registered = registerCommand(
         sub.add_flag("--bake", o->bake,
                      "glTF: one morph target per frame (t = k/fps and the end), each the exact "
                      "mesh of that frame, instead of one per pose");
-        sub.add_option("--fps", o->fps,
-                       "glTF: frames of --bake, and the weights' samples for --blend dominance")
-            ->check(finiteRange(1.0, 1000.0))
-            ->capture_default_str();
+        o->fpsOption =
+            sub.add_option(
+                   "--fps", o->fps,
+                   "glTF: frames of --bake, and the weights' samples for --blend dominance "
+                   "(default "
+                   "30); cue formats: the frame rate every closure lasts a frame of and nothing "
+                   "shorter shows at (default --dat-fps, 24)")
+                ->check(finiteRange(1.0, 1000.0))
+                ->capture_default_str();
         sub.add_option("--su", o->su, "mesh samples around the head (u)")
             ->check(finiteRange(3, 4096))
             ->capture_default_str();

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "articula/io/atomic_output_stream.hpp"
+#include "articula/speech/cue_rules.hpp"
 #include "articula/speech/cue_writer.hpp"
 #include "finite_range.hpp"
 
@@ -26,7 +27,9 @@ void addCueExportOptions(CLI::App& sub, CueExportOptions& o) {
                    "visemes), through the library's cue map")
         ->check(CLI::IsMember({"rhubarb", "oculus"}))
         ->capture_default_str();
-    sub.add_option("--dat-fps", o.datFps, "dat: frames per second (Moho's project rate)")
+    sub.add_option(
+           "--dat-fps", o.datFps,
+           "dat: frames per second (Moho's project rate); also the cue rules' rate unless --fps")
         ->check(finiteRange(1.0, 1000.0))
         ->capture_default_str();
     sub.add_flag("--preston-blair", o.prestonBlair,
@@ -47,9 +50,12 @@ int exportCues(const std::string& formatName, const PhraseOptions& phraseOptions
     }
     Phrase phrase;
     CueTrack track;
+    CueRules rules;
+    rules.fps = o.fps.value_or(o.datFps);
+    rules.snapToFrames = format == CueFormat::MohoDat;
     try {
         phrase = preparePhrase(phraseOptions, "export");
-        track = cuesFromTimeline(*phrase.timeline, phrase.library, set);
+        track = applyCueRules(cuesFromTimeline(*phrase.timeline, phrase.library, set), rules);
     } catch (const PhraseError& e) {
         std::fprintf(stderr, "articula export: %s\n", e.what());
         return e.code;
@@ -59,16 +65,19 @@ int exportCues(const std::string& formatName, const PhraseOptions& phraseOptions
     }
     track.soundFile = o.soundFile;
     CueWriteOptions write;
-    write.fps = o.datFps;
+    write.fps = rules.fps;  // the dat's frames are the rules' frames
     write.prestonBlairNames = o.prestonBlair;
+    std::size_t written = 0;
     try {
         if (output == "-") {
-            writeCues(track, format, std::cout, write);
+            written = writeCues(track, format, std::cout, write);
+            std::fprintf(stderr, "articula export: wrote %zu %s cues (%.2f s)\n", written,
+                         std::string(mouthSetName(set)).c_str(), track.duration);
             return 0;
         }
         AtomicOutputStream out(output);
         try {
-            writeCues(track, format, out, write);
+            written = writeCues(track, format, out, write);
         } catch (const std::runtime_error&) {
             if (!out.error().empty()) throw std::runtime_error(out.error());
             throw;
@@ -79,7 +88,7 @@ int exportCues(const std::string& formatName, const PhraseOptions& phraseOptions
         return 3;
     }
     std::fprintf(stderr, "articula export: wrote %s (%zu %s cues, %.2f s)\n", output.c_str(),
-                 track.cues.size(), std::string(mouthSetName(set)).c_str(), track.duration);
+                 written, std::string(mouthSetName(set)).c_str(), track.duration);
     return 0;
 }
 

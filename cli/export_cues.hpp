@@ -3,6 +3,7 @@
 // or a cue file with --cues) as a lip-sync cue file for Moho, OpenToonz, Papagayo and
 // Rhubarb users' tools (docs/CUES.md). The export command dispatches here for these formats.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "phrase.hpp"
@@ -12,6 +13,9 @@ namespace articula::cli {
 struct CueExportOptions {
     std::string mouthSet = "rhubarb";  // rhubarb | oculus
     double datFps = 24.0;
+    // The frame rate of the animation rules (cue_rules.hpp: closures last a frame, nothing
+    // shorter shows): export's --fps when given, else datFps.
+    std::optional<double> fps;
     bool prestonBlair = false;
     std::string soundFile;  // Rhubarb JSON/XML metadata
 };

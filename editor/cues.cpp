@@ -8,6 +8,7 @@
 
 #include "articula/io/atomic_file.hpp"
 #include "articula/speech/cue_reader.hpp"
+#include "articula/speech/cue_rules.hpp"
 #include "articula/speech/cue_writer.hpp"
 #include "editor.hpp"
 
@@ -19,11 +20,13 @@ bool Editor::exportCues(const std::string& path) {
         const std::string& text =
             playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
         const Speech speech = articula::speak(text, lib, speechOptions());
-        const CueTrack track = cuesFromTimeline(speech.timeline, lib, dialog_.cueSet);
+        // The animation rules at 24 fps, as `articula export` (cue_rules.hpp).
+        const CueTrack track =
+            applyCueRules(cuesFromTimeline(speech.timeline, lib, dialog_.cueSet));
         std::ostringstream out;
-        writeCues(track, dialog_.cueFormat, out);
+        const std::size_t written = writeCues(track, dialog_.cueFormat, out);
         writeFileAtomically(path, out.str());
-        setStatus("Wrote " + path + " (" + std::to_string(track.cues.size()) + " " +
+        setStatus("Wrote " + path + " (" + std::to_string(written) + " " +
                   std::string(mouthSetName(dialog_.cueSet)) + " cues)");
         return true;
     } catch (const CueError& e) {

@@ -30,6 +30,10 @@ std::string_view idleShape(MouthSet set) {
     return set == MouthSet::Oculus ? "sil" : "X";
 }
 
+std::string_view closedShape(MouthSet set) {
+    return set == MouthSet::Oculus ? "PP" : "A";
+}
+
 const MouthMapping* CueMap::find(MouthSet set) const {
     const auto it = sets.find(set);
     return it == sets.end() ? nullptr : &it->second;

@@ -70,14 +70,15 @@ long long durationCs(const CueTrack& track, const std::vector<CentiCue>& cues) {
     return std::max(end, std::llround(track.duration * 100.0));
 }
 
-void writeTsv(const CueTrack& track, std::ostream& out) {
+std::size_t writeTsv(const CueTrack& track, std::ostream& out) {
     const auto cues = centiseconds(track);
     for (const CentiCue& c : cues) out << seconds(c.start) << '\t' << c.value << '\n';
     // Rhubarb's last line: the end of the recording, the mouth closed.
     out << seconds(durationCs(track, cues)) << '\t' << idleShape(*track.set) << '\n';
+    return cues.size();
 }
 
-void writeJson(const CueTrack& track, std::ostream& out) {
+std::size_t writeJson(const CueTrack& track, std::ostream& out) {
     const auto cues = centiseconds(track);
     const std::string file =
         OrderedJson(track.soundFile).dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
@@ -89,9 +90,10 @@ void writeJson(const CueTrack& track, std::ostream& out) {
             << ", \"end\": " << seconds(cues[k].end) << ", \"value\": \"" << cues[k].value << "\" }"
             << (k + 1 < cues.size() ? ",\n" : "\n");
     out << "  ]\n}\n";
+    return cues.size();
 }
 
-void writeXml(const CueTrack& track, std::ostream& out) {
+std::size_t writeXml(const CueTrack& track, std::ostream& out) {
     const auto cues = centiseconds(track);
     out << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<rhubarbResult>\n  <metadata>\n"
         << "    <soundFile>" << xmlEscaped(track.soundFile) << "</soundFile>\n"
@@ -101,31 +103,37 @@ void writeXml(const CueTrack& track, std::ostream& out) {
         out << "    <mouthCue start=\"" << seconds(c.start) << "\" end=\"" << seconds(c.end)
             << "\">" << c.value << "</mouthCue>\n";
     out << "  </mouthCues>\n</rhubarbResult>\n";
+    return cues.size();
 }
 
 // Rhubarb's dat: on its centisecond cues, a key at the frame each cue starts in (frame
 // 1 + floor(fps * start), an earlier cue keeping a frame two cues start in), and a closed
 // mouth at the frame the track ends in (one later when that frame has a key already).
-void writeDat(const CueTrack& track, std::ostream& out, const CueWriteOptions& o) {
+std::size_t writeDat(const CueTrack& track, std::ostream& out, const CueWriteOptions& o) {
     const bool pb = o.prestonBlairNames && *track.set == MouthSet::Rhubarb;
     auto name = [&](const std::string& shape) {
         return pb ? std::string(prestonBlairName(shape)) : shape;
     };
+    // (1e-9: a centisecond on a frame's start, 0.25 s at 24 fps, is that frame, not the one
+    // before it by a rounding of the product.)
     auto frameOf = [&](long long cs) {
-        return 1 + static_cast<long long>(o.fps * (static_cast<double>(cs) / 100.0));
+        return 1 + static_cast<long long>(o.fps * static_cast<double>(cs) / 100.0 + 1e-9);
     };
     out << "MohoSwitch1\n";
     const auto cues = centiseconds(track);
     long long last = 0;
+    std::size_t keys = 0;
     for (const CentiCue& c : cues) {
         const long long frame = frameOf(c.start);
         if (frame == last) continue;
         out << frame << ' ' << name(c.value) << '\n';
         last = frame;
+        ++keys;
     }
     long long end = frameOf(durationCs(track, cues));
     if (end == last) ++end;
     out << end << ' ' << name(std::string(idleShape(*track.set))) << '\n';
+    return keys;
 }
 
 }  // namespace
@@ -160,27 +168,29 @@ std::string_view prestonBlairName(std::string_view s) {
     return s;
 }
 
-void writeCues(const CueTrack& track, CueFormat format, std::ostream& out,
-               const CueWriteOptions& options) {
+std::size_t writeCues(const CueTrack& track, CueFormat format, std::ostream& out,
+                      const CueWriteOptions& options) {
     if (!track.set) throw std::invalid_argument("a cue file needs a mouth set (rhubarb or oculus)");
     if (!(options.fps > 0) || !std::isfinite(options.fps))
         throw std::invalid_argument("cue fps must be > 0");
+    std::size_t written = 0;
     switch (format) {
         case CueFormat::MohoDat:
-            writeDat(track, out, options);
+            written = writeDat(track, out, options);
             break;
         case CueFormat::RhubarbTsv:
-            writeTsv(track, out);
+            written = writeTsv(track, out);
             break;
         case CueFormat::RhubarbJson:
-            writeJson(track, out);
+            written = writeJson(track, out);
             break;
         case CueFormat::RhubarbXml:
-            writeXml(track, out);
+            written = writeXml(track, out);
             break;
     }
     out.flush();
     if (!out) throw std::runtime_error("cannot write the cue file");
+    return written;
 }
 
 }  // namespace articula

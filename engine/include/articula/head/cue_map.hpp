@@ -24,6 +24,8 @@ const std::vector<std::string>& mouthShapes(MouthSet set);
 bool isMouthShape(MouthSet set, std::string_view shape);
 // The shape a mouth at rest shows: X (Rhubarb), sil (Oculus).
 std::string_view idleShape(MouthSet set);
+// The shape of a bilabial closure (p b m): "A" (Rhubarb), "PP" (Oculus).
+std::string_view closedShape(MouthSet set);
 
 // One set's mapping. Writing cues reads shapeOfPose (every pose the track shows needs one);
 // reading cues reads poseOfShape (the pose that stands for each shape of the set).

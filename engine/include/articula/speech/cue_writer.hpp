@@ -35,10 +35,11 @@ struct CueWriteOptions {
 // The Preston Blair name of a Rhubarb shape ("A" -> "MBP"), as Rhubarb maps them.
 std::string_view prestonBlairName(std::string_view rhubarbShape);
 
-// Writes `track` (its set must be set: cue files carry shapes, not our keys). Throws
-// std::invalid_argument for a track without a set or fps not > 0, std::runtime_error when
-// the stream fails.
-void writeCues(const CueTrack& track, CueFormat format, std::ostream& out,
-               const CueWriteOptions& options = {});
+// Writes `track` (its set must be set: cue files carry shapes, not our keys) and returns
+// how many cues the file holds (JSON/XML mouthCues, TSV lines and dat keys before the last
+// line that closes the mouth at the end). Throws std::invalid_argument for a track without
+// a set or fps not > 0, std::runtime_error when the stream fails.
+std::size_t writeCues(const CueTrack& track, CueFormat format, std::ostream& out,
+                      const CueWriteOptions& options = {});
 
 }  // namespace articula

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Cue exports of real speech keep what matters (issue 21; engine/speech/cue_rules.hpp): on two
+# LibriVox clips (tests/data/speech/librivox), every closure (A) lasts a 24-fps frame in the
+# JSON, the Moho .dat keys as many closures as the JSON holds (none lost to a shorter cue in
+# its frame), no other shape lasts less than a frame, and the count printed is the count
+# written. --fps 12 makes the frame, and so the shortest closure, twice as long.
+source "$(dirname "$0")/common.bash" "$@"
+need jq
+data=$src/tests/data/speech/librivox
+for clip in 0880 0930; do
+    args=(--audio "$data/$clip.wav" -f "$data/$clip.txt" --voice en)
+    "$articula" export "${args[@]}" --format rhubarb-json -o "$tmp/$clip.json" 2> "$tmp/err" ||
+        fail "$clip json: exit $? ($(cat "$tmp/err"))"
+    printed=$(sed -n 's/.*wrote .* (\([0-9]*\) rhubarb cues.*/\1/p' "$tmp/err")
+    expect_eq "$printed" "$(jq '.mouthCues | length' "$tmp/$clip.json")" "$clip: cues printed = written"
+    closures=$(jq '[.mouthCues[] | select(.value == "A")] | length' "$tmp/$clip.json")
+    [ "$closures" -ge 1 ] || fail "$clip: no closure at all"
+    short=$(jq '[.mouthCues[] | select(.end - .start < 1/24 - 0.001)] | length' "$tmp/$clip.json")
+    expect_eq "$short" 0 "$clip: cues shorter than a 24-fps frame"
+    "$articula" export "${args[@]}" --format dat -o "$tmp/$clip.dat" 2> "$tmp/err" ||
+        fail "$clip dat: exit $?"
+    expect_eq "$(grep -c ' A$' "$tmp/$clip.dat")" "$closures" "$clip: closures keyed in the dat"
+    printed=$(sed -n 's/.*wrote .* (\([0-9]*\) rhubarb cues.*/\1/p' "$tmp/err")
+    expect_eq "$printed" "$(($(wc -l < "$tmp/$clip.dat") - 2))" "$clip: dat keys printed = written"
+    "$articula" export "${args[@]}" --format rhubarb-json --fps 12 -o "$tmp/$clip.12.json" 2>/dev/null
+    short=$(jq '[.mouthCues[] | select(.value == "A" and .end - .start < 1/12 - 0.001)] | length' \
+        "$tmp/$clip.12.json")
+    expect_eq "$short" 0 "$clip: closures shorter than a 12-fps frame with --fps 12"
+done
+finish
