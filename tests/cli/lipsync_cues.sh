@@ -3,7 +3,8 @@
 # LibriVox clips (tests/data/speech/librivox), every closure (A) lasts a 24-fps frame in the
 # JSON, the Moho .dat keys as many closures as the JSON holds (none lost to a shorter cue in
 # its frame), no other shape lasts less than a frame, and the count printed is the count
-# written. --fps 12 makes the frame, and so the shortest closure, twice as long.
+# written; the silences of 0.1 s and more (read off the waveform: 0880 0.04-0.26, 0.97-1.15,
+# 2.82-2.99 s; 0930 0-0.24, 3.07-3.19 s) show rest (X), not a mouth left open. --fps 12 makes the frame, and so the shortest closure, twice as long.
 source "$(dirname "$0")/common.bash" "$@"
 need jq
 data=$src/tests/data/speech/librivox
@@ -27,4 +28,7 @@ for clip in 0880 0930; do
         "$tmp/$clip.12.json")
     expect_eq "$short" 0 "$clip: closures shorter than a 12-fps frame with --fps 12"
 done
+shape_at() { jq -r --argjson t "$2" '.mouthCues[] | select(.start <= $t and $t < .end) | .value' "$1"; }
+for t in 0.15 1.06 2.90; do expect_eq "$(shape_at "$tmp/0880.json" $t)" X "0880: silence at $t s"; done
+for t in 0.12 3.13; do expect_eq "$(shape_at "$tmp/0930.json" $t)" X "0930: silence at $t s"; done
 finish

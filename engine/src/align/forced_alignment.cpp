@@ -153,6 +153,22 @@ void splitMergedWords(Alignment& a, std::string_view transcript) {
     a.words = std::move(words);
 }
 
+// Whether the aligned phoneme sounding at `t` (or starting within 40 ms after it) is a stop
+// or an affricate (p b t d k g, t# d#, t; p; ..., tS dZ): a silence ending there is its
+// closure.
+bool stopBurstAt(const std::vector<AlignedPhoneme>& phonemes, double t) {
+    for (const AlignedPhoneme& p : phonemes) {
+        if (p.end <= t) continue;
+        if (p.start > t + 0.04) return false;
+        const std::string& m = p.mnemonic;
+        if (m.empty() || std::string_view("pbtdkg").find(m[0]) == std::string_view::npos)
+            return false;
+        return m.size() == 1 || !std::isalpha(static_cast<unsigned char>(m[1])) || m[1] == 'S' ||
+               m[1] == 'Z';
+    }
+    return false;
+}
+
 }  // namespace
 
 bool isPausePhoneme(std::string_view mnemonic) {
@@ -350,7 +366,12 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         for (std::size_t j = refFrom; j <= refTo && j < m; ++j) refSilent += refSpoken[j] ? 0 : 1;
         const double refSpan = static_cast<double>(refTo - refFrom + 1);
         const double recSpan = static_cast<double>(lastRow - first + 1);
-        if (!(refSpan <= 0.3 * recSpan || refSilent >= 0.5 * refSpan)) continue;
+        // A silence the reference speaks through is a pause all the same unless it is the
+        // closure of the stop whose burst ends it (the lips of p b stay shut there, the rest
+        // of the mouth too): the mouth must not stay open through a silence of 0.1 s.
+        if (!(refSpan <= 0.3 * recSpan || refSilent >= 0.5 * refSpan) &&
+            (edge || stopBurstAt(out.phonemes, s.end)))
+            continue;
         out.pauses.push_back(s);
         for (AlignedPhoneme& p : out.phonemes) {
             if (s.end <= p.start || s.start >= p.end) continue;

@@ -17,12 +17,11 @@
 //      recording frames the path pairs it with, a boundary inside the frame to the same
 //      fraction of them;
 //   5. the recording's silences (voice activity) longer than `minPauseSeconds`, and its
-//      lead-in and tail, become pauses where the text has nothing to say: the warp stands
-//      still on the reference there (it advances less than 0.3 reference frames a recording
-//      frame: the actor paused where the synthesis did not) or pairs them with the
-//      reference's own pauses. Phonemes are clipped out of them, so the mouth closes where
-//      the actor paused even if the text has no comma there; a quiet stretch the reference
-//      speaks through (a soft fricative, a stop's closure) stays speech;
+//      lead-in and tail, become pauses: phonemes are clipped out of them, so the mouth rests
+//      where the actor paused even if the text has no comma there. A mid-sentence silence
+//      stays speech only as a stop's closure: a stop or affricate sounds where it ends and
+//      the warp speaks through it (it neither stands still on the reference, under 0.3
+//      reference frames a recording frame, nor pairs it with the reference's own pauses);
 //   6. per phoneme a confidence in [0, 1] from the mean DTW cost along its part of the path
 //      against the take's median cost (1 = as good as typical, falling to 0 at 2.5 times
 //      it) and its stretch (a phoneme warped to under 1/4 or over 4 times its synthesised
@@ -77,7 +76,7 @@ struct AlignmentAnchor {
 
 struct AlignOptions {
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
-    double minPauseSeconds = 0.15;
+    double minPauseSeconds = 0.1;
     double lowConfidence = 0.5;
     double loudnessWeight = 3.0;
     double deltaWeight = 1.0;  // the cepstra's deltas (slopes over +-2 frames)

@@ -18,9 +18,11 @@ namespace articula {
 struct VoiceActivityOptions {
     double marginDb = 12.0;
     double rangeDb = 45.0;
-    double minSpeechBelowPeakDb = 25.0;
+    // 20, not 25: a quiet recording (LibriVox 0880 peaks at -21 dBFS over a -50 dBFS floor)
+    // put the threshold on its noise floor and found no silence at all.
+    double minSpeechBelowPeakDb = 20.0;
     double minSpeechSeconds = 0.04;
-    double minSilenceSeconds = 0.15;
+    double minSilenceSeconds = 0.1;  // a silence of 0.1 s shows rest (issue 21)
 };
 
 struct TimeSpan {
