@@ -64,6 +64,8 @@ int exportCues(const std::string& formatName, const PhraseOptions& phraseOptions
         return 1;
     }
     track.soundFile = o.soundFile;
+    for (const TimeSpan& span : phrase.lowConfidence)
+        track.lowConfidence.push_back({span.start, span.end});
     CueWriteOptions write;
     write.fps = rules.fps;  // the dat's frames are the rules' frames
     write.prestonBlairNames = o.prestonBlair;

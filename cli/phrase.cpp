@@ -129,6 +129,11 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
     sub.add_option("--audio", o.audio,
                    "a recording (WAV, FLAC, Ogg) to lip-sync to: the text is its transcript, "
                    "aligned with eSpeak NG (docs/ALIGN.md); without a text: rough, by loudness");
+    sub.add_option("--lead", o.lead,
+                   "--audio with a transcript: seconds each mouth shape starts before its "
+                   "sound (a closure still opens on its burst)")
+        ->check(finiteRange(0.0, 0.5))
+        ->capture_default_str();
     addVoiceOptions(sub, o,
                     "eSpeak NG voice (language) of the transcript for --audio (default: the "
                     "library's espeak voice, else its language); picks the library when there "

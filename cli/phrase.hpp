@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "articula/align/aligned_source.hpp"
 #include "articula/audio/audio_clip.hpp"
 #include "articula/head/pose_library.hpp"
 #include "articula/speech/speech_options.hpp"
@@ -38,6 +39,8 @@ struct PhraseOptions {
     std::string voice;  // --voice or its alias --language
     // --force: use --library even when its language is not the voice's.
     bool force = false;
+    // --lead: seconds the mouth leads the recording's sounds (aligned_source.hpp).
+    double lead = kDefaultLeadSeconds;
 };
 
 // Adds TEXT, -f/--file, --library, --blend, --rate, --lenient, --pause-*, --padding,
@@ -65,6 +68,8 @@ struct Phrase {
     SoundSourceKind source = SoundSourceKind::LetterRules;
     std::string audioPath;  // the recording the timeline is synced to ("" for text alone)
     bool rough = false;     // the audio-only fallback made the timeline
+    // The alignment's low-confidence spans (seconds), for the outputs that carry them.
+    std::vector<TimeSpan> lowConfidence;
 };
 
 // The text of TEXT, -f FILE or stdin (at most 1 MiB). Throws PhraseError.

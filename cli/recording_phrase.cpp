@@ -66,7 +66,8 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
                      "phonemes of low confidence\n",
                      command.c_str(), o.audio.c_str(), alignment.words.size(),
                      alignment.phonemes.size(), voice.c_str(), low);
-        const AlignedRecordingSource source(std::move(alignment), p.input.bytes);
+        p.lowConfidence = alignment.lowConfidenceSpans;
+        const AlignedRecordingSource source(std::move(alignment), p.input.bytes, o.lead);
         speech.emplace(speak(p.input.bytes, p.library, options, source));
     } else {
         p.input = {"", o.audio};

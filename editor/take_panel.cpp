@@ -153,7 +153,8 @@ bool Editor::takeTimeline() {
         playback_.spokenText = take_.take->transcript;
         return true;
     }
-    const AlignedRecordingSource source(*take_.take->alignment, take_.take->transcript);
+    const AlignedRecordingSource source(*take_.take->alignment, take_.take->transcript,
+                                        kDefaultLeadSeconds);
     Speech speech = articula::speak(take_.take->transcript, doc_.library(), options, source);
     playback_.textReports.clear();
     for (const TextReport& r : speech.reports) playback_.textReports.push_back(r.message);

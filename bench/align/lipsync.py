@@ -8,7 +8,8 @@ at 24 fps). Per clip and in total:
   - closures (shape A): how many, how many shorter than one 24-fps frame, how many the dat
     file keys (a closure the dat drops never shows in Moho);
   - silences: runs of 10 ms frames under the clip's noise floor (its 5th percentile) + 10 dB
-    lasting >= 0.1 s; the time inside them the mouth shows neither rest (X) nor a closure (A).
+    lasting >= 0.1 s; the time inside them the mouth shows neither rest (X) nor a closure (A),
+    less the last 60 ms before speech resumes (the mouth's lead, --lead 0.06).
 
 usage: lipsync.py BUILD_DIR [--data DIR] [--json]
 """
@@ -16,6 +17,7 @@ import argparse, array, json, math, os, re, subprocess, sys, tempfile, wave
 
 DATA = "/usr/share/pocketsphinx/test/data"
 FPS = 24.0
+LEAD = 0.06  # export's default --lead
 
 
 def clips(data):
@@ -85,9 +87,13 @@ def main():
             dat_a = sum(1 for line in dat.splitlines()[1:] if line.split()[1] == "A")
             closures = [c for c in cues if c["value"] == "A"]
             short = [c for c in closures if c["end"] - c["start"] < 1.0 / FPS - 0.001]
-            sil = silences(frame_db(clip))
-            opened = [sum(overlap(s, e, c["start"], c["end"]) for c in cues
-                          if c["value"] not in ("X", "A")) for s, e in sil]
+            db = frame_db(clip)
+            clip_end = len(db) * 0.01
+            sil = silences(db)
+            # The last LEAD seconds of a silence before speech are the mouth's lead (it opens
+            # ahead of the sound), not a mouth left open.
+            opened = [sum(overlap(s, e - (LEAD if e < clip_end - 0.01 else 0), c["start"], c["end"])
+                          for c in cues if c["value"] not in ("X", "A")) for s, e in sil]
             row = dict(clip=name, printed=printed, written=len(cues), closures=len(closures),
                        short=len(short), dat_closures=dat_a, silences=len(sil),
                        open_in_silence=sum(opened), worst_open=max(opened, default=0.0))

@@ -28,6 +28,14 @@ for clip in 0880 0930; do
         "$tmp/$clip.12.json")
     expect_eq "$short" 0 "$clip: closures shorter than a 12-fps frame with --fps 12"
 done
+# The alignment's low-confidence spans reach the JSON cues (metadata.lowConfidence), as in the
+# take (alignment.low_confidence); a text export has none (the README's layout stays).
+spans=$(jq '.metadata.lowConfidence | length' "$tmp/0880.json")
+[ "$spans" -ge 1 ] || fail "0880: no metadata.lowConfidence in the JSON cues"
+jq -e '[.metadata.lowConfidence[] | select(.end < .start)] | length == 0' "$tmp/0880.json" >/dev/null ||
+    fail "0880: a low-confidence span ends before it starts"
+"$articula" export "мама" --format rhubarb-json 2>/dev/null | jq -e '.metadata | has("lowConfidence") | not' >/dev/null ||
+    fail "a text export has lowConfidence"
 shape_at() { jq -r --argjson t "$2" '.mouthCues[] | select(.start <= $t and $t < .end) | .value' "$1"; }
 for t in 0.15 1.06 2.90; do expect_eq "$(shape_at "$tmp/0880.json" $t)" X "0880: silence at $t s"; done
 for t in 0.12 3.13; do expect_eq "$(shape_at "$tmp/0930.json" $t)" X "0930: silence at $t s"; done

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "articula/align/bilabial_closures.hpp"
+
 namespace articula {
 namespace {
 
@@ -48,10 +50,48 @@ int genericPose(const PoseLibrary& library, const std::string& mnemonic) {
     return -1;
 }
 
+// The mouth leads the sound: every phoneme starts `lead` seconds early (into the pause or
+// the phoneme before it, which keeps at least 10 ms), but never before the release of a
+// bilabial closure just before it: a closure never opens before its burst.
+Alignment ledAlignment(Alignment a, double lead) {
+    if (!(lead > 0)) return a;
+    constexpr double kKeep = 0.01;
+    std::vector<double> starts(a.phonemes.size());
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
+        const AlignedPhoneme& p = a.phonemes[k];
+        double s = std::max(0.0, p.start - lead);
+        if (k > 0) {
+            const AlignedPhoneme& prev = a.phonemes[k - 1];
+            if (prev.end < p.start - 1e-9)
+                s = std::max(s, prev.end);  // into the pause before it only
+            else if (isBilabialClosure(prev.mnemonic))
+                s = p.start;  // the closure's release: not before it
+            else
+                s = std::max(s, starts[k - 1] + kKeep);
+        }
+        starts[k] = std::min(s, p.start);
+    }
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
+        AlignedPhoneme& p = a.phonemes[k];
+        const bool touching = k + 1 < a.phonemes.size() && a.phonemes[k + 1].start <= p.end + 1e-9;
+        p.start = starts[k];
+        if (touching)
+            p.end = starts[k + 1];
+        else if (k + 1 < a.phonemes.size())
+            p.end = std::min(p.end, starts[k + 1]);
+        p.end = std::max(p.end, p.start);
+    }
+    return a;
+}
+
 }  // namespace
 
-AlignedRecordingSource::AlignedRecordingSource(Alignment alignment, std::string transcript)
-    : alignment_(std::move(alignment)), transcript_(std::move(transcript)) {}
+AlignedRecordingSource::AlignedRecordingSource(Alignment alignment, std::string transcript,
+                                               double leadSeconds)
+    : alignment_(std::move(alignment)),
+      led_(ledAlignment(alignment_, leadSeconds)),
+      transcript_(std::move(transcript)),
+      leadSeconds_(leadSeconds) {}
 
 SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary& library,
                                              const SpeechOptions& options) const {
@@ -78,9 +118,9 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
         s.text = text;
         out.sounds.push_back(std::move(s));
     };
-    const auto& words = alignment_.words;
+    const auto& words = led_.words;
     if (mapped) {
-        for (const AlignedPhoneme& p : alignment_.phonemes) {
+        for (const AlignedPhoneme& p : led_.phonemes) {
             if (!(p.end > p.start)) continue;
             const AlignedWord* w = p.word >= 0 ? &words[static_cast<std::size_t>(p.word)] : nullptr;
             const std::size_t offset = w ? w->textOffset : 0, length = w ? w->textLength : 0;
@@ -113,7 +153,7 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
         for (std::size_t k = 0; k < words.size(); ++k) {
             const AlignedWord& w = words[k];
             std::vector<std::pair<double, double>> pieces;
-            for (const AlignedPhoneme& p : alignment_.phonemes)
+            for (const AlignedPhoneme& p : led_.phonemes)
                 if (p.word == static_cast<int>(k) && p.end > p.start) {
                     if (!pieces.empty() && p.start <= pieces.back().second + 1e-9)
                         pieces.back().second = p.end;
@@ -128,7 +168,7 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
             if (spoken.empty()) {
                 // The library's letters cannot spell this word: each phoneme by its nearest
                 // letter shape (genericPose), in its own aligned time.
-                for (const AlignedPhoneme& p : alignment_.phonemes) {
+                for (const AlignedPhoneme& p : led_.phonemes) {
                     if (p.word != static_cast<int>(k) || !(p.end > p.start)) continue;
                     gapTo(p.start, w.textOffset);
                     int pose = genericPose(library, p.mnemonic);
@@ -149,7 +189,7 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
             // As many letters as phonemes ("мама": m A m a#): each letter in its phoneme's own
             // aligned time, labelled with it, rather than spread evenly over the word.
             std::vector<const AlignedPhoneme*> own;
-            for (const AlignedPhoneme& p : alignment_.phonemes)
+            for (const AlignedPhoneme& p : led_.phonemes)
                 if (p.word == static_cast<int>(k) && p.end > p.start) own.push_back(&p);
             if (own.size() == spoken.size()) {
                 for (std::size_t j = 0; j < own.size(); ++j) {
@@ -185,7 +225,7 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
             }
         }
     }
-    gapTo(alignment_.duration, transcript_.size());
+    gapTo(led_.duration, transcript_.size());
     (void)options;
     return out;
 }

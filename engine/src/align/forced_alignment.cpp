@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "articula/align/bilabial_closures.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
 
@@ -389,6 +390,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
             }
         }
     }
+    if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
     for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
     splitMergedWords(out, transcript);
     std::vector<bool> seen(out.words.size(), false);

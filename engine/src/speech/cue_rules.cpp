@@ -114,6 +114,7 @@ CueTrack applyCueRules(const CueTrack& track, const CueRules& rules) {
         out.set = track.set;
         out.duration = track.duration;
         out.soundFile = track.soundFile;
+        out.lowConfidence = track.lowConfidence;
         for (const Span& sp : merged)
             out.cues.push_back(MouthCue{sp.start, sp.end, sp.value, 0, 0, {}});
         return out;
@@ -159,6 +160,7 @@ CueTrack applyCueRules(const CueTrack& track, const CueRules& rules) {
     out.set = track.set;
     out.duration = track.duration;
     out.soundFile = track.soundFile;
+    out.lowConfidence = track.lowConfidence;
     for (const FrameCue& c : cues) {
         const double s = timeOf(c.first), e = timeOf(c.end);
         if (e > s) out.cues.push_back(MouthCue{s, e, c.value, 0, 0, {}});

@@ -83,8 +83,17 @@ std::size_t writeJson(const CueTrack& track, std::ostream& out) {
     const std::string file =
         OrderedJson(track.soundFile).dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     out << "{\n  \"metadata\": {\n    \"soundFile\": " << file
-        << ",\n    \"duration\": " << seconds(durationCs(track, cues))
-        << "\n  },\n  \"mouthCues\": [\n";
+        << ",\n    \"duration\": " << seconds(durationCs(track, cues));
+    if (!track.lowConfidence.empty()) {
+        out << ",\n    \"lowConfidence\": [";
+        for (std::size_t k = 0; k < track.lowConfidence.size(); ++k)
+            out << (k ? ", " : "")
+                << "{ \"start\": " << seconds(std::llround(track.lowConfidence[k].start * 100.0))
+                << ", \"end\": " << seconds(std::llround(track.lowConfidence[k].end * 100.0))
+                << " }";
+        out << "]";
+    }
+    out << "\n  },\n  \"mouthCues\": [\n";
     for (std::size_t k = 0; k < cues.size(); ++k)
         out << "    { \"start\": " << seconds(cues[k].start)
             << ", \"end\": " << seconds(cues[k].end) << ", \"value\": \"" << cues[k].value << "\" }"

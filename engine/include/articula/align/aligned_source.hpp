@@ -27,19 +27,29 @@
 
 namespace articula {
 
+// The lead the CLI and the editor use: 60 ms, about 1.5 frames at 24 fps.
+constexpr double kDefaultLeadSeconds = 0.06;
+
 class AlignedRecordingSource final : public SoundSource {
   public:
-    AlignedRecordingSource(Alignment alignment, std::string transcript);
+    // leadSeconds >= 0: the mouth leads the sound (animators' lead): every phoneme's shape
+    // starts that much before it is heard (into the pause or the phoneme before it, which
+    // keeps 10 ms), except that the sound after a bilabial closure (p b m) never starts
+    // before the closure's release: the closure starts early and opens on its burst.
+    AlignedRecordingSource(Alignment alignment, std::string transcript, double leadSeconds = 0);
 
     SoundSequence sounds(std::string_view input, const PoseLibrary& library,
                          const SpeechOptions& options) const override;
     std::string libraryFingerprint(const PoseLibrary& library) const override;
 
-    const Alignment& alignment() const { return alignment_; }
+    const Alignment& alignment() const { return alignment_; }  // as heard, without the lead
+    double leadSeconds() const { return leadSeconds_; }
 
   private:
     Alignment alignment_;
+    Alignment led_;  // the sounds' times
     std::string transcript_;
+    double leadSeconds_ = 0;
 };
 
 }  // namespace articula

@@ -74,6 +74,15 @@ struct AlignmentAnchor {
     bool operator==(const AlignmentAnchor&) const = default;
 };
 
+// Finding the bilabial closures in the signal (bilabial_closures.hpp).
+struct ClosureOptions {
+    double searchSeconds = 0.04;  // the dip is looked for this far outside the aligned phone
+    double reachSeconds = 0.12;   // the closure's edges, this far outside it at most
+    double minDepthDb = 6.0;
+    double minPhonemeSeconds = 0.02;
+    double maxClosureSeconds = 0.25;
+};
+
 struct AlignOptions {
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
     double minPauseSeconds = 0.1;
@@ -85,6 +94,9 @@ struct AlignOptions {
     // reference with the lower mean warp cost.
     bool tryFemaleVariant = true;  // the mel bands' noise floor (spectral_features.hpp)
     WarpOptions warp;
+    // p b m placed on their closures in the recording (bilabial_closures.hpp).
+    bool closuresFromSignal = true;
+    ClosureOptions closures;
     VoiceActivityOptions activity;
 };
 

@@ -30,6 +30,13 @@ struct CueTrack {
     std::vector<MouthCue> cues;  // in time order, not overlapping (gaps allowed)
     double duration = 0.0;       // seconds, >= the last cue's end
     std::string soundFile;       // the recording the cues belong to, when the file says
+    // Spans (seconds, in order) where the alignment the cues come from is of low confidence
+    // (forced_alignment.hpp): what an animator checks first. Rhubarb JSON writes them as
+    // metadata.lowConfidence when there are any; the other formats cannot carry them.
+    struct Span {
+        double start = 0.0, end = 0.0;
+    };
+    std::vector<Span> lowConfidence;
 };
 
 // The timeline's sounds as cues in `set`: each sound from its start to its end shows the
