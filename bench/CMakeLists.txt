@@ -30,4 +30,9 @@ if(ARTICULA_BUILD_TESTS)
   add_test(NAME bench.align_accuracy COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/align/accuracy.py
     ${CMAKE_BINARY_DIR} --quick --check)
   set_tests_properties(bench.align_accuracy PROPERTIES LABELS accuracy TIMEOUT 300)
+  # Closures where PocketSphinx's phone alignment puts them, on two LibriVox clips (both
+  # 100 % now; the check allows one miss in ten, ~1 s).
+  add_test(NAME bench.lipsync_closures COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/align/lipsync.py
+    ${CMAKE_BINARY_DIR} --clips 0890,0930 --check-hits 0.9)
+  set_tests_properties(bench.lipsync_closures PROPERTIES LABELS accuracy TIMEOUT 120)
 endif()

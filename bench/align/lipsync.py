@@ -11,9 +11,19 @@ at 24 fps). Per clip and in total:
     lasting >= 0.1 s; the time inside them the mouth shows neither rest (X) nor a closure (A),
     less the last 60 ms before speech resumes (the mouth's lead, --lead 0.06).
 
-usage: lipsync.py BUILD_DIR [--data DIR] [--json]
+  - closures against PocketSphinx's own phone alignment (pocketsphinx_continuous with the
+    en-us acoustic model, a dictionary of its phones and a JSGF grammar of the transcript's
+    CMUdict phones, /work/shared/PLATFORM.md section 8; a trained model, not our detector):
+    a p or b is hit when the exported cues show the closed shape (A) at the middle of its
+    PocketSphinx segment, an m when A shows at 1/4, 1/2 and 3/4 of it; the onset is the start
+    of the A cue there against the segment's start (goal: -60 .. +20 ms);
+  - words: the shortest aligned word; word starts against PocketSphinx's (its phones grouped
+    by the dictionary's counts): median and 95th percentile of the error;
+  - real-time factor: the wall time of `export --format rhubarb-json` over the clip's length.
+
+usage: lipsync.py BUILD_DIR [--data DIR] [--json] [--check-hits MIN]
 """
-import argparse, array, json, math, os, re, subprocess, sys, tempfile, wave
+import argparse, array, json, math, os, re, statistics, subprocess, sys, tempfile, time, wave
 
 DATA = "/usr/share/pocketsphinx/test/data"
 FPS = 24.0
@@ -31,6 +41,50 @@ def clips(data):
     out.append(("cards/005", os.path.join(data, "cards", "005.wav"),
                 "eight of spades four of clubs seven of hearts"))
     return out
+
+
+MODEL = "/usr/share/pocketsphinx/model/en-us"
+
+
+def cmudict():
+    d = {}
+    with open(os.path.join(MODEL, "cmudict-en-us.dict")) as f:
+        for line in f:
+            w, *ph = line.split()
+            d.setdefault(w, ph)
+    return d
+
+
+def pocketsphinx_phones(clip, text, tmp, dictionary):
+    """[(word index, phone, start, end)] from PocketSphinx's phone-level forced alignment."""
+    words = text.lower().split()
+    prons = [dictionary[w] for w in words]
+    phones = sorted({p for ph in prons for p in ph})
+    pdict, gram = os.path.join(tmp, "phones.dict"), os.path.join(tmp, "g.gram")
+    with open(pdict, "w") as f:
+        f.writelines(f"{p.lower()} {p}\n" for p in phones)
+    with open(gram, "w") as f:
+        f.write("#JSGF V1.0;\ngrammar g;\npublic <s> = " +
+                " ".join("( " + " ".join(p.lower() for p in ph) + " )" for ph in prons) + ";\n")
+    out = subprocess.run(["pocketsphinx_continuous", "-infile", clip, "-hmm",
+                          os.path.join(MODEL, "en-us"), "-dict", pdict, "-jsgf", gram,
+                          "-time", "yes"], capture_output=True, text=True, check=True).stdout
+    segs = []
+    for line in out.splitlines():
+        f = line.split()
+        if len(f) == 4 and not f[0].startswith("<") and re.match(r"^[0-9.]+$", f[1]):
+            segs.append((f[0].upper(), float(f[1]), float(f[2]) + 0.01))
+    expected = [(k, p) for k, ph in enumerate(prons) for p in ph]
+    if [p for _, p in expected] != [p for p, _, _ in segs]:
+        sys.exit(f"{clip}: PocketSphinx's phones are not the transcript's")
+    return [(k, p, s, e) for (k, p), (_, s, e) in zip(expected, segs)]
+
+
+def shape_at(cues, t):
+    for c in cues:
+        if c["start"] <= t < c["end"]:
+            return c
+    return None
 
 
 def frame_db(path):
@@ -57,13 +111,22 @@ def silences(db, min_seconds=0.1):
 
 def export(build, clip, text, fmt, tmp):
     out = os.path.join(tmp, "cues." + fmt)
+    began = time.perf_counter()
     r = subprocess.run([os.path.join(build, "cli", "articula"), "export", "--audio", clip,
                         "--text", text, "--voice", "en", "--format", fmt, "-o", out],
                        capture_output=True, text=True)
+    export.seconds = time.perf_counter() - began
     if r.returncode != 0:
         sys.exit(f"{clip}: export failed: {r.stderr}")
     m = re.search(r"\((\d+) rhubarb cues", r.stderr)
     return open(out).read(), int(m.group(1)) if m else None
+
+
+def aligned_words(build, clip, text):
+    r = subprocess.run([os.path.join(build, "cli", "articula"), "align", clip, "--text", text,
+                        "--voice", "en", "--format", "json"], capture_output=True, text=True,
+                       check=True)
+    return json.loads(r.stdout)["alignment"]["words"]
 
 
 def overlap(a, b, c, d):
@@ -75,14 +138,40 @@ def main():
     ap.add_argument("build")
     ap.add_argument("--data", default=DATA)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--check-hits", type=float, default=None,
+                    help="exit 1 when a clip's closure hit rate is below this (0..1)")
+    ap.add_argument("--clips", default="", help="comma-separated clip names (default: all)")
     args = ap.parse_args()
+    dictionary = cmudict()
+    closures_all, onsets_all, word_errors, shortest, speech_seconds, run_seconds = [], [], [], [], 0.0, 0.0
+    failed = []
     total = dict(printed=0, written=0, closures=0, short=0, dat_closures=0, silences=0,
                  open_in_silence=0.0, worst_open=0.0)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, clip, text in clips(args.data):
+            if args.clips and name not in args.clips.split(","):
+                continue
             doc, printed = export(args.build, clip, text, "rhubarb-json", tmp)
+            run_seconds += export.seconds
             cues = json.loads(doc)["mouthCues"]
+            ps = pocketsphinx_phones(clip, text, tmp, dictionary)
+            hits = 0
+            bilabials = [x for x in ps if x[1] in ("P", "B", "M")]
+            for _, ph, s0, e0 in bilabials:
+                points = [0.5] if ph in ("P", "B") else [0.25, 0.5, 0.75]
+                shown = [shape_at(cues, s0 + f * (e0 - s0)) for f in points]
+                hit = all(c is not None and c["value"] == "A" for c in shown)
+                hits += hit
+                if hit:
+                    onsets_all.append(shown[len(shown) // 2]["start"] - s0)
+            closures_all.append((hits, len(bilabials)))
+            words = aligned_words(args.build, clip, text)
+            starts = {}
+            for k, _, s0, _ in ps:
+                starts.setdefault(k, s0)
+            word_errors += [abs(w["start"] - starts[k]) for k, w in enumerate(words) if k in starts]
+            shortest.append(min(w["end"] - w["start"] for w in words))
             dat, _ = export(args.build, clip, text, "dat", tmp)
             dat_a = sum(1 for line in dat.splitlines()[1:] if line.split()[1] == "A")
             closures = [c for c in cues if c["value"] == "A"]
@@ -94,22 +183,57 @@ def main():
             # ahead of the sound), not a mouth left open.
             opened = [sum(overlap(s, e - (LEAD if e < clip_end - 0.01 else 0), c["start"], c["end"])
                           for c in cues if c["value"] not in ("X", "A")) for s, e in sil]
-            row = dict(clip=name, printed=printed, written=len(cues), closures=len(closures),
+            with wave.open(clip) as w:
+                speech_seconds += w.getnframes() / w.getframerate()
+            rate = hits / len(bilabials) if bilabials else 1.0
+            if args.check_hits is not None and rate < args.check_hits:
+                failed.append(f"{name}: closure hit rate {rate:.2f} < {args.check_hits}")
+            row = dict(clip=name, hits=f"{hits}/{len(bilabials)}", shortest_word=shortest[-1],
+                       printed=printed, written=len(cues), closures=len(closures),
                        short=len(short), dat_closures=dat_a, silences=len(sil),
                        open_in_silence=sum(opened), worst_open=max(opened, default=0.0))
             rows.append(row)
             for k in total:
                 total[k] = max(total[k], row[k]) if k == "worst_open" else total[k] + row[k]
+    hits = sum(h for h, _ in closures_all)
+    count = sum(n for _, n in closures_all)
+    onset_ok = sum(1 for o in onsets_all if -0.06 - 1e-9 <= o <= 0.02 + 1e-9)
+    errors = sorted(word_errors)
+    summary = dict(closure_hits=hits, closures=count,
+                   hit_rate=hits / count if count else 1.0,
+                   onsets_in_window=onset_ok, onsets=len(onsets_all),
+                   shortest_word=min(shortest, default=0.0),
+                   word_start_median_ms=1000 * statistics.median(errors) if errors else 0.0,
+                   word_start_p95_ms=1000 * errors[min(len(errors) - 1, int(0.95 * len(errors)))]
+                   if errors else 0.0,
+                   speech_seconds=speech_seconds, export_seconds=run_seconds,
+                   real_time_factor=run_seconds / speech_seconds if speech_seconds else 0.0)
     if args.json:
-        print(json.dumps(dict(clips=rows, total=total), indent=1))
-        return
-    print("| clip | cues printed / written | closures (A) | < 1 frame | in the dat | "
-          "silences >= 0.1 s | open in them (s) | worst (s) |")
-    print("|---|---|---|---|---|---|---|---|")
-    for r in rows + [dict(total, clip="**all**")]:
-        print(f"| {r['clip']} | {r['printed']} / {r['written']} | {r['closures']} | {r['short']} "
+        print(json.dumps(dict(clips=rows, total=total, summary=summary), indent=1))
+    else:
+        print_tables(rows, total, summary)
+    if failed:
+        print("\n".join(failed), file=sys.stderr)
+        sys.exit(1)
+
+
+def print_tables(rows, total, summary):
+    print("| clip | closures hit (vs PocketSphinx) | shortest word (s) | cues printed / written "
+          "| closures (A) | < 1 frame | in the dat | silences >= 0.1 s | open in them (s) | worst (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    s = summary
+    for r in rows + [dict(total, clip="**all**", hits=f"{s['closure_hits']}/{s['closures']}",
+                          shortest_word=s["shortest_word"])]:
+        print(f"| {r['clip']} | {r['hits']} | {r['shortest_word']:.3f} | {r['printed']} / {r['written']} "
+              f"| {r['closures']} | {r['short']} "
               f"| {r['dat_closures']} | {r['silences']} | {r['open_in_silence']:.2f} "
               f"| {r['worst_open']:.2f} |")
+    print(f"\nclosure hit rate {100 * s['hit_rate']:.1f} % ({s['closure_hits']}/{s['closures']}); "
+          f"onsets of the hit closures within -60..+20 ms: {s['onsets_in_window']}/{s['onsets']}; "
+          f"shortest word {1000 * s['shortest_word']:.0f} ms; word starts vs PocketSphinx: median "
+          f"{s['word_start_median_ms']:.0f} ms, p95 {s['word_start_p95_ms']:.0f} ms; export "
+          f"{s['export_seconds']:.2f} s for {s['speech_seconds']:.1f} s of speech (real-time factor "
+          f"{s['real_time_factor']:.3f})")
 
 
 if __name__ == "__main__":
