@@ -119,7 +119,10 @@ int runAlign(const AlignCliOptions& o) {
         }
         take.transcript = text.bytes;
         take.voice = alignmentVoice(o.phrase.voice, library);
-        take.alignment = alignForCli(clip, o.audio, text.bytes, take.voice);
+        std::string aligner;
+        take.alignment =
+            alignForCli(clip, o.audio, text.bytes, take.voice, o.phrase.aligner, &aligner);
+        std::fprintf(stderr, "articula align: aligner %s\n", aligner.c_str());
         if (!o.take.empty()) {
             try {
                 writeTake(o.take, take);

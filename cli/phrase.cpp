@@ -141,6 +141,11 @@ void addPhraseOptions(CLI::App& sub, PhraseOptions& o, const std::string& textHe
 }
 
 void addVoiceOptions(CLI::App& sub, PhraseOptions& o, const std::string& voiceHelp) {
+    sub.add_option("--aligner", o.aligner,
+                   "the transcript's aligner: pocketsphinx (English, phone level) or dtw "
+                   "(eSpeak NG + DTW, every language); default: pocketsphinx for English "
+                   "when built with it, dtw otherwise")
+        ->check(CLI::IsMember({"pocketsphinx", "dtw"}));
     sub.add_option("--voice,--language", o.voice, voiceHelp);
     sub.add_flag("--force", o.force,
                  "use --library even when its language is not the voice's (--voice/--language)");

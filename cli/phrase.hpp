@@ -41,6 +41,7 @@ struct PhraseOptions {
     bool force = false;
     // --lead: seconds the mouth leads the recording's sounds (aligned_source.hpp).
     double lead = kDefaultLeadSeconds;
+    std::string aligner;  // --aligner pocketsphinx|dtw; empty: by the language
 };
 
 // Adds TEXT, -f/--file, --library, --blend, --rate, --lenient, --pause-*, --padding,

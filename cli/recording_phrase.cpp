@@ -29,11 +29,18 @@ AudioClip readRecording(const std::string& path) {
 }
 
 Alignment alignForCli(const AudioClip& clip, const std::string& path, const std::string& text,
-                      const std::string& voice) {
+                      const std::string& voice, const std::string& aligner, std::string* used) {
     AlignOptions options;
     options.voice = voice;
+    options.aligner = aligner == "pocketsphinx" ? AlignerKind::PocketSphinx
+                      : aligner == "dtw"        ? AlignerKind::Dtw
+                                                : AlignerKind::Auto;
     try {
-        return alignRecording(clip, text, options);
+        AlignmentStats stats;
+        Alignment a = alignRecording(clip, text, options, {}, &stats);
+        if (used)
+            *used = stats.aligner + (stats.fallback.empty() ? "" : " (" + stats.fallback + ")");
+        return a;
     } catch (const std::exception& e) {
         throw PhraseError(
             1, path + ": cannot align the transcript (voice " + voice + "): " + e.what());
@@ -58,14 +65,15 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
     if (haveText) {
         p.input = readInput(o);
         const std::string voice = alignmentVoice(o.voice, p.library);
-        Alignment alignment = alignForCli(clip, o.audio, p.input.bytes, voice);
+        std::string aligner;
+        Alignment alignment = alignForCli(clip, o.audio, p.input.bytes, voice, o.aligner, &aligner);
         std::size_t low = 0;
         for (const AlignedPhoneme& ph : alignment.phonemes) low += ph.lowConfidence ? 1 : 0;
         std::fprintf(stderr,
-                     "articula %s: aligned %s to %zu words, %zu phonemes (voice %s); %zu "
-                     "phonemes of low confidence\n",
+                     "articula %s: aligned %s to %zu words, %zu phonemes (voice %s, aligner %s); "
+                     "%zu phonemes of low confidence\n",
                      command.c_str(), o.audio.c_str(), alignment.words.size(),
-                     alignment.phonemes.size(), voice.c_str(), low);
+                     alignment.phonemes.size(), voice.c_str(), aligner.c_str(), low);
         p.lowConfidence = alignment.lowConfidenceSpans;
         const AlignedRecordingSource source(std::move(alignment), p.input.bytes, o.lead);
         speech.emplace(speak(p.input.bytes, p.library, options, source));

@@ -17,8 +17,11 @@ std::string alignmentVoice(const std::string& flag, const PoseLibrary& library);
 // Reads the recording (AudioFileError -> PhraseError 1 naming the file).
 AudioClip readRecording(const std::string& path);
 
-// Aligns, turning the engine's refusals into PhraseError 1 naming the recording.
+// Aligns with `aligner` ("" or "auto", "pocketsphinx", "dtw"), turning the engine's refusals
+// into PhraseError 1 naming the recording; `used` gets the aligner's name (and why Auto fell
+// back to DTW for English, "dtw (this build has no PocketSphinx)").
 Alignment alignForCli(const AudioClip& clip, const std::string& path, const std::string& text,
-                      const std::string& voice);
+                      const std::string& voice, const std::string& aligner = "",
+                      std::string* used = nullptr);
 
 }  // namespace articula::cli

@@ -71,6 +71,30 @@ target_compile_definitions(articula_library PRIVATE
   ARTICULA_SOURCE_POSES="${ARTICULA_SOURCE_POSES}")
 # Forced alignment of a recording to its transcript (align/forced_alignment.hpp), takes.
 articula_module(align DEPENDS speech voice audio head io)
+# Phone-level alignment of English with PocketSphinx (align/pocketsphinx_alignment.hpp),
+# optional: without it English is aligned with eSpeak NG + DTW like every other language.
+# (Not an imported target: Debian's pocketsphinx.pc names /usr/include/sphinxbase, which
+# libsphinxbase-dev does not install; only the include directories that exist are used.)
+pkg_check_modules(POCKETSPHINX QUIET pocketsphinx)
+option(ARTICULA_WITH_POCKETSPHINX
+  "Align English with PocketSphinx (libpocketsphinx-dev, pocketsphinx-en-us)" ${POCKETSPHINX_FOUND})
+if(ARTICULA_WITH_POCKETSPHINX)
+  if(NOT POCKETSPHINX_FOUND)
+    message(FATAL_ERROR "ARTICULA_WITH_POCKETSPHINX is ON but pkg-config finds no pocketsphinx "
+      "(install libpocketsphinx-dev, or configure with -DARTICULA_WITH_POCKETSPHINX=OFF)")
+  endif()
+  pkg_get_variable(POCKETSPHINX_MODELDIR pocketsphinx modeldir)
+  foreach(dir ${POCKETSPHINX_INCLUDE_DIRS})
+    if(EXISTS ${dir})
+      target_include_directories(articula_align SYSTEM PRIVATE ${dir})
+    endif()
+  endforeach()
+  target_link_libraries(articula_align PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})
+  target_compile_definitions(articula_align PRIVATE ARTICULA_HAVE_POCKETSPHINX=1
+    ARTICULA_POCKETSPHINX_MODELDIR="${POCKETSPHINX_MODELDIR}")
+else()
+  target_compile_definitions(articula_align PRIVATE ARTICULA_HAVE_POCKETSPHINX=0)
+endif()
 
 # Everything the programs and tests use, in one name.
 add_library(articula_engine INTERFACE)

@@ -23,7 +23,7 @@ at 24 fps). Per clip and in total:
 
 usage: lipsync.py BUILD_DIR [--data DIR] [--json] [--check-hits MIN]
 """
-import argparse, array, json, math, os, re, statistics, subprocess, sys, tempfile, time, wave
+import argparse, array, json, resource, math, os, re, statistics, subprocess, sys, tempfile, time, wave
 
 DATA = "/usr/share/pocketsphinx/test/data"
 FPS = 24.0
@@ -112,10 +112,13 @@ def silences(db, min_seconds=0.1):
 def export(build, clip, text, fmt, tmp):
     out = os.path.join(tmp, "cues." + fmt)
     began = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run([os.path.join(build, "cli", "articula"), "export", "--audio", clip,
                         "--text", text, "--voice", "en", "--format", fmt, "-o", out],
                        capture_output=True, text=True)
     export.seconds = time.perf_counter() - began
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    export.cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     if r.returncode != 0:
         sys.exit(f"{clip}: export failed: {r.stderr}")
     m = re.search(r"\((\d+) rhubarb cues", r.stderr)
@@ -145,6 +148,7 @@ def main():
     dictionary = cmudict()
     closures_all, onsets_all, word_errors, shortest, speech_seconds, run_seconds = [], [], [], [], 0.0, 0.0
     failed = []
+    cpu_seconds = 0.0
     total = dict(printed=0, written=0, closures=0, short=0, dat_closures=0, silences=0,
                  open_in_silence=0.0, worst_open=0.0)
     rows = []
@@ -154,6 +158,7 @@ def main():
                 continue
             doc, printed = export(args.build, clip, text, "rhubarb-json", tmp)
             run_seconds += export.seconds
+            cpu_seconds += export.cpu
             cues = json.loads(doc)["mouthCues"]
             ps = pocketsphinx_phones(clip, text, tmp, dictionary)
             hits = 0
@@ -207,6 +212,7 @@ def main():
                    word_start_p95_ms=1000 * errors[min(len(errors) - 1, int(0.95 * len(errors)))]
                    if errors else 0.0,
                    speech_seconds=speech_seconds, export_seconds=run_seconds,
+                   export_cpu_seconds=cpu_seconds,
                    real_time_factor=run_seconds / speech_seconds if speech_seconds else 0.0)
     if args.json:
         print(json.dumps(dict(clips=rows, total=total, summary=summary), indent=1))
@@ -232,8 +238,9 @@ def print_tables(rows, total, summary):
           f"onsets of the hit closures within -60..+20 ms: {s['onsets_in_window']}/{s['onsets']}; "
           f"shortest word {1000 * s['shortest_word']:.0f} ms; word starts vs PocketSphinx: median "
           f"{s['word_start_median_ms']:.0f} ms, p95 {s['word_start_p95_ms']:.0f} ms; export "
-          f"{s['export_seconds']:.2f} s for {s['speech_seconds']:.1f} s of speech (real-time factor "
-          f"{s['real_time_factor']:.3f})")
+          f"{s['export_seconds']:.2f} s wall, {s['export_cpu_seconds']:.2f} s CPU for "
+          f"{s['speech_seconds']:.1f} s of speech (real-time factor {s['real_time_factor']:.3f} wall, "
+          f"{s['export_cpu_seconds'] / s['speech_seconds']:.3f} CPU)")
 
 
 if __name__ == "__main__":

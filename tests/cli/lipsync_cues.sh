@@ -29,10 +29,13 @@ for clip in 0880 0930; do
     expect_eq "$short" 0 "$clip: closures shorter than a 12-fps frame with --fps 12"
 done
 # The alignment's low-confidence spans reach the JSON cues (metadata.lowConfidence), as in the
-# take (alignment.low_confidence); a text export has none (the README's layout stays).
-spans=$(jq '.metadata.lowConfidence | length' "$tmp/0880.json")
+# take (alignment.low_confidence); a text export has none (the README's layout stays). DTW's
+# (PocketSphinx's path flags none).
+"$articula" export --audio "$data/0880.wav" -f "$data/0880.txt" --voice en --aligner dtw \
+    --format rhubarb-json -o "$tmp/0880.dtw.json" 2>/dev/null
+spans=$(jq '.metadata.lowConfidence | length' "$tmp/0880.dtw.json")
 [ "$spans" -ge 1 ] || fail "0880: no metadata.lowConfidence in the JSON cues"
-jq -e '[.metadata.lowConfidence[] | select(.end < .start)] | length == 0' "$tmp/0880.json" >/dev/null ||
+jq -e '[.metadata.lowConfidence[] | select(.end < .start)] | length == 0' "$tmp/0880.dtw.json" >/dev/null ||
     fail "0880: a low-confidence span ends before it starts"
 "$articula" export "мама" --format rhubarb-json 2>/dev/null | jq -e '.metadata | has("lowConfidence") | not' >/dev/null ||
     fail "a text export has lowConfidence"

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "articula/align/bilabial_closures.hpp"
+#include "articula/align/pocketsphinx_alignment.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
 
@@ -170,6 +171,27 @@ bool stopBurstAt(const std::vector<AlignedPhoneme>& phonemes, double t) {
     return false;
 }
 
+// The silence `s` becomes a pause: the phonemes are clipped out of it (one wholly inside it
+// collapses to its nearer edge, its confidence halved).
+void clipOutOfSilence(Alignment& out, const TimeSpan& s) {
+    out.pauses.push_back(s);
+    for (AlignedPhoneme& p : out.phonemes) {
+        if (s.end <= p.start || s.start >= p.end) continue;
+        if (s.start <= p.start && p.end <= s.end) {
+            p.end = p.start = (p.start - s.start < s.end - p.end) ? s.start : s.end;
+            p.confidence *= 0.5;
+        } else if (s.start <= p.start) {
+            p.start = s.end;
+        } else if (p.end <= s.end) {
+            p.end = s.start;
+        } else if (s.start - p.start >= p.end - s.end) {
+            p.end = s.start;
+        } else {
+            p.start = s.end;
+        }
+    }
+}
+
 }  // namespace
 
 bool isPausePhoneme(std::string_view mnemonic) {
@@ -182,6 +204,57 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
                          AlignmentStats* stats) {
     if (recording.samples.empty() || recording.sampleRate <= 0)
         throw std::invalid_argument("align: the recording is empty");
+    std::string fallback;
+    bool usePocketSphinx = options.aligner == AlignerKind::PocketSphinx;
+    if (options.aligner == AlignerKind::Auto && options.voice.rfind("en", 0) == 0 &&
+        (options.voice.size() == 2 ||
+         !std::isalpha(static_cast<unsigned char>(options.voice[2])))) {
+        if (!pocketsphinxAvailable())
+            fallback = "this build has no PocketSphinx";
+        else if (!anchors.empty())
+            fallback = "anchors (corrected boundaries) are aligned with DTW";
+        else if (const auto unknown = pocketsphinxUnknownWords(transcript); !unknown.empty())
+            fallback = "\"" + unknown.front() + "\" is not in PocketSphinx's dictionary";
+        else
+            usePocketSphinx = true;
+    }
+    std::optional<Alignment> decoded;
+    if (usePocketSphinx) {
+        try {
+            decoded = alignWithPocketSphinx(recording, transcript);
+        } catch (const std::exception& e) {
+            // Auto: a recording the decoder finds no path through goes to DTW, saying why.
+            if (options.aligner == AlignerKind::PocketSphinx) throw;
+            fallback = std::string("PocketSphinx: ") + e.what();
+        }
+    }
+    if (decoded) {
+        Alignment a = std::move(*decoded);
+        // The recording's silences of minPauseSeconds rest, as with DTW, unless a stop's burst
+        // ends them (its closure); a phoneme wholly inside one keeps its place (the model
+        // heard it: a quiet m, a final fricative).
+        FeatureOptions features;
+        features.floorQuantile = options.floorQuantile;
+        const VoiceActivity activity = detectVoiceActivity(
+            spectralFeatures(resampled(recording, kAlignRate), features), options.activity);
+        for (const TimeSpan& s : activity.silences) {
+            if (s.end - s.start < options.minPauseSeconds || stopBurstAt(a.phonemes, s.end))
+                continue;
+            bool inside = false;
+            for (const AlignedPhoneme& p : a.phonemes)
+                inside = inside || (s.start <= p.start && p.end <= s.end);
+            if (!inside) clipOutOfSilence(a, s);
+        }
+        std::sort(a.pauses.begin(), a.pauses.end(),
+                  [](const TimeSpan& x, const TimeSpan& y) { return x.start < y.start; });
+        if (options.closuresFromSignal) placeBilabialClosures(a, recording, options.closures);
+        for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
+        if (stats) {
+            *stats = {};
+            stats->aligner = "pocketsphinx";
+        }
+        return a;
+    }
     std::vector<std::string> voices = {options.voice};
     // A voice without a variant: also try eSpeak's female variant f4 and keep the closer
     // match (a high voice against a low reference warps worst; bench/RESULTS.md).
@@ -201,6 +274,8 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
             bestStats.voice = voice;
         }
     }
+    bestStats.aligner = "dtw";
+    bestStats.fallback = fallback;
     if (stats) *stats = bestStats;
     return std::move(*best);
 }
@@ -373,22 +448,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         if (!(refSpan <= 0.3 * recSpan || refSilent >= 0.5 * refSpan) &&
             (edge || stopBurstAt(out.phonemes, s.end)))
             continue;
-        out.pauses.push_back(s);
-        for (AlignedPhoneme& p : out.phonemes) {
-            if (s.end <= p.start || s.start >= p.end) continue;
-            if (s.start <= p.start && p.end <= s.end) {
-                p.end = p.start = (p.start - s.start < s.end - p.end) ? s.start : s.end;
-                p.confidence *= 0.5;
-            } else if (s.start <= p.start) {
-                p.start = s.end;
-            } else if (p.end <= s.end) {
-                p.end = s.start;
-            } else if (s.start - p.start >= p.end - s.end) {
-                p.end = s.start;
-            } else {
-                p.start = s.end;
-            }
-        }
+        clipOutOfSilence(out, s);
     }
     if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
     for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
@@ -417,7 +477,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
     if (stats) {
         double total = 0;
         for (float c : pathCosts) total += c;
-        *stats = {n, m, visited, pathCosts.empty() ? 0.0 : total / pathCosts.size(), ""};
+        *stats = {n, m, visited, pathCosts.empty() ? 0.0 : total / pathCosts.size(), "", "", ""};
     }
     return out;
 }

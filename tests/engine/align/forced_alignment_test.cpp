@@ -80,6 +80,7 @@ TEST(ForcedAlignment, BoundariesNearTheTruthAndTheActorsPauseIsAPause) {
     const Recording r = makeRecording(first, second);
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const Alignment a = alignRecording(r.clip, first + " " + second, o);
     const auto e = startErrors(a, r.truth);
     ASSERT_FALSE(e.empty());
@@ -108,6 +109,7 @@ TEST(ForcedAlignment, AnchorsAreExactAndTheRestRealignsAroundThem) {
     const Recording r = makeRecording("Hello there my friend", "how are you today?");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string text = "Hello there my friend how are you today?";
     const Alignment free = alignRecording(r.clip, text, o);
     // Pin phoneme 6 at its true start plus 30 ms (as an animator might).
@@ -131,6 +133,7 @@ TEST(ForcedAlignment, RealignAroundACorrectionIsOneUndoableStep) {
     take.voice = "en";
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     TakeHistory history;
     ASSERT_TRUE(history.push(take, makeSetAlignment(alignRecording(r.clip, take.transcript, o))));
     const std::size_t k = 3;
@@ -153,6 +156,7 @@ TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
     const Recording r = makeRecording("I want to be there", "for you.");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string transcript = "I want to be there for you.";
     const Alignment a = alignRecording(r.clip, transcript, o);
     std::vector<std::string> words;
@@ -210,6 +214,7 @@ TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
     const Recording r = makeRecording("Hello there", "my friend.");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string text = "Hello there my friend.";
     const Alignment a = alignRecording(r.clip, text, o);
     PoseLibrary library = test::speechTestLibrary();

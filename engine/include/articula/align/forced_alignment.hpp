@@ -83,7 +83,16 @@ struct ClosureOptions {
     double maxClosureSeconds = 0.25;
 };
 
+// Which aligner alignRecording uses (pocketsphinx_alignment.hpp for PocketSphinx).
+enum class AlignerKind {
+    Auto,          // PocketSphinx for English (a voice "en...") when built with it and every
+                   // word is in its dictionary, without anchors; eSpeak NG + DTW otherwise
+    PocketSphinx,  // always (throws for a build without it or an unknown word)
+    Dtw            // eSpeak NG + DTW
+};
+
 struct AlignOptions {
+    AlignerKind aligner = AlignerKind::Auto;
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
     double minPauseSeconds = 0.1;
     double lowConfidence = 0.5;
@@ -105,6 +114,8 @@ struct AlignmentStats {
     std::size_t recordingFrames = 0, referenceFrames = 0, cellsVisited = 0;
     double meanPathCost = 0;  // the mean local cost along the warp (lower: a closer match)
     std::string voice;        // alignRecording: the reference voice it kept
+    std::string aligner;      // alignRecording: "pocketsphinx" or "dtw"
+    std::string fallback;     // why Auto did not use PocketSphinx for English ("" otherwise)
 };
 
 // Synthesises `transcript` with options.voice (and its +f4 variant, tryFemaleVariant) and

@@ -1,0 +1,298 @@
+#include "articula/align/pocketsphinx_alignment.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include "articula/audio/audio_file.hpp"
+
+#if ARTICULA_HAVE_POCKETSPHINX
+#include <pocketsphinx.h>
+#endif
+
+#ifndef ARTICULA_POCKETSPHINX_MODELDIR
+#define ARTICULA_POCKETSPHINX_MODELDIR "/usr/share/pocketsphinx/model"
+#endif
+
+namespace articula {
+namespace {
+
+struct Word {
+    std::string text;  // lower case
+    std::size_t offset = 0, length = 0;
+};
+
+// Runs of letters (ASCII or any UTF-8 byte >= 0x80) and apostrophes.
+std::vector<Word> transcriptWords(std::string_view t) {
+    std::vector<Word> words;
+    std::size_t k = 0;
+    auto inWord = [&](unsigned char c) { return std::isalnum(c) || c == '\'' || c >= 0x80; };
+    while (k < t.size()) {
+        while (k < t.size() && !inWord(static_cast<unsigned char>(t[k]))) ++k;
+        const std::size_t start = k;
+        while (k < t.size() && inWord(static_cast<unsigned char>(t[k]))) ++k;
+        if (k == start) break;
+        Word w;
+        w.offset = start;
+        w.length = k - start;
+        for (std::size_t j = start; j < k; ++j)
+            w.text += static_cast<char>(std::tolower(static_cast<unsigned char>(t[j])));
+        while (!w.text.empty() && w.text.front() == '\'') {
+            w.text.erase(0, 1);
+        }
+        while (!w.text.empty() && w.text.back() == '\'') w.text.pop_back();
+        if (!w.text.empty()) words.push_back(std::move(w));
+    }
+    return words;
+}
+
+using Dictionary = std::map<std::string, std::vector<std::vector<std::string>>>;
+
+// CMUdict: "word PH ON ES" and "word(2) ...", read once.
+const Dictionary& cmudict() {
+    static const Dictionary dictionary = [] {
+        Dictionary d;
+        std::ifstream in(std::string(ARTICULA_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict");
+        std::string line;
+        while (std::getline(in, line)) {
+            std::size_t k = line.find(' ');
+            if (k == std::string::npos) continue;
+            std::string word = line.substr(0, k);
+            if (const auto paren = word.find('('); paren != std::string::npos) word.resize(paren);
+            std::vector<std::string> phones;
+            while (k < line.size()) {
+                while (k < line.size() && line[k] == ' ') ++k;
+                const std::size_t start = k;
+                while (k < line.size() && line[k] != ' ') ++k;
+                if (k > start) phones.push_back(line.substr(start, k - start));
+            }
+            if (!phones.empty()) d[word].push_back(std::move(phones));
+        }
+        return d;
+    }();
+    return dictionary;
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+std::string espeakMnemonicOfArpabet(std::string_view phone) {
+    static const std::map<std::string, std::string, std::less<>> table = {
+        {"AA", "A:"}, {"AE", "a"},  {"AH", "V"}, {"AO", "O:"}, {"AW", "aU"}, {"AY", "aI"},
+        {"B", "b"},   {"CH", "tS"}, {"D", "d"},  {"DH", "D"},  {"EH", "E"},  {"ER", "3:"},
+        {"EY", "eI"}, {"F", "f"},   {"G", "g"},  {"HH", "h"},  {"IH", "I"},  {"IY", "i:"},
+        {"JH", "dZ"}, {"K", "k"},   {"L", "l"},  {"M", "m"},   {"N", "n"},   {"NG", "N"},
+        {"OW", "oU"}, {"OY", "OI"}, {"P", "p"},  {"R", "r"},   {"S", "s"},   {"SH", "S"},
+        {"T", "t"},   {"TH", "T"},  {"UH", "U"}, {"UW", "u:"}, {"V", "v"},   {"W", "w"},
+        {"Y", "j"},   {"Z", "z"},   {"ZH", "Z"}};
+    const auto it = table.find(phone);
+    return it == table.end() ? std::string() : it->second;
+}
+
+std::vector<std::string> pocketsphinxUnknownWords(std::string_view transcript) {
+    std::vector<std::string> unknown;
+    const Dictionary& d = cmudict();
+    for (const Word& w : transcriptWords(transcript))
+        if (!d.count(w.text)) unknown.push_back(w.text);
+    return unknown;
+}
+
+#if ARTICULA_HAVE_POCKETSPHINX
+
+bool pocketsphinxAvailable() {
+    static const bool available = !cmudict().empty();
+    return available;
+}
+
+Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view transcript,
+                                double minWordSeconds) {
+    if (recording.samples.empty()) throw std::invalid_argument("the recording is empty");
+    const std::vector<Word> words = transcriptWords(transcript);
+    if (words.empty()) throw std::invalid_argument("the transcript has no words");
+    const Dictionary& dictionary = cmudict();
+    std::set<std::string> phones;
+    std::string grammar = "#JSGF V1.0;\ngrammar transcript;\npublic <s> =";
+    for (const Word& w : words) {
+        const auto found = dictionary.find(w.text);
+        if (found == dictionary.end())
+            throw std::invalid_argument("\"" + w.text + "\" is not in PocketSphinx's dictionary");
+        grammar += " (";
+        for (std::size_t k = 0; k < found->second.size(); ++k) {
+            grammar += k ? " |" : "";
+            for (const std::string& p : found->second[k]) {
+                grammar += " " + lower(p);
+                phones.insert(p);
+            }
+        }
+        grammar += " )";
+    }
+    grammar += ";\n";
+
+    // The phone dictionary: a temporary file (ps_init reads -dict from a path).
+    char path[] = "/tmp/articula-phones-XXXXXX";
+    const int fd = mkstemp(path);
+    if (fd < 0) throw std::runtime_error("cannot create a temporary phone dictionary");
+    {
+        std::string text;
+        for (const std::string& p : phones) text += lower(p) + " " + p + "\n";
+        const bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+        close(fd);
+        if (!ok) {
+            unlink(path);
+            throw std::runtime_error("cannot write a temporary phone dictionary");
+        }
+    }
+    const std::string hmm = std::string(ARTICULA_POCKETSPHINX_MODELDIR) + "/en-us/en-us";
+    static std::mutex decoderMutex;  // sphinxbase's logging and globals are not thread-safe
+    std::lock_guard lock(decoderMutex);
+    cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", path,
+                                   "-logfn", "/dev/null", nullptr);
+    ps_decoder_t* decoder = config ? ps_init(config) : nullptr;
+    unlink(path);
+    if (!decoder) {
+        if (config) cmd_ln_free_r(config);
+        throw std::runtime_error("PocketSphinx cannot load its model " + hmm);
+    }
+    const std::unique_ptr<ps_decoder_t, int (*)(ps_decoder_t*)> owned(decoder, ps_free);
+    cmd_ln_free_r(config);  // the decoder keeps its own reference
+    if (ps_set_jsgf_string(decoder, "transcript", grammar.c_str()) < 0 ||
+        ps_set_search(decoder, "transcript") < 0)
+        throw std::invalid_argument("PocketSphinx refuses the transcript's grammar");
+    const AudioClip clip = recording.sampleRate == 16000 ? recording : resampled(recording, 16000);
+    std::vector<int16> pcm(clip.samples.size());
+    for (std::size_t k = 0; k < pcm.size(); ++k)
+        pcm[k] = static_cast<int16>(std::lround(std::clamp(clip.samples[k], -1.0f, 1.0f) * 32767));
+    ps_start_utt(decoder);
+    ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE);
+    ps_end_utt(decoder);
+
+    Alignment a;
+    a.duration = recording.duration();
+    for (const Word& w : words)
+        a.words.push_back(AlignedWord{w.text, w.offset, w.length, 0, 0, 1.0});
+    for (AlignedWord& w : a.words)
+        w.text = std::string(transcript.substr(w.textOffset, w.textLength));
+    // Phones in order; the k-th word's phones are the next ones its pronunciation has, so
+    // count them off the decoded sequence by the pronunciations' lengths (the decoder chose
+    // one of them: the first whose phones match).
+    struct Segment {
+        std::string phone;
+        double start, end;
+    };
+    std::vector<Segment> segments;
+    for (ps_seg_t* seg = ps_seg_iter(decoder); seg; seg = ps_seg_next(seg)) {
+        int sf = 0, ef = 0;
+        ps_seg_frames(seg, &sf, &ef);
+        const char* name = ps_seg_word(seg);
+        std::string phone = name ? name : "";
+        const double s = sf * 0.01, e = std::min(a.duration, (ef + 1) * 0.01);
+        if (phone.empty() || phone[0] == '<' || phone[0] == '[' || phone == "sil") {
+            if (e > s) a.pauses.push_back({s, e});
+            continue;
+        }
+        for (char& c : phone) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        segments.push_back({phone, s, e});
+    }
+    if (segments.empty())
+        throw std::invalid_argument("PocketSphinx found no path through the transcript");
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < words.size(); ++k) {
+        const auto& prons = dictionary.at(words[k].text);
+        std::size_t take = 0;
+        for (const auto& pron : prons) {
+            if (at + pron.size() > segments.size()) continue;
+            bool match = true;
+            for (std::size_t j = 0; j < pron.size() && match; ++j)
+                match = segments[at + j].phone == pron[j];
+            if (match) {
+                take = std::max(take, pron.size());
+            }
+        }
+        if (take == 0)
+            throw std::invalid_argument("PocketSphinx's path does not spell \"" + words[k].text +
+                                        "\"");
+        for (std::size_t j = 0; j < take; ++j, ++at) {
+            AlignedPhoneme p;
+            p.mnemonic = espeakMnemonicOfArpabet(segments[at].phone);
+            p.start = segments[at].start;
+            p.end = segments[at].end;
+            p.word = static_cast<int>(k);
+            a.phonemes.push_back(std::move(p));
+        }
+    }
+    // No word shorter than minWordSeconds: it takes the time from a touching neighbour
+    // (the longer one), moving the boundary between them.
+    auto wordSpan = [&](std::size_t k, double& s, double& e) {
+        s = 1e300;
+        e = -1;
+        for (const AlignedPhoneme& p : a.phonemes)
+            if (p.word == static_cast<int>(k)) {
+                s = std::min(s, p.start);
+                e = std::max(e, p.end);
+            }
+    };
+    for (std::size_t k = 0; k < words.size(); ++k) {
+        double s, e;
+        wordSpan(k, s, e);
+        const double missing = minWordSeconds - (e - s);
+        if (missing <= 0) continue;
+        std::vector<AlignedPhoneme*> own;
+        for (AlignedPhoneme& p : a.phonemes)
+            if (p.word == static_cast<int>(k)) own.push_back(&p);
+        AlignedPhoneme* before = nullptr;
+        AlignedPhoneme* after = nullptr;
+        for (AlignedPhoneme& p : a.phonemes) {
+            if (p.end <= s + 1e-9 && p.end >= s - 1e-9 && p.word != static_cast<int>(k))
+                before = &p;
+            if (p.start >= e - 1e-9 && p.start <= e + 1e-9 && p.word != static_cast<int>(k) &&
+                !after)
+                after = &p;
+        }
+        const double roomBefore = before ? before->end - before->start - 0.03 : s;
+        const double roomAfter = after ? after->end - after->start - 0.03 : a.duration - e;
+        if (roomAfter >= roomBefore && roomAfter >= missing) {
+            own.back()->end += missing;
+            if (after) after->start += missing;
+        } else if (roomBefore >= missing) {
+            own.front()->start -= missing;
+            if (before) before->end -= missing;
+        }
+    }
+    for (AlignedWord& w : a.words) w.start = w.end = -1;
+    for (const AlignedPhoneme& p : a.phonemes) {
+        AlignedWord& w = a.words[static_cast<std::size_t>(p.word)];
+        if (w.start < 0) w.start = p.start;
+        w.start = std::min(w.start, p.start);
+        w.end = std::max(w.end, p.end);
+    }
+    return a;
+}
+
+#else
+
+bool pocketsphinxAvailable() {
+    return false;
+}
+
+Alignment alignWithPocketSphinx(const AudioClip&, std::string_view, double) {
+    throw std::runtime_error(
+        "this build has no PocketSphinx (configure with "
+        "-DARTICULA_WITH_POCKETSPHINX=ON and libpocketsphinx-dev)");
+}
+
+#endif
+
+}  // namespace articula
