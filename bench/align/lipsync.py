@@ -9,7 +9,7 @@ at 24 fps). Per clip and in total:
     file keys (a closure the dat drops never shows in Moho);
   - silences: runs of 10 ms frames under the clip's noise floor (its 5th percentile) + 10 dB
     lasting >= 0.1 s; the time inside them the mouth shows neither rest (X) nor a closure (A),
-    less the last 60 ms before speech resumes (the mouth's lead, --lead 0.06).
+    less the last 40 ms before speech resumes (the mouth's lead, --lead 0.04).
 
   - closures against PocketSphinx's own phone alignment (pocketsphinx_continuous with the
     en-us acoustic model, a dictionary of its phones and a JSGF grammar of the transcript's
@@ -27,7 +27,7 @@ import argparse, array, json, resource, math, os, re, statistics, subprocess, sy
 
 DATA = "/usr/share/pocketsphinx/test/data"
 FPS = 24.0
-LEAD = 0.06  # export's default --lead
+LEAD = 0.04  # export's default --lead
 
 
 def clips(data):
@@ -149,6 +149,7 @@ def main():
     closures_all, onsets_all, word_errors, shortest, speech_seconds, run_seconds = [], [], [], [], 0.0, 0.0
     failed = []
     cpu_seconds = 0.0
+    closed_or_rest = 0
     total = dict(printed=0, written=0, closures=0, short=0, dat_closures=0, silences=0,
                  open_in_silence=0.0, worst_open=0.0)
     rows = []
@@ -168,6 +169,7 @@ def main():
                 shown = [shape_at(cues, s0 + f * (e0 - s0)) for f in points]
                 hit = all(c is not None and c["value"] == "A" for c in shown)
                 hits += hit
+                closed_or_rest += all(c is not None and c["value"] in ("A", "X") for c in shown)
                 if hit:
                     onsets_all.append(shown[len(shown) // 2]["start"] - s0)
             closures_all.append((hits, len(bilabials)))
@@ -204,7 +206,7 @@ def main():
     count = sum(n for _, n in closures_all)
     onset_ok = sum(1 for o in onsets_all if -0.06 - 1e-9 <= o <= 0.02 + 1e-9)
     errors = sorted(word_errors)
-    summary = dict(closure_hits=hits, closures=count,
+    summary = dict(closure_hits=hits, closures=count, closed_or_rest=closed_or_rest,
                    hit_rate=hits / count if count else 1.0,
                    onsets_in_window=onset_ok, onsets=len(onsets_all),
                    shortest_word=min(shortest, default=0.0),
@@ -234,7 +236,8 @@ def print_tables(rows, total, summary):
               f"| {r['closures']} | {r['short']} "
               f"| {r['dat_closures']} | {r['silences']} | {r['open_in_silence']:.2f} "
               f"| {r['worst_open']:.2f} |")
-    print(f"\nclosure hit rate {100 * s['hit_rate']:.1f} % ({s['closure_hits']}/{s['closures']}); "
+    print(f"\nclosure hit rate {100 * s['hit_rate']:.1f} % ({s['closure_hits']}/{s['closures']}; "
+          f"A or the idle X, lips together too: {s['closed_or_rest']}/{s['closures']}); "
           f"onsets of the hit closures within -60..+20 ms: {s['onsets_in_window']}/{s['onsets']}; "
           f"shortest word {1000 * s['shortest_word']:.0f} ms; word starts vs PocketSphinx: median "
           f"{s['word_start_median_ms']:.0f} ms, p95 {s['word_start_p95_ms']:.0f} ms; export "

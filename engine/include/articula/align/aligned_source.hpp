@@ -27,8 +27,9 @@
 
 namespace articula {
 
-// The lead the CLI and the editor use: 60 ms, about 1.5 frames at 24 fps.
-constexpr double kDefaultLeadSeconds = 0.06;
+// The lead the CLI and the editor use: 40 ms, about a frame at 24 fps (60 ms put most
+// closures more than 60 ms ahead of PocketSphinx's phone on the LibriVox clips).
+constexpr double kDefaultLeadSeconds = 0.04;
 
 class AlignedRecordingSource final : public SoundSource {
   public:
