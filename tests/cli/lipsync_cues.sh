@@ -16,7 +16,11 @@ for clip in 0880 0930; do
     expect_eq "$printed" "$(jq '.mouthCues | length' "$tmp/$clip.json")" "$clip: cues printed = written"
     closures=$(jq '[.mouthCues[] | select(.value == "A")] | length' "$tmp/$clip.json")
     [ "$closures" -ge 1 ] || fail "$clip: no closure at all"
-    short=$(jq '[.mouthCues[] | select(.end - .start < 1/24 - 0.001)] | length' "$tmp/$clip.json")
+    # Closures keep a whole frame after the files' rounding to 0.01 s; other shapes are a
+    # frame long before it (so at most a centisecond less in the file).
+    short=$(jq '[.mouthCues[] | select(.value == "A" and .end - .start < 1/24 - 0.001)] | length' "$tmp/$clip.json")
+    expect_eq "$short" 0 "$clip: closures shorter than a 24-fps frame"
+    short=$(jq '[.mouthCues[] | select(.end - .start < 1/24 - 0.01 - 0.001)] | length' "$tmp/$clip.json")
     expect_eq "$short" 0 "$clip: cues shorter than a 24-fps frame"
     "$articula" export "${args[@]}" --format dat -o "$tmp/$clip.dat" 2> "$tmp/err" ||
         fail "$clip dat: exit $?"
