@@ -5,6 +5,8 @@
 
 #include "articula/align/aligned_source.hpp"
 #include "articula/align/loudness_source.hpp"
+#include "articula/align/pocketsphinx_alignment.hpp"
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/library/library_io.hpp"
 #include "articula/speech/pipeline.hpp"
@@ -62,9 +64,20 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
     options.source = SoundSourceKind::Recording;
     options.restPadding = 0;  // the face's time is the recording's
     std::optional<Speech> speech;
-    if (haveText) {
-        p.input = readInput(o);
-        const std::string voice = alignmentVoice(o.voice, p.library);
+    const std::string voice = alignmentVoice(o.voice, p.library);
+    // No transcript, English: the words PocketSphinx recognises are the transcript.
+    std::string recognised;
+    if (!haveText && voice.rfind("en", 0) == 0 && pocketsphinxAvailable() && o.aligner != "dtw") {
+        try {
+            recognised = recognizeEnglish(clip);
+        } catch (const std::runtime_error& e) {
+            throw PhraseError(1, o.audio + ": " + e.what());
+        }
+        std::fprintf(stderr, "articula %s: %s: no transcript: recognised \"%s\" (PocketSphinx)\n",
+                     command.c_str(), o.audio.c_str(), recognised.c_str());
+    }
+    if (haveText || !recognised.empty()) {
+        p.input = haveText ? readInput(o) : InputText{recognised, o.audio + " (recognised)"};
         std::string aligner;
         Alignment alignment = alignForCli(clip, o.audio, p.input.bytes, voice, o.aligner, &aligner);
         std::size_t low = 0;
@@ -82,8 +95,12 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
         p.rough = true;
         std::fprintf(stderr,
                      "articula %s: %s: no transcript: ROUGH audio-only lip sync (jaw by "
-                     "loudness, lips by spectral shape; no phonemes)\n",
-                     command.c_str(), o.audio.c_str());
+                     "loudness, lips by spectral shape; no phonemes)%s\n",
+                     command.c_str(), o.audio.c_str(),
+                     pocketsphinxAvailable() ? (voice.rfind("en", 0) == 0
+                                                    ? "; PocketSphinx heard no words"
+                                                    : "; recognition is English only (--voice en)")
+                                             : "; this build has no PocketSphinx");
         const LoudnessSource source(clip);
         speech.emplace(speak("", p.library, options, source));
     }

@@ -125,6 +125,39 @@ def export(build, clip, text, fmt, tmp):
     return open(out).read(), int(m.group(1)) if m else None
 
 
+def recognise(build, clip, tmp):
+    """The no-transcript export's cues and the words PocketSphinx recognised."""
+    out = os.path.join(tmp, "none.json")
+    r = subprocess.run([os.path.join(build, "cli", "articula"), "export", "--audio", clip,
+                        "--voice", "en", "--format", "rhubarb-json", "-o", out],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"{clip}: export without a transcript failed: {r.stderr}")
+    m = re.search(r'recognised "([^"]*)"', r.stderr)
+    return json.load(open(out))["mouthCues"], (m.group(1) if m else None)
+
+
+def edit_errors(reference, hypothesis):
+    a, b = reference.split(), hypothesis.split()
+    d = list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        prev, d[0] = d[0], i
+        for j in range(1, len(b) + 1):
+            prev, d[j] = d[j], min(d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] != b[j - 1]))
+    return d[len(b)], len(a)
+
+
+def talking_agreement(with_text, without, duration):
+    same = total = 0
+    t = 0.005
+    while t < duration:
+        x, y = shape_at(with_text, t), shape_at(without, t)
+        same += (x is None or x["value"] == "X") == (y is None or y["value"] == "X")
+        total += 1
+        t += 0.01
+    return same, total
+
+
 def aligned_words(build, clip, text):
     r = subprocess.run([os.path.join(build, "cli", "articula"), "align", clip, "--text", text,
                         "--voice", "en", "--format", "json"], capture_output=True, text=True,
@@ -148,6 +181,7 @@ def main():
     dictionary = cmudict()
     closures_all, onsets_all, word_errors, shortest, speech_seconds, run_seconds = [], [], [], [], 0.0, 0.0
     failed = []
+    wer_errors, agreement = [0, 0], [0, 0]
     cpu_seconds = 0.0
     closed_or_rest = 0
     total = dict(printed=0, written=0, closures=0, short=0, dat_closures=0, silences=0,
@@ -173,6 +207,18 @@ def main():
                 if hit:
                     onsets_all.append(shown[len(shown) // 2]["start"] - s0)
             closures_all.append((hits, len(bilabials)))
+            heard_cues, heard = recognise(args.build, clip, tmp)
+            if heard is None:
+                errors_words = (len(text.split()), len(text.split()))
+            else:
+                errors_words = edit_errors(text, heard)
+            wer_errors[0] += errors_words[0]
+            wer_errors[1] += errors_words[1]
+            with wave.open(clip) as w:
+                seconds = w.getnframes() / w.getframerate()
+            same, frames = talking_agreement(cues, heard_cues, seconds)
+            agreement[0] += same
+            agreement[1] += frames
             words = aligned_words(args.build, clip, text)
             starts = {}
             for k, _, s0, _ in ps:
@@ -196,6 +242,8 @@ def main():
             if args.check_hits is not None and rate < args.check_hits:
                 failed.append(f"{name}: closure hit rate {rate:.2f} < {args.check_hits}")
             row = dict(clip=name, hits=f"{hits}/{len(bilabials)}", shortest_word=shortest[-1],
+                       heard=heard, wer=errors_words[0] / errors_words[1],
+                       talking=same / frames,
                        printed=printed, written=len(cues), closures=len(closures),
                        short=len(short), dat_closures=dat_a, silences=len(sil),
                        open_in_silence=sum(opened), worst_open=max(opened, default=0.0))
@@ -215,6 +263,8 @@ def main():
                    if errors else 0.0,
                    speech_seconds=speech_seconds, export_seconds=run_seconds,
                    export_cpu_seconds=cpu_seconds,
+                   wer=wer_errors[0] / wer_errors[1] if wer_errors[1] else 0.0,
+                   talking_agreement=agreement[0] / agreement[1] if agreement[1] else 0.0,
                    real_time_factor=run_seconds / speech_seconds if speech_seconds else 0.0)
     if args.json:
         print(json.dumps(dict(clips=rows, total=total, summary=summary), indent=1))
@@ -236,6 +286,12 @@ def print_tables(rows, total, summary):
               f"| {r['closures']} | {r['short']} "
               f"| {r['dat_closures']} | {r['silences']} | {r['open_in_silence']:.2f} "
               f"| {r['worst_open']:.2f} |")
+    print("\n| clip | recognised without a transcript | WER | talking-vs-rest agreement |")
+    print("|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['clip']} | {r['heard']} | {100 * r['wer']:.0f} % | {100 * r['talking']:.1f} % |")
+    print(f"\nwithout a transcript: WER {100 * s['wer']:.1f} %, talking-vs-rest agreement with the "
+          f"transcript's track {100 * s['talking_agreement']:.1f} %")
     print(f"\nclosure hit rate {100 * s['hit_rate']:.1f} % ({s['closure_hits']}/{s['closures']}; "
           f"A or the idle X, lips together too: {s['closed_or_rest']}/{s['closures']}); "
           f"onsets of the hit closures within -60..+20 ms: {s['onsets_in_window']}/{s['onsets']}; "

@@ -46,4 +46,14 @@ jq -e '[.metadata.lowConfidence[] | select(.end < .start)] | length == 0' "$tmp/
 shape_at() { jq -r --argjson t "$2" '.mouthCues[] | select(.start <= $t and $t < .end) | .value' "$1"; }
 for t in 0.15 1.06 2.90; do expect_eq "$(shape_at "$tmp/0880.json" $t)" X "0880: silence at $t s"; done
 for t in 0.12 3.13; do expect_eq "$(shape_at "$tmp/0930.json" $t)" X "0930: silence at $t s"; done
+
+# Without a transcript (English): PocketSphinx's language model gives the words, which are
+# then aligned; the mouth rests in the silences and talks in the speech.
+"$articula" export --audio "$data/0930.wav" --voice en --format rhubarb-json -o "$tmp/heard.json" \
+    2> "$tmp/err" || fail "export without a transcript: exit $? ($(cat "$tmp/err"))"
+grep -q 'recognised "he might even have been made .*himself" (PocketSphinx)' "$tmp/err" ||
+    fail "no transcript: not recognised: $(cat "$tmp/err")"
+grep -q ROUGH "$tmp/err" && fail "no transcript, English: still ROUGH"
+for t in 0.12 3.13; do expect_eq "$(shape_at "$tmp/heard.json" $t)" X "no transcript: silence at $t s"; done
+[ "$(shape_at "$tmp/heard.json" 1.5)" != X ] || fail "no transcript: rest in the middle of 'made'"
 finish
