@@ -8,12 +8,15 @@
 #include <memory>
 #include <sstream>
 
+#include "articula/align/pocketsphinx_alignment.hpp"
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/align/take.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
 #include "articula/audio/voice_activity.hpp"
 #include "articula/io/atomic_file.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/library/voice_library.hpp"
 #include "command_registry.hpp"
 #include "head_source.hpp"
 #include "phrase.hpp"
@@ -97,7 +100,20 @@ int runAlign(const AlignCliOptions& o) {
     try {
         const bool haveText = textGiven(o.phrase) || !o.phrase.file.empty();
         const AudioClip clip = readRecording(o.audio);
-        if (!haveText) {
+        // No transcript, --voice en: the words PocketSphinx recognises are the transcript.
+        std::string recognised;
+        if (!haveText && voiceLanguage(o.phrase.voice) == "en" && pocketsphinxAvailable() &&
+            o.phrase.aligner != "dtw") {
+            try {
+                recognised = recognizeEnglish(clip);
+            } catch (const std::runtime_error& e) {
+                throw PhraseError(1, o.audio + ": " + e.what());
+            }
+            std::fprintf(stderr,
+                         "articula align: %s: no transcript: recognised \"%s\" (PocketSphinx)\n",
+                         o.audio.c_str(), recognised.c_str());
+        }
+        if (!haveText && recognised.empty()) {
             if (o.format == "json" || !o.take.empty()) {
                 std::fprintf(stderr,
                              "articula align: --format json and --take need a transcript "
@@ -108,7 +124,7 @@ int runAlign(const AlignCliOptions& o) {
                          o.audio.c_str());
             return write(o.output, roughTsv(clip, o.audio));
         }
-        const InputText text = readInput(o.phrase);
+        const InputText text = haveText ? readInput(o.phrase) : InputText{recognised, o.audio};
         const PoseLibrary library = chooseLibrary(o.phrase).library;
         Take take;
         take.recording = o.audio;

@@ -56,4 +56,6 @@ grep -q 'recognised "he might even have been made .*himself" (PocketSphinx)' "$t
 grep -q ROUGH "$tmp/err" && fail "no transcript, English: still ROUGH"
 for t in 0.12 3.13; do expect_eq "$(shape_at "$tmp/heard.json" $t)" X "no transcript: silence at $t s"; done
 [ "$(shape_at "$tmp/heard.json" 1.5)" != X ] || fail "no transcript: rest in the middle of 'made'"
+"$articula" align "$data/0930.wav" --voice en > "$tmp/heard.tsv" 2>/dev/null || fail "align without a transcript: exit $?"
+grep -q $'^word\t.*\tamiable\t' "$tmp/heard.tsv" || fail "align without a transcript: no recognised words"
 finish
