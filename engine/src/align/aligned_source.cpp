@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "articula/align/bilabial_closures.hpp"
+#include "articula/align/letter_phonemes.hpp"
 
 namespace articula {
 namespace {
@@ -199,6 +200,28 @@ SoundSequence AlignedRecordingSource::sounds(std::string_view, const PoseLibrary
                     letter(s.key, s.pose, p.end - std::max(at, p.start), w.textOffset + s.offset,
                            s.length, s.text, p.mnemonic);
                     at = p.end;
+                }
+                continue;
+            }
+            // Other counts: each letter on the phonemes it is (letter_phonemes.hpp: silent ь ъ,
+            // я ю е ё є ї щ two sounds), when letters and phonemes fit.
+            std::vector<std::string> letterTexts, mnemonics;
+            for (const Sound* s : spoken) letterTexts.push_back(s->text);
+            for (const AlignedPhoneme* p : own) mnemonics.push_back(p->mnemonic);
+            if (const auto spans = lettersToPhonemes(letterTexts, mnemonics)) {
+                for (std::size_t j = 0; j < spoken.size(); ++j) {
+                    const LetterSpan& span = (*spans)[j];
+                    if (span.end <= span.first) continue;  // silent: the shape before it stays
+                    const AlignedPhoneme& first = *own[span.first];
+                    const AlignedPhoneme& last = *own[span.end - 1];
+                    std::string label;
+                    for (std::size_t q = span.first; q < span.end; ++q)
+                        label += (q > span.first ? " " : "") + own[q]->mnemonic;
+                    gapTo(first.start, w.textOffset);
+                    const Sound& s = *spoken[j];
+                    letter(s.key, s.pose, last.end - std::max(at, first.start),
+                           w.textOffset + s.offset, s.length, s.text, label);
+                    at = std::max(at, last.end);
                 }
                 continue;
             }

@@ -181,7 +181,7 @@ TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
 }
 
 TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
-    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3: letters spread there.
+    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3.
     Alignment a;
     a.duration = 1.0;
     a.words = {{"мама", 0, 8, 0.10, 0.50, 1.0}, {"мыла", 9, 8, 0.50, 0.80, 1.0}};
@@ -204,9 +204,12 @@ TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
         EXPECT_NEAR(s.end, a.phonemes[std::size_t(j)].end, 1e-9) << j;
         EXPECT_EQ(s.sound.phoneme, a.phonemes[std::size_t(j)].mnemonic) << j;
     }
-    // "мыла": 4 letters over 0.3 s, 0.075 s each, no phoneme to name.
-    EXPECT_NEAR(sounds[5].end - sounds[5].start, 0.075, 1e-9);
-    EXPECT_EQ(sounds[5].sound.phoneme, "");
+    // "мыла": 4 letters on 3 phonemes (letter_phonemes.hpp): м on its m, not spread over
+    // the word (before: 0.075 s each, the closure a quarter of the word wherever it fell).
+    EXPECT_EQ(sounds[5].sound.pose, test::kM);
+    EXPECT_NEAR(sounds[5].start, 0.50, 1e-9);
+    EXPECT_NEAR(sounds[5].end, 0.60, 1e-9);
+    EXPECT_EQ(sounds[5].sound.phoneme, "m");
 }
 
 TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
