@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -57,29 +58,47 @@ std::vector<Word> transcriptWords(std::string_view t) {
 
 using Dictionary = std::map<std::string, std::vector<std::vector<std::string>>>;
 
-// CMUdict: "word PH ON ES" and "word(2) ...", read once.
-const Dictionary& cmudict() {
-    static const Dictionary dictionary = [] {
-        Dictionary d;
-        std::ifstream in(std::string(ARTICULA_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict");
-        std::string line;
-        while (std::getline(in, line)) {
-            std::size_t k = line.find(' ');
-            if (k == std::string::npos) continue;
-            std::string word = line.substr(0, k);
-            if (const auto paren = word.find('('); paren != std::string::npos) word.resize(paren);
-            std::vector<std::string> phones;
-            while (k < line.size()) {
-                while (k < line.size() && line[k] == ' ') ++k;
-                const std::size_t start = k;
-                while (k < line.size() && line[k] != ' ') ++k;
-                if (k > start) phones.push_back(line.substr(start, k - start));
-            }
-            if (!phones.empty()) d[word].push_back(std::move(phones));
-        }
-        return d;
+// CMUdict's text ("word PH ON ES" and "word(2) ..." lines), read once; "" when missing.
+const std::string& cmudictText() {
+    static const std::string text = [] {
+        std::ifstream in(std::string(ARTICULA_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict",
+                         std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }();
-    return dictionary;
+    return text;
+}
+
+// The pronunciations of `words` only (parsing all 135,000 entries cost more than the
+// decoding of a short line).
+Dictionary cmudict(const std::vector<Word>& words) {
+    std::set<std::string, std::less<>> wanted;
+    for (const Word& w : words) wanted.insert(w.text);
+    Dictionary d;
+    const std::string& text = cmudictText();
+    std::size_t at = 0;
+    while (at < text.size()) {
+        std::size_t eol = text.find('\n', at);
+        if (eol == std::string::npos) eol = text.size();
+        const std::string_view line(text.data() + at, eol - at);
+        at = eol + 1;
+        std::size_t k = line.find(' ');
+        if (k == std::string_view::npos) continue;
+        std::string_view word = line.substr(0, k);
+        if (const auto paren = word.find('('); paren != std::string_view::npos)
+            word = word.substr(0, paren);
+        const auto found = wanted.find(word);
+        if (found == wanted.end()) continue;
+        std::vector<std::string> phones;
+        while (k < line.size()) {
+            while (k < line.size() && line[k] == ' ') ++k;
+            const std::size_t s = k;
+            while (k < line.size() && line[k] != ' ' && line[k] != '\r') ++k;
+            if (k > s) phones.emplace_back(line.substr(s, k - s));
+            if (k < line.size() && line[k] == '\r') break;
+        }
+        if (!phones.empty()) d[*found].push_back(std::move(phones));
+    }
+    return d;
 }
 
 std::string lower(std::string s) {
@@ -104,8 +123,9 @@ std::string espeakMnemonicOfArpabet(std::string_view phone) {
 
 std::vector<std::string> pocketsphinxUnknownWords(std::string_view transcript) {
     std::vector<std::string> unknown;
-    const Dictionary& d = cmudict();
-    for (const Word& w : transcriptWords(transcript))
+    const std::vector<Word> words = transcriptWords(transcript);
+    const Dictionary d = cmudict(words);
+    for (const Word& w : words)
         if (!d.count(w.text)) unknown.push_back(w.text);
     return unknown;
 }
@@ -113,7 +133,7 @@ std::vector<std::string> pocketsphinxUnknownWords(std::string_view transcript) {
 #if ARTICULA_HAVE_POCKETSPHINX
 
 bool pocketsphinxAvailable() {
-    static const bool available = !cmudict().empty();
+    static const bool available = !cmudictText().empty();
     return available;
 }
 
@@ -122,7 +142,7 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
     if (recording.samples.empty()) throw std::invalid_argument("the recording is empty");
     const std::vector<Word> words = transcriptWords(transcript);
     if (words.empty()) throw std::invalid_argument("the transcript has no words");
-    const Dictionary& dictionary = cmudict();
+    const Dictionary dictionary = cmudict(words);
     std::set<std::string> phones;
     std::string grammar = "#JSGF V1.0;\ngrammar transcript;\npublic <s> =";
     for (const Word& w : words) {
