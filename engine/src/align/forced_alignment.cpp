@@ -214,7 +214,8 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         else if (!anchors.empty())
             fallback = "anchors (corrected boundaries) are aligned with DTW";
         else if (const auto unknown = pocketsphinxUnknownWords(transcript); !unknown.empty())
-            fallback = "\"" + unknown.front() + "\" is not in PocketSphinx's dictionary";
+            fallback = "\"" + unknown.front() +
+                       "\" is neither in PocketSphinx's dictionary nor spoken by eSpeak NG";
         else
             usePocketSphinx = true;
     }

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "articula/audio/audio_file.hpp"
+#include "articula/voice/espeak_synth.hpp"
 
 #if ARTICULA_HAVE_POCKETSPHINX
 #include <pocketsphinx.h>
@@ -101,6 +102,62 @@ Dictionary cmudict(const std::vector<Word>& words) {
     return d;
 }
 
+// eSpeak NG's English phonemes of a word CMUdict lacks, as ARPAbet (the model's phones);
+// empty when eSpeak is missing or gives a phoneme the table does not know.
+std::vector<std::string> espeakPronunciation(const std::string& word) {
+    static const std::map<std::string, std::vector<std::string>, std::less<>> table = {
+        {"a", {"AE"}},         {"a2", {"AE"}},      {"a#", {"AH"}},        {"A:", {"AA"}},
+        {"A@", {"AA", "R"}},   {"aI", {"AY"}},      {"aI@", {"AY", "ER"}}, {"aU", {"AW"}},
+        {"aU@", {"AW", "ER"}}, {"@", {"AH"}},       {"@2", {"AH"}},        {"@5", {"AH"}},
+        {"@L", {"AH", "L"}},   {"3", {"ER"}},       {"3:", {"ER"}},        {"b", {"B"}},
+        {"d", {"D"}},          {"d#", {"D"}},       {"D", {"DH"}},         {"dZ", {"JH"}},
+        {"e", {"EH"}},         {"E", {"EH"}},       {"E2", {"EH"}},        {"e#", {"EH"}},
+        {"e@", {"EH", "R"}},   {"eI", {"EY"}},      {"f", {"F"}},          {"g", {"G"}},
+        {"h", {"HH"}},         {"i", {"IY"}},       {"i:", {"IY"}},        {"I", {"IH"}},
+        {"I2", {"IH"}},        {"I#", {"IH"}},      {"i@", {"IY", "AH"}},  {"i@3", {"IY", "R"}},
+        {"IR", {"IH", "R"}},   {"j", {"Y"}},        {"k", {"K"}},          {"x", {"K"}},
+        {"l", {"L"}},          {"l-", {"AH", "L"}}, {"m", {"M"}},          {"m-", {"AH", "M"}},
+        {"n", {"N"}},          {"n-", {"AH", "N"}}, {"N", {"NG"}},         {"0", {"AA"}},
+        {"0#", {"AA"}},        {"O", {"AO"}},       {"O:", {"AO"}},        {"O@", {"AO", "R"}},
+        {"o@", {"AO", "R"}},   {"OI", {"OY"}},      {"oU", {"OW"}},        {"oU#", {"OW"}},
+        {"p", {"P"}},          {"r", {"R"}},        {"r-", {"ER"}},        {"s", {"S"}},
+        {"S", {"SH"}},         {"t", {"T"}},        {"t2", {"T"}},         {"t#", {"T"}},
+        {"T", {"TH"}},         {"tS", {"CH"}},      {"u:", {"UW"}},        {"U", {"UH"}},
+        {"U@", {"UH", "R"}},   {"V", {"AH"}},       {"VR", {"AH", "R"}},   {"v", {"V"}},
+        {"w", {"W"}},          {"w#", {"W"}},       {"z", {"Z"}},          {"z#", {"Z"}},
+        {"Z", {"ZH"}}};
+    if (!espeakAvailable()) return {};
+    SynthesisOptions options;
+    options.voice = "en-us";
+    Synthesis synthesis;
+    try {
+        synthesis = synthesize(word, options);
+    } catch (const std::exception&) {
+        return {};
+    }
+    std::vector<std::string> phones;
+    for (const PhonemeEvent& e : synthesis.phonemes) {
+        if (isPausePhoneme(e.mnemonic)) continue;
+        std::string m = e.mnemonic;
+        while (!m.empty() && (m[0] == '\'' || m[0] == ',' || m[0] == '%' || m[0] == '='))
+            m.erase(0, 1);
+        const auto found = table.find(m);
+        if (found == table.end()) return {};
+        phones.insert(phones.end(), found->second.begin(), found->second.end());
+    }
+    return phones;
+}
+
+// CMUdict's pronunciations of the words, and eSpeak's for those it lacks.
+Dictionary pronunciations(const std::vector<Word>& words) {
+    Dictionary d = cmudict(words);
+    for (const Word& w : words)
+        if (!d.count(w.text))
+            if (std::vector<std::string> phones = espeakPronunciation(w.text); !phones.empty())
+                d[w.text].push_back(std::move(phones));
+    return d;
+}
+
 std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
@@ -124,7 +181,7 @@ std::string espeakMnemonicOfArpabet(std::string_view phone) {
 std::vector<std::string> pocketsphinxUnknownWords(std::string_view transcript) {
     std::vector<std::string> unknown;
     const std::vector<Word> words = transcriptWords(transcript);
-    const Dictionary d = cmudict(words);
+    const Dictionary d = pronunciations(words);
     for (const Word& w : words)
         if (!d.count(w.text)) unknown.push_back(w.text);
     return unknown;
@@ -142,13 +199,15 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
     if (recording.samples.empty()) throw std::invalid_argument("the recording is empty");
     const std::vector<Word> words = transcriptWords(transcript);
     if (words.empty()) throw std::invalid_argument("the transcript has no words");
-    const Dictionary dictionary = cmudict(words);
+    const Dictionary dictionary = pronunciations(words);
     std::set<std::string> phones;
     std::string grammar = "#JSGF V1.0;\ngrammar transcript;\npublic <s> =";
     for (const Word& w : words) {
         const auto found = dictionary.find(w.text);
         if (found == dictionary.end())
-            throw std::invalid_argument("\"" + w.text + "\" is not in PocketSphinx's dictionary");
+            throw std::invalid_argument("\"" + w.text +
+                                        "\" is neither in PocketSphinx's dictionary nor spoken "
+                                        "by eSpeak NG in phones it knows");
         grammar += " (";
         for (std::size_t k = 0; k < found->second.size(); ++k) {
             grammar += k ? " |" : "";

@@ -43,7 +43,7 @@ TEST(PocketSphinxAlignment, PhonesWhereTheModelHearsThemAsESpeakMnemonics) {
     for (const AlignedWord& w : a.words) EXPECT_GE(w.end - w.start, 0.04) << w.text;
 }
 
-TEST(PocketSphinxAlignment, AutoIsPocketSphinxForEnglishAndDtwForOthersOrUnknownWords) {
+TEST(PocketSphinxAlignment, AutoIsPocketSphinxForEnglishUnknownWordsByESpeakDtwOnRequest) {
     SKIP_WITHOUT_POCKETSPHINX();
     const AudioClip clip = clip0930();
     AlignOptions o;
@@ -51,13 +51,16 @@ TEST(PocketSphinxAlignment, AutoIsPocketSphinxForEnglishAndDtwForOthersOrUnknown
     AlignmentStats stats;
     alignRecording(clip, kText, o, {}, &stats);
     EXPECT_EQ(stats.aligner, "pocketsphinx");
-    alignRecording(clip, std::string(kText) + " zqxjv", o, {}, &stats);
-    EXPECT_EQ(stats.aligner, "dtw");
-    EXPECT_NE(stats.fallback.find("zqxjv"), std::string::npos) << stats.fallback;
+    // A word CMUdict lacks is spoken with eSpeak NG's phonemes, as the model's phones.
+    const Alignment unknown =
+        alignRecording(clip, "he might even have been made amiable himselfz", o, {}, &stats);
+    EXPECT_EQ(stats.aligner, "pocketsphinx") << stats.fallback;
+    EXPECT_EQ(unknown.words.back().text, "himselfz");
+    EXPECT_NEAR(unknown.words.back().start, 2.26, 0.03);
     o.aligner = AlignerKind::Dtw;
     alignRecording(clip, kText, o, {}, &stats);
     EXPECT_EQ(stats.aligner, "dtw");
-    EXPECT_EQ(pocketsphinxUnknownWords("Hello, zqxjv world"), std::vector<std::string>{"zqxjv"});
+    EXPECT_TRUE(pocketsphinxUnknownWords("Hello, himselfz world").empty());
 }
 
 TEST(PocketSphinxAlignment, ArpabetToESpeak) {

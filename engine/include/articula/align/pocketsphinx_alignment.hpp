@@ -3,7 +3,8 @@
 // (Debian's libpocketsphinx-dev 0.8+5prealpha and pocketsphinx-en-us), issue 21:
 //
 //   1. the transcript's words (runs of letters and apostrophes, lower-cased) are looked up in
-//      the model's CMUdict (cmudict-en-us.dict, every pronunciation it lists);
+//      the model's CMUdict (cmudict-en-us.dict, every pronunciation it lists); a word it
+//      lacks is spoken by eSpeak NG (en-us) and its phonemes mapped to ARPAbet;
 //   2. a JSGF grammar of those phones, one alternative per pronunciation
 //      (`public <s> = ( hh iy ) ( m ay t | m ay ) ...;`) over a dictionary whose words are the
 //      model's phones, decoded with the C API (ps_init, ps_set_jsgf_string, ps_process_raw,
@@ -28,7 +29,8 @@ namespace articula {
 
 bool pocketsphinxAvailable();
 
-// The transcript's words CMUdict lacks (lower-cased), in order; empty when all are known.
+// The transcript's words neither CMUdict nor eSpeak NG (mapped to ARPAbet) can pronounce
+// (lower-cased), in order; empty when all can be.
 std::vector<std::string> pocketsphinxUnknownWords(std::string_view transcript);
 
 // Aligns `recording` (any rate, mono) to `transcript` (English). Throws std::invalid_argument
