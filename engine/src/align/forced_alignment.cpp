@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "articula/align/bilabial_closures.hpp"
+#include "articula/align/minimum_durations.hpp"
 #include "articula/align/pocketsphinx_alignment.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
@@ -249,6 +250,7 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         std::sort(a.pauses.begin(), a.pauses.end(),
                   [](const TimeSpan& x, const TimeSpan& y) { return x.start < y.start; });
         if (options.closuresFromSignal) placeBilabialClosures(a, recording, options.closures);
+        enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
         for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
         if (stats) {
             *stats = {};
@@ -454,6 +456,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
     if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
     for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
     splitMergedWords(out, transcript);
+    if (anchors.empty()) enforceMinimumDurations(out, o.minPhonemeSeconds, o.minWordSeconds);
     std::vector<bool> seen(out.words.size(), false);
     for (std::size_t k = 0; k < out.phonemes.size(); ++k) {
         const AlignedPhoneme& p = out.phonemes[k];

@@ -14,6 +14,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "articula/align/minimum_durations.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/voice/espeak_synth.hpp"
 
@@ -312,51 +313,7 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
             a.phonemes.push_back(std::move(p));
         }
     }
-    // No word shorter than minWordSeconds: it takes the time from a touching neighbour
-    // (the longer one), moving the boundary between them.
-    auto wordSpan = [&](std::size_t k, double& s, double& e) {
-        s = 1e300;
-        e = -1;
-        for (const AlignedPhoneme& p : a.phonemes)
-            if (p.word == static_cast<int>(k)) {
-                s = std::min(s, p.start);
-                e = std::max(e, p.end);
-            }
-    };
-    for (std::size_t k = 0; k < words.size(); ++k) {
-        double s, e;
-        wordSpan(k, s, e);
-        const double missing = minWordSeconds - (e - s);
-        if (missing <= 0) continue;
-        std::vector<AlignedPhoneme*> own;
-        for (AlignedPhoneme& p : a.phonemes)
-            if (p.word == static_cast<int>(k)) own.push_back(&p);
-        AlignedPhoneme* before = nullptr;
-        AlignedPhoneme* after = nullptr;
-        for (AlignedPhoneme& p : a.phonemes) {
-            if (p.end <= s + 1e-9 && p.end >= s - 1e-9 && p.word != static_cast<int>(k))
-                before = &p;
-            if (p.start >= e - 1e-9 && p.start <= e + 1e-9 && p.word != static_cast<int>(k) &&
-                !after)
-                after = &p;
-        }
-        const double roomBefore = before ? before->end - before->start - 0.03 : s;
-        const double roomAfter = after ? after->end - after->start - 0.03 : a.duration - e;
-        if (roomAfter >= roomBefore && roomAfter >= missing) {
-            own.back()->end += missing;
-            if (after) after->start += missing;
-        } else if (roomBefore >= missing) {
-            own.front()->start -= missing;
-            if (before) before->end -= missing;
-        }
-    }
-    for (AlignedWord& w : a.words) w.start = w.end = -1;
-    for (const AlignedPhoneme& p : a.phonemes) {
-        AlignedWord& w = a.words[static_cast<std::size_t>(p.word)];
-        if (w.start < 0) w.start = p.start;
-        w.start = std::min(w.start, p.start);
-        w.end = std::max(w.end, p.end);
-    }
+    enforceMinimumDurations(a, 0.015, minWordSeconds);
     return a;
 }
 

@@ -95,6 +95,9 @@ struct AlignOptions {
     AlignerKind aligner = AlignerKind::Auto;
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
     double minPauseSeconds = 0.1;
+    // No phoneme, no word shorter (minimum_durations.hpp; not applied around anchors).
+    double minPhonemeSeconds = 0.015;
+    double minWordSeconds = 0.04;
     double lowConfidence = 0.5;
     double loudnessWeight = 3.0;
     double deltaWeight = 1.0;  // the cepstra's deltas (slopes over +-2 frames)
