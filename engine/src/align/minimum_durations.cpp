@@ -36,9 +36,27 @@ void lengthen(Alignment& a, std::size_t first, std::size_t end, double missing, 
 
 void enforceMinimumDurations(Alignment& a, double minPhoneme, double minWord) {
     auto& ph = a.phonemes;
-    for (std::size_t k = 0; k < ph.size(); ++k) {
-        const double missing = minPhoneme - (ph[k].end - ph[k].start);
-        if (missing > 1e-9) lengthen(a, k, k + 1, missing, minPhoneme);
+    // Runs of touching short phonemes grow together (each one's neighbour is short too), then
+    // share the run's span equally.
+    auto isShort = [&](std::size_t k) { return ph[k].end - ph[k].start < minPhoneme - 1e-9; };
+    for (std::size_t k = 0; k < ph.size();) {
+        if (!isShort(k)) {
+            ++k;
+            continue;
+        }
+        std::size_t end = k + 1;
+        while (end < ph.size() && isShort(end) && ph[end].start <= ph[end - 1].end + 1e-9) ++end;
+        const double missing =
+            minPhoneme * static_cast<double>(end - k) - (ph[end - 1].end - ph[k].start);
+        if (missing > 1e-9) lengthen(a, k, end, missing, minPhoneme);
+        const double from = ph[k].start,
+                     each = (ph[end - 1].end - from) / static_cast<double>(end - k);
+        for (std::size_t j = k; j < end; ++j) {
+            ph[j].start = from + each * static_cast<double>(j - k);
+            ph[j].end =
+                j + 1 == end ? ph[end - 1].end : from + each * static_cast<double>(j - k + 1);
+        }
+        k = end;
     }
     for (std::size_t k = 0; k < ph.size();) {
         std::size_t end = k;
