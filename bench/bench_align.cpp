@@ -49,6 +49,7 @@ void BM_AlignRecording(benchmark::State& state) {
     const Workload& w = workload(static_cast<double>(state.range(0)));
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // the eSpeak NG + DTW aligner's cost (RESULTS.md)
     AlignmentStats stats;
     for (auto _ : state) {
         Alignment a = alignRecording(w.recording, w.text, o, {}, &stats);
