@@ -11,8 +11,8 @@ TEST(MinimumDurations, ACollapsedWordTakesTimeFromItsLongerNeighbour) {
     a.duration = 1.0;
     a.words = {AlignedWord{"young", 0, 5, 0, 0, 1}, AlignedWord{"man", 6, 3, 0, 0, 1}};
     // "young" j V N, "man" m a n: m and a collapsed at 0.500, n long.
-    a.phonemes = {AlignedPhoneme{"j", 0.30, 0.40, 0}, AlignedPhoneme{"V", 0.40, 0.48, 0},
-                  AlignedPhoneme{"N", 0.48, 0.50, 0}, AlignedPhoneme{"m", 0.50, 0.50, 1},
+    a.phonemes = {AlignedPhoneme{"j", 0.30, 0.40, 0},  AlignedPhoneme{"V", 0.40, 0.48, 0},
+                  AlignedPhoneme{"N", 0.48, 0.50, 0},  AlignedPhoneme{"m", 0.50, 0.50, 1},
                   AlignedPhoneme{"a", 0.50, 0.501, 1}, AlignedPhoneme{"n", 0.501, 0.80, 1}};
     enforceMinimumDurations(a, 0.015, 0.04);
     for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
