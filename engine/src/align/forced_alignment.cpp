@@ -249,7 +249,15 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         }
         std::sort(a.pauses.begin(), a.pauses.end(),
                   [](const TimeSpan& x, const TimeSpan& y) { return x.start < y.start; });
-        if (options.closuresFromSignal) placeBilabialClosures(a, recording, options.closures);
+        if (options.closuresFromSignal) {
+            // A trained model's phone edges are within a frame or two: the signal only
+            // corrects them by that much (a reach of 120 ms let an n before an m join its
+            // closure, 60-90 ms early).
+            ClosureOptions closures = options.closures;
+            closures.searchSeconds = std::min(closures.searchSeconds, 0.02);
+            closures.reachSeconds = std::min(closures.reachSeconds, 0.03);
+            placeBilabialClosures(a, recording, closures);
+        }
         enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
         for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
         if (stats) {
