@@ -8,12 +8,15 @@
 #include <memory>
 #include <sstream>
 
+#include "articula/align/pocketsphinx_alignment.hpp"
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/align/take.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
 #include "articula/audio/voice_activity.hpp"
 #include "articula/io/atomic_file.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/library/voice_library.hpp"
 #include "command_registry.hpp"
 #include "head_source.hpp"
 #include "phrase.hpp"
@@ -97,7 +100,20 @@ int runAlign(const AlignCliOptions& o) {
     try {
         const bool haveText = textGiven(o.phrase) || !o.phrase.file.empty();
         const AudioClip clip = readRecording(o.audio);
-        if (!haveText) {
+        // No transcript, --voice en: the words PocketSphinx recognises are the transcript.
+        std::string recognised;
+        if (!haveText && voiceLanguage(o.phrase.voice) == "en" && pocketsphinxAvailable() &&
+            o.phrase.aligner != "dtw") {
+            try {
+                recognised = recognizeEnglish(clip);
+            } catch (const std::runtime_error& e) {
+                throw PhraseError(1, o.audio + ": " + e.what());
+            }
+            std::fprintf(stderr,
+                         "articula align: %s: no transcript: recognised \"%s\" (PocketSphinx)\n",
+                         o.audio.c_str(), recognised.c_str());
+        }
+        if (!haveText && recognised.empty()) {
             if (o.format == "json" || !o.take.empty()) {
                 std::fprintf(stderr,
                              "articula align: --format json and --take need a transcript "
@@ -108,15 +124,8 @@ int runAlign(const AlignCliOptions& o) {
                          o.audio.c_str());
             return write(o.output, roughTsv(clip, o.audio));
         }
-        const InputText text = readInput(o.phrase);
-        PoseLibrary library;
-        const std::string libraryPath =
-            o.phrase.library.empty() ? defaultLibraryPath() : o.phrase.library;
-        try {
-            library = loadLibraryOrThrow(libraryPath);
-        } catch (const LibraryLoadFailure& e) {
-            throw PhraseError(1, e.messages());
-        }
+        const InputText text = haveText ? readInput(o.phrase) : InputText{recognised, o.audio};
+        const PoseLibrary library = chooseLibrary(o.phrase).library;
         Take take;
         take.recording = o.audio;
         if (!o.take.empty()) {
@@ -126,7 +135,10 @@ int runAlign(const AlignCliOptions& o) {
         }
         take.transcript = text.bytes;
         take.voice = alignmentVoice(o.phrase.voice, library);
-        take.alignment = alignForCli(clip, o.audio, text.bytes, take.voice);
+        std::string aligner;
+        take.alignment =
+            alignForCli(clip, o.audio, text.bytes, take.voice, o.phrase.aligner, &aligner);
+        std::fprintf(stderr, "articula align: aligner %s\n", aligner.c_str());
         if (!o.take.empty()) {
             try {
                 writeTake(o.take, take);
@@ -151,9 +163,11 @@ const bool registered = registerCommand(
         o->phrase.textFlag = sub.add_option("--text", o->phrase.text, "the transcript, as TEXT");
         sub.add_option("-f,--file", o->phrase.file, "read the transcript from FILE (- for stdin)");
         sub.add_option("--library", o->phrase.library,
-                       "pose library JSON: its espeak voice or language picks the voice");
-        sub.add_option("--voice", o->phrase.voice,
-                       "eSpeak NG voice of the transcript (en, ru, uk)");
+                       "pose library JSON: its espeak voice or language picks the voice "
+                       "(default: the shipped library of --voice's language)");
+        addVoiceOptions(sub, o->phrase,
+                        "eSpeak NG voice (language) of the transcript (en, ru, uk); picks the "
+                        "library when there is no --library");
         sub.add_option("--format", o->format, "tsv or json (a take document)")
             ->check(CLI::IsMember({"tsv", "json"}))
             ->capture_default_str();

@@ -28,6 +28,7 @@ struct ExportOptions {
     bool allPoses = false;
     bool bake = false;
     double fps = 30.0;
+    CLI::Option* fpsOption = nullptr;
     int su = 160;
     int sv = 120;
     CharacterExportCliOptions character;  // --character: the user's own file (export_character.hpp)
@@ -120,9 +121,11 @@ constexpr long long kMaxMeshSamples = 512 * 512;
 int runExport(const ExportOptions& o) {
     if (!o.character.character.empty()) {
         if (o.bake || o.allPoses || o.format != "glb") {
-            std::fprintf(stderr,
-                         "articula export: --character writes the character's own file: --format, --bake and "
-                         "--all-poses do not apply (the output's extension picks .glb, .gltf or .vrm)\n");
+            std::fprintf(
+                stderr,
+                "articula export: --character writes the character's own file: --format, --bake "
+                "and "
+                "--all-poses do not apply (the output's extension picks .glb, .gltf or .vrm)\n");
             return 2;
         }
         CharacterExportCliOptions c = o.character;
@@ -133,8 +136,11 @@ int runExport(const ExportOptions& o) {
         std::fprintf(stderr, "articula export: --visemes and --replace need --character\n");
         return 2;
     }
-    if (isCueExportFormat(o.format))
-        return exportCues(o.format, o.phrase, o.cues, o.output.empty() ? "-" : o.output);
+    if (isCueExportFormat(o.format)) {
+        CueExportOptions cues = o.cues;
+        if (o.fpsOption->count() > 0) cues.fps = o.fps;
+        return exportCues(o.format, o.phrase, cues, o.output.empty() ? "-" : o.output);
+    }
     if (o.output.empty()) {  // a binary glb must not pour onto a terminal by default
         std::fprintf(stderr, "articula export: --format %s needs -o FILE (- for standard output)\n",
                      o.format.c_str());
@@ -195,10 +201,15 @@ const bool registered = registerCommand(
         sub.add_flag("--bake", o->bake,
                      "glTF: one morph target per frame (t = k/fps and the end), each the exact "
                      "mesh of that frame, instead of one per pose");
-        sub.add_option("--fps", o->fps,
-                       "glTF: frames of --bake, and the weights' samples for --blend dominance")
-            ->check(finiteRange(1.0, 1000.0))
-            ->capture_default_str();
+        o->fpsOption =
+            sub.add_option(
+                   "--fps", o->fps,
+                   "glTF: frames of --bake, and the weights' samples for --blend dominance "
+                   "(default "
+                   "30); cue formats: the frame rate every closure lasts a frame of and nothing "
+                   "shorter shows at (default --dat-fps, 24)")
+                ->check(finiteRange(1.0, 1000.0))
+                ->capture_default_str();
         sub.add_option("--su", o->su, "mesh samples around the head (u)")
             ->check(finiteRange(3, 4096))
             ->capture_default_str();

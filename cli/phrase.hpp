@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "articula/align/aligned_source.hpp"
 #include "articula/audio/audio_clip.hpp"
 #include "articula/head/pose_library.hpp"
 #include "articula/speech/speech_options.hpp"
@@ -35,7 +36,12 @@ struct PhraseOptions {
     // with eSpeak voice `voice` (empty: the library's espeak voice, else its language); no
     // text: the rough audio-only fallback. With --cues the recording is only heard (muxed).
     std::string audio;
-    std::string voice;
+    std::string voice;  // --voice or its alias --language
+    // --force: use --library even when its language is not the voice's.
+    bool force = false;
+    // --lead: seconds the mouth leads the recording's sounds (aligned_source.hpp).
+    double lead = kDefaultLeadSeconds;
+    std::string aligner;  // --aligner pocketsphinx|dtw; empty: by the language
 };
 
 // Adds TEXT, -f/--file, --library, --blend, --rate, --lenient, --pause-*, --padding,
@@ -63,6 +69,8 @@ struct Phrase {
     SoundSourceKind source = SoundSourceKind::LetterRules;
     std::string audioPath;  // the recording the timeline is synced to ("" for text alone)
     bool rough = false;     // the audio-only fallback made the timeline
+    // The alignment's low-confidence spans (seconds), for the outputs that carry them.
+    std::vector<TimeSpan> lowConfidence;
 };
 
 // The text of TEXT, -f FILE or stdin (at most 1 MiB). Throws PhraseError.
@@ -73,6 +81,19 @@ void printReports(const std::string& command, const InputText& input,
 // preparePhrase() for --audio (recording_phrase.cpp): reads the recording, aligns the text
 // to it (or, with no text, the rough fallback) and makes the timeline in its time.
 Phrase prepareRecordingPhrase(const PhraseOptions& options, const std::string& command);
+
+// Adds --voice (alias --language) and --force to `sub` (say, render, export, align).
+void addVoiceOptions(CLI::App& sub, PhraseOptions& options, const std::string& voiceHelp);
+
+struct ChosenLibrary {
+    std::string path;
+    PoseLibrary library;
+};
+// The library of a run: --library; else the shipped library of --voice's language
+// (voice_library.hpp: en, ru, uk); else the shipped Russian one. A library whose language
+// is not --voice's is refused naming both (PhraseError 1) unless --force. The library's
+// load errors are PhraseError 1 too.
+ChosenLibrary chooseLibrary(const PhraseOptions& options);
 
 // The flags as the engine's options (blend and phonemizer already checked by the flags'
 // validators); with no --phonemizer the library's sound_source decides.

@@ -5,6 +5,8 @@
 
 #include "articula/align/aligned_source.hpp"
 #include "articula/align/loudness_source.hpp"
+#include "articula/align/pocketsphinx_alignment.hpp"
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/library/library_io.hpp"
 #include "articula/speech/pipeline.hpp"
@@ -29,11 +31,18 @@ AudioClip readRecording(const std::string& path) {
 }
 
 Alignment alignForCli(const AudioClip& clip, const std::string& path, const std::string& text,
-                      const std::string& voice) {
+                      const std::string& voice, const std::string& aligner, std::string* used) {
     AlignOptions options;
     options.voice = voice;
+    options.aligner = aligner == "pocketsphinx" ? AlignerKind::PocketSphinx
+                      : aligner == "dtw"        ? AlignerKind::Dtw
+                                                : AlignerKind::Auto;
     try {
-        return alignRecording(clip, text, options);
+        AlignmentStats stats;
+        Alignment a = alignRecording(clip, text, options, {}, &stats);
+        if (used)
+            *used = stats.aligner + (stats.fallback.empty() ? "" : " (" + stats.fallback + ")");
+        return a;
     } catch (const std::exception& e) {
         throw PhraseError(
             1, path + ": cannot align the transcript (voice " + voice + "): " + e.what());
@@ -45,12 +54,9 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
     if (textGiven(o) && !o.file.empty())
         throw PhraseError(2, "give the transcript as TEXT or -f FILE, not both");
     Phrase p;
-    p.libraryPath = o.library.empty() ? defaultLibraryPath() : o.library;
-    try {
-        p.library = loadLibraryOrThrow(p.libraryPath);
-    } catch (const LibraryLoadFailure& e) {
-        throw PhraseError(1, e.messages());
-    }
+    ChosenLibrary chosen = chooseLibrary(o);
+    p.libraryPath = std::move(chosen.path);
+    p.library = std::move(chosen.library);
     AudioClip clip = readRecording(o.audio);
     p.audioPath = o.audio;
     SpeechOptions options = speechOptions(o, p.library);
@@ -58,26 +64,43 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
     options.source = SoundSourceKind::Recording;
     options.restPadding = 0;  // the face's time is the recording's
     std::optional<Speech> speech;
-    if (haveText) {
-        p.input = readInput(o);
-        const std::string voice = alignmentVoice(o.voice, p.library);
-        Alignment alignment = alignForCli(clip, o.audio, p.input.bytes, voice);
+    const std::string voice = alignmentVoice(o.voice, p.library);
+    // No transcript, English: the words PocketSphinx recognises are the transcript.
+    std::string recognised;
+    if (!haveText && voice.rfind("en", 0) == 0 && pocketsphinxAvailable() && o.aligner != "dtw") {
+        try {
+            recognised = recognizeEnglish(clip);
+        } catch (const std::runtime_error& e) {
+            throw PhraseError(1, o.audio + ": " + e.what());
+        }
+        std::fprintf(stderr, "articula %s: %s: no transcript: recognised \"%s\" (PocketSphinx)\n",
+                     command.c_str(), o.audio.c_str(), recognised.c_str());
+    }
+    if (haveText || !recognised.empty()) {
+        p.input = haveText ? readInput(o) : InputText{recognised, o.audio + " (recognised)"};
+        std::string aligner;
+        Alignment alignment = alignForCli(clip, o.audio, p.input.bytes, voice, o.aligner, &aligner);
         std::size_t low = 0;
         for (const AlignedPhoneme& ph : alignment.phonemes) low += ph.lowConfidence ? 1 : 0;
         std::fprintf(stderr,
-                     "articula %s: aligned %s to %zu words, %zu phonemes (voice %s); %zu "
-                     "phonemes of low confidence\n",
+                     "articula %s: aligned %s to %zu words, %zu phonemes (voice %s, aligner %s); "
+                     "%zu phonemes of low confidence\n",
                      command.c_str(), o.audio.c_str(), alignment.words.size(),
-                     alignment.phonemes.size(), voice.c_str(), low);
-        const AlignedRecordingSource source(std::move(alignment), p.input.bytes);
+                     alignment.phonemes.size(), voice.c_str(), aligner.c_str(), low);
+        p.lowConfidence = alignment.lowConfidenceSpans;
+        const AlignedRecordingSource source(std::move(alignment), p.input.bytes, o.lead);
         speech.emplace(speak(p.input.bytes, p.library, options, source));
     } else {
         p.input = {"", o.audio};
         p.rough = true;
         std::fprintf(stderr,
                      "articula %s: %s: no transcript: ROUGH audio-only lip sync (jaw by "
-                     "loudness, lips by spectral shape; no phonemes)\n",
-                     command.c_str(), o.audio.c_str());
+                     "loudness, lips by spectral shape; no phonemes)%s\n",
+                     command.c_str(), o.audio.c_str(),
+                     pocketsphinxAvailable() ? (voice.rfind("en", 0) == 0
+                                                    ? "; PocketSphinx heard no words"
+                                                    : "; recognition is English only (--voice en)")
+                                             : "; this build has no PocketSphinx");
         const LoudnessSource source(clip);
         speech.emplace(speak("", p.library, options, source));
     }

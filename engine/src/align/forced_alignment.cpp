@@ -6,6 +6,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "articula/align/bilabial_closures.hpp"
+#include "articula/align/minimum_durations.hpp"
+#include "articula/align/pocketsphinx_alignment.hpp"
 #include "articula/audio/audio_file.hpp"
 #include "articula/audio/spectral_features.hpp"
 
@@ -153,6 +156,43 @@ void splitMergedWords(Alignment& a, std::string_view transcript) {
     a.words = std::move(words);
 }
 
+// Whether the aligned phoneme sounding at `t` (or starting within 40 ms after it) is a stop
+// or an affricate (p b t d k g, t# d#, t; p; ..., tS dZ): a silence ending there is its
+// closure.
+bool stopBurstAt(const std::vector<AlignedPhoneme>& phonemes, double t) {
+    for (const AlignedPhoneme& p : phonemes) {
+        if (p.end <= t) continue;
+        if (p.start > t + 0.04) return false;
+        const std::string& m = p.mnemonic;
+        if (m.empty() || std::string_view("pbtdkg").find(m[0]) == std::string_view::npos)
+            return false;
+        return m.size() == 1 || !std::isalpha(static_cast<unsigned char>(m[1])) || m[1] == 'S' ||
+               m[1] == 'Z';
+    }
+    return false;
+}
+
+// The silence `s` becomes a pause: the phonemes are clipped out of it (one wholly inside it
+// collapses to its nearer edge, its confidence halved).
+void clipOutOfSilence(Alignment& out, const TimeSpan& s) {
+    out.pauses.push_back(s);
+    for (AlignedPhoneme& p : out.phonemes) {
+        if (s.end <= p.start || s.start >= p.end) continue;
+        if (s.start <= p.start && p.end <= s.end) {
+            p.end = p.start = (p.start - s.start < s.end - p.end) ? s.start : s.end;
+            p.confidence *= 0.5;
+        } else if (s.start <= p.start) {
+            p.start = s.end;
+        } else if (p.end <= s.end) {
+            p.end = s.start;
+        } else if (s.start - p.start >= p.end - s.end) {
+            p.end = s.start;
+        } else {
+            p.start = s.end;
+        }
+    }
+}
+
 }  // namespace
 
 bool isPausePhoneme(std::string_view mnemonic) {
@@ -165,6 +205,67 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
                          AlignmentStats* stats) {
     if (recording.samples.empty() || recording.sampleRate <= 0)
         throw std::invalid_argument("align: the recording is empty");
+    std::string fallback;
+    bool usePocketSphinx = options.aligner == AlignerKind::PocketSphinx;
+    if (options.aligner == AlignerKind::Auto && options.voice.rfind("en", 0) == 0 &&
+        (options.voice.size() == 2 ||
+         !std::isalpha(static_cast<unsigned char>(options.voice[2])))) {
+        if (!pocketsphinxAvailable())
+            fallback = "this build has no PocketSphinx";
+        else if (!anchors.empty())
+            fallback = "anchors (corrected boundaries) are aligned with DTW";
+        else if (const auto unknown = pocketsphinxUnknownWords(transcript); !unknown.empty())
+            fallback = "\"" + unknown.front() +
+                       "\" is neither in PocketSphinx's dictionary nor spoken by eSpeak NG";
+        else
+            usePocketSphinx = true;
+    }
+    std::optional<Alignment> decoded;
+    if (usePocketSphinx) {
+        try {
+            decoded = alignWithPocketSphinx(recording, transcript);
+        } catch (const std::exception& e) {
+            // Auto: a recording the decoder finds no path through goes to DTW, saying why.
+            if (options.aligner == AlignerKind::PocketSphinx) throw;
+            fallback = std::string("PocketSphinx: ") + e.what();
+        }
+    }
+    if (decoded) {
+        Alignment a = std::move(*decoded);
+        // The recording's silences of minPauseSeconds rest, as with DTW, unless a stop's burst
+        // ends them (its closure); a phoneme wholly inside one keeps its place (the model
+        // heard it: a quiet m, a final fricative).
+        FeatureOptions features;
+        features.floorQuantile = options.floorQuantile;
+        const VoiceActivity activity = detectVoiceActivity(
+            spectralFeatures(resampled(recording, kAlignRate), features), options.activity);
+        for (const TimeSpan& s : activity.silences) {
+            if (s.end - s.start < options.minPauseSeconds || stopBurstAt(a.phonemes, s.end))
+                continue;
+            bool inside = false;
+            for (const AlignedPhoneme& p : a.phonemes)
+                inside = inside || (s.start <= p.start && p.end <= s.end);
+            if (!inside) clipOutOfSilence(a, s);
+        }
+        std::sort(a.pauses.begin(), a.pauses.end(),
+                  [](const TimeSpan& x, const TimeSpan& y) { return x.start < y.start; });
+        if (options.closuresFromSignal) {
+            // A trained model's phone edges are within a frame or two: the signal only
+            // corrects them by that much (a reach of 120 ms let an n before an m join its
+            // closure, 60-90 ms early).
+            ClosureOptions closures = options.closures;
+            closures.searchSeconds = std::min(closures.searchSeconds, 0.02);
+            closures.reachSeconds = std::min(closures.reachSeconds, 0.03);
+            placeBilabialClosures(a, recording, closures);
+        }
+        enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
+        for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
+        if (stats) {
+            *stats = {};
+            stats->aligner = "pocketsphinx";
+        }
+        return a;
+    }
     std::vector<std::string> voices = {options.voice};
     // A voice without a variant: also try eSpeak's female variant f4 and keep the closer
     // match (a high voice against a low reference warps worst; bench/RESULTS.md).
@@ -184,6 +285,8 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
             bestStats.voice = voice;
         }
     }
+    bestStats.aligner = "dtw";
+    bestStats.fallback = fallback;
     if (stats) *stats = bestStats;
     return std::move(*best);
 }
@@ -350,26 +453,18 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         for (std::size_t j = refFrom; j <= refTo && j < m; ++j) refSilent += refSpoken[j] ? 0 : 1;
         const double refSpan = static_cast<double>(refTo - refFrom + 1);
         const double recSpan = static_cast<double>(lastRow - first + 1);
-        if (!(refSpan <= 0.3 * recSpan || refSilent >= 0.5 * refSpan)) continue;
-        out.pauses.push_back(s);
-        for (AlignedPhoneme& p : out.phonemes) {
-            if (s.end <= p.start || s.start >= p.end) continue;
-            if (s.start <= p.start && p.end <= s.end) {
-                p.end = p.start = (p.start - s.start < s.end - p.end) ? s.start : s.end;
-                p.confidence *= 0.5;
-            } else if (s.start <= p.start) {
-                p.start = s.end;
-            } else if (p.end <= s.end) {
-                p.end = s.start;
-            } else if (s.start - p.start >= p.end - s.end) {
-                p.end = s.start;
-            } else {
-                p.start = s.end;
-            }
-        }
+        // A silence the reference speaks through is a pause all the same unless it is the
+        // closure of the stop whose burst ends it (the lips of p b stay shut there, the rest
+        // of the mouth too): the mouth must not stay open through a silence of 0.1 s.
+        if (!(refSpan <= 0.3 * recSpan || refSilent >= 0.5 * refSpan) &&
+            (edge || stopBurstAt(out.phonemes, s.end)))
+            continue;
+        clipOutOfSilence(out, s);
     }
+    if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
     for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
     splitMergedWords(out, transcript);
+    if (anchors.empty()) enforceMinimumDurations(out, o.minPhonemeSeconds, o.minWordSeconds);
     std::vector<bool> seen(out.words.size(), false);
     for (std::size_t k = 0; k < out.phonemes.size(); ++k) {
         const AlignedPhoneme& p = out.phonemes[k];
@@ -394,7 +489,7 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
     if (stats) {
         double total = 0;
         for (float c : pathCosts) total += c;
-        *stats = {n, m, visited, pathCosts.empty() ? 0.0 : total / pathCosts.size(), ""};
+        *stats = {n, m, visited, pathCosts.empty() ? 0.0 : total / pathCosts.size(), "", "", ""};
     }
     return out;
 }

@@ -80,6 +80,7 @@ TEST(ForcedAlignment, BoundariesNearTheTruthAndTheActorsPauseIsAPause) {
     const Recording r = makeRecording(first, second);
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const Alignment a = alignRecording(r.clip, first + " " + second, o);
     const auto e = startErrors(a, r.truth);
     ASSERT_FALSE(e.empty());
@@ -108,6 +109,7 @@ TEST(ForcedAlignment, AnchorsAreExactAndTheRestRealignsAroundThem) {
     const Recording r = makeRecording("Hello there my friend", "how are you today?");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string text = "Hello there my friend how are you today?";
     const Alignment free = alignRecording(r.clip, text, o);
     // Pin phoneme 6 at its true start plus 30 ms (as an animator might).
@@ -131,6 +133,7 @@ TEST(ForcedAlignment, RealignAroundACorrectionIsOneUndoableStep) {
     take.voice = "en";
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     TakeHistory history;
     ASSERT_TRUE(history.push(take, makeSetAlignment(alignRecording(r.clip, take.transcript, o))));
     const std::size_t k = 3;
@@ -153,6 +156,7 @@ TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
     const Recording r = makeRecording("I want to be there", "for you.");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string transcript = "I want to be there for you.";
     const Alignment a = alignRecording(r.clip, transcript, o);
     std::vector<std::string> words;
@@ -177,7 +181,7 @@ TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
 }
 
 TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
-    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3: letters spread there.
+    // "мама" (4 letters) aligned as m A m a# (4 phonemes), "мыла" as 3.
     Alignment a;
     a.duration = 1.0;
     a.words = {{"мама", 0, 8, 0.10, 0.50, 1.0}, {"мыла", 9, 8, 0.50, 0.80, 1.0}};
@@ -200,9 +204,12 @@ TEST(ForcedAlignment, ALetterLibrarySpeaksEachLetterInItsPhonemesTime) {
         EXPECT_NEAR(s.end, a.phonemes[std::size_t(j)].end, 1e-9) << j;
         EXPECT_EQ(s.sound.phoneme, a.phonemes[std::size_t(j)].mnemonic) << j;
     }
-    // "мыла": 4 letters over 0.3 s, 0.075 s each, no phoneme to name.
-    EXPECT_NEAR(sounds[5].end - sounds[5].start, 0.075, 1e-9);
-    EXPECT_EQ(sounds[5].sound.phoneme, "");
+    // "мыла": 4 letters on 3 phonemes (letter_phonemes.hpp): м on its m, not spread over
+    // the word (before: 0.075 s each, the closure a quarter of the word wherever it fell).
+    EXPECT_EQ(sounds[5].sound.pose, test::kM);
+    EXPECT_NEAR(sounds[5].start, 0.50, 1e-9);
+    EXPECT_NEAR(sounds[5].end, 0.60, 1e-9);
+    EXPECT_EQ(sounds[5].sound.phoneme, "m");
 }
 
 TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
@@ -210,6 +217,7 @@ TEST(ForcedAlignment, TheAlignedSourceSpeaksInTheRecordingsTime) {
     const Recording r = makeRecording("Hello there", "my friend.");
     AlignOptions o;
     o.voice = "en";
+    o.aligner = AlignerKind::Dtw;  // these test the eSpeak NG + DTW aligner
     const std::string text = "Hello there my friend.";
     const Alignment a = alignRecording(r.clip, text, o);
     PoseLibrary library = test::speechTestLibrary();

@@ -17,12 +17,11 @@
 //      recording frames the path pairs it with, a boundary inside the frame to the same
 //      fraction of them;
 //   5. the recording's silences (voice activity) longer than `minPauseSeconds`, and its
-//      lead-in and tail, become pauses where the text has nothing to say: the warp stands
-//      still on the reference there (it advances less than 0.3 reference frames a recording
-//      frame: the actor paused where the synthesis did not) or pairs them with the
-//      reference's own pauses. Phonemes are clipped out of them, so the mouth closes where
-//      the actor paused even if the text has no comma there; a quiet stretch the reference
-//      speaks through (a soft fricative, a stop's closure) stays speech;
+//      lead-in and tail, become pauses: phonemes are clipped out of them, so the mouth rests
+//      where the actor paused even if the text has no comma there. A mid-sentence silence
+//      stays speech only as a stop's closure: a stop or affricate sounds where it ends and
+//      the warp speaks through it (it neither stands still on the reference, under 0.3
+//      reference frames a recording frame, nor pairs it with the reference's own pauses);
 //   6. per phoneme a confidence in [0, 1] from the mean DTW cost along its part of the path
 //      against the take's median cost (1 = as good as typical, falling to 0 at 2.5 times
 //      it) and its stretch (a phoneme warped to under 1/4 or over 4 times its synthesised
@@ -75,9 +74,30 @@ struct AlignmentAnchor {
     bool operator==(const AlignmentAnchor&) const = default;
 };
 
+// Finding the bilabial closures in the signal (bilabial_closures.hpp).
+struct ClosureOptions {
+    double searchSeconds = 0.04;  // the dip is looked for this far outside the aligned phone
+    double reachSeconds = 0.12;   // the closure's edges, this far outside it at most
+    double minDepthDb = 6.0;
+    double minPhonemeSeconds = 0.02;
+    double maxClosureSeconds = 0.25;
+};
+
+// Which aligner alignRecording uses (pocketsphinx_alignment.hpp for PocketSphinx).
+enum class AlignerKind {
+    Auto,          // PocketSphinx for English (a voice "en...") when built with it and every
+                   // word is in its dictionary, without anchors; eSpeak NG + DTW otherwise
+    PocketSphinx,  // always (throws for a build without it or an unknown word)
+    Dtw            // eSpeak NG + DTW
+};
+
 struct AlignOptions {
+    AlignerKind aligner = AlignerKind::Auto;
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
-    double minPauseSeconds = 0.15;
+    double minPauseSeconds = 0.1;
+    // No phoneme, no word shorter (minimum_durations.hpp; not applied around anchors).
+    double minPhonemeSeconds = 0.015;
+    double minWordSeconds = 0.04;
     double lowConfidence = 0.5;
     double loudnessWeight = 3.0;
     double deltaWeight = 1.0;  // the cepstra's deltas (slopes over +-2 frames)
@@ -86,6 +106,9 @@ struct AlignOptions {
     // reference with the lower mean warp cost.
     bool tryFemaleVariant = true;  // the mel bands' noise floor (spectral_features.hpp)
     WarpOptions warp;
+    // p b m placed on their closures in the recording (bilabial_closures.hpp).
+    bool closuresFromSignal = true;
+    ClosureOptions closures;
     VoiceActivityOptions activity;
 };
 
@@ -94,6 +117,8 @@ struct AlignmentStats {
     std::size_t recordingFrames = 0, referenceFrames = 0, cellsVisited = 0;
     double meanPathCost = 0;  // the mean local cost along the warp (lower: a closer match)
     std::string voice;        // alignRecording: the reference voice it kept
+    std::string aligner;      // alignRecording: "pocketsphinx" or "dtw"
+    std::string fallback;     // why Auto did not use PocketSphinx for English ("" otherwise)
 };
 
 // Synthesises `transcript` with options.voice (and its +f4 variant, tryFemaleVariant) and
