@@ -40,6 +40,13 @@ void addCharacterExportOptions(CLI::App& sub, CharacterExportCliOptions& o) {
                    "(viseme_sil ... viseme_U), vrchat (vrc.v_sil ... vrc.v_ou), poses (one per "
                    "pose key), arkit-mouth (jawOpen, mouthClose, ...); default oculus")
         ->check(CLI::IsMember({"oculus", "vrchat", "poses", "arkit-mouth"}));
+    sub.add_option(
+           "--compress", o.compress,
+           "with --character: none (plain buffers, which every reader, Blender 3.4 and the "
+           "glTF-Validator take) or meshopt (EXT_meshopt_compression, lossless, ~10x smaller; "
+           "three.js, Babylon.js, Godot read it); a compressed input is decoded either way")
+        ->check(CLI::IsMember({"none", "meshopt"}))
+        ->capture_default_str();
     sub.add_flag("--replace", o.replace,
                  "with --character: replace morph targets (and an animation) of the same name "
                  "already in the file instead of refusing");
@@ -128,6 +135,7 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
 
         CharacterExportOptions options;
         options.replace = o.replace;
+        if (o.compress == "meshopt") options.compress = GltfCompression::Meshopt;
         std::optional<WeightAnimation> animation;
         if (speech) animation = speech->animation;
         const CharacterExportSummary s =
@@ -150,6 +158,11 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
                 speech->animation.name.c_str(), s.keys, speech->animation.interpolation.c_str(),
                 double(speech->animation.times.back()),
                 std::string(visemeSetName(*speech->driver)).c_str());
+        if (!s.recompressed.empty())
+            std::fprintf(
+                stderr,
+                "articula export: the buffers are re-encoded with %s (--compress meshopt)\n",
+                s.recompressed.c_str());
         for (const std::string& e : s.writtenPlain)
             std::fprintf(stderr,
                          "articula export: %s was decoded and is written plain (not re-compressed; "

@@ -15,10 +15,11 @@ struct CharacterExportCliOptions {
     std::string character;             // the character file (character fit's output)
     std::vector<std::string> visemes;  // set names; none: oculus
     bool replace = false;
-    double fps = 30.0;  // the weights' samples for --blend dominance
+    std::string compress = "none";  // none | meshopt
+    double fps = 30.0;              // the weights' samples for --blend dominance
 };
 
-// Adds --character, --visemes, --replace.
+// Adds --character, --visemes, --replace, --compress.
 void addCharacterExportOptions(CLI::App& sub, CharacterExportCliOptions& options);
 
 // The export. Exit codes: 0 ok, 1 bad input (character file, mesh, library, text, a target

@@ -41,7 +41,11 @@ run "export VALID" "$articula" export "Мама мыла раму" --character "
     --visemes vrchat -o "$tmp/valid.glb"
 grep -q "EXT_meshopt_compression was decoded and is written plain" "$tmp/out" ||
     fail "the export does not say the meshopt input is written plain"
-run "export the VRM" "$articula" export --character "$tmp/vrm.json" --visemes oculus -o "$tmp/talking.vrm"
+# The VRM is written re-encoded (--compress meshopt): three.js's own meshopt decoder must read
+# our encoding for aa to move the lips below.
+run "export the VRM" "$articula" export --character "$tmp/vrm.json" --visemes oculus --compress meshopt \
+    -o "$tmp/talking.vrm"
+grep -q "re-encoded with EXT_meshopt_compression" "$tmp/out" || fail "the VRM export does not say it re-encoded"
 grep -q "VRM expression aa -> viseme_aa" "$tmp/out" || fail "the VRM export does not bind aa"
 run "export ICT" "$articula" export --character "$tmp/ict.json" --visemes oculus --visemes arkit-mouth \
     -o "$tmp/ict.glb"

@@ -1,5 +1,7 @@
 #include "articula/character/character_export.hpp"
 
+#include <meshoptimizer.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -389,6 +391,138 @@ void addAnimation(json& root, BufferBuilder& buffer, const WeightAnimation& anim
     animations.push_back(std::move(anim));
 }
 
+std::size_t componentSize(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
+        default:
+            return 4;
+    }
+}
+
+// --compress meshopt: every vertex-attribute buffer view (used only by primitives' attributes
+// and morph targets, a byte stride that is a multiple of 4) and every index view (2- or 4-byte
+// indices) is re-encoded with meshoptimizer's codecs (ATTRIBUTES, INDICES modes, no filter:
+// lossless); the views then live in a fallback buffer without data. Returns the new BIN.
+std::vector<unsigned char> compressMeshopt(json& root, std::vector<unsigned char>& bin) {
+    std::set<int> attributeAccessors, indexAccessors;
+    for (const json& mesh : arrayOf(root, "meshes"))
+        for (const json& prim : mesh["primitives"]) {
+            for (auto& [name, acc] : prim["attributes"].items())
+                attributeAccessors.insert(acc.get<int>());
+            if (prim.contains("targets"))
+                for (const json& t : prim["targets"])
+                    for (auto& [name, acc] : t.items()) attributeAccessors.insert(acc.get<int>());
+            if (prim.contains("indices")) indexAccessors.insert(prim["indices"].get<int>());
+        }
+    json& views = root["bufferViews"];
+    json& accessors = root["accessors"];
+    // Per view: its accessors, and whether anything else (an image, a sparse part) uses it.
+    std::vector<std::vector<int>> users(views.size());
+    std::vector<bool> other(views.size(), false);
+    for (std::size_t a = 0; a < accessors.size(); ++a) {
+        const json& acc = accessors[a];
+        if (acc.contains("bufferView"))
+            users[acc["bufferView"].get<std::size_t>()].push_back(int(a));
+        if (acc.contains("sparse")) {
+            other[acc["sparse"]["indices"]["bufferView"].get<std::size_t>()] = true;
+            other[acc["sparse"]["values"]["bufferView"].get<std::size_t>()] = true;
+            if (acc.contains("bufferView")) other[acc["bufferView"].get<std::size_t>()] = true;
+        }
+    }
+    for (const json& image : arrayOf(root, "images"))
+        if (image.contains("bufferView")) other[image["bufferView"].get<std::size_t>()] = true;
+
+    std::vector<unsigned char> out, encoded;
+    std::size_t fallback = 0;
+    auto append = [&](const unsigned char* data, std::size_t bytes) {
+        out.resize((out.size() + 3) / 4 * 4, 0);
+        const std::size_t at = out.size();
+        out.insert(out.end(), data, data + bytes);
+        return at;
+    };
+    for (std::size_t v = 0; v < views.size(); ++v) {
+        json& view = views[v];
+        const std::size_t offset = view.value("byteOffset", std::size_t(0));
+        const std::size_t length = view["byteLength"].get<std::size_t>();
+        const unsigned char* data = bin.data() + offset;
+        bool attributes = !users[v].empty() && !other[v], indices = attributes;
+        for (int a : users[v]) {
+            attributes = attributes && attributeAccessors.count(a) && !indexAccessors.count(a);
+            indices = indices && indexAccessors.count(a) && !attributeAccessors.count(a);
+        }
+        std::size_t stride = view.value("byteStride", std::size_t(0));
+        if (attributes && stride == 0 && users[v].size() == 1) {
+            const json& acc = accessors[std::size_t(users[v][0])];
+            stride =
+                componentSize(acc["componentType"].get<int>()) *
+                std::map<std::string, std::size_t>{{"SCALAR", 1},
+                                                   {"VEC2", 2},
+                                                   {"VEC3", 3},
+                                                   {"VEC4", 4}}[acc["type"].get<std::string>()];
+        }
+        if (indices)
+            stride = componentSize(accessors[std::size_t(users[v][0])]["componentType"].get<int>());
+        for (int a : users[v])
+            if (indices &&
+                componentSize(accessors[std::size_t(a)]["componentType"].get<int>()) != stride)
+                indices = false;
+        const bool fits = stride >= 4 ? stride % 4 == 0 && stride <= 256 : (indices && stride == 2);
+        if (!(attributes || indices) || !fits || length == 0 || length % stride != 0) {
+            view["byteOffset"] = append(data, length);
+            view["buffer"] = 0;
+            continue;
+        }
+        const std::size_t count = length / stride;
+        if (attributes) {
+            encoded.resize(meshopt_encodeVertexBufferBound(count, stride));
+            encoded.resize(
+                meshopt_encodeVertexBuffer(encoded.data(), encoded.size(), data, count, stride));
+        } else {
+            std::vector<unsigned int> list(count);
+            for (std::size_t i = 0; i < count; ++i) {
+                std::uint32_t value = 0;
+                std::memcpy(&value, data + i * stride, stride);  // little-endian
+                list[i] = value;
+            }
+            encoded.resize(meshopt_encodeIndexSequenceBound(
+                count, count ? *std::max_element(list.begin(), list.end()) + 1 : 0));
+            encoded.resize(
+                meshopt_encodeIndexSequence(encoded.data(), encoded.size(), list.data(), count));
+        }
+        const std::size_t at = append(encoded.data(), encoded.size());
+        fallback = (fallback + 3) / 4 * 4;
+        view["buffer"] = 1;
+        view["byteOffset"] = fallback;
+        if (attributes) view["byteStride"] = stride;
+        view["extensions"]["EXT_meshopt_compression"] = {
+            {"buffer", 0},
+            {"byteOffset", at},
+            {"byteLength", encoded.size()},
+            {"byteStride", stride},
+            {"count", count},
+            {"mode", attributes ? "ATTRIBUTES" : "INDICES"}};
+        fallback += length;
+    }
+    root["buffers"] = json::array({{{"byteLength", out.size()}}});
+    if (fallback > 0) {
+        root["buffers"].push_back(
+            {{"byteLength", fallback},
+             {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+        for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
+            json& names = root[list];
+            if (!names.is_array()) names = json::array();
+            if (std::find(names.begin(), names.end(), "EXT_meshopt_compression") == names.end())
+                names.push_back("EXT_meshopt_compression");
+        }
+    }
+    return out;
+}
+
 std::string glbBytes(const std::string& jsonText, const std::vector<unsigned char>& bin) {
     std::string text = jsonText;
     while (text.size() % 4) text.push_back(' ');
@@ -562,13 +696,19 @@ static CharacterExportSummary writeExport(const GltfDocument& doc, const MorphTa
     }
     bindVrm(root, targets, edits, summary);
 
-    // The one buffer.
-    json& buffers = root["buffers"];
-    buffers = json::array();
-    if (!buffer.bytes().empty())
-        buffers.push_back({{"byteLength", buffer.bytes().size()}});
-    else
-        root.erase("buffers");
+    // The one buffer (and with --compress meshopt, the fallback buffer of the encoded views).
+    if (options.compress == GltfCompression::Meshopt) {
+        buffer.bytes() = compressMeshopt(root, buffer.bytes());
+        summary.recompressed = "EXT_meshopt_compression";
+        summary.writtenPlain.clear();
+    } else {
+        json& buffers = root["buffers"];
+        buffers = json::array();
+        if (!buffer.bytes().empty())
+            buffers.push_back({{"byteLength", buffer.bytes().size()}});
+        else
+            root.erase("buffers");
+    }
 
     std::string bytes;
     if (lowerExtension(out) == ".gltf") {

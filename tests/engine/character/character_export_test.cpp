@@ -364,3 +364,47 @@ TEST_F(CharacterExport, TheFilesOwnWeightAnimationsAreWidened) {
 
 }  // namespace
 }  // namespace articula::character
+
+namespace articula::character {
+namespace {
+
+TEST_F(CharacterExport, MeshoptRecompressionIsLosslessAndSmaller) {
+    const GltfDocument in = readGltfDocument(test::validAvatar());
+    const MorphTargets targets = syntheticTargets(in);
+    writeCharacterGltf(in, targets, std::nullopt, {}, out("plain.glb"));
+    CharacterExportOptions compress;
+    compress.compress = GltfCompression::Meshopt;
+    const CharacterExportSummary s =
+        writeCharacterGltf(in, targets, std::nullopt, compress, out("small.glb"));
+    EXPECT_EQ(s.recompressed, "EXT_meshopt_compression");
+    EXPECT_TRUE(s.writtenPlain.empty());
+    const auto plainBytes = std::filesystem::file_size(out("plain.glb"));
+    EXPECT_LT(s.bytes * 4, plainBytes) << s.bytes << " vs " << plainBytes;
+    const GltfDocument plain = readGltfDocument(out("plain.glb"));
+    const GltfDocument small = readGltfDocument(out("small.glb"));
+    EXPECT_EQ(small.decoded, std::vector<std::string>{"EXT_meshopt_compression"});
+    const auto& required = small.json["extensionsRequired"];
+    EXPECT_EQ(std::count(required.begin(), required.end(), "KHR_mesh_quantization"), 1);
+    ASSERT_EQ(small.model.meshes.size(), plain.model.meshes.size());
+    for (std::size_t m = 0; m < plain.model.meshes.size(); ++m) {
+        const tinygltf::Primitive& a = plain.model.meshes[m].primitives[0];
+        const tinygltf::Primitive& b = small.model.meshes[m].primitives[0];
+        EXPECT_EQ(readIndices(small, b), readIndices(plain, a)) << m;
+        for (const auto& [attr, acc] : a.attributes)
+            if (attr == "POSITION" || attr == "NORMAL") {
+                EXPECT_EQ(readVec3Accessor(small, b.attributes.at(attr)),
+                          readVec3Accessor(plain, acc))
+                    << m;
+            }
+        ASSERT_EQ(b.targets.size(), a.targets.size());
+        for (std::size_t t = 0; t < a.targets.size(); ++t)
+            EXPECT_EQ(readVec3Accessor(small, b.targets[t].at("POSITION")),
+                      readVec3Accessor(plain, a.targets[t].at("POSITION")))
+                << m << " " << t;
+    }
+    // The images are untouched.
+    EXPECT_EQ(small.model.images.size(), plain.model.images.size());
+}
+
+}  // namespace
+}  // namespace articula::character

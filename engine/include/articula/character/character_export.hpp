@@ -41,8 +41,15 @@ struct WeightAnimation {
     std::vector<float> weights;
 };
 
+// How the buffers are written: plain (the default: every glTF reader takes it, the
+// glTF-Validator checks all of it, Debian's Blender 3.4 imports it), or re-encoded with
+// EXT_meshopt_compression (lossless, ~10x smaller for the VALID avatar; three.js, Babylon.js,
+// Godot and gltfpack read it; Blender 3.4 and the validator's data checks do not).
+enum class GltfCompression { None, Meshopt };
+
 struct CharacterExportOptions {
     bool replace = false;  // names already in the file are replaced instead of refused
+    GltfCompression compress = GltfCompression::None;
 };
 
 struct CharacterExportSummary {
@@ -50,7 +57,8 @@ struct CharacterExportSummary {
     std::size_t targets = 0;              // new targets per moving primitive
     std::size_t replaced = 0;             // targets replaced (--replace)
     std::size_t keys = 0;                 // animation keys (0: no animation)
-    std::vector<std::string> writtenPlain;    // compression extensions written out decoded
+    std::vector<std::string> writtenPlain;  // compression extensions written out decoded
+    std::string recompressed;  // "EXT_meshopt_compression" with GltfCompression::Meshopt
     std::vector<std::string> vrmExpressions;  // e.g. "aa -> viseme_aa"
     std::size_t bytes = 0;                    // of the written file
 };
