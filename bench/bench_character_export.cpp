@@ -7,6 +7,7 @@
 //   BM_CharacterExport/1         + the 10 s animation (speechAnimation, --blend linear) +
 //                                writeCharacterGltf
 //   BM_CharacterExport/2         the same with --blend dominance (keys at 30 fps)
+//   BM_CharacterExport/3         /1 written with --compress meshopt
 //
 // The targets' deltas are synthetic here (every 3rd vertex moves: denser than a real face
 // region, so the write is not flattered); the deformer that makes the real ones is timed by
@@ -93,8 +94,10 @@ void BM_CharacterExport(benchmark::State& state) {
         state.ResumeTiming();
         const SpeechAnimation speech =
             speechAnimation(library(), timeline, recipes, 30.0, "speech");
+        CharacterExportOptions options;
+        if (state.range(0) == 3) options.compress = GltfCompression::Meshopt;
         const CharacterExportSummary s =
-            writeCharacterGltf(doc, targets, speech.animation, {}, out);
+            writeCharacterGltf(doc, targets, speech.animation, options, out);
         bytes = s.bytes;
         keys = s.keys;
     }
@@ -104,6 +107,12 @@ void BM_CharacterExport(benchmark::State& state) {
                                std::to_string(bytes / 1000) + " kB"
                          : "read");
 }
-BENCHMARK(BM_CharacterExport)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CharacterExport)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
