@@ -120,17 +120,20 @@ constexpr long long kMaxMeshSamples = 512 * 512;
 int runExport(const ExportOptions& o) {
     if (!o.character.character.empty()) {
         if (o.bake || o.allPoses || o.format != "glb") {
-            std::fprintf(stderr,
-                         "articula export: --character writes the character's own file: --format, --bake and "
-                         "--all-poses do not apply (the output's extension picks .glb, .gltf or .vrm)\n");
+            std::fprintf(
+                stderr,
+                "articula export: --character writes the character's own file: --format, --bake "
+                "and --all-poses do not apply (the output's extension picks .glb, .gltf or "
+                ".vrm)\n");
             return 2;
         }
         CharacterExportCliOptions c = o.character;
         c.fps = o.fps;
         return exportCharacter(c, o.phrase, o.output);
     }
-    if (!o.character.visemes.empty() || o.character.replace) {
-        std::fprintf(stderr, "articula export: --visemes and --replace need --character\n");
+    if (!o.character.visemes.empty() || o.character.replace || o.character.compress != "none") {
+        std::fprintf(stderr,
+                     "articula export: --visemes, --replace and --compress need --character\n");
         return 2;
     }
     if (isCueExportFormat(o.format))

@@ -1,8 +1,8 @@
 // The character's glTF / GLB / VRM reader (character/gltf_document.hpp) on any bytes: it must
 // never crash, hang or leak, and what it refuses it says where. What it accepts must read
 // (every triangle primitive's positions and indices) and write back with a morph target on
-// each such primitive (character_export.hpp), and the written file must read again with the
-// same positions.
+// each such primitive (character_export.hpp), plain or re-encoded with meshopt, and the
+// written file must read again with the same positions.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -47,6 +47,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         CharacterExportOptions options;
         options.replace = true;  // the input may already have a target of that name
+        // Half the inputs are written re-encoded (--compress meshopt): it must read back equal.
+        if (size % 2) options.compress = GltfCompression::Meshopt;
         writeCharacterGltf(doc, targets, std::nullopt, options, out);
     } catch (const CharacterError&) {
         return 0;  // e.g. an animation of that name, or an output that would pass 4 GiB
