@@ -33,9 +33,21 @@ run() {  # WHAT COMMAND...: runs it, failing the test with its messages when it 
     shift
     "$@" >"$tmp/out" 2>&1 || { cat "$tmp/out"; fail "$what"; return 1; }
 }
+# The fit is the slow part (seconds, ten times that under the sanitizers), so VALID is fitted
+# once: the VRM made from it, a copy of it and its export have the same meshes, primitives and
+# vertices, and get the same character file with the mesh's path and sha256 changed.
+same_fit() {  # CHAR.json MESH OUT.json
+    python3 - "$@" <<'PY'
+import hashlib, json, os, sys
+src, mesh, out = sys.argv[1:]
+c = json.load(open(src, encoding="utf-8"))
+c["mesh"] = {"path": os.path.abspath(mesh), "sha256": hashlib.sha256(open(mesh, "rb").read()).hexdigest()}
+json.dump(c, open(out, "w", encoding="utf-8"), ensure_ascii=False)
+PY
+}
 python3 "$src/tests/cli/make_vrm.py" "$valid" "$tmp/valid.vrm" || fail "make_vrm.py"
 run "fit VALID" "$articula" character fit "$valid" -o "$tmp/valid.json"
-run "fit the VRM" "$articula" character fit "$tmp/valid.vrm" -o "$tmp/vrm.json"
+same_fit "$tmp/valid.json" "$tmp/valid.vrm" "$tmp/vrm.json" || fail "the VRM's character file"
 run "fit ICT" "$articula" character fit "$ict" -o "$tmp/ict.json"
 run "export VALID" "$articula" export "Мама мыла раму" --character "$tmp/valid.json" --visemes oculus \
     --visemes vrchat -o "$tmp/valid.glb"
@@ -58,7 +70,7 @@ grep -q 'animation "mama": 17 STEP keys, 2.960 s, driving the vrchat targets' "$
 
 # A target name already in the file is refused (before the deformer runs) unless --replace;
 # the output keeps the input's family; --visemes needs --character.
-run "fit the export" "$articula" character fit "$tmp/valid.glb" -o "$tmp/again.json"
+same_fit "$tmp/valid.json" "$tmp/valid.glb" "$tmp/again.json" || fail "the export's character file"
 "$articula" export --character "$tmp/again.json" --visemes oculus -o "$tmp/twice.glb" 2>"$tmp/err"
 rc=$?
 expect_eq "$rc" 1 "exporting viseme_* onto a file that has them"
@@ -72,7 +84,7 @@ expect_eq "$?" 1 "a .glb character written as .vrm"
 grep -q "keeps the input's format family" "$tmp/err" || fail "the family message: $(cat "$tmp/err")"
 "$articula" export "ма" --visemes oculus -o "$tmp/x.glb" 2>/dev/null
 expect_eq "$?" 2 "--visemes without --character"
-cp "$valid" "$tmp/mine.glb" && run "fit a copy" "$articula" character fit "$tmp/mine.glb" -o "$tmp/mine.json"
+cp "$valid" "$tmp/mine.glb" && same_fit "$tmp/valid.json" "$tmp/mine.glb" "$tmp/mine.json"
 "$articula" export --character "$tmp/mine.json" -o "$tmp/mine.glb" 2>/dev/null
 expect_eq "$?" 2 "an export over the character's own mesh"
 cmp -s "$valid" "$tmp/mine.glb" || fail "the character's own mesh was overwritten"
