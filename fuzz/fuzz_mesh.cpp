@@ -2,7 +2,9 @@
 // never crash, hang or leak, and what it refuses it says where. What it accepts must read
 // (every triangle primitive's positions and indices) and write back with a morph target on
 // each such primitive (character_export.hpp), plain or re-encoded with meshopt, and the
-// written file must read again with the same positions.
+// written file must read again with the same positions. The scene's placement
+// (character/gltf_mesh.hpp: node hierarchy, skins, inverse bind matrices) reads it too: it
+// either places every primitive or refuses with a CharacterError.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 
 #include "articula/character/character_export.hpp"
 #include "articula/character/gltf_document.hpp"
+#include "articula/character/gltf_mesh.hpp"
 
 using namespace articula::character;
 
@@ -23,6 +26,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const CharacterFileError& e) {
         if (std::string(e.what()).rfind(name.string() + ": ", 0) != 0) std::abort();  // not located
         return 0;
+    }
+    try {
+        const CharacterMesh placed = characterMeshFromGltf(doc);
+        for (const CharacterPrimitive& p : placed.primitives)
+            for (std::uint32_t i : p.triangles)
+                if (i >= p.positions.size()) std::abort();  // placed triangles stay in range
+    } catch (const CharacterError&) {
+        // refused: no triangles, a bad node or skin; said, not crashed
     }
     MorphTargets targets;
     targets.names = {"fuzz_target"};
