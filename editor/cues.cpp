@@ -10,16 +10,18 @@
 #include "articula/speech/cue_reader.hpp"
 #include "articula/speech/cue_writer.hpp"
 #include "editor.hpp"
+#include "video_job.hpp"
 
 namespace articula::editor {
 
 bool Editor::exportCues(const std::string& path) {
     try {
         const PoseLibrary& lib = doc_.library();
-        const std::string& text =
-            playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
-        const Speech speech = articula::speak(text, lib, speechOptions());
-        const CueTrack track = cuesFromTimeline(speech.timeline, lib, dialog_.cueSet);
+        const std::optional<ExportPhrase> phrase = exportPhrase(&dialog_.error);
+        if (!phrase) return false;
+        const Speech speech = speakExportPhrase(*phrase, lib);
+        CueTrack track = cuesFromTimeline(speech.timeline, lib, dialog_.cueSet);
+        track.soundFile = phrase->recordingPath;  // the take's recording, heard with the cues
         std::ostringstream out;
         writeCues(track, dialog_.cueFormat, out);
         writeFileAtomically(path, out.str());

@@ -27,15 +27,22 @@ constexpr const char* kFontPaths[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSa
 constexpr float kBaseFontSize = 16.0f;
 constexpr std::size_t kFrameTimeWindow = 120;
 
-// Glyphs the editor shows: Latin, Cyrillic (the letters of the libraries), Greek (α β σ),
-// punctuation (• — …), arrows and a few symbols.
+// Glyphs the editor shows: Latin with its extensions and IPA (the English library's keys
+// and eSpeak's phonemes: ɪ ɛ ʌ ɔ ʊ ə ɝ ː θ ð ʃ ʒ ɹ ŋ), combining marks, Cyrillic (the letters
+// of the libraries), Greek (α β σ), punctuation (• — …), arrows and a few symbols.
 const ImWchar* glyphRanges() {
     static ImVector<ImWchar> ranges;
     if (ranges.empty()) {
         ImFontGlyphRangesBuilder builder;
         builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesCyrillic());
-        static const ImWchar extra[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2190, 0x21FF, 0x2200,
-                                        0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
+        static const ImWchar extra[] = {
+            0x0100, 0x024F,  // Latin Extended-A and -B
+            0x0250, 0x02FF,  // IPA Extensions, Spacing Modifier Letters (ː ˈ ˌ ʰ)
+            0x0300, 0x036F,  // Combining Diacritical Marks
+            0x0370, 0x03FF,  // Greek
+            0x1D00, 0x1DBF,  // Phonetic Extensions
+            0x1E00, 0x1EFF,  // Latin Extended Additional
+            0x2000, 0x206F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
         builder.AddRanges(extra);
         builder.BuildRanges(&ranges);
     }

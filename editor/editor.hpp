@@ -94,6 +94,11 @@ struct FileDialog {
     bool opening = false;                         // OpenPopup on the next frame
     CueFormat cueFormat = CueFormat::RhubarbTsv;  // ExportCues: which file
     MouthSet cueSet = MouthSet::Rhubarb;          // ExportCues: which shapes
+    // An export onto an existing file asks first: the path waiting for Replace / Cancel, and
+    // the one Replace was answered for (the next accept of that path writes it).
+    std::string replaceAsked, replaceConfirmed;
+    bool replaceOpening = false;
+    std::string exportDirectory;  // where the last export went ("": none yet this session)
 };
 
 class Editor {
@@ -275,8 +280,16 @@ class Editor {
     void drawFileDialog();
     void listDirectory();
     void acceptFileDialog();
+    // Why `path` must not be written by the dialog's mode ("" when it may): it is the open
+    // library, the open take or its recording (an export, Save take, Save As).
+    std::string refusedTarget(const std::string& path) const;
+    void drawReplaceQuestion();  // "X exists. Replace it?" over the file dialog
 
     // ---- export.cpp
+    // What the phrase's exports speak and carry (video_job.hpp): the open take when there is
+    // one (its timing, its recording), else the spoken text. None, with why, when the take is
+    // not aligned yet.
+    std::optional<ExportPhrase> exportPhrase(std::string* whyNot) const;
     bool exportPng(const std::string& path);
     bool exportTrack(const std::string& path, bool csv);
     // The phrase's cues (cue_writer.hpp) in dialog_.cueFormat and dialog_.cueSet.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "articula/align/take.hpp"
 #include "articula/io/atomic_file.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/framebuffer.hpp"
@@ -27,6 +28,30 @@ namespace {
 constexpr double kTrackFps = 30.0;
 
 }  // namespace
+
+std::optional<ExportPhrase> Editor::exportPhrase(std::string* whyNot) const {
+    ExportPhrase phrase;
+    phrase.speech = speechOptions();
+    if (!take_.take) {
+        phrase.text = playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
+        return phrase;
+    }
+    if (!take_.take->alignment) {
+        if (whyNot)
+            *whyNot =
+                "The take is not aligned yet: Playback > Align it first (the export follows "
+                "the take: its timing and its recording).";
+        return std::nullopt;
+    }
+    phrase.text = take_.take->transcript;
+    phrase.speech.source = SoundSourceKind::Recording;  // as takeTimeline() and the CLI's --audio
+    phrase.speech.restPadding = 0.0;
+    phrase.alignment = take_.take->alignment;
+    phrase.recording = take_.recording;
+    phrase.recordingPath =
+        take_.path.empty() ? take_.take->recording : recordingPath(take_.path, *take_.take);
+    return phrase;
+}
 
 bool Editor::exportPng(const std::string& path) {
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
@@ -56,9 +81,9 @@ bool Editor::exportPng(const std::string& path) {
 bool Editor::exportTrack(const std::string& path, bool csv) {
     try {
         const PoseLibrary& lib = doc_.library();
-        const std::string& text =
-            playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
-        const Speech speech = articula::speak(text, lib, speechOptions());
+        const std::optional<ExportPhrase> phrase = exportPhrase(&dialog_.error);
+        if (!phrase) return false;
+        const Speech speech = speakExportPhrase(*phrase, lib);
         const PoseField field(lib);
         const TrackHeader header =
             makeTrackHeader(lib, speech.timeline, kTrackFps, doc_.displayName());
@@ -83,10 +108,11 @@ bool Editor::exportVideo(const std::string& path) {
         dialog_.error = "'" + path + "' is not a video: use .mp4, .mkv or .mov";
         return false;
     }
+    std::optional<ExportPhrase> phrase = exportPhrase(&dialog_.error);
+    if (!phrase) return false;
     VideoJobInput input;
     input.library = doc_.library();  // the library as it is now, unsaved edits included
-    input.text = playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
-    input.speech = speechOptions();
+    input.phrase = std::move(*phrase);
     input.output = path;
     videoJob_ = std::make_unique<VideoJob>(std::move(input));
     setStatus("Rendering " + path + "…");
@@ -101,8 +127,8 @@ void Editor::pollVideoJob() {
     else if (job->cancelled())
         setStatus("Cancelled the video " + job->output() + " (nothing written)");
     else
-        setStatus("Wrote " + job->output() + " (" + std::to_string(job->framesTotal()) +
-                  " frames)");
+        setStatus("Wrote " + job->output() + " (" + std::to_string(job->framesTotal()) + " frames" +
+                  (job->withSound() ? ", with sound" : "") + ")");
 }
 
 void Editor::drawVideoProgress() {

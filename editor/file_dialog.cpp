@@ -81,6 +81,53 @@ std::string stem(const Document& doc) {
     return fs::path(doc.path()).stem().string();
 }
 
+bool isExport(FileDialogMode mode) {
+    switch (mode) {
+        case FileDialogMode::ExportPng:
+        case FileDialogMode::ExportVideo:
+        case FileDialogMode::ExportJson:
+        case FileDialogMode::ExportCsv:
+        case FileDialogMode::ExportGltf:
+        case FileDialogMode::ExportObj:
+        case FileDialogMode::ExportCues:
+            return true;
+        default:
+            return false;
+    }
+}
+
+// What an export's default name adds to the library's stem ("en" -> "en-cues.json"): never
+// the library's own name, whatever the extension.
+const char* exportSuffix(FileDialogMode mode) {
+    switch (mode) {
+        case FileDialogMode::ExportPng:
+            return "-view";
+        case FileDialogMode::ExportVideo:
+            return "-video";
+        case FileDialogMode::ExportJson:
+        case FileDialogMode::ExportCsv:
+            return "-track";
+        case FileDialogMode::ExportGltf:
+            return "-phrase";
+        case FileDialogMode::ExportObj:
+            return "-face";
+        case FileDialogMode::ExportCues:
+            return "-cues";
+        default:
+            return "";
+    }
+}
+
+// Whether a and b name the same file (through links and "..", also when b does not exist).
+bool sameFile(const std::string& a, const std::string& b) {
+    if (a.empty() || b.empty()) return false;
+    std::error_code ec;
+    if (fs::equivalent(a, b, ec)) return true;
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec);
+    const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+    return !ca.empty() && ca == cb;
+}
+
 }  // namespace
 
 void Editor::openFileDialog(FileDialogMode mode) {
@@ -90,6 +137,12 @@ void Editor::openFileDialog(FileDialogMode mode) {
     const fs::path docPath = doc_.isUntitled() ? fs::path() : fs::absolute(doc_.path(), ec);
     dialog_.directory =
         docPath.empty() ? fs::current_path(ec).string() : docPath.parent_path().string();
+    // Exports go where the last one went (this session), else next to the library.
+    if (isExport(mode) && !dialog_.exportDirectory.empty() &&
+        fs::is_directory(dialog_.exportDirectory, ec))
+        dialog_.directory = dialog_.exportDirectory;
+    dialog_.replaceAsked.clear();
+    dialog_.replaceConfirmed.clear();
     const fs::path dir(dialog_.directory);
     switch (mode) {
         case FileDialogMode::Open:
@@ -114,7 +167,9 @@ void Editor::openFileDialog(FileDialogMode mode) {
         case FileDialogMode::ExportJson:
         case FileDialogMode::ExportCsv:
         case FileDialogMode::ExportCues:
-            dialog_.path = (dir / (stem(doc_) + extensionOf(mode, dialog_.cueFormat))).string();
+            dialog_.path =
+                (dir / (stem(doc_) + exportSuffix(mode) + extensionOf(mode, dialog_.cueFormat)))
+                    .string();
             break;
         case FileDialogMode::ImportCues:
             dialog_.path = (dir / "").string();
@@ -122,7 +177,9 @@ void Editor::openFileDialog(FileDialogMode mode) {
         case FileDialogMode::ExportGltf:
         case FileDialogMode::ExportObj:
             prepareMeshExport(mode);
-            dialog_.path = (dir / (stem(doc_) + meshFormatExtension(meshExport_.format))).string();
+            dialog_.path =
+                (dir / (stem(doc_) + exportSuffix(mode) + meshFormatExtension(meshExport_.format)))
+                    .string();
             break;
         case FileDialogMode::None:
             return;
@@ -244,8 +301,12 @@ void Editor::drawFileDialog() {
                                                                       : "Export";
     if (ui::button(action, {120 * s, 0})) accept = true;
     ImGui::SameLine();
-    const bool cancel = ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
-    if (accept) acceptFileDialog();
+    // Esc belongs to the Replace question while it is asked.
+    const bool asking = !dialog_.replaceAsked.empty();
+    const bool cancel =
+        ui::button("Cancel", {120 * s, 0}) || (!asking && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE));
+    if (accept && !asking) acceptFileDialog();
+    drawReplaceQuestion();
     if (cancel || !open) {
         dialog_.mode = FileDialogMode::None;
         modals_.runPendingAfterSave = false;
@@ -253,6 +314,47 @@ void Editor::drawFileDialog() {
     }
     if (dialog_.mode == FileDialogMode::None) ImGui::CloseCurrentPopup();
     ui::endPopup();
+}
+
+std::string Editor::refusedTarget(const std::string& path) const {
+    const FileDialogMode mode = dialog_.mode;
+    const bool writes =
+        isExport(mode) || mode == FileDialogMode::SaveAs || mode == FileDialogMode::SaveTake;
+    if (!writes) return "";
+    const std::string name = fs::path(path).filename().string();
+    if (mode != FileDialogMode::SaveAs && !doc_.isUntitled() && sameFile(path, doc_.path()))
+        return name + " is the open library: " + (isExport(mode) ? "an export" : "the take") +
+               " may not replace it. Choose another name.";
+    if (take_.take && mode != FileDialogMode::SaveTake && sameFile(path, take_.path))
+        return name + " is the open take: choose another name.";
+    if (take_.take && sameFile(path, take_.take->recording))
+        return name + " is the take's recording: choose another name.";
+    return "";
+}
+
+void Editor::drawReplaceQuestion() {
+    if (dialog_.replaceAsked.empty()) return;
+    const char* title = "Replace file?";
+    if (dialog_.replaceOpening) {
+        ImGui::OpenPopup(title);
+        dialog_.replaceOpening = false;
+    }
+    if (!ui::beginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    openModal_ = "Replace file";
+    const std::string name = fs::path(dialog_.replaceAsked).filename().string();
+    ImGui::Text("%s exists already. Replace it?", name.c_str());
+    ImGui::TextDisabled("%s", dialog_.replaceAsked.c_str());
+    const float s = float(scale_);
+    const bool replace = ui::button("Replace", {120 * s, 0});
+    ImGui::SameLine();
+    const bool cancel = ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+    if (replace || cancel) {
+        ImGui::CloseCurrentPopup();
+        if (replace) dialog_.replaceConfirmed = dialog_.replaceAsked;
+        dialog_.replaceAsked.clear();
+    }
+    ui::endPopup();
+    if (replace) acceptFileDialog();
 }
 
 void Editor::acceptFileDialog() {
@@ -268,6 +370,20 @@ void Editor::acceptFileDialog() {
         return;
     }
     dialog_.error.clear();
+    if (const std::string why = refusedTarget(path); !why.empty()) {
+        dialog_.error = why;
+        return;
+    }
+    if (isExport(dialog_.mode)) {
+        // Replacing a file is a question, answered for this path only.
+        if (fs::exists(path, ec) && !sameFile(dialog_.replaceConfirmed, path)) {
+            dialog_.replaceAsked = path;
+            dialog_.replaceOpening = true;
+            return;
+        }
+        dialog_.replaceConfirmed.clear();
+        dialog_.exportDirectory = fs::absolute(path, ec).parent_path().string();
+    }
     switch (dialog_.mode) {
         case FileDialogMode::Open: {
             // Load first: an invalid library is reported here and nothing else changes.

@@ -93,10 +93,12 @@ bool Editor::exportMesh(const std::string& path) {
         dialog_.error = "An export is running already: wait for it or cancel it.";
         return false;
     }
+    const bool speaks = meshExport_.format != MeshFormat::Obj || meshExport_.objAtTime;
+    std::optional<ExportPhrase> phrase = exportPhrase(speaks ? &dialog_.error : nullptr);
+    if (!phrase && speaks) return false;
     MeshExportInput input;
     input.library = doc_.library();  // the library as it is now, unsaved edits included
-    input.text = playback_.spokenText.empty() ? playback_.text : playback_.spokenText;
-    input.speech = speechOptions();
+    if (phrase) input.phrase = std::move(*phrase);
     input.output = path;
     input.settings = meshExport_;
     meshJob_ = std::make_unique<MeshExportJob>(std::move(input));

@@ -43,13 +43,13 @@ std::string MeshExportJob::summary() const {
 
 std::string MeshExportJob::writeGltfFile() {
     const MeshExportSettings& s = input_.settings;
-    const Speech speech = speak(input_.text, input_.library, input_.speech);
+    const Speech speech = speakExportPhrase(input_.phrase, input_.library);
     GltfExportOptions o;
     o.container = s.format == MeshFormat::Gltf ? GltfContainer::Text : GltfContainer::Binary;
     o.allPoses = s.allPoses && !s.bake;
     o.bake = s.bake;
     o.fps = s.fps;
-    o.animationName = gltfAnimationName(input_.text);
+    o.animationName = gltfAnimationName(input_.phrase.text);
     o.su = s.su;
     o.sv = s.sv;
     o.progress = [this](double fraction) {
@@ -73,7 +73,7 @@ std::string MeshExportJob::writeObjFile() {
     std::vector<glm::dvec3> net;
     std::string what;
     if (s.objAtTime) {
-        const Speech speech = speak(input_.text, lib, input_.speech);
+        const Speech speech = speakExportPhrase(input_.phrase, lib);
         if (!(s.objTime >= 0.0 && s.objTime <= speech.timeline.duration()))
             throw std::invalid_argument("the time " + std::to_string(s.objTime) +
                                         " s is outside the phrase (0 .. " +

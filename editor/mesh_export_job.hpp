@@ -11,6 +11,7 @@
 
 #include "articula/head/pose_library.hpp"
 #include "articula/speech/speech_options.hpp"
+#include "video_job.hpp"  // ExportPhrase
 
 namespace articula::editor {
 
@@ -30,9 +31,8 @@ struct MeshExportSettings {
 };
 
 struct MeshExportInput {
-    PoseLibrary library;   // a copy: the document may change while the job runs
-    std::string text;      // the phrase
-    SpeechOptions speech;  // the editor's, as Speak uses them
+    PoseLibrary library;  // a copy: the document may change while the job runs
+    ExportPhrase phrase;  // what is spoken (a take: timed by its recording)
     std::string output;
     MeshExportSettings settings;
 };

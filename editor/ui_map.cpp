@@ -20,7 +20,7 @@ void UiMap::beginFrame() {
 
 void UiMap::add(const std::string& id, const std::string& label, const char* kind,
                 const std::string& window, float x, float y, float w, float h, bool visible,
-                nlohmann::json value, bool active) {
+                nlohmann::json value, bool active, const std::string& missingGlyphs) {
     nlohmann::json entry = {{"label", label},
                             {"kind", kind},
                             {"window", window},
@@ -28,6 +28,7 @@ void UiMap::add(const std::string& id, const std::string& label, const char* kin
                             {"visible", visible},
                             {"active", active}};
     if (!value.is_null()) entry["value"] = std::move(value);
+    if (!missingGlyphs.empty()) entry["missing_glyphs"] = missingGlyphs;
     // The same ID twice in a frame (ImGui would warn too): keep the first, number the rest.
     std::string key = id;
     for (int n = 2; widgets_.contains(key); ++n) key = id + "#" + std::to_string(n);

@@ -21,7 +21,9 @@
 // false for widgets scrolled or clipped out of view. "value" is the widget's current value where it
 // has one (slider numbers, text, checkbox and selection state; an action's button
 // {"enabled": bool, "action": id}). "active" is true while the widget
-// is being used: a slider dragged, a text field holding the keyboard.
+// is being used: a slider dragged, a text field holding the keyboard. "missing_glyphs" (only
+// where there are any) lists the label's characters the font atlas has no glyph for: ImGui
+// draws them as its fallback glyph ("?").
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -37,7 +39,8 @@ class UiMap {
     void beginFrame();
     void add(const std::string& id, const std::string& label, const char* kind,
              const std::string& window, float x, float y, float w, float h, bool visible,
-             nlohmann::json value = nullptr, bool active = false);
+             nlohmann::json value = nullptr, bool active = false,
+             const std::string& missingGlyphs = {});
     void setState(nlohmann::json state) { state_ = std::move(state); }
     // Ends the frame; writes the file when at least `interval` seconds passed since the last
     // write (or force). Write failures are returned as a message ("" = fine or not due).

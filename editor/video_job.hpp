@@ -7,21 +7,44 @@
 // file renamed into place at the end).
 #include <atomic>
 #include <cstddef>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "articula/align/forced_alignment.hpp"
+#include "articula/audio/audio_clip.hpp"
 #include "articula/head/pose_library.hpp"
+#include "articula/speech/pipeline.hpp"
 #include "articula/speech/speech_options.hpp"
 #include "articula/speech/timeline.hpp"
 
 namespace articula::editor {
 
+// What every export of the phrase speaks, taken on the editor's thread when the export
+// starts (Editor::exportPhrase). Without a take: `text` (the spoken text, or an imported cue
+// file's bytes) through the editor's options, as Speak makes the timeline. With an aligned
+// take open: its transcript timed by its recording (AlignedRecordingSource, options.source
+// Recording, no rest padding), the pipeline of `articula say|render|export --audio`, and
+// what is heard is the recording.
+struct ExportPhrase {
+    std::string text;      // the text spoken (the take's transcript), the video's caption
+    SpeechOptions speech;  // the editor's, as Speak uses them (a take's: see above)
+    std::optional<Alignment> alignment;          // the take's alignment
+    std::shared_ptr<const AudioClip> recording;  // the take's recording (with alignment)
+    std::string recordingPath;                   // its file: cue files' soundFile
+};
+
+// The phrase's speech; Speech::audio is what is heard on the timeline's clock (the
+// recording for a take, eSpeak's voice for the espeak source, none for the letter rules).
+// Throws what speak() throws.
+Speech speakExportPhrase(const ExportPhrase& phrase, const PoseLibrary& library);
+
 struct VideoJobInput {
-    PoseLibrary library;   // a copy: the document may change while the job runs
-    std::string text;      // the phrase
-    SpeechOptions speech;  // the editor's, as Speak and the track export use them
-    std::string output;    // .mp4 / .mkv / .mov, or a frames/%05d.png pattern
+    PoseLibrary library;  // a copy: the document may change while the job runs
+    ExportPhrase phrase;  // what is spoken and heard (muxed into a video)
+    std::string output;   // .mp4 / .mkv / .mov, or a frames/%05d.png pattern
     int width = 720, height = 720;
     double fps = 30.0;
 };
@@ -37,6 +60,7 @@ class VideoJob {
     bool finished() const { return finished_; }
     std::size_t framesDone() const { return done_; }
     std::size_t framesTotal() const { return total_; }
+    bool withSound() const { return withSound_; }  // the video carries what is heard
     // After finished(): what happened (error() is empty on success and on cancel).
     bool cancelled() const { return cancelled_; }
     std::string error() const;
@@ -45,7 +69,7 @@ class VideoJob {
   private:
     void run();
     VideoJobInput input_;
-    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false};
+    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false}, withSound_{false};
     std::atomic<std::size_t> done_{0}, total_{0};
     mutable std::mutex errorMutex_;
     std::string error_;

@@ -47,6 +47,22 @@ void leavePopup() {
     saved().pop_back();
 }
 
+// The characters of `text` the current font has no glyph for (drawn as its fallback).
+std::string missingGlyphs(const std::string& text) {
+    std::string missing;
+    const ImFont* font = ImGui::GetFont();
+    const char* p = text.c_str();
+    const char* end = p + text.size();
+    while (p < end) {
+        unsigned int c = 0;
+        const int n = ImTextCharFromUtf8(&c, p, end);
+        if (n <= 0) break;
+        if (c >= 0x20 && !font->FindGlyphNoFallback(ImWchar(c))) missing.append(p, std::size_t(n));
+        p += n;
+    }
+    return missing;
+}
+
 std::string windowName() {
     return stack().empty() ? std::string() : stack().front();
 }
@@ -78,7 +94,8 @@ void recordRect(const std::string& id, const std::string& label, const char* kin
     if (!map || !map->enabled()) return;
     const std::string p = path();
     map->add(p.empty() ? id : p + "/" + id, label, kind, windowName(), min.x, min.y, max.x - min.x,
-             max.y - min.y, ImGui::IsRectVisible(min, max), std::move(value));
+             max.y - min.y, ImGui::IsRectVisible(min, max), std::move(value), false,
+             missingGlyphs(label));
 }
 
 void record(const char* label, const char* kind, nlohmann::json value) {
@@ -88,7 +105,7 @@ void record(const char* label, const char* kind, nlohmann::json value) {
     const std::string p = path(), id = idPart(label);
     map->add(p.empty() ? id : p + "/" + id, shownPart(label), kind, windowName(), min.x, min.y,
              max.x - min.x, max.y - min.y, ImGui::IsItemVisible(), std::move(value),
-             ImGui::IsItemActive());
+             ImGui::IsItemActive(), missingGlyphs(shownPart(label)));
 }
 
 bool begin(const char* name, bool* open, ImGuiWindowFlags flags) {
