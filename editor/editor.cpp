@@ -226,14 +226,15 @@ void Editor::advancePlayback(double dt) {
 bool Editor::animating() const {
     return playback_.playing || videoJob_ || layout_.pendingScale || view_.dragging ||
            modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
-           modals_.takeConfirmOpening || dialog_.opening || poses_.recordOpening;
+           modals_.takeConfirmOpening || dialog_.opening || dialog_.replaceOpening ||
+           poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
     autosave(now);
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
-    const std::string err = uiMap_.endFrame(now, w, h, title_);
+    const std::string err = uiMap_.endFrame(now, w, h, title_, false, kUiMapInterval);
     if (!err.empty()) setStatus("ui-map: " + err);
 }
 

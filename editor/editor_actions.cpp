@@ -476,6 +476,9 @@ void Editor::buildActions() {
            .why = [] { return std::string("Open a recording first (File › Open audio…)."); },
            .label =
                [this] {
+                   if (take_.take && take_.take->alignment &&
+                       playback_.text != take_.take->transcript)
+                       return std::string("Re-align the edited transcript");
                    return take_.take && !take_.take->corrections.empty()
                               ? std::string("Re-align around fixes")
                               : std::string("Align");

@@ -18,6 +18,12 @@ struct EditorOptions {
     bool noRecovery = false;             // --no-recovery: do not offer a recovery file
 };
 
+// With --ui-map (a test's driver): the map is written at most this often (seconds), and an
+// idle editor waits at most this long for input between frames (else 0.25 s), so a driver
+// sees the effect of its input within a frame or two instead of up to ~0.45 s later.
+inline constexpr double kUiMapInterval = 0.05;
+inline constexpr double kUiMapIdleWait = 0.05;
+
 inline constexpr const char* kDemoPhrase = "Мама мыла раму";
 
 }  // namespace articula::editor

@@ -172,7 +172,11 @@ bool Editor::espeakUsable(std::string* whyNot) const {
 }
 
 void Editor::speak() {
-    if (take_.take) {
+    if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
+        setStatus(
+            "The text is not the take's transcript any more: Re-align the edited "
+            "transcript (next to the time, or Playback › Align) to align it");
+    } else if (take_.take) {
         // The timeline is the recording's while a take is open (aligned or not).
         setStatus(
             "A take is open: its timeline is the recording's (File › Close take to speak "

@@ -282,7 +282,9 @@ int main(int argc, char** argv) {
             const bool scripted = o.benchFrames || o.quitAfterFrames;
             if (!scripted && !editor.animating() && quiet > 3) {
                 present();  // nothing may wait behind the sleep
-                glfwWaitEventsTimeout(0.25);
+                // Under a test's driver (--ui-map) an idle editor looks again sooner, so what
+                // the driver did shows in the map without waiting out the idle sleep.
+                glfwWaitEventsTimeout(o.uiMap.empty() ? 0.25 : kUiMapIdleWait);
             } else {
                 glfwPollEvents();
             }

@@ -118,8 +118,14 @@ void Editor::alignTake() {
     AlignOptions options;
     options.voice = take_.take->voice;
     try {
-        // Through the take's start corrections (anchors), then its end corrections.
-        if (pushTake(makeRealign(*take_.take, *take_.recording, options)))
+        // The text field as it is now is the transcript: typed after the audio was opened, or
+        // edited after an align (then the corrections, of the old phonemes, are dropped).
+        // Else through the take's start corrections (anchors), then its end corrections.
+        auto command =
+            playback_.text != take_.take->transcript
+                ? makeAlignTranscript(*take_.take, playback_.text, *take_.recording, options)
+                : makeRealign(*take_.take, *take_.recording, options);
+        if (pushTake(std::move(command)))
             setStatus("Aligned " + std::to_string(take_.take->alignment->phonemes.size()) +
                       " phonemes of " + std::to_string(take_.take->alignment->words.size()) +
                       " words" +

@@ -101,6 +101,11 @@ void Editor::drawTimelineWindow() {
     {
         const std::size_t a = std::min(cs.offset, playback_.spokenText.size());
         const std::size_t b = std::min(cs.offset + cs.length, playback_.spokenText.size());
+        // The transcript edited after an align: the offer to align it again.
+        if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
+            actionButton("take.align", "Re-align the edited transcript###realign offer", true);
+            ImGui::SameLine();
+        }
         ImGui::Text("%.2f / %.2f s", playback_.playhead, playback_.timeline->duration());
         ImGui::SameLine(0, 16.0f * s);
         const char* text = playback_.spokenText.c_str();

@@ -83,15 +83,24 @@ ed.wait(lambda m: m["state"]["modal"] == "", "the dialog closed")
 if digest(cues) != before:
     fail("Cancel replaced the file")
 
-# 2. An aligned take: every export follows it.
+# 2. An aligned take: every export follows it. The audio is opened with "hello" in the
+# field and the rest typed afterwards: Align reads the field as it is now.
+ed.type_into("Timeline/Text", "hello", lambda m: m["state"]["text"])
 ed.click("Menu/File")
 ed.click("Menu/File/Open audio…")
 ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Open audio dialog")
 type_path(wav)
 ed.wait(lambda m: m["state"]["take"] and m["state"]["modal"] == "", "the recording as a take")
+ed.type_into("Timeline/Text", "hello world", lambda m: m["state"]["text"])
 ed.click("Menu/Playback")
 ed.click("Menu/Playback/Align")
 m = ed.wait(lambda m: m["state"]["take"]["aligned"], "the alignment", timeout=60)
+take = m["state"]["take"]
+print("aligned %r: %d words; undo %r" % (take["transcript"], len(take["words"]), m["state"]["undo"]))
+if take["transcript"] != "hello world" or len(take["words"]) != 2:
+    fail("Align did not read the text field as it is now: %r" % take["transcript"])
+if m["state"]["undo"] != "Align":
+    fail("the first Align's undo step reads %r" % m["state"]["undo"])
 seconds = m["state"]["take"]["seconds"]
 print("take: %.3f s, timeline %.3f s" % (seconds, m["state"]["duration"]))
 
@@ -158,6 +167,16 @@ if abs(kinds["video"] - seconds) > 0.1 or abs(kinds["audio"] - seconds) > 0.1:
     fail("the take's video lasts %r, the take %.3f s" % (kinds, seconds))
 if digest(lib) != lib_digest:
     fail("the library changed")
+
+# 4. The transcript edited after the align: an offer to re-align, one undo step.
+ed.type_into("Timeline/Text", "hello", lambda m: m["state"]["text"])
+ed.click("Timeline/realign offer")
+m = ed.wait(lambda m: m["state"]["take"]["transcript"] == "hello", "the re-align of the edit",
+            timeout=60)
+print("re-aligned %r: %d words; undo %r" % (m["state"]["take"]["transcript"],
+                                            len(m["state"]["take"]["words"]), m["state"]["undo"]))
+if len(m["state"]["take"]["words"]) != 1 or m["state"]["undo"] != "Align the edited transcript":
+    fail("the edited transcript's re-align: %r" % m["state"]["take"])
 ed.kill()
 print("PASS")
 PY

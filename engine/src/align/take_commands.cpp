@@ -158,6 +158,31 @@ class SetAlignment final : public SnapshotCommand {
     bool keep_;
 };
 
+class AlignTranscript final : public SnapshotCommand {
+  public:
+    AlignTranscript(std::string name, std::string transcript, Alignment alignment)
+        : name_(std::move(name)),
+          transcript_(std::move(transcript)),
+          alignment_(std::move(alignment)) {}
+    std::string name() const override { return name_; }
+    bool canRun(const Take&, std::string*) const override { return true; }
+    void apply(Take& take) override {
+        remember(take);
+        beforeTranscript_ = take.transcript;
+        take.transcript = transcript_;
+        take.alignment = alignment_;
+        take.corrections.clear();
+    }
+    void revert(Take& take) override {
+        SnapshotCommand::revert(take);
+        take.transcript = beforeTranscript_;
+    }
+
+  private:
+    std::string name_, transcript_, beforeTranscript_;
+    Alignment alignment_;
+};
+
 class ClearCorrections final : public SnapshotCommand {
   public:
     std::string name() const override { return "Clear boundary corrections"; }
@@ -199,7 +224,19 @@ std::unique_ptr<TakeCommand> makeRealign(const Take& take, const AudioClip& reco
     options.voice = take.voice;
     Alignment a = alignRecording(recording, take.transcript, options, anchorsOf(take.corrections));
     applyCorrections(a, take.corrections);
-    return std::make_unique<SetAlignment>("Re-align around corrections", std::move(a), true);
+    const char* name = !take.alignment            ? "Align"
+                       : take.corrections.empty() ? "Re-align"
+                                                  : "Re-align around corrections";
+    return std::make_unique<SetAlignment>(name, std::move(a), true);
+}
+
+std::unique_ptr<TakeCommand> makeAlignTranscript(const Take& take, std::string transcript,
+                                                 const AudioClip& recording, AlignOptions options) {
+    options.voice = take.voice;
+    Alignment a = alignRecording(recording, transcript, options);
+    return std::make_unique<AlignTranscript>(
+        take.alignment ? "Align the edited transcript" : "Align", std::move(transcript),
+        std::move(a));
 }
 
 bool TakeHistory::push(Take& take, std::unique_ptr<TakeCommand> command, std::string* whyNot) {

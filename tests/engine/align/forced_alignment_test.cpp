@@ -145,6 +145,42 @@ TEST(ForcedAlignment, RealignAroundACorrectionIsOneUndoableStep) {
     EXPECT_EQ(takeToJson(take), beforeRealign);
 }
 
+TEST(ForcedAlignment, AlignNamesItsStepAndAnEditedTranscriptIsAlignedAsOneStep) {
+    SKIP_WITHOUT_ESPEAK();
+    const Recording r = makeRecording("Good morning", "to you all.");
+    Take take;
+    take.recording = "line.wav";
+    take.transcript = "";  // opened before the text was typed
+    take.voice = "en";
+    AlignOptions o;
+    o.voice = "en";
+    TakeHistory history;
+    ASSERT_TRUE(
+        history.push(take, makeAlignTranscript(take, "Good morning to you all.", r.clip, o)));
+    EXPECT_EQ(take.transcript, "Good morning to you all.");
+    ASSERT_TRUE(take.alignment);
+    EXPECT_EQ(take.alignment->words.size(), 5u);
+    EXPECT_EQ(history.undoName(), "Align");
+    ASSERT_TRUE(history.push(take, makeMoveBoundary(3, BoundaryCorrection::Edge::Start,
+                                                    take.alignment->phonemes[3].start + 0.02)));
+    const std::string edited = takeToJson(take);
+    // The transcript edited after the align: the corrections go with the old phonemes.
+    ASSERT_TRUE(history.push(take, makeAlignTranscript(take, "Good morning to you.", r.clip, o)));
+    EXPECT_EQ(take.transcript, "Good morning to you.");
+    EXPECT_EQ(take.alignment->words.size(), 4u);
+    EXPECT_TRUE(take.corrections.empty());
+    EXPECT_EQ(history.undoName(), "Align the edited transcript");
+    ASSERT_TRUE(history.undo(take));
+    EXPECT_EQ(takeToJson(take), edited);
+    // makeRealign's names say what it does.
+    Take fresh;
+    fresh.transcript = "Good morning to you all.";
+    fresh.voice = "en";
+    EXPECT_EQ(makeRealign(fresh, r.clip, o)->name(), "Align");
+    fresh.alignment = take.alignment;
+    EXPECT_EQ(makeRealign(fresh, r.clip, o)->name(), "Re-align");
+}
+
 TEST(ForcedAlignment, WordsESpeakReadsTogetherEachGetASpan) {
     // eSpeak reads "to be" as one word event ("to": t@bi), "be" gets none of its own.
     const std::string text = "I want to be there";

@@ -53,8 +53,17 @@ std::unique_ptr<TakeCommand> makeSetAlignment(Alignment alignment);
 // Aligns `recording` to take.transcript with take.voice now (this call is the slow part,
 // and throws what alignRecording throws) passing through the take's start corrections, then
 // applies its end corrections: the command sets that result.
+// Its undo name is "Align" for a take not aligned yet, "Re-align" without corrections and
+// "Re-align around corrections" with them.
 std::unique_ptr<TakeCommand> makeRealign(const Take& take, const AudioClip& recording,
                                          AlignOptions options);
+// Aligns `recording` to a new `transcript` (the editor's text field, edited after the take
+// was opened or aligned): the command sets the transcript and the alignment and drops every
+// correction (they name phonemes of the old transcript); revert() restores all three. Its
+// undo name is "Align" for a take not aligned yet, else "Align the edited transcript". Throws
+// what alignRecording throws (an empty transcript: "nothing to say").
+std::unique_ptr<TakeCommand> makeAlignTranscript(const Take& take, std::string transcript,
+                                                 const AudioClip& recording, AlignOptions options);
 
 class TakeHistory {
   public:
