@@ -179,9 +179,26 @@ void Editor::frame(double dt) {
     drawHelpWindow();
     drawFileDialog();
     handleShortcuts();
+    disarmPlaceOnSelection();
     updateFace();
     updateTitle();
     if (uiMap_.enabled()) uiMap_.setState(observableState());
+}
+
+void Editor::disarmPlaceOnSelection() {
+    if (view_.tool != Tool::PlaceMuscle) {
+        view_.placeArmedWith.reset();
+        return;
+    }
+    auto selection = std::make_tuple(muscles_.selected, poses_.selected, grid_.selected);
+    if (!view_.placeArmedWith) {
+        view_.placeArmedWith = std::move(selection);
+    } else if (*view_.placeArmedWith != selection &&
+               view_.gesture.kind == ViewportGesture::Kind::None) {
+        view_.tool = Tool::Orbit;
+        view_.placeArmedWith.reset();
+        setStatus("Place tool off: something else was selected (back to Orbit)");
+    }
 }
 
 void Editor::advancePlayback(double dt) {

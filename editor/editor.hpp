@@ -137,6 +137,10 @@ class Editor {
     // Esc while the mouse drags a widget: the drag is undone (its open undo group cancelled,
     // the camera or playhead put back) and the widget let go until the button is released.
     void cancelDragOnEscape();
+    // The Place tool stays armed only for what was selected when it was armed: another
+    // muscle, pose or net selection puts the viewport back to Orbit (once a frame, after the
+    // panels, so the Add that selects its new muscle and arms the tool arms it for that one).
+    void disarmPlaceOnSelection();
     void drawMenuBar();
     void drawStatusBar();
     void drawModals();

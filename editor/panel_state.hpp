@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "articula/align/take.hpp"
@@ -86,6 +87,9 @@ struct ViewportState {
     FaceSource source = FaceSource::Pose;                        // a pose or the timeline
     bool showNet = false, showMarkers = true, showHeat = false;  // View > Net / Markers / Heat
     Tool tool = Tool::Orbit;
+    // While the Place tool is armed: what was selected when it was (the muscle, the pose, the
+    // net points); selecting anything else disarms it (Editor::disarmPlaceOnSelection).
+    std::optional<std::tuple<int, std::string, std::set<int>>> placeArmedWith;
     ImVec2 canvasMin{0, 0}, canvasMax{0, 0};  // the canvas (ImGui coordinates)
     bool dragging = false;                    // a drag that coarsens the tessellation
     bool coarse = false;                      // the tessellation is coarsened this frame

@@ -2,7 +2,9 @@
 # What a new user tripped on (issue 22), in the real window under Xvfb:
 # - every shipped library's pose keys (IPA in English: ɪ ɛ ʌ ɔ ʊ ə ɝ ː θ ð ʃ ʒ ɹ ŋ; Cyrillic;
 #   Ukrainian ʼ) are drawn from the font atlas: no label of the pose list, the timeline's
-#   segments or the phonemes' labels has a character the atlas lacks (ImGui's "?").
+#   segments or the phonemes' labels has a character the atlas lacks (ImGui's "?");
+# - the Place tool disarms (back to Orbit) when another muscle or a pose is selected, so an
+#   orbit drag can no longer move the muscle it was armed for.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -17,6 +19,28 @@ env = {"ALSOFT_DRIVERS": "no-such-driver"}
 def missing(m):
     return {k: w["missing_glyphs"] for k, w in m["widgets"].items() if "missing_glyphs" in w}
 
+def tools(ed):
+    ed.click("Library/Muscles")
+    ed.click("Library/Muscles/muscle list/jaw_open")
+    ed.click("Library/Muscles/Place on face")
+    ed.wait(lambda m: m["state"]["tool"] == "place muscle", "the Place tool armed")
+    ed.click("Library/Muscles/muscle list/upper_lip")
+    m = ed.wait(lambda m: m["state"]["selected_muscle"] == "upper_lip", "upper_lip selected")
+    if m["state"]["tool"] != "orbit":
+        fail("selecting another muscle left the tool %r" % m["state"]["tool"])
+    print("tool after selecting another muscle:", m["state"]["tool"], "-", m["state"]["status"])
+    # Armed again, the selected muscle stays: Place stays armed while nothing else is selected.
+    ed.click("Library/Muscles/Place on face")
+    m = ed.wait(lambda m: m["state"]["tool"] == "place muscle", "the Place tool armed again")
+    m = ed.fresh()
+    if m["state"]["tool"] != "place muscle":
+        fail("the Place tool disarmed with nothing else selected")
+    ed.click("Library/Poses")
+    ed.click("Library/Poses/pose list/ɪ")
+    m = ed.wait(lambda m: m["state"]["selected_pose"] == "ɪ", "the pose ɪ selected")
+    if m["state"]["tool"] != "orbit":
+        fail("selecting a pose left the tool %r" % m["state"]["tool"])
+
 for lang in ("en", "ru", "uk"):
     lib = os.path.join(work, lang + ".json")
     with open(lib, encoding="utf-8") as f:
@@ -29,6 +53,8 @@ for lang in ("en", "ru", "uk"):
     print("%s: %d keys, %d labels without glyphs" % (lang, len(keys), len(bad)))
     if bad:
         fail("%s: labels drawn with the fallback glyph: %s" % (lang, json.dumps(bad, ensure_ascii=False)[:600]))
+    if lang == "en":
+        tools(ed)
     ed.kill()
 print("PASS")
 PY
