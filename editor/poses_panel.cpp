@@ -247,20 +247,30 @@ void Editor::drawPoseInspector() {
             modify(v);
             return makeSetActivation(key, m.name, v);
         };
+        // A pose's slider edits that pose: the viewport shows it from the drag's start (not
+        // the timeline's state, where the edit may not show at all).
+        auto showEdited = [&] {
+            if (ImGui::IsItemActivated() && (view_.source != FaceSource::Pose || compare_.showB))
+                selectPose(key);
+        };
         ImGui::PushItemWidth(-70.0f * float(scale_));
         changed = ui::sliderParameter("α0", &a, SliderParameter::Alpha0, "%.3f");
         continuousEdit("Change " + what + " α0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.alpha0 = a; }); });
+        showEdited();
         changed = ui::sliderParameter("β0", &b, SliderParameter::Beta0, "%.3f");
         continuousEdit("Change " + what + " β0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.beta0 = b; }); });
+        showEdited();
         changed = ui::sliderParameter("r0", &r, SliderParameter::R0, "%.4f");
         continuousEdit("Change " + what + " r0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.r0 = r; }); });
+        showEdited();
         changed = ui::sliderParameter("σ", &sigma, SliderParameter::Sigma,
                                       current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
         continuousEdit("Change " + what + " σ", changed,
                        [&] { return set([&](MuscleActivation& v) { v.sigma = sigma; }); });
+        showEdited();
         ImGui::PopItemWidth();
         ImGui::TextDisabled("peak α %.4f  β %.4f  r %.5f", current.alpha0 / kTwoPi,
                             current.beta0 / kTwoPi, current.r0 / kTwoPi);

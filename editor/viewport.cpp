@@ -61,6 +61,18 @@ void Editor::drawViewport() {
                 view_.source = FaceSource::Pose;
             }
         }
+        {  // Which state the face shows: a pose, or the timeline at the playhead.
+            char shows[96] = "";
+            const Pose* shown = shownPose();
+            if (view_.source == FaceSource::Timeline && playback_.timeline)
+                std::snprintf(shows, sizeof shows, "Showing: timeline at %.2f s",
+                              playback_.playhead);
+            else if (shown)
+                std::snprintf(shows, sizeof shows, "Showing: pose %s", shown->key.c_str());
+            ImGui::SameLine();
+            ImGui::TextDisabled("%s", shows);
+            ui::record("showing", "text", shows);
+        }
         const ImVec2 avail = ImGui::GetContentRegionAvail();
         if (avail.x > 4 && avail.y > 4) {
             ui::invisibleButton("viewport", avail,

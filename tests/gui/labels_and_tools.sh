@@ -4,7 +4,9 @@
 #   Ukrainian ʼ) are drawn from the font atlas: no label of the pose list, the timeline's
 #   segments or the phonemes' labels has a character the atlas lacks (ImGui's "?");
 # - the Place tool disarms (back to Orbit) when another muscle or a pose is selected, so an
-#   orbit drag can no longer move the muscle it was armed for.
+#   orbit drag can no longer move the muscle it was armed for;
+# - after Speak the viewport says it shows the timeline at t; dragging a pose's slider shows
+#   that pose (and says so), instead of leaving the timeline's face on screen.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -40,6 +42,18 @@ def tools(ed):
     m = ed.wait(lambda m: m["state"]["selected_pose"] == "ɪ", "the pose ɪ selected")
     if m["state"]["tool"] != "orbit":
         fail("selecting a pose left the tool %r" % m["state"]["tool"])
+
+    ed.type_into("Timeline/Text", "hi", lambda m: m["state"]["text"])
+    ed.key("Return")
+    m = ed.wait(lambda m: m["state"]["face_source"] == "timeline" and not m["state"]["playing"] and
+                m["widgets"]["Viewport/showing"]["value"].startswith("Showing: timeline at"),
+                "the spoken phrase played out")
+    print(m["widgets"]["Viewport/showing"]["value"])
+    ed.drag("Inspector/pose/jaw_open/β0", 30)
+    m = ed.wait(lambda m: m["state"]["undo"].startswith("Change jaw_open of ɪ β0"), "the slider drag")
+    print(m["widgets"]["Viewport/showing"]["value"], "- face:", m["state"]["face_source"])
+    if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
+        fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
 
 for lang in ("en", "ru", "uk"):
     lib = os.path.join(work, lang + ".json")
