@@ -113,8 +113,9 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
 
 Editor::~Editor() {
     saveSettings();
-    // A clean quit leaves no recovery file behind (a dirty one was discarded by the user).
-    if (exit_ && !doc_.isDirty()) {
+    // A clean quit leaves no recovery file behind: exit_ is set once every question was
+    // answered (saved, or Don't save: the changes given up).
+    if (exit_) {
         try {
             discardRecovery(doc_);
         } catch (const std::exception&) {
@@ -544,6 +545,7 @@ bool Editor::openDocument(const std::string& path) {
 
 void Editor::adoptDocument(Document doc) {
     doc_ = std::move(doc);
+    autosave_.givenUp.reset();  // another document's revisions
     documentChanged();
 }
 
@@ -718,6 +720,7 @@ void Editor::drawModals() {
             }
             autosave_.revision.reset();
             if (doc_.inGroup()) doc_.cancelGroup();
+            autosave_.givenUp = doc_.revision();
             auto action = std::move(modals_.pendingAction);
             modals_.pendingAction = nullptr;
             if (action) action();
@@ -757,6 +760,7 @@ void Editor::drawModals() {
 // ---- Autosave and settings -------------------------------------------------------------------
 
 void Editor::autosave(double now) {
+    if (autosave_.givenUp == doc_.revision()) return;  // answered Don't save
     if (!doc_.isDirty()) {
         // Undone back to the saved state: the recovery file holds nothing worth offering.
         if (autosave_.revision) {

@@ -183,6 +183,10 @@ struct AutosaveState {
     static constexpr double kSeconds = 3.0;  // at most one write per this many seconds
     double lastWrite = 0.0;                  // when it last tried to write (glfwGetTime)
     std::optional<std::uint64_t> revision;
+    // The revision "Don't save" was answered for: its changes are given up, so autosave must
+    // not write them back (while the next question, the take's, is open); an edit after a
+    // Cancel makes a new revision and autosave goes on.
+    std::optional<std::uint64_t> givenUp;
 };
 
 // The modals of the frame (editor.cpp): unsaved changes, recovery, errors.

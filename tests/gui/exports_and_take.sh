@@ -6,7 +6,11 @@
 #   (Cancel keeps the file, Replace writes it);
 # - with an aligned take open every export follows the take: the track's and the cue file's
 #   length are the recording's, the cue file names the recording (soundFile), the glTF
-#   animation ends with the recording, and the video lasts as long and carries its sound.
+#   animation ends with the recording, and the video lasts as long and carries its sound;
+# - Align reads the text field as it is now; the text edited after an align offers to
+#   re-align (one undo step);
+# - Quit with an unsaved library and an unsaved take, Don't save to both: autosave writes
+#   nothing while the take's question waits, and the clean quit leaves no recovery file.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/poses/en.json" "$work/en.json"
@@ -16,7 +20,7 @@ mkdir -p "$work/out"
 espeak-ng -v en -s 110 -w "$work/line.wav" "hello world"
 
 drive <<'PY'
-import hashlib, json, os, subprocess
+import hashlib, json, os, subprocess, time
 from ui_driver import Editor, fail
 
 work = os.environ["WORK"]
@@ -177,6 +181,24 @@ print("re-aligned %r: %d words; undo %r" % (m["state"]["take"]["transcript"],
                                             len(m["state"]["take"]["words"]), m["state"]["undo"]))
 if len(m["state"]["take"]["words"]) != 1 or m["state"]["undo"] != "Align the edited transcript":
     fail("the edited transcript's re-align: %r" % m["state"]["take"])
-ed.kill()
+
+# 7. Quit, Don't save to the library and to the take: no recovery file, then or after.
+recovery = os.path.join(work, "state", "recovery")
+def recovery_files():
+    return os.listdir(recovery) if os.path.isdir(recovery) else []
+ed.drag("Inspector/pose/jaw_open/β0", 30)
+ed.wait(lambda m: m["state"]["dirty"] and m["state"]["take"]["dirty"], "both documents unsaved")
+ed.key("ctrl+q")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved changes", "the library's question")
+ed.click("Unsaved changes/Don't save")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the take's question")
+ed.fresh()
+time.sleep(3.5)  # longer than autosave's period (AutosaveState::kSeconds)
+if recovery_files():
+    fail("autosave wrote %s after Don't save" % recovery_files())
+ed.click("Unsaved take/Don't save")
+ed.wait_exit()
+if recovery_files():
+    fail("a clean quit left %s" % recovery_files())
 print("PASS")
 PY
