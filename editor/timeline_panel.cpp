@@ -243,7 +243,12 @@ void Editor::drawTimelineCanvas() {
             drag.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
             drag.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
-            doc_.beginGroup("Retime " + t.sound.text);
+            // A letter by its text; a pause by its kind (its text is ", " or " ").
+            const PauseKind pause = pauseKindOf(t.sound.text);
+            doc_.beginGroup(t.sound.kind != Sound::Kind::Pause ? "Retime " + t.sound.text
+                            : pause == PauseKind::Sentence     ? "Retime the sentence pause"
+                            : pause == PauseKind::Comma        ? "Retime the comma pause"
+                                                               : "Retime the word pause");
         } else {
             timelineDrag_.scrubbing = true;
             timelineDrag_.scrubStart = playback_.playhead;

@@ -6,7 +6,8 @@
 # - the Place tool disarms (back to Orbit) when another muscle or a pose is selected, so an
 #   orbit drag can no longer move the muscle it was armed for;
 # - after Speak the viewport says it shows the timeline at t; dragging a pose's slider shows
-#   that pose (and says so), instead of leaving the timeline's face on screen.
+#   that pose (and says so), instead of leaving the timeline's face on screen;
+# - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ").
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -54,6 +55,20 @@ def tools(ed):
     print(m["widgets"]["Viewport/showing"]["value"], "- face:", m["state"]["face_source"])
     if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
         fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
+
+    ed.click("Timeline/Source")
+    ed.click("Timeline/Source/letters")
+    ed.wait(lambda m: m["state"]["source"] == "letters", "the letter rules")
+    ed.type_into("Timeline/Text", "hi, hi", lambda m: m["state"]["text"])
+    ed.key("Return")
+    m = ed.wait(lambda m: any("," in x["text"] for x in m["state"]["sounds"]) and
+                not m["state"]["playing"], "the phrase with a comma")
+    k = next(i for i, x in enumerate(m["state"]["sounds"]) if "," in x["text"])
+    ed.drag("Timeline/end %d" % k, 20)
+    m = ed.wait(lambda m: m["state"]["undo"].startswith("Retime"), "the pause's retime")
+    print("undo:", m["state"]["undo"])
+    if m["state"]["undo"] != "Retime the comma pause":
+        fail("the pause's retime is named %r" % m["state"]["undo"])
 
 for lang in ("en", "ru", "uk"):
     lib = os.path.join(work, lang + ".json")
