@@ -178,7 +178,10 @@ class Editor {
     void handleShortcuts();
     // A button for action `id` (label: its name), greyed out when the action cannot run (with
     // why, or its keys, as the tooltip); runs it when clicked. Returns whether it ran.
-    bool actionButton(const char* id, const char* label = nullptr, bool small = false);
+    // `width` > 0: the button's width in pixels (a label that changes keeps its neighbours in
+    // place).
+    bool actionButton(const char* id, const char* label = nullptr, bool small = false,
+                      float width = 0.0f);
     void drawHelpWindow();  // every action with its keys (Help > Keys and actions…, F1)
 
     // ---- face.cpp

@@ -630,12 +630,13 @@ void Editor::handleShortcuts() {
         }
 }
 
-bool Editor::actionButton(const char* id, const char* label, bool small) {
+bool Editor::actionButton(const char* id, const char* label, bool small, float width) {
     const Action& a = actions_.get(id);
     const bool can = a.canRun();
     ImGui::BeginDisabled(!can);
     const std::string text = label ? label : a.name.c_str();
-    const bool pressed = small ? ImGui::SmallButton(text.c_str()) : ImGui::Button(text.c_str());
+    const bool pressed =
+        small ? ImGui::SmallButton(text.c_str()) : ImGui::Button(text.c_str(), {width, 0.0f});
     // In the ui-map with its action and whether it can run (what greys it out).
     ui::record(text.c_str(), "button", {{"enabled", can}, {"action", a.id}});
     ImGui::EndDisabled();

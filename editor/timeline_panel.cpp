@@ -72,7 +72,12 @@ void Editor::drawTimelineWindow() {
     ImGui::SameLine();
     drawSourceChoice();
     ImGui::SameLine();
-    actionButton("play.toggle", playback_.playing ? "Pause###Play" : "Play###Play");
+    // As wide as its wider label: Loop, Speed and Blend stay put when Play becomes Pause.
+    const float playWidth =
+        std::max(ImGui::CalcTextSize("Play").x, ImGui::CalcTextSize("Pause").x) +
+        2.0f * ImGui::GetStyle().FramePadding.x;
+    actionButton("play.toggle", playback_.playing ? "Pause###Play" : "Play###Play", false,
+                 playWidth);
     ImGui::SameLine();
     ui::checkbox("Loop", &playback_.loop);
     ImGui::SameLine();

@@ -7,7 +7,8 @@
 #   orbit drag can no longer move the muscle it was armed for;
 # - after Speak the viewport says it shows the timeline at t; dragging a pose's slider shows
 #   that pose (and says so), instead of leaving the timeline's face on screen;
-# - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ").
+# - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ");
+# - Loop, Speed and Blend stay where they are when Play becomes Pause.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -69,6 +70,19 @@ def tools(ed):
     print("undo:", m["state"]["undo"])
     if m["state"]["undo"] != "Retime the comma pause":
         fail("the pause's retime is named %r" % m["state"]["undo"])
+
+    def places(m):
+        return [m["widgets"]["Timeline/" + k]["rect"][0] for k in ("Loop", "Speed", "Blend")]
+    ed.click("Timeline/Loop")
+    m = ed.wait(lambda m: m["state"]["loop"] and not m["state"]["playing"], "Loop on, paused")
+    paused = places(m)
+    ed.click("Timeline/Play")
+    m = ed.wait(lambda m: m["state"]["playing"], "playing")
+    print("Loop, Speed, Blend at x", paused, "paused,", places(m), "playing")
+    if places(m) != paused:
+        fail("Loop, Speed and Blend moved when Play became Pause: %s -> %s" % (paused, places(m)))
+    ed.click("Timeline/Play")
+    ed.click("Timeline/Loop")
 
 for lang in ("en", "ru", "uk"):
     lib = os.path.join(work, lang + ".json")
