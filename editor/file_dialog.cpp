@@ -238,6 +238,10 @@ void Editor::drawFileDialog() {
         return;
     }
     openModal_ = "file dialog";
+    {  // the dialog's own rectangle (a test checks its buttons lie inside)
+        const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        ui::recordRect("window", "", "window", pos, {pos.x + size.x, pos.y + size.y});
+    }
     ImGui::TextUnformatted("Path");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
@@ -253,8 +257,11 @@ void Editor::drawFileDialog() {
                                                    ImGui::GetContentRegionAvail().x)
                                        .y +
                                    style.ItemSpacing.y;
+    // The Export cues dialog's Shapes row is a line of its own above the buttons.
+    const float shapesH =
+        dialog_.mode == FileDialogMode::ExportCues ? ImGui::GetFrameHeightWithSpacing() : 0.0f;
     const float footer = ImGui::GetFrameHeightWithSpacing() + errorH + style.ItemSpacing.y +
-                         meshExportOptionsHeight();
+                         meshExportOptionsHeight() + shapesH;
     ui::beginChild("files", {0, -footer}, true);
     std::string navigate;
     if (ui::selectable("../", false)) navigate = fs::path(dialog_.directory).parent_path().string();

@@ -67,8 +67,14 @@ ed.wait(lambda m: m["state"]["modal"] == "", "the track export")
 if not os.path.exists(os.path.join(out, "first-track.json")):
     fail("no track written")
 
-# The next export proposes the last export folder.
+# The next export proposes the last export folder; the cue dialog's buttons are inside it.
 m = open_export("Cues: Rhubarb JSON…")
+wx, wy, ww, wh = m["widgets"]["file dialog/window"]["rect"]
+for b in ("Export", "Cancel"):
+    bx, by, bw, bh = ed.widget("file dialog/" + b)["rect"]
+    if by + bh > wy + wh - 2:
+        fail("the cue dialog's %s button (%r) is clipped by the dialog (%r)" %
+             (b, [bx, by, bw, bh], [wx, wy, ww, wh]))
 if path_field(m) != os.path.join(out, "en-cues.json"):
     fail("Export cues proposes %r, not the last export folder" % path_field(m))
 ed.key("Return")
