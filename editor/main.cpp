@@ -239,6 +239,7 @@ int main(int argc, char** argv) {
         constexpr int kBenchWarmup = 5;
         int frame = 0, quiet = 0, fbw = 0, fbh = 0;
         double last = glfwGetTime(), lastEnd = last;
+        double idle = 0.0;  // seconds waited for input since lastEnd: not a frame's time
         double start = last, tUi = last, tHead = last, tImgui = last;  // the submitted frame's
         bool submitted = false;  // a frame is drawn (or being drawn) but not yet on screen
         // Only what changed is drawn and copied to the screen where the back buffer keeps its
@@ -268,7 +269,10 @@ int main(int argc, char** argv) {
             else
                 partial.present(shownDamage.rects, fbh);
             const double end = glfwGetTime();
-            editor.setFrameTime((end - lastEnd) * 1000.0);
+            // The frame time of drawn frames: an idle wait between two frames is not drawing
+            // (it read as "p95 254 ms · 5 fps" in an idle editor).
+            editor.setFrameTime((end - lastEnd - idle) * 1000.0);
+            idle = 0.0;
             if (o.benchFrames && measured > 0) {
                 benchTimes.push_back((end - lastEnd) * 1000.0);
                 phases[0] += tUi - start;
@@ -284,7 +288,9 @@ int main(int argc, char** argv) {
                 present();  // nothing may wait behind the sleep
                 // Under a test's driver (--ui-map) an idle editor looks again sooner, so what
                 // the driver did shows in the map without waiting out the idle sleep.
+                const double waitStart = glfwGetTime();
                 glfwWaitEventsTimeout(o.uiMap.empty() ? 0.25 : kUiMapIdleWait);
+                idle += glfwGetTime() - waitStart;
             } else {
                 glfwPollEvents();
             }

@@ -8,13 +8,14 @@
 # - after Speak the viewport says it shows the timeline at t; dragging a pose's slider shows
 #   that pose (and says so), instead of leaving the timeline's face on screen;
 # - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ");
-# - Loop, Speed and Blend stay where they are when Play becomes Pause.
+# - Loop, Speed and Blend stay where they are when Play becomes Pause;
+# - an idle editor's frame time is that of its drawn frames, not of the waits between them.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
 
 drive <<'PY'
-import json, os
+import json, os, time
 from ui_driver import Editor, fail
 
 work = os.environ["WORK"]
@@ -83,6 +84,13 @@ def tools(ed):
         fail("Loop, Speed and Blend moved when Play became Pause: %s -> %s" % (paused, places(m)))
     ed.click("Timeline/Play")
     ed.click("Timeline/Loop")
+    ed.wait(lambda m: not m["state"]["playing"], "paused")
+    time.sleep(4.5)  # most of the last 120 frames idle (waits of 0.05 s between them)
+    m = ed.fresh()
+    ft = m["state"]["frame_ms"]
+    print("idle frame time:", ft)
+    if ft["p50"] >= 45:
+        fail("the idle editor's frame time counts its waits: %r" % ft)
 
 for lang in ("en", "ru", "uk"):
     lib = os.path.join(work, lang + ".json")
