@@ -403,12 +403,13 @@ void Editor::drawStatusBar() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f * float(scale_), 2.0f});
     if (ui::begin("Status", nullptr, flags)) {
         const bool fresh = now_ - status_.time < 10.0;
-        if (!status_.message.empty() && fresh)
-            ImGui::TextUnformatted(status_.message.c_str());
+        const std::string shown = statusShown();
+        if (!shown.empty() && fresh)
+            ImGui::TextUnformatted(shown.c_str());
         else
             ImGui::TextDisabled("%s%s", doc_.isDirty() ? "unsaved changes · " : "",
                                 doc_.isUntitled() ? "untitled library" : doc_.path().c_str());
-        ui::record("status", "text", status_.message);
+        ui::record("status", "text", shown);
         const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
@@ -488,12 +489,12 @@ void Editor::undo() {
         const std::string name = take_.history.undoName();
         if (take_.history.undo(*take_.take)) {
             ++take_.revision;
-            setStatus("Undid " + name);
+            setUndoStatus("Undid " + name);
         }
         return;
     }
     const std::string name = doc_.undoName();
-    if (doc_.undo()) setStatus("Undid " + name);
+    if (doc_.undo()) setUndoStatus("Undid " + name);
 }
 
 void Editor::redo() {
@@ -502,12 +503,12 @@ void Editor::redo() {
         const std::string name = take_.history.redoName();
         if (take_.history.redo(*take_.take)) {
             ++take_.revision;
-            setStatus("Redid " + name);
+            setUndoStatus("Redid " + name);
         }
         return;
     }
     const std::string name = doc_.redoName();
-    if (doc_.redo()) setStatus("Redid " + name);
+    if (doc_.redo()) setUndoStatus("Redid " + name);
 }
 
 // ---- Documents -------------------------------------------------------------------------------
@@ -639,6 +640,19 @@ void Editor::showError(const std::string& title, const std::string& message) {
 void Editor::setStatus(const std::string& message) {
     status_.message = printable(message, Newlines::Keep);  // may quote the file's text
     status_.time = glfwGetTime();
+    status_.describes.reset();
+}
+
+void Editor::setUndoStatus(const std::string& message) {
+    setStatus(message);
+    status_.describes = std::make_tuple(documentSerial_, doc_.revision(), take_.revision);
+}
+
+std::string Editor::statusShown() const {
+    if (status_.describes &&
+        *status_.describes != std::make_tuple(documentSerial_, doc_.revision(), take_.revision))
+        return "";
+    return status_.message;
 }
 
 // ---- Modals ----------------------------------------------------------------------------------
@@ -901,7 +915,7 @@ nlohmann::json Editor::observableState() const {
         {"modal", openModal_},
         {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
         {"file_dialog_error", dialog_.error},
-        {"status", status_.message},
+        {"status", statusShown()},
         {"error", modals_.errorMessage},
         {"jobs", (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0)},
         {"scale", scale_},

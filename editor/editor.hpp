@@ -161,6 +161,9 @@ class Editor {
     void applyScale(double scale);
     void showError(const std::string& title, const std::string& message);
     void setStatus(const std::string& message);
+    // An undo or redo's message: stale (not shown) once either document changes again.
+    void setUndoStatus(const std::string& message);
+    std::string statusShown() const;  // the message, or "" once stale
     nlohmann::json observableState() const;
     nlohmann::json takeState() const;  // the open take, for the ui-map
 

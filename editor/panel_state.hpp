@@ -173,6 +173,9 @@ struct TakeState {
 struct StatusLine {
     std::string message;
     double time = 0.0;  // when it was set (glfwGetTime)
+    // An Undid / Redid message describes the documents as they were then (document serial,
+    // library revision, take revision): once they change it is stale and no longer shown.
+    std::optional<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t>> describes;
 };
 
 // Autosave (editor.cpp). `revision` is not a cache but the record of a side effect: the

@@ -9,7 +9,8 @@
 #   that pose (and says so), instead of leaving the timeline's face on screen;
 # - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ");
 # - Loop, Speed and Blend stay where they are when Play becomes Pause;
-# - an idle editor's frame time is that of its drawn frames, not of the waits between them.
+# - an idle editor's frame time is that of its drawn frames, not of the waits between them;
+# - "Redid …" leaves the status line with the next edit.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -54,6 +55,15 @@ def tools(ed):
     print(m["widgets"]["Viewport/showing"]["value"])
     ed.drag("Inspector/pose/jaw_open/β0", 30)
     m = ed.wait(lambda m: m["state"]["undo"].startswith("Change jaw_open of ɪ β0"), "the slider drag")
+    ed.key("ctrl+z")
+    ed.wait(lambda m: m["state"]["status"].startswith("Undid"), "the undo")
+    ed.key("ctrl+shift+z")
+    ed.wait(lambda m: m["state"]["status"].startswith("Redid"), "the redo")
+    ed.drag("Inspector/pose/jaw_open/α0", 20)
+    m = ed.wait(lambda m: m["state"]["undo"].startswith("Change jaw_open of ɪ α0"), "the next edit")
+    if m["state"]["status"].startswith("Redid") or \
+            m["widgets"]["Status/status"]["value"].startswith("Redid"):
+        fail("the status line still says %r after the next edit" % m["state"]["status"])
     print(m["widgets"]["Viewport/showing"]["value"], "- face:", m["state"]["face_source"])
     if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
         fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
