@@ -258,19 +258,33 @@ void Editor::drawPoseInspector() {
         continuousEdit("Change " + what + " α0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.alpha0 = a; }); });
         showEdited();
+        ui::tooltip(
+            "α0: how far the muscle turns the face's surface sideways, in radians of longitude\n(+ "
+            "towards the head's left); the point under its centre moves α0 / 2π, the bell of "
+            "σ\naround it less");
         changed = ui::sliderParameter("β0", &b, SliderParameter::Beta0, "%.3f");
         continuousEdit("Change " + what + " β0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.beta0 = b; }); });
         showEdited();
+        ui::tooltip(
+            "β0: how far the muscle moves the surface up (+) or down (−), in radians of "
+            "latitude;\nthe point under its centre moves β0 / 2π");
         changed = ui::sliderParameter("r0", &r, SliderParameter::R0, "%.4f");
         continuousEdit("Change " + what + " r0", changed,
                        [&] { return set([&](MuscleActivation& v) { v.r0 = r; }); });
         showEdited();
+        ui::tooltip(
+            "r0: how far the muscle pushes the surface out (+) or pulls it in (−), in head "
+            "units\n(the head's radius is about 1); the point under its centre moves r0 / 2π");
         changed = ui::sliderParameter("σ", &sigma, SliderParameter::Sigma,
                                       current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
         continuousEdit("Change " + what + " σ", changed,
                        [&] { return set([&](MuscleActivation& v) { v.sigma = sigma; }); });
         showEdited();
+        ui::tooltip(
+            "σ: how wide the muscle's bell is, in steps of the control grid: larger moves more "
+            "of\nthe face around its centre. (pose): this pose's own width; (muscle): the "
+            "muscle's");
         ImGui::PopItemWidth();
         ImGui::TextDisabled("peak α %.4f  β %.4f  r %.5f", current.alpha0 / kTwoPi,
                             current.beta0 / kTwoPi, current.r0 / kTwoPi);

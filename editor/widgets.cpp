@@ -108,6 +108,17 @@ void record(const char* label, const char* kind, nlohmann::json value) {
              ImGui::IsItemActive(), missingGlyphs(shownPart(label)));
 }
 
+void tooltip(const char* text) {
+    if (!ImGui::IsItemHovered()) return;
+    ImGui::SetTooltip("%s", text);
+    UiMap* map = currentUiMap();
+    if (!map || !map->enabled()) return;
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    const std::string p = path();
+    map->add((p.empty() ? "" : p + "/") + "tooltip", text, "tooltip", windowName(), min.x, min.y,
+             max.x - min.x, max.y - min.y, true, text);
+}
+
 bool begin(const char* name, bool* open, ImGuiWindowFlags flags) {
     const bool shown = ImGui::Begin(name, open, flags);
     stack().push_back(idPart(name));

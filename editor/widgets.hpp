@@ -37,6 +37,8 @@ bool beginChild(const char* id, ImVec2 size = {0, 0}, bool border = false,
 void endChild();
 
 // Records the last item (ImGui::GetItemRectMin/Max) under `label`.
+// The last item's tooltip, shown while it is hovered, and in the ui-map as "<item>/tooltip".
+void tooltip(const char* text);
 void record(const char* label, const char* kind, nlohmann::json value = nullptr);
 // Records an arbitrary rectangle (screen coordinates) under path/id.
 void recordRect(const std::string& id, const std::string& label, const char* kind, ImVec2 min,

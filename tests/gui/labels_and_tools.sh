@@ -10,7 +10,8 @@
 # - a pause's retime is named by its kind in Undo ("Retime the comma pause", not "Retime , ");
 # - Loop, Speed and Blend stay where they are when Play becomes Pause;
 # - an idle editor's frame time is that of its drawn frames, not of the waits between them;
-# - "Redid …" leaves the status line with the next edit.
+# - "Redid …" leaves the status line with the next edit;
+# - α0, β0, r0 and σ say in a tooltip what they do, in words and units.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -64,6 +65,16 @@ def tools(ed):
     if m["state"]["status"].startswith("Redid") or \
             m["widgets"]["Status/status"]["value"].startswith("Redid"):
         fail("the status line still says %r after the next edit" % m["state"]["status"])
+    for slider, words in (("α0", "radians"), ("β0", "radians"), ("r0", "head units"), ("σ", "grid")):
+        x, y = ed.centre("Inspector/pose/jaw_open/" + slider)
+        ed.move(x, y)
+        m = ed.wait(lambda m: "Inspector/pose/jaw_open/tooltip" in m["widgets"] and
+                    m["widgets"]["Inspector/pose/jaw_open/tooltip"]["value"].startswith(slider + ":"),
+                    "the tooltip of " + slider)
+        tip = m["widgets"]["Inspector/pose/jaw_open/tooltip"]["value"]
+        if words not in tip:
+            fail("the tooltip of %s does not say its unit: %r" % (slider, tip))
+    print("σ's tooltip:", tip.split("\n")[0])
     print(m["widgets"]["Viewport/showing"]["value"], "- face:", m["state"]["face_source"])
     if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
         fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
