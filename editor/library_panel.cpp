@@ -28,7 +28,7 @@ void Editor::drawLibraryInfo() {
         float v = float(*value);
         const bool changed =
             ui::sliderWidening(label, &v, {softRange(p).min, softMax}, hardLimit(p), "%.3f s");
-        if (changed) *value = v;
+        if (changed) *value = fromSlider(v);
         continuousEdit(std::string("Change ") + label, changed,
                        [&] { return makeSetLibraryMetadata(m); });
     };

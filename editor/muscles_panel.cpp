@@ -82,13 +82,13 @@ void Editor::drawMuscleInspector() {
         float ci = float(m.centerI), cj = float(m.centerJ), sigma = float(m.sigma);
         changed = ui::dragFloat("Centre i", &ci, 0.02f, 0.0f, float(nu) - 0.001f, "%.3f");
         continuousEdit("Move " + name, changed,
-                       [&] { return makeSetMuscleCentre(name, ci, m.centerJ); });
+                       [&] { return makeSetMuscleCentre(name, fromSlider(ci), m.centerJ); });
         changed = ui::dragFloat("Centre j", &cj, 0.02f, 0.0f, float(nv - 1), "%.3f");
         continuousEdit("Move " + name, changed,
-                       [&] { return makeSetMuscleCentre(name, m.centerI, cj); });
+                       [&] { return makeSetMuscleCentre(name, m.centerI, fromSlider(cj)); });
         changed = ui::sliderParameter("σ (grid steps)", &sigma, SliderParameter::Sigma, "%.2f");
         continuousEdit("Change σ of " + name, changed,
-                       [&] { return makeSetMuscleSigma(name, sigma); });
+                       [&] { return makeSetMuscleSigma(name, fromSlider(sigma)); });
 
         MuscleMask mask = m.mask;
         bool rows = mask.rows.has_value(), columns = mask.columns.has_value();

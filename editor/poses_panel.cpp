@@ -197,7 +197,7 @@ void Editor::drawPoseInspector() {
         float d = float(*pose->duration);
         changed = ui::sliderParameter("Duration", &d, SliderParameter::PoseDuration, "%.3f s");
         continuousEdit("Change duration of " + key, changed,
-                       [&] { return makeSetPoseDuration(key, double(d)); });
+                       [&] { return makeSetPoseDuration(key, fromSlider(d)); });
     }
     bool keeps = pose->keepsPrevious;
     if (ui::checkbox("Keeps the previous shape", &keeps))
@@ -256,7 +256,7 @@ void Editor::drawPoseInspector() {
         ImGui::PushItemWidth(-70.0f * float(scale_));
         changed = ui::sliderParameter("α0", &a, SliderParameter::Alpha0, "%.3f");
         continuousEdit("Change " + what + " α0", changed,
-                       [&] { return set([&](MuscleActivation& v) { v.alpha0 = a; }); });
+                       [&] { return set([&](MuscleActivation& v) { v.alpha0 = fromSlider(a); }); });
         showEdited();
         ui::tooltip(
             "α0: how far the muscle turns the face's surface sideways, in radians of longitude\n(+ "
@@ -264,22 +264,23 @@ void Editor::drawPoseInspector() {
             "σ\naround it less");
         changed = ui::sliderParameter("β0", &b, SliderParameter::Beta0, "%.3f");
         continuousEdit("Change " + what + " β0", changed,
-                       [&] { return set([&](MuscleActivation& v) { v.beta0 = b; }); });
+                       [&] { return set([&](MuscleActivation& v) { v.beta0 = fromSlider(b); }); });
         showEdited();
         ui::tooltip(
             "β0: how far the muscle moves the surface up (+) or down (−), in radians of "
             "latitude;\nthe point under its centre moves β0 / 2π");
         changed = ui::sliderParameter("r0", &r, SliderParameter::R0, "%.4f");
         continuousEdit("Change " + what + " r0", changed,
-                       [&] { return set([&](MuscleActivation& v) { v.r0 = r; }); });
+                       [&] { return set([&](MuscleActivation& v) { v.r0 = fromSlider(r); }); });
         showEdited();
         ui::tooltip(
             "r0: how far the muscle pushes the surface out (+) or pulls it in (−), in head "
             "units\n(the head's radius is about 1); the point under its centre moves r0 / 2π");
         changed = ui::sliderParameter("σ", &sigma, SliderParameter::Sigma,
                                       current.sigma ? "%.2f (pose)" : "%.2f (muscle)");
-        continuousEdit("Change " + what + " σ", changed,
-                       [&] { return set([&](MuscleActivation& v) { v.sigma = sigma; }); });
+        continuousEdit("Change " + what + " σ", changed, [&] {
+            return set([&](MuscleActivation& v) { v.sigma = fromSlider(sigma); });
+        });
         showEdited();
         ui::tooltip(
             "σ: how wide the muscle's bell is, in steps of the control grid: larger moves more "

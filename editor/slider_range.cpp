@@ -1,7 +1,9 @@
 #include "slider_range.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <system_error>
 
 #include "articula/library/library_rules.hpp"
 
@@ -68,6 +70,16 @@ ValueRange sliderRange(double value, ValueRange soft, ValueRange hard) {
 
 ValueRange sliderRange(SliderParameter p, double value) {
     return sliderRange(value, softRange(p), hardLimit(p));
+}
+
+double fromSlider(float value) {
+    if (!std::isfinite(value)) return double(value);
+    char text[32];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, value);  // shortest
+    if (ec != std::errc()) return double(value);
+    double out = double(value);
+    std::from_chars(text, end, out);  // locale-free, as to_chars
+    return out;
 }
 
 }  // namespace articula::editor

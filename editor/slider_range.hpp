@@ -35,4 +35,9 @@ ValueRange softRange(SliderParameter p);
 ValueRange sliderRange(SliderParameter p, double value);
 ValueRange sliderRange(double value, ValueRange soft, ValueRange hard);
 
+// A slider's float as the double a library stores: the shortest decimal that reads back as
+// the same float (0.451f -> 0.451, not 0.45100000500679016), so a saved library carries no
+// float noise. Non-finite values pass through.
+double fromSlider(float value);
+
 }  // namespace articula::editor

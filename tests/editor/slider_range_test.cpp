@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "articula/library/library_io.hpp"
 
 namespace articula::editor {
@@ -86,6 +89,16 @@ TEST(SliderRange, HoldsEveryValueOfTheShippedLibrary) {
         }
     }
     EXPECT_GT(checked, 100);
+}
+
+TEST(SliderRange, ASliderFloatIsStoredAsItsShortestDecimal) {
+    EXPECT_EQ(fromSlider(0.451f), 0.451);  // not 0.45100000500679016
+    EXPECT_EQ(fromSlider(-1.25f), -1.25);
+    EXPECT_EQ(fromSlider(0.1f), 0.1);
+    EXPECT_EQ(fromSlider(3e-5f), 3e-5);
+    for (float f : {0.451f, 1.0f / 3.0f, 123.456f, -0.0175f})
+        EXPECT_EQ(float(fromSlider(f)), f);  // the same float back
+    EXPECT_TRUE(std::isnan(fromSlider(std::numeric_limits<float>::quiet_NaN())));
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 # - Loop, Speed and Blend stay where they are when Play becomes Pause;
 # - an idle editor's frame time is that of its drawn frames, not of the waits between them;
 # - "Redid …" leaves the status line with the next edit;
-# - α0, β0, r0 and σ say in a tooltip what they do, in words and units.
+# - α0, β0, r0 and σ say in a tooltip what they do, in words and units;
+# - a value set by a slider is saved as its shortest decimal (0.451, not 0.451000005).
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -75,6 +76,14 @@ def tools(ed):
         if words not in tip:
             fail("the tooltip of %s does not say its unit: %r" % (slider, tip))
     print("σ's tooltip:", tip.split("\n")[0])
+    ed.key("ctrl+s")
+    ed.wait(lambda m: not m["state"]["dirty"], "the save")
+    with open(m["state"]["path"], encoding="utf-8") as f:
+        saved = json.load(f)
+    value = next(p for p in saved["poses"] if p["key"] == "ɪ")["muscles"]["jaw_open"]["alpha0"]
+    print("saved α0:", value)
+    if len(repr(value)) > 10:
+        fail("the slider's value is saved with float noise: %r" % value)
     print(m["widgets"]["Viewport/showing"]["value"], "- face:", m["state"]["face_source"])
     if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
         fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
