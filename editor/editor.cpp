@@ -105,6 +105,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
         } catch (const std::exception& e) {
             setStatus(std::string("cannot look for recovery files: ") + e.what());
         }
+        findTakeRecovery();
     }
     if (!options_.library.empty()) openDocument(options_.library);
     documentChanged();  // the selection for the document (opened, or new when that failed)
@@ -120,6 +121,7 @@ Editor::~Editor() {
             discardRecovery(doc_);
         } catch (const std::exception&) {
         }
+        discardTakeRecovery();
     }
     setCurrentUiMap(nullptr);
 }
@@ -243,13 +245,14 @@ void Editor::advancePlayback(double dt) {
 
 bool Editor::animating() const {
     return playback_.playing || videoJob_ || layout_.pendingScale || view_.dragging ||
-           modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
-           modals_.takeConfirmOpening || dialog_.opening || dialog_.replaceOpening ||
-           poses_.recordOpening;
+           modals_.recoveryOpening || modals_.takeRecoveryOpening || modals_.confirmOpening ||
+           modals_.errorOpening || modals_.takeConfirmOpening || dialog_.opening ||
+           dialog_.replaceOpening || poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
     autosave(now);
+    autosaveTake(now);
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
     const std::string err = uiMap_.endFrame(now, w, h, title_, false, kUiMapInterval);
@@ -748,6 +751,7 @@ void Editor::drawModals() {
     }
 
     drawUnsavedTakeModal();
+    drawTakeRecoveryModal();
 
     if (modals_.errorOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
         !modals_.takeConfirmOpening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {

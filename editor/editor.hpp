@@ -282,6 +282,14 @@ class Editor {
     // `action` now, or after asking Save / Don't save / Cancel when the take has unsaved edits.
     void guardUnsavedTake(const std::string& what, std::function<void()> action);
     void drawUnsavedTakeModal();
+    // The take's autosave: while it has unsaved edits it is written every few seconds to a
+    // recovery file of its own (recoveryDirectory()/takes/, its recording as an absolute
+    // path); saving it, Don't save and a clean quit remove it; the next start offers it.
+    std::string takeRecoveryPath() const;
+    void autosaveTake(double now);
+    void discardTakeRecovery();
+    void findTakeRecovery();
+    void drawTakeRecoveryModal();
     bool undoesTake() const;  // Undo / Redo act on the take (edited last) rather than the library
     bool redoesTake() const;
 

@@ -190,6 +190,10 @@ struct AutosaveState {
     // not write them back (while the next question, the take's, is open); an edit after a
     // Cancel makes a new revision and autosave goes on.
     std::optional<std::uint64_t> givenUp;
+    // The take's recovery file (take_panel.cpp): when it was last tried, the take revision it
+    // holds, the take revision Don't save gave up.
+    double takeLastWrite = 0.0;
+    std::optional<std::uint64_t> takeRevision, takeGivenUp;
 };
 
 // The modals of the frame (editor.cpp): unsaved changes, recovery, errors.
@@ -201,6 +205,8 @@ struct ModalState {
     bool runPendingAfterSave = false;  // Save As of an untitled library, then the action
     std::optional<RecoveryFile> recovery;
     bool recoveryOpening = false;
+    std::string takeRecovery;  // a take's recovery file found at start ("": none)
+    bool takeRecoveryOpening = false;
     std::string errorTitle, errorMessage;
     bool errorOpening = false;
 };

@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "articula/align/aligned_source.hpp"
 #include "articula/audio/audio_file.hpp"
+#include "articula/editing/recovery.hpp"
 #include "articula/io/terminal_text.hpp"
 #include "audio_player.hpp"
 #include "editor.hpp"
@@ -91,6 +94,7 @@ bool Editor::saveTake(const std::string& path, std::string* error) {
     if (!take_.take) return false;
     try {
         writeTake(path, *take_.take);
+        discardTakeRecovery();  // the recording's recovery file, before the path changes
         take_.path = path;
         take_.history.markSaved();
         setStatus("Saved take " + path);
@@ -404,12 +408,120 @@ void Editor::drawUnsavedTakeModal() {
     if (ui::button("Don't save", {120 * s, 0})) {
         ImGui::CloseCurrentPopup();
         if (take_.history.inGroup()) take_.history.endGroup();
+        discardTakeRecovery();
+        autosave_.takeGivenUp = take_.revision;  // not written back while quitting
         runPending();
     }
     ImGui::SameLine();
     if (ui::button("Cancel", {120 * s, 0}) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
         modals_.pendingAction = nullptr;
         ImGui::CloseCurrentPopup();
+    }
+    ui::endPopup();
+}
+
+std::string Editor::takeRecoveryPath() const {
+    if (!take_.take) return "";
+    const std::string recording =
+        take_.path.empty() ? take_.take->recording : recordingPath(take_.path, *take_.take);
+    // One file per recording (its absolute path's hash), beside the libraries' recovery files.
+    char name[40];
+    std::snprintf(name, sizeof name, "%016zx.take.json", std::hash<std::string>{}(recording));
+    return (fs::path(recoveryDirectory()) / "takes" / name).string();
+}
+
+void Editor::autosaveTake(double now) {
+    if (!take_.take || options_.noRecovery) return;
+    if (autosave_.takeGivenUp == take_.revision) return;  // answered Don't save
+    if (!take_.history.isDirty()) {
+        if (autosave_.takeRevision) discardTakeRecovery();
+        return;
+    }
+    if (autosave_.takeRevision == take_.revision ||
+        now - autosave_.takeLastWrite < AutosaveState::kSeconds)
+        return;
+    autosave_.takeLastWrite = now;
+    try {
+        Take copy = *take_.take;  // its recording as an absolute path: the copy lives elsewhere
+        std::error_code ec;
+        copy.recording =
+            fs::absolute(take_.path.empty() ? copy.recording : recordingPath(take_.path, copy), ec);
+        const std::string path = takeRecoveryPath();
+        fs::create_directories(fs::path(path).parent_path(), ec);
+        writeTake(path, copy);
+        autosave_.takeRevision = take_.revision;
+    } catch (const std::exception& e) {
+        setStatus(std::string("autosave of the take failed: ") + e.what());
+    }
+}
+
+void Editor::discardTakeRecovery() {
+    autosave_.takeRevision.reset();
+    if (!take_.take) return;
+    try {
+        std::error_code ec;
+        fs::remove(takeRecoveryPath(), ec);
+    } catch (const std::exception&) {
+    }
+}
+
+void Editor::findTakeRecovery() {
+    try {
+        std::error_code ec;
+        const fs::path dir = fs::path(recoveryDirectory()) / "takes";
+        fs::file_time_type newest{};
+        for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+            const std::string name = it->path().filename().string();
+            if (name.size() < 10 || name.substr(name.size() - 10) != ".take.json") continue;
+            const auto t = fs::last_write_time(it->path(), ec);
+            if (modals_.takeRecovery.empty() || t > newest) {
+                modals_.takeRecovery = it->path().string();
+                newest = t;
+            }
+        }
+    } catch (const std::exception&) {
+    }
+    modals_.takeRecoveryOpening = !modals_.takeRecovery.empty();
+}
+
+void Editor::drawTakeRecoveryModal() {
+    if (modals_.takeRecoveryOpening && !modals_.recoveryOpening &&
+        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+        ImGui::OpenPopup("Recover unsaved take?");
+        modals_.takeRecoveryOpening = false;
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            {0.5f, 0.5f});
+    if (!ui::beginPopupModal("Recover unsaved take?", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+        return;
+    openModal_ = "Recover unsaved take";
+    const float s = float(scale_);
+    ImGui::TextUnformatted("The editor did not close cleanly last time. The take's unsaved");
+    ImGui::TextUnformatted("edits (its alignment and boundary fixes) can be restored.");
+    ImGui::TextDisabled("%s", modals_.takeRecovery.c_str());
+    const std::string file = modals_.takeRecovery;
+    if (ui::button("Restore", {120 * s, 0})) {
+        ImGui::CloseCurrentPopup();
+        modals_.takeRecovery.clear();
+        std::string error;
+        try {
+            Take take = readTake(file);
+            auto clip = std::make_shared<const AudioClip>(readAudioFile(take.recording));
+            std::error_code ec;
+            fs::remove(file, ec);
+            adoptTake(std::move(take), std::move(clip), "");
+            take_.history.markUnsaved();  // not on disk: Save take asks where
+            setStatus("Restored the autosaved take (not saved yet)");
+        } catch (const std::exception& e) {
+            showError("Cannot restore the autosaved take", e.what());
+        }
+    }
+    ImGui::SameLine();
+    if (ui::button("Discard", {120 * s, 0})) {
+        ImGui::CloseCurrentPopup();
+        std::error_code ec;
+        fs::remove(file, ec);
+        modals_.takeRecovery.clear();
     }
     ui::endPopup();
 }

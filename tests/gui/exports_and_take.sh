@@ -9,6 +9,8 @@
 #   animation ends with the recording, and the video lasts as long and carries its sound;
 # - Align reads the text field as it is now; the text edited after an align offers to
 #   re-align (one undo step);
+# - take edits are autosaved: after a crash (kill -9) the next start offers the take back
+#   (aligned as it was, unsaved);
 # - Quit with an unsaved library and an unsaved take, Don't save to both: autosave writes
 #   nothing while the take's question waits, and the clean quit leaves no recovery file.
 set -euo pipefail
@@ -188,10 +190,28 @@ print("re-aligned %r: %d words; undo %r" % (m["state"]["take"]["transcript"],
 if len(m["state"]["take"]["words"]) != 1 or m["state"]["undo"] != "Align the edited transcript":
     fail("the edited transcript's re-align: %r" % m["state"]["take"])
 
-# 7. Quit, Don't save to the library and to the take: no recovery file, then or after.
+# 7. The take's edits are autosaved: a crash, and the next start offers them back.
 recovery = os.path.join(work, "state", "recovery")
+takes = os.path.join(recovery, "takes")
 def recovery_files():
-    return os.listdir(recovery) if os.path.isdir(recovery) else []
+    found = [f for f in os.listdir(recovery) if f != "takes"] if os.path.isdir(recovery) else []
+    return found + (os.listdir(takes) if os.path.isdir(takes) else [])
+ed.fresh()
+time.sleep(3.5)  # longer than autosave's period
+if not (os.path.isdir(takes) and os.listdir(takes)):
+    fail("the unsaved take was not autosaved")
+ed.kill()  # SIGKILL: a crash
+ed = Editor(os.environ["EDITOR_BIN"], [lib], work, env)
+ed.wait(lambda m: m["state"]["modal"] == "Recover unsaved take", "the offer of the take")
+ed.click("Recover unsaved take?/Restore")
+m = ed.wait(lambda m: m["state"]["take"] and m["state"]["modal"] == "", "the restored take")
+t = m["state"]["take"]
+print("restored take: %r, aligned %s, %d words, dirty %s" % (t["transcript"], t["aligned"],
+                                                           len(t["words"]), t["dirty"]))
+if t["transcript"] != "hello" or not t["aligned"] or len(t["words"]) != 1 or not t["dirty"]:
+    fail("the restored take is not the one autosaved: %r" % t)
+
+# Quit, Don't save to the library and to the take: no recovery file, then or after.
 ed.drag("Inspector/pose/jaw_open/β0", 30)
 ed.wait(lambda m: m["state"]["dirty"] and m["state"]["take"]["dirty"], "both documents unsaved")
 ed.key("ctrl+q")
@@ -200,8 +220,9 @@ ed.click("Unsaved changes/Don't save")
 ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the take's question")
 ed.fresh()
 time.sleep(3.5)  # longer than autosave's period (AutosaveState::kSeconds)
-if recovery_files():
-    fail("autosave wrote %s after Don't save" % recovery_files())
+library_files = [f for f in recovery_files() if not f.endswith(".take.json")]
+if library_files:  # (the take's own, unanswered yet, may be there)
+    fail("autosave wrote %s after Don't save" % library_files)
 ed.click("Unsaved take/Don't save")
 ed.wait_exit()
 if recovery_files():

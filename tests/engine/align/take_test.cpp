@@ -193,6 +193,15 @@ TEST(TakeCommands, AWordDragAcrossAPauseMovesOnlyThePause) {
     EXPECT_DOUBLE_EQ(p[1].end, 0.60);
 }
 
+TEST(TakeCommands, ARestoredTakeIsUnsavedUntilSaved) {
+    TakeHistory h;
+    EXPECT_FALSE(h.isDirty());
+    h.markUnsaved();
+    EXPECT_TRUE(h.isDirty());
+    h.markSaved();
+    EXPECT_FALSE(h.isDirty());
+}
+
 TEST(TakeCommands, CancellingAGroupLeavesNoStep) {
     Take t = sampleTake();
     const std::string before = takeToJson(t);

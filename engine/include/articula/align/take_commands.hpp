@@ -81,6 +81,8 @@ class TakeHistory {
     void cancelGroup(Take& take);
     bool inGroup() const { return group_ != nullptr; }
     void markSaved() { saved_ = static_cast<long long>(position_); }
+    // No position is the saved one (a take restored from a recovery file: not on disk).
+    void markUnsaved() { saved_ = -1; }
     bool isDirty() const { return saved_ != static_cast<long long>(position_); }
 
   private:
