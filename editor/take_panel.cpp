@@ -431,7 +431,7 @@ std::string Editor::takeRecoveryPath() const {
 }
 
 void Editor::autosaveTake(double now) {
-    if (!take_.take || options_.noRecovery) return;
+    if (!take_.take) return;
     if (autosave_.takeGivenUp == take_.revision) return;  // answered Don't save
     if (!take_.history.isDirty()) {
         if (autosave_.takeRevision) discardTakeRecovery();
