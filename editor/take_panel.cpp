@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr float kBoundaryRadius = 4.0f;  // pixels either side of a boundary (times the scale)
+// Pixels either side of a boundary that grab it (times the scale): a 6 px margin each side.
+constexpr float kBoundaryRadius = 6.0f;
 
 std::string seconds(double s) {
     char text[32];

@@ -9,6 +9,7 @@
 #   animation ends with the recording, and the video lasts as long and carries its sound;
 # - Align reads the text field as it is now; the text edited after an align offers to
 #   re-align (one undo step);
+# - a phoneme boundary is grabbed 5 px beside it (a 6 px margin each side);
 # - take edits are autosaved: after a crash (kill -9) the next start offers the take back
 #   (aligned as it was, unsaved);
 # - Quit with an unsaved library and an unsaved take, Don't save to both: autosave writes
@@ -179,6 +180,20 @@ if abs(kinds["video"] - seconds) > 0.1 or abs(kinds["audio"] - seconds) > 0.1:
     fail("the take's video lasts %r, the take %.3f s" % (kinds, seconds))
 if digest(lib) != lib_digest:
     fail("the library changed")
+
+# 8. A boundary grabbed 5 px to its right (the 6 px margin): dragged, one fix recorded.
+m = ed.fresh()
+bounds = sorted((w["rect"][0] + w["rect"][2] / 2.0, k) for k, w in m["widgets"].items()
+                if k.startswith("Timeline/boundary "))
+gaps = [(min(bounds[i][0] - bounds[i - 1][0], bounds[i + 1][0] - bounds[i][0]), bounds[i][1])
+        for i in range(1, len(bounds) - 1)]
+gap, key = max(gaps)
+x, y, w, h = m["widgets"][key]["rect"]
+print("boundary %s, %.0f px from its neighbours" % (key, gap))
+if gap < 14:
+    fail("no boundary stands apart enough to test the grab margin: %r" % bounds)
+ed.drag(key, 12, fx=(w / 2.0 + 5) / w, fy=0.7)
+m = ed.wait(lambda m: m["state"]["take"]["corrections"] == 1, "the boundary grabbed 5 px beside it")
 
 # 4. The transcript edited after the align: an offer to re-align, one undo step.
 ed.type_into("Timeline/Text", "hello", lambda m: m["state"]["text"])
