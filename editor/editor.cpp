@@ -27,15 +27,22 @@ constexpr const char* kFontPaths[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSa
 constexpr float kBaseFontSize = 16.0f;
 constexpr std::size_t kFrameTimeWindow = 120;
 
-// Glyphs the editor shows: Latin, Cyrillic (the letters of the libraries), Greek (α β σ),
-// punctuation (• — …), arrows and a few symbols.
+// Glyphs the editor shows: Latin with its extensions and IPA (the English library's keys
+// and eSpeak's phonemes: ɪ ɛ ʌ ɔ ʊ ə ɝ ː θ ð ʃ ʒ ɹ ŋ), combining marks, Cyrillic (the letters
+// of the libraries), Greek (α β σ), punctuation (• — …), arrows and a few symbols.
 const ImWchar* glyphRanges() {
     static ImVector<ImWchar> ranges;
     if (ranges.empty()) {
         ImFontGlyphRangesBuilder builder;
         builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesCyrillic());
-        static const ImWchar extra[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2190, 0x21FF, 0x2200,
-                                        0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
+        static const ImWchar extra[] = {
+            0x0100, 0x024F,  // Latin Extended-A and -B
+            0x0250, 0x02FF,  // IPA Extensions, Spacing Modifier Letters (ː ˈ ˌ ʰ)
+            0x0300, 0x036F,  // Combining Diacritical Marks
+            0x0370, 0x03FF,  // Greek
+            0x1D00, 0x1DBF,  // Phonetic Extensions
+            0x1E00, 0x1EFF,  // Latin Extended Additional
+            0x2000, 0x206F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
         builder.AddRanges(extra);
         builder.BuildRanges(&ranges);
     }
@@ -98,6 +105,7 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
         } catch (const std::exception& e) {
             setStatus(std::string("cannot look for recovery files: ") + e.what());
         }
+        findTakeRecovery();
     }
     if (!options_.library.empty()) openDocument(options_.library);
     documentChanged();  // the selection for the document (opened, or new when that failed)
@@ -106,12 +114,14 @@ Editor::Editor(GLFWwindow* window, EditorOptions options)
 
 Editor::~Editor() {
     saveSettings();
-    // A clean quit leaves no recovery file behind (a dirty one was discarded by the user).
-    if (exit_ && !doc_.isDirty()) {
+    // A clean quit leaves no recovery file behind: exit_ is set once every question was
+    // answered (saved, or Don't save: the changes given up).
+    if (exit_) {
         try {
             discardRecovery(doc_);
         } catch (const std::exception&) {
         }
+        discardTakeRecovery();
     }
     setCurrentUiMap(nullptr);
 }
@@ -172,9 +182,26 @@ void Editor::frame(double dt) {
     drawHelpWindow();
     drawFileDialog();
     handleShortcuts();
+    disarmPlaceOnSelection();
     updateFace();
     updateTitle();
     if (uiMap_.enabled()) uiMap_.setState(observableState());
+}
+
+void Editor::disarmPlaceOnSelection() {
+    if (view_.tool != Tool::PlaceMuscle) {
+        view_.placeArmedWith.reset();
+        return;
+    }
+    auto selection = std::make_tuple(muscles_.selected, poses_.selected, grid_.selected);
+    if (!view_.placeArmedWith) {
+        view_.placeArmedWith = std::move(selection);
+    } else if (*view_.placeArmedWith != selection &&
+               view_.gesture.kind == ViewportGesture::Kind::None) {
+        view_.tool = Tool::Orbit;
+        view_.placeArmedWith.reset();
+        setStatus("Place tool off: something else was selected (back to Orbit)");
+    }
 }
 
 void Editor::advancePlayback(double dt) {
@@ -218,15 +245,17 @@ void Editor::advancePlayback(double dt) {
 
 bool Editor::animating() const {
     return playback_.playing || videoJob_ || layout_.pendingScale || view_.dragging ||
-           modals_.recoveryOpening || modals_.confirmOpening || modals_.errorOpening ||
-           modals_.takeConfirmOpening || dialog_.opening || poses_.recordOpening;
+           modals_.recoveryOpening || modals_.takeRecoveryOpening || modals_.confirmOpening ||
+           modals_.errorOpening || modals_.takeConfirmOpening || dialog_.opening ||
+           dialog_.replaceOpening || poses_.recordOpening;
 }
 
 void Editor::afterFrame(double now) {
     autosave(now);
+    autosaveTake(now);
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
-    const std::string err = uiMap_.endFrame(now, w, h, title_);
+    const std::string err = uiMap_.endFrame(now, w, h, title_, false, kUiMapInterval);
     if (!err.empty()) setStatus("ui-map: " + err);
 }
 
@@ -377,12 +406,13 @@ void Editor::drawStatusBar() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f * float(scale_), 2.0f});
     if (ui::begin("Status", nullptr, flags)) {
         const bool fresh = now_ - status_.time < 10.0;
-        if (!status_.message.empty() && fresh)
-            ImGui::TextUnformatted(status_.message.c_str());
+        const std::string shown = statusShown();
+        if (!shown.empty() && fresh)
+            ImGui::TextUnformatted(shown.c_str());
         else
             ImGui::TextDisabled("%s%s", doc_.isDirty() ? "unsaved changes · " : "",
                                 doc_.isUntitled() ? "untitled library" : doc_.path().c_str());
-        ui::record("status", "text", status_.message);
+        ui::record("status", "text", shown);
         const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
@@ -462,12 +492,12 @@ void Editor::undo() {
         const std::string name = take_.history.undoName();
         if (take_.history.undo(*take_.take)) {
             ++take_.revision;
-            setStatus("Undid " + name);
+            setUndoStatus("Undid " + name);
         }
         return;
     }
     const std::string name = doc_.undoName();
-    if (doc_.undo()) setStatus("Undid " + name);
+    if (doc_.undo()) setUndoStatus("Undid " + name);
 }
 
 void Editor::redo() {
@@ -476,12 +506,12 @@ void Editor::redo() {
         const std::string name = take_.history.redoName();
         if (take_.history.redo(*take_.take)) {
             ++take_.revision;
-            setStatus("Redid " + name);
+            setUndoStatus("Redid " + name);
         }
         return;
     }
     const std::string name = doc_.redoName();
-    if (doc_.redo()) setStatus("Redid " + name);
+    if (doc_.redo()) setUndoStatus("Redid " + name);
 }
 
 // ---- Documents -------------------------------------------------------------------------------
@@ -519,6 +549,7 @@ bool Editor::openDocument(const std::string& path) {
 
 void Editor::adoptDocument(Document doc) {
     doc_ = std::move(doc);
+    autosave_.givenUp.reset();  // another document's revisions
     documentChanged();
 }
 
@@ -612,6 +643,19 @@ void Editor::showError(const std::string& title, const std::string& message) {
 void Editor::setStatus(const std::string& message) {
     status_.message = printable(message, Newlines::Keep);  // may quote the file's text
     status_.time = glfwGetTime();
+    status_.describes.reset();
+}
+
+void Editor::setUndoStatus(const std::string& message) {
+    setStatus(message);
+    status_.describes = std::make_tuple(documentSerial_, doc_.revision(), take_.revision);
+}
+
+std::string Editor::statusShown() const {
+    if (status_.describes &&
+        *status_.describes != std::make_tuple(documentSerial_, doc_.revision(), take_.revision))
+        return "";
+    return status_.message;
 }
 
 // ---- Modals ----------------------------------------------------------------------------------
@@ -693,6 +737,7 @@ void Editor::drawModals() {
             }
             autosave_.revision.reset();
             if (doc_.inGroup()) doc_.cancelGroup();
+            autosave_.givenUp = doc_.revision();
             auto action = std::move(modals_.pendingAction);
             modals_.pendingAction = nullptr;
             if (action) action();
@@ -706,6 +751,7 @@ void Editor::drawModals() {
     }
 
     drawUnsavedTakeModal();
+    drawTakeRecoveryModal();
 
     if (modals_.errorOpening && !modals_.recoveryOpening && !modals_.confirmOpening &&
         !modals_.takeConfirmOpening && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
@@ -732,6 +778,7 @@ void Editor::drawModals() {
 // ---- Autosave and settings -------------------------------------------------------------------
 
 void Editor::autosave(double now) {
+    if (autosave_.givenUp == doc_.revision()) return;  // answered Don't save
     if (!doc_.isDirty()) {
         // Undone back to the saved state: the recovery file holds nothing worth offering.
         if (autosave_.revision) {
@@ -872,7 +919,7 @@ nlohmann::json Editor::observableState() const {
         {"modal", openModal_},
         {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
         {"file_dialog_error", dialog_.error},
-        {"status", status_.message},
+        {"status", statusShown()},
         {"error", modals_.errorMessage},
         {"jobs", (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0)},
         {"scale", scale_},

@@ -94,6 +94,11 @@ struct FileDialog {
     bool opening = false;                         // OpenPopup on the next frame
     CueFormat cueFormat = CueFormat::RhubarbTsv;  // ExportCues: which file
     MouthSet cueSet = MouthSet::Rhubarb;          // ExportCues: which shapes
+    // An export onto an existing file asks first: the path waiting for Replace / Cancel, and
+    // the one Replace was answered for (the next accept of that path writes it).
+    std::string replaceAsked, replaceConfirmed;
+    bool replaceOpening = false;
+    std::string exportDirectory;  // where the last export went ("": none yet this session)
 };
 
 class Editor {
@@ -132,6 +137,10 @@ class Editor {
     // Esc while the mouse drags a widget: the drag is undone (its open undo group cancelled,
     // the camera or playhead put back) and the widget let go until the button is released.
     void cancelDragOnEscape();
+    // The Place tool stays armed only for what was selected when it was armed: another
+    // muscle, pose or net selection puts the viewport back to Orbit (once a frame, after the
+    // panels, so the Add that selects its new muscle and arms the tool arms it for that one).
+    void disarmPlaceOnSelection();
     void drawMenuBar();
     void drawStatusBar();
     void drawModals();
@@ -152,6 +161,9 @@ class Editor {
     void applyScale(double scale);
     void showError(const std::string& title, const std::string& message);
     void setStatus(const std::string& message);
+    // An undo or redo's message: stale (not shown) once either document changes again.
+    void setUndoStatus(const std::string& message);
+    std::string statusShown() const;  // the message, or "" once stale
     nlohmann::json observableState() const;
     nlohmann::json takeState() const;  // the open take, for the ui-map
 
@@ -169,7 +181,10 @@ class Editor {
     void handleShortcuts();
     // A button for action `id` (label: its name), greyed out when the action cannot run (with
     // why, or its keys, as the tooltip); runs it when clicked. Returns whether it ran.
-    bool actionButton(const char* id, const char* label = nullptr, bool small = false);
+    // `width` > 0: the button's width in pixels (a label that changes keeps its neighbours in
+    // place).
+    bool actionButton(const char* id, const char* label = nullptr, bool small = false,
+                      float width = 0.0f);
     void drawHelpWindow();  // every action with its keys (Help > Keys and actions…, F1)
 
     // ---- face.cpp
@@ -267,6 +282,14 @@ class Editor {
     // `action` now, or after asking Save / Don't save / Cancel when the take has unsaved edits.
     void guardUnsavedTake(const std::string& what, std::function<void()> action);
     void drawUnsavedTakeModal();
+    // The take's autosave: while it has unsaved edits it is written every few seconds to a
+    // recovery file of its own (recoveryDirectory()/takes/, its recording as an absolute
+    // path); saving it, Don't save and a clean quit remove it; the next start offers it.
+    std::string takeRecoveryPath() const;
+    void autosaveTake(double now);
+    void discardTakeRecovery();
+    void findTakeRecovery();
+    void drawTakeRecoveryModal();
     bool undoesTake() const;  // Undo / Redo act on the take (edited last) rather than the library
     bool redoesTake() const;
 
@@ -275,8 +298,16 @@ class Editor {
     void drawFileDialog();
     void listDirectory();
     void acceptFileDialog();
+    // Why `path` must not be written by the dialog's mode ("" when it may): it is the open
+    // library, the open take or its recording (an export, Save take, Save As).
+    std::string refusedTarget(const std::string& path) const;
+    void drawReplaceQuestion();  // "X exists. Replace it?" over the file dialog
 
     // ---- export.cpp
+    // What the phrase's exports speak and carry (video_job.hpp): the open take when there is
+    // one (its timing, its recording), else the spoken text. None, with why, when the take is
+    // not aligned yet.
+    std::optional<ExportPhrase> exportPhrase(std::string* whyNot) const;
     bool exportPng(const std::string& path);
     bool exportTrack(const std::string& path, bool csv);
     // The phrase's cues (cue_writer.hpp) in dialog_.cueFormat and dialog_.cueSet.

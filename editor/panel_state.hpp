@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "articula/align/take.hpp"
@@ -86,6 +87,9 @@ struct ViewportState {
     FaceSource source = FaceSource::Pose;                        // a pose or the timeline
     bool showNet = false, showMarkers = true, showHeat = false;  // View > Net / Markers / Heat
     Tool tool = Tool::Orbit;
+    // While the Place tool is armed: what was selected when it was (the muscle, the pose, the
+    // net points); selecting anything else disarms it (Editor::disarmPlaceOnSelection).
+    std::optional<std::tuple<int, std::string, std::set<int>>> placeArmedWith;
     ImVec2 canvasMin{0, 0}, canvasMax{0, 0};  // the canvas (ImGui coordinates)
     bool dragging = false;                    // a drag that coarsens the tessellation
     bool coarse = false;                      // the tessellation is coarsened this frame
@@ -169,6 +173,9 @@ struct TakeState {
 struct StatusLine {
     std::string message;
     double time = 0.0;  // when it was set (glfwGetTime)
+    // An Undid / Redid message describes the documents as they were then (document serial,
+    // library revision, take revision): once they change it is stale and no longer shown.
+    std::optional<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t>> describes;
 };
 
 // Autosave (editor.cpp). `revision` is not a cache but the record of a side effect: the
@@ -179,6 +186,14 @@ struct AutosaveState {
     static constexpr double kSeconds = 3.0;  // at most one write per this many seconds
     double lastWrite = 0.0;                  // when it last tried to write (glfwGetTime)
     std::optional<std::uint64_t> revision;
+    // The revision "Don't save" was answered for: its changes are given up, so autosave must
+    // not write them back (while the next question, the take's, is open); an edit after a
+    // Cancel makes a new revision and autosave goes on.
+    std::optional<std::uint64_t> givenUp;
+    // The take's recovery file (take_panel.cpp): when it was last tried, the take revision it
+    // holds, the take revision Don't save gave up.
+    double takeLastWrite = 0.0;
+    std::optional<std::uint64_t> takeRevision, takeGivenUp;
 };
 
 // The modals of the frame (editor.cpp): unsaved changes, recovery, errors.
@@ -190,6 +205,8 @@ struct ModalState {
     bool runPendingAfterSave = false;  // Save As of an untitled library, then the action
     std::optional<RecoveryFile> recovery;
     bool recoveryOpening = false;
+    std::string takeRecovery;  // a take's recovery file found at start ("": none)
+    bool takeRecoveryOpening = false;
     std::string errorTitle, errorMessage;
     bool errorOpening = false;
 };

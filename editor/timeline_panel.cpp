@@ -72,7 +72,12 @@ void Editor::drawTimelineWindow() {
     ImGui::SameLine();
     drawSourceChoice();
     ImGui::SameLine();
-    actionButton("play.toggle", playback_.playing ? "Pause###Play" : "Play###Play");
+    // As wide as its wider label: Loop, Speed and Blend stay put when Play becomes Pause.
+    const float playWidth =
+        std::max(ImGui::CalcTextSize("Play").x, ImGui::CalcTextSize("Pause").x) +
+        2.0f * ImGui::GetStyle().FramePadding.x;
+    actionButton("play.toggle", playback_.playing ? "Pause###Play" : "Play###Play", false,
+                 playWidth);
     ImGui::SameLine();
     ui::checkbox("Loop", &playback_.loop);
     ImGui::SameLine();
@@ -101,6 +106,11 @@ void Editor::drawTimelineWindow() {
     {
         const std::size_t a = std::min(cs.offset, playback_.spokenText.size());
         const std::size_t b = std::min(cs.offset + cs.length, playback_.spokenText.size());
+        // The transcript edited after an align: the offer to align it again.
+        if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
+            actionButton("take.align", "Re-align the edited transcript###realign offer", true);
+            ImGui::SameLine();
+        }
         ImGui::Text("%.2f / %.2f s", playback_.playhead, playback_.timeline->duration());
         ImGui::SameLine(0, 16.0f * s);
         const char* text = playback_.spokenText.c_str();
@@ -238,7 +248,12 @@ void Editor::drawTimelineCanvas() {
             drag.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
             drag.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
-            doc_.beginGroup("Retime " + t.sound.text);
+            // A letter by its text; a pause by its kind (its text is ", " or " ").
+            const PauseKind pause = pauseKindOf(t.sound.text);
+            doc_.beginGroup(t.sound.kind != Sound::Kind::Pause ? "Retime " + t.sound.text
+                            : pause == PauseKind::Sentence     ? "Retime the sentence pause"
+                            : pause == PauseKind::Comma        ? "Retime the comma pause"
+                                                               : "Retime the word pause");
         } else {
             timelineDrag_.scrubbing = true;
             timelineDrag_.scrubStart = playback_.playhead;
