@@ -108,6 +108,19 @@ void gltfMaterials(const std::string& meshPath, CharacterVideo& v) {
     }
 }
 
+// A skin wound counter-clockwise seen from outside: its signed volume (the divergence theorem
+// over its triangles) is positive. Its back faces are then always hidden behind its front,
+// the mouth's cavity included, so the renderer may skip them.
+bool woundOutward(const character::CharacterPrimitive& p) {
+    double volume = 0.0;
+    for (std::size_t t = 0; t + 2 < p.triangles.size(); t += 3) {
+        const glm::dvec3 a(p.positions[p.triangles[t]]), b(p.positions[p.triangles[t + 1]]),
+            c(p.positions[p.triangles[t + 2]]);
+        volume += glm::dot(a, glm::cross(b, c));
+    }
+    return volume > 0.0;
+}
+
 bool isGltfFamily(const std::string& path) {
     const auto dot = path.find_last_of('.');
     std::string ext = dot == std::string::npos ? "" : path.substr(dot);
@@ -149,6 +162,7 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
         part.triangles = p.triangles;
         part.material.baseColour = roleColour(p);
         part.material.doubleSided = true;
+        part.closed = p.role == character::PartRole::Skin && woundOutward(p);
         if (p.role == character::PartRole::Other && eyeShell(p)) {
             part.material.alpha = render::MeshAlpha::Blend;
             part.material.baseColour = {0.2f, 0.15f, 0.15f, 0.12f};
@@ -158,6 +172,8 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
     const std::string meshPath = character::resolvedMeshPath(*v.file, characterPath);
     if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
     v.camera = faceCameraOf(*v.file, view, framing);
+    // The jaw opens by a tenth of the head's height at most: a quarter is a safe bound.
+    v.scene.motionBound = float(0.25 * v.file->landmarks.headHeight());
     return v;
 }
 
@@ -181,7 +197,7 @@ render::Image renderCharacterStill(const CharacterVideo& video, const Pose& pose
     render::MeshRenderer renderer;
     for (const auto& texture : video.scene.textures) renderer.addTexture(texture);
     for (const auto& p : video.scene.parts)
-        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material});
+        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed});
     std::vector<std::vector<glm::vec3>> deltas;
     video.deformer->deformNet(deformedNet(video.file->library, pose), deltas);
     const auto& moving = video.deformer->movingPrimitives();

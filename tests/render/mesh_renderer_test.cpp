@@ -148,6 +148,40 @@ TEST_F(MeshRendering, ShadingTurnsWithTheSurface) {
     EXPECT_LT(turnedSum, flatSum - 30);
 }
 
+TEST_F(MeshRendering, CullingLeavesOutOnlyWhatCannotBeSeen) {
+    auto context = OffscreenContext::create();
+    Framebuffer fb(64, 64, 0);
+    MeshRenderer r;
+    MeshMaterial m;
+    m.texture = r.addTexture(quadrants());
+    Quad q;
+    r.addPart({q.positions, {}, q.uvs, q.triangles, m});
+    // A quad much larger than the view, every corner outside it but on different sides: it
+    // covers the whole picture and must stay.
+    Quad big;
+    for (auto& p : big.positions) p = p * 50.0f - glm::vec3(0, 0, 1);
+    r.addPart({big.positions, {}, big.uvs, big.triangles, m});
+    fb.bind();
+    r.draw(facing(), 64, 64, {.background = {0, 0, 0}});
+    const Image all = fb.read();
+    r.cullOutsideView(facing(), 1.0f, 0.0f);
+    fb.bind();
+    r.draw(facing(), 64, 64, {.background = {0, 0, 0}});
+    EXPECT_EQ(fb.read().rgb, all.rgb) << "nothing in view was left out";
+    // Seen from elsewhere, the small quad is out of view: left out, unless the margin reaches it.
+    Camera away = facing();
+    away.target = {6.0f, 0.0f, 0.0f};
+    r.cullOutsideView(away, 1.0f, 0.0f);
+    fb.bind();
+    r.draw(facing(), 64, 64, {.background = {0, 0, 0}});
+    const Image culled = fb.read();
+    EXPECT_NE(dominant(culled, 26, 26), 0) << "the small quad was culled: the big one shows";
+    r.cullOutsideView(away, 1.0f, 10.0f);
+    fb.bind();
+    r.draw(facing(), 64, 64, {.background = {0, 0, 0}});
+    EXPECT_EQ(fb.read().rgb, all.rgb) << "a margin wide enough keeps it";
+}
+
 TEST_F(MeshRendering, BadPartsAreRefused) {
     auto context = OffscreenContext::create();
     MeshRenderer r;

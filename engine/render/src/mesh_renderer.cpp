@@ -1,5 +1,6 @@
 #include "articula/render/mesh_renderer.hpp"
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -156,6 +157,8 @@ int MeshRenderer::addPart(const MeshPartData& data) {
                                     " was not added");
     Part p;
     p.material = data.material;
+    p.closed = data.closed;
+    p.rest.assign(data.positions.begin(), data.positions.end());
     p.triangles.assign(data.triangles.begin(), data.triangles.end());
     p.indexCount = static_cast<int>(data.triangles.size());
     p.restFaceNormals = vertexNormals(data.positions, data.triangles);
@@ -211,9 +214,51 @@ void MeshRenderer::setPositions(int index, std::span<const glm::vec3> positions)
                     p.normals.data());
 }
 
+void MeshRenderer::cullOutsideView(const Camera& camera, float aspect, float margin) {
+    const glm::mat4 view = camera.view();
+    const float ty = std::tan(camera.fovY / 2.0f), tx = ty * aspect;
+    const float ny = std::sqrt(1.0f + ty * ty), nx = std::sqrt(1.0f + tx * tx);
+    const float nearZ = camera.nearPlane(), farZ = camera.farPlane();
+    // A point's distance outside each side of the view (view space: the eye looks down -z);
+    // positive is outside.
+    const auto outside = [&](const glm::vec3& world, float d[6]) {
+        const glm::vec4 v = view * glm::vec4(world, 1.0f);
+        d[0] = (v.x + v.z * tx) / nx;   // right
+        d[1] = (-v.x + v.z * tx) / nx;  // left
+        d[2] = (v.y + v.z * ty) / ny;   // top
+        d[3] = (-v.y + v.z * ty) / ny;  // bottom
+        d[4] = v.z + nearZ;             // in front of the near plane
+        d[5] = -v.z - farZ;             // beyond the far plane
+    };
+    std::vector<std::array<float, 6>> distance;
+    std::vector<std::uint32_t> kept;
+    for (Part& p : parts_) {
+        distance.resize(p.rest.size());
+        for (std::size_t k = 0; k < p.rest.size(); ++k) outside(p.rest[k], distance[k].data());
+        kept.clear();
+        for (std::size_t t = 0; t + 2 < p.triangles.size(); t += 3) {
+            const auto& a = distance[p.triangles[t]];
+            const auto& b = distance[p.triangles[t + 1]];
+            const auto& c = distance[p.triangles[t + 2]];
+            bool out = false;
+            for (int side = 0; side < 6 && !out; ++side)
+                out = a[side] > margin && b[side] > margin && c[side] > margin;
+            if (!out)
+                kept.insert(kept.end(), {p.triangles[t], p.triangles[t + 1], p.triangles[t + 2]});
+        }
+        glBindVertexArray(p.vao);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
+        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
+                        static_cast<long>(kept.size() * sizeof(std::uint32_t)), kept.data());
+        p.indexCount = static_cast<int>(kept.size());
+    }
+    glBindVertexArray(0);
+}
+
 void MeshRenderer::drawPart(const Part& p) {
     const MeshMaterial& m = p.material;
-    if (m.doubleSided)
+    if (p.indexCount == 0) return;
+    if (m.doubleSided && !p.closed)
         glDisable(GL_CULL_FACE);
     else
         glEnable(GL_CULL_FACE);

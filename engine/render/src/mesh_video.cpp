@@ -29,7 +29,9 @@ bool renderMeshVideo(const MeshScene& scene, const Camera& camera, const VideoSe
     MeshRenderer renderer;
     for (const auto& texture : scene.textures) renderer.addTexture(texture);
     for (const auto& p : scene.parts)
-        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material});
+        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed});
+    if (scene.motionBound >= 0.0f)
+        renderer.cullOutsideView(camera, float(s.width) / float(s.height), scene.motionBound);
     MeshFrameContent content;
     FrameLoop loop;
     loop.sample = [&](std::size_t k) {

@@ -44,6 +44,10 @@ struct MeshPartData {
     std::span<const glm::vec2> uvs;            // n, or empty (the material's factor alone)
     std::span<const std::uint32_t> triangles;  // 3 per triangle, each < n
     MeshMaterial material;
+    // The part is a closed surface wound counter-clockwise seen from outside (its back faces
+    // are always hidden): they are skipped whatever the material's doubleSided says, half the
+    // triangles llvmpipe sets up.
+    bool closed = false;
 };
 
 struct MeshDrawOptions {
@@ -72,16 +76,24 @@ class MeshRenderer {
     void setPositions(int part, std::span<const glm::vec3> positions);
     int partCount() const { return static_cast<int>(parts_.size()); }
 
+    // Leaves out of each part the triangles that lie wholly outside what `camera` sees at
+    // `aspect`, the view grown by `margin` (world units) on every side, at the rest positions:
+    // a posed vertex that moves less than the margin cannot bring a left-out triangle into
+    // view. For a fixed camera (a video): llvmpipe sets up every triangle it is given, seen or
+    // not. Until called, every triangle is drawn; a new call replaces the last.
+    void cullOutsideView(const Camera& camera, float aspect, float margin);
+
     // Opaque and masked parts first, then blended ones without depth writes.
     void draw(const Camera& camera, int width, int height, const MeshDrawOptions& options = {});
 
   private:
     struct Part {
         unsigned vao = 0, positionVbo = 0, normalVbo = 0, uvVbo = 0, ibo = 0;
-        int indexCount = 0;
-        bool hasUv = false;
+        int indexCount = 0;  // drawn (after cullOutsideView)
+        bool hasUv = false, closed = false;
         MeshMaterial material;
         std::vector<std::uint32_t> triangles;
+        std::vector<glm::vec3> rest;                          // rest positions
         std::vector<glm::vec3> restNormals, restFaceNormals;  // file normals; computed at rest
         std::vector<glm::vec3> normals;                       // scratch
     };

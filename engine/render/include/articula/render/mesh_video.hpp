@@ -20,11 +20,16 @@ struct MeshScenePart {
     std::vector<glm::vec2> uvs;                 // may be empty
     std::vector<std::uint32_t> triangles;
     MeshMaterial material;
+    bool closed = false;  // MeshPartData::closed
 };
 
 struct MeshScene {
     std::vector<MeshTexture> textures;
     std::vector<MeshScenePart> parts;
+    // How far (world units) any vertex may move from its rest place: renderMeshVideo leaves out
+    // the triangles further than that outside the view (MeshRenderer::cullOutsideView);
+    // negative draws every triangle.
+    float motionBound = -1.0f;
 };
 
 // What a sampler gives for frame k.
