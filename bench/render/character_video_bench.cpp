@@ -17,6 +17,7 @@
 #include "../../cli/character_video.hpp"
 #include "articula/character/character_mesh.hpp"
 #include "articula/head/muscle_field.hpp"
+#include "articula/render/phrase_frames.hpp"
 #include "articula/speech/text_to_sounds.hpp"
 #include "articula/speech/timeline.hpp"
 #include "video_bench_support.hpp"
@@ -55,15 +56,7 @@ int main(int argc, char** argv) {
         const PoseField field(lib);
         const double fps = 30.0;
         const std::size_t frames = frameCount(timeline.duration(), fps);
-        std::vector<PoseWeight> state;
-        const render::VideoSampler head = [&](std::size_t k, render::VideoFrameContent& c) {
-            const double t = frameTime(k, fps);
-            timeline.stateAt(t, state);
-            field.net(state, c.net);
-            const Sound& s = timeline.sounds()[timeline.soundAt(t)].sound;
-            c.captionOffset = s.offset;
-            c.captionLength = s.length;
-        };
+        const render::VideoSampler head = render::phraseFrames(timeline, field, fps);
         const auto sampler = cli::characterFrames(video, head);
         render::VideoSettings fxaa;
         fxaa.width = width;

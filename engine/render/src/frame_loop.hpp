@@ -3,6 +3,7 @@
 // per frame, sample what the face does, draw it into the framebuffer, read it back, caption
 // it on the CPU, hand it to the sink through the bounded queue (frame k+1 draws while frame k
 // is encoded), report progress; the times of each phase.
+#include <chrono>
 #include <cstddef>
 #include <functional>
 
@@ -10,6 +11,10 @@
 #include "articula/render/video_render.hpp"
 
 namespace articula::render {
+
+using VideoClock = std::chrono::steady_clock;
+// Seconds from `mark` to now; moves `mark` to now (the phases' times).
+double secondsSince(VideoClock::time_point& mark);
 
 struct CaptionSpan {
     std::size_t offset = 0, length = 0;  // bytes of the caption text being spoken

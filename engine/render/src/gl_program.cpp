@@ -52,6 +52,15 @@ unsigned linkProgram(const char* vs, const char* fs) {
     return p;
 }
 
+void beginDraw(bool clear, const glm::vec3& background) {
+    if (clear) {
+        glClearColor(background.r, background.g, background.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+}
+
 void setCameraUniforms(unsigned program, const Camera& camera, float aspect) {
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "uView"), 1, GL_FALSE,

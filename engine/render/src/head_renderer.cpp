@@ -259,12 +259,7 @@ void HeadRenderer::setMarkers(std::span<const Marker> markers) {
 
 void HeadRenderer::draw(const Camera& camera, int width, int height, const DrawOptions& o) {
     const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
-    if (o.clear) {
-        glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
+    beginDraw(o.clear, o.background);
     glEnable(GL_PROGRAM_POINT_SIZE);
     if (o.surface && indexCount_ > 0) {
         if (o.cullBackFaces) {

@@ -277,12 +277,7 @@ void MeshRenderer::drawPart(const Part& p) {
 
 void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshDrawOptions& o) {
     const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
-    if (o.clear) {
-        glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
+    beginDraw(o.clear, o.background);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     setCameraUniforms(program_, camera, aspect);

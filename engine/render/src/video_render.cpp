@@ -6,19 +6,6 @@
 #include "frame_loop.hpp"
 
 namespace articula::render {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point& t) {
-    const auto now = Clock::now();
-    const double s = std::chrono::duration<double>(now - t).count();
-    t = now;
-    return s;
-}
-
-}  // namespace
-
 Camera videoCamera(ViewPreset view) {
     Camera camera = Camera::preset(view);
     camera.target = {0.0f, -0.1f, 0.1f};
@@ -32,7 +19,7 @@ bool renderVideo(const HeadModel& head, const VideoSettings& s, std::size_t fram
     VideoTimes local;
     VideoTimes& t = times ? *times : local;
     t = {};
-    const auto start = Clock::now();
+    const auto start = VideoClock::now();
     auto mark = start;
     const Camera camera = videoCamera(s.view);
     const Sampling finest{kDefaultSamplesU, kDefaultSamplesV};
@@ -57,10 +44,10 @@ bool renderVideo(const HeadModel& head, const VideoSettings& s, std::size_t fram
         return CaptionSpan{content.captionOffset, content.captionLength};
     };
     loop.draw = [&] { renderer.draw(content.net, camera, draw); };
-    t.sample += since(mark);
+    t.sample += secondsSince(mark);
     const bool complete =
         runFrameLoop(s, renderer.framebuffer(), frames, loop, sink, progress, t, times != nullptr);
-    t.total = std::chrono::duration<double>(Clock::now() - start).count();
+    t.total = std::chrono::duration<double>(VideoClock::now() - start).count();
     return complete;
 }
 
