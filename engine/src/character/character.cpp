@@ -257,17 +257,7 @@ CharacterFile parseCharacterFile(std::string_view text, const std::string& path)
     }
     const Json& marks = R.member(doc, "", "landmarks");
     FaceLandmarks& l = c.landmarks;
-    glm::dvec3* slots[] = {&l.eyeOuterLeft,
-                           &l.eyeInnerLeft,
-                           &l.eyeInnerRight,
-                           &l.eyeOuterRight,
-                           &l.mouthCornerLeft,
-                           &l.mouthCornerRight,
-                           &l.upperLip,
-                           &l.lowerLip,
-                           &l.noseTip,
-                           &l.chin,
-                           &l.crown};
+    const std::array<glm::dvec3*, 11> slots = landmarkPoints(l);
     const auto names = namedLandmarks(l);
     for (std::size_t k = 0; k < names.size(); ++k)
         *slots[k] = R.point(R.member(marks, "/landmarks", names[k].first.c_str()),

@@ -391,17 +391,9 @@ void addAnimation(json& root, BufferBuilder& buffer, const WeightAnimation& anim
     animations.push_back(std::move(anim));
 }
 
+// The document was read and checked (gltf_document.cpp): its component types are glTF's.
 std::size_t componentSize(int componentType) {
-    switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            return 1;
-        case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-            return 2;
-        default:
-            return 4;
-    }
+    return std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(componentType)));
 }
 
 // --compress meshopt: every vertex-attribute buffer view (used only by primitives' attributes

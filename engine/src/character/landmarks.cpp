@@ -179,6 +179,20 @@ double FaceLandmarks::headHeight() const {
     return crown.y - chin.y;
 }
 
+std::array<glm::dvec3*, 11> landmarkPoints(FaceLandmarks& l) {
+    return {&l.eyeOuterLeft,
+            &l.eyeInnerLeft,
+            &l.eyeInnerRight,
+            &l.eyeOuterRight,
+            &l.mouthCornerLeft,
+            &l.mouthCornerRight,
+            &l.upperLip,
+            &l.lowerLip,
+            &l.noseTip,
+            &l.chin,
+            &l.crown};
+}
+
 std::vector<std::pair<std::string, glm::dvec3>> namedLandmarks(const FaceLandmarks& l) {
     return {{"eye_outer_left", l.eyeOuterLeft},
             {"eye_inner_left", l.eyeInnerLeft},
@@ -405,17 +419,7 @@ FaceLandmarks readLandmarksFile(const std::string& path, const CharacterMesh& me
             std::any_of(names.begin(), names.end(), [&](auto& n) { return n.first == it.key(); });
         if (!known) throw CharacterError(path + ": /" + it.key() + ": unknown landmark");
     }
-    glm::dvec3* slots[] = {&l.eyeOuterLeft,
-                           &l.eyeInnerLeft,
-                           &l.eyeInnerRight,
-                           &l.eyeOuterRight,
-                           &l.mouthCornerLeft,
-                           &l.mouthCornerRight,
-                           &l.upperLip,
-                           &l.lowerLip,
-                           &l.noseTip,
-                           &l.chin,
-                           &l.crown};
+    const std::array<glm::dvec3*, 11> slots = landmarkPoints(l);
     for (std::size_t k = 0; k < names.size(); ++k) {
         const std::string& name = names[k].first;
         if (!doc.contains(name)) {

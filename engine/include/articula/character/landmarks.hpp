@@ -1,6 +1,7 @@
 #pragma once
 // The face's landmarks on a character's skin, found automatically or read from a file
 // (docs/CHARACTER.md, "Landmarks"). All points are in the fit space (character_mesh.hpp).
+#include <array>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct FaceLandmarks {
 // The landmarks by name, in one order ("eye_outer_left", ..., "chin", "crown"), for printing
 // and for the landmarks file.
 std::vector<std::pair<std::string, glm::dvec3>> namedLandmarks(const FaceLandmarks&);
+// The same points to fill in, in the same order (readers of files that hold them).
+std::array<glm::dvec3*, 11> landmarkPoints(FaceLandmarks& landmarks);
 
 // Finds the face on the skin primitives (role Skin) of `mesh`: the lip seam is the boundary
 // loop of the mouth opening (an open mouth) in front of the head; the corners are its ends;
