@@ -20,6 +20,7 @@
 
 #if ARTICULA_HAVE_POCKETSPHINX
 #include <pocketsphinx.h>
+#include <sphinxbase/jsgf.h>
 #endif
 
 #ifndef ARTICULA_POCKETSPHINX_MODELDIR
@@ -248,8 +249,17 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
     }
     const std::unique_ptr<ps_decoder_t, int (*)(ps_decoder_t*)> owned(decoder, ps_free);
     cmd_ln_free_r(config);  // the decoder keeps its own reference
-    if (ps_set_jsgf_string(decoder, "transcript", grammar.c_str()) < 0 ||
-        ps_set_search(decoder, "transcript") < 0)
+    // The grammar parsed, built and freed here rather than by ps_set_jsgf_string, which in
+    // 5prealpha never frees the parsed grammar (LeakSanitizer: jsgf_grammar_new's allocations).
+    const std::unique_ptr<jsgf_t, void (*)(jsgf_t*)> jsgf(
+        jsgf_parse_string(grammar.c_str(), nullptr), jsgf_grammar_free);
+    jsgf_rule_t* rule = jsgf ? jsgf_get_public_rule(jsgf.get()) : nullptr;
+    fsg_model_t* fsg = rule ? jsgf_build_fsg(jsgf.get(), rule, ps_get_logmath(decoder),
+                                             cmd_ln_float32_r(ps_get_config(decoder), "-lw"))
+                            : nullptr;
+    const int set = fsg ? ps_set_fsg(decoder, "transcript", fsg) : -1;
+    if (fsg) fsg_model_free(fsg);  // the search keeps its own reference
+    if (set < 0 || ps_set_search(decoder, "transcript") < 0)
         throw std::invalid_argument("PocketSphinx refuses the transcript's grammar");
     const AudioClip clip = recording.sampleRate == 16000 ? recording : resampled(recording, 16000);
     std::vector<int16> pcm(clip.samples.size());
