@@ -21,6 +21,8 @@
 #if ARTICULA_HAVE_POCKETSPHINX
 #include <pocketsphinx.h>
 #include <sphinxbase/jsgf.h>
+
+#include "pocketsphinx_decode.hpp"
 #endif
 
 #ifndef ARTICULA_POCKETSPHINX_MODELDIR
@@ -261,13 +263,7 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
     if (fsg) fsg_model_free(fsg);  // the search keeps its own reference
     if (set < 0 || ps_set_search(decoder, "transcript") < 0)
         throw std::invalid_argument("PocketSphinx refuses the transcript's grammar");
-    const AudioClip clip = recording.sampleRate == 16000 ? recording : resampled(recording, 16000);
-    std::vector<int16> pcm(clip.samples.size());
-    for (std::size_t k = 0; k < pcm.size(); ++k)
-        pcm[k] = static_cast<int16>(std::lround(std::clamp(clip.samples[k], -1.0f, 1.0f) * 32767));
-    ps_start_utt(decoder);
-    ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE);
-    ps_end_utt(decoder);
+    decodeUtterance(decoder, recording);
 
     Alignment a;
     a.duration = recording.duration();

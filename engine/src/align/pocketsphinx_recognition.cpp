@@ -11,6 +11,8 @@
 
 #if ARTICULA_HAVE_POCKETSPHINX
 #include <pocketsphinx.h>
+
+#include "pocketsphinx_decode.hpp"
 #endif
 
 namespace articula {
@@ -33,13 +35,7 @@ std::string recognizeEnglish(const AudioClip& recording) {
     }
     const std::unique_ptr<ps_decoder_t, int (*)(ps_decoder_t*)> owned(decoder, ps_free);
     cmd_ln_free_r(config);
-    const AudioClip clip = recording.sampleRate == 16000 ? recording : resampled(recording, 16000);
-    std::vector<int16> pcm(clip.samples.size());
-    for (std::size_t k = 0; k < pcm.size(); ++k)
-        pcm[k] = static_cast<int16>(std::lround(std::clamp(clip.samples[k], -1.0f, 1.0f) * 32767));
-    ps_start_utt(decoder);
-    ps_process_raw(decoder, pcm.data(), pcm.size(), FALSE, TRUE);
-    ps_end_utt(decoder);
+    decodeUtterance(decoder, recording);
     // Words in order without fillers (<s>, </s>, <sil>, [NOISE]) or alternates' "(2)".
     std::string words;
     for (ps_seg_t* seg = ps_seg_iter(decoder); seg; seg = ps_seg_next(seg)) {
