@@ -1,4 +1,4 @@
-// The editor's waveform (editor/waveform.hpp) on a 60 s line at 48 kHz: the block summary
+// The editor's waveform (editor/audio/waveform.hpp) on a 60 s line at 48 kHz: the block summary
 // made once per clip, and the per-pixel columns redone when the view or the width changes
 // (scrubbing and playback redraw the cached columns: no work here).
 #include <benchmark/benchmark.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "waveform.hpp"
+#include "audio/waveform.hpp"
 
 namespace {
 

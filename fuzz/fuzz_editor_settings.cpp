@@ -1,12 +1,12 @@
-// The editor's settings file (editor/editor_settings.hpp): parsing is forgiving (defaults and
-// warnings, never an exception), what it gives is within the documented ranges, and it saves
+// The editor's settings file (editor/settings/editor_settings.hpp): parsing is forgiving (defaults
+// and warnings, never an exception), what it gives is within the documented ranges, and it saves
 // and reads back to the same settings without a warning.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
-#include "editor_settings.hpp"
+#include "settings/editor_settings.hpp"
 
 namespace {
 

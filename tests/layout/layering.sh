@@ -69,5 +69,50 @@ visit() {
 }
 for m in "${!deps[@]}"; do [ "${colour[$m]:-white}" = white ] && visit "$m"; done
 
-[ $fail -eq 0 ] && echo "layering: ${#deps[@]} modules, every include declared"
+# The editor's folders depend on each other one way only, too: editor/CMakeLists.txt's
+# `articula_editor_folder(NAME DEPENDS ...)` lines are the table. An editor file includes the
+# engine through its public headers (articula/...) and the editor's own folders as "FOLDER/x.hpp".
+declare -A edeps
+while read -r name rest; do
+  edeps[$name]="$rest"
+done < <(sed -n 's/^articula_editor_folder(\([a-z_]*\)\( DEPENDS\)\{0,1\}\([^)]*\)).*/\1 \3/p' editor/CMakeLists.txt)
+[ ${#edeps[@]} -ge 5 ] || { echo "layering: could not read the editor's folder table"; exit 1; }
+eallowed() {  # eallowed FOLDER DEP
+  [ "$1" = "$2" ] && return 0
+  for d in ${edeps[$1]}; do [ "$d" = "$2" ] && return 0; done
+  return 1
+}
+for folder in "${!edeps[@]}"; do
+  files=$(find "editor/$folder" -name '*.[ch]pp' 2>/dev/null)
+  [ -n "$files" ] || { echo "editor folder '$folder' has no files"; fail=1; }
+  for f in $files; do
+    while IFS= read -r inc; do
+      case $inc in
+        articula/*) ;;  # the engine's public API
+        */*) dep=${inc%%/*}
+             if [ -z "${edeps[$dep]+x}" ]; then
+               echo "$f: includes \"$inc\", which is in no editor folder"; fail=1
+             elif ! eallowed "$folder" "$dep"; then
+               echo "$f: folder '$folder' includes '$dep' (declared: ${edeps[$folder]:-none})"; fail=1
+             fi ;;
+        *) echo "$f: includes \"$inc\" without its folder"; fail=1 ;;
+      esac
+    done < <(grep -ho '#include "[^"]*"' "$f" | sed 's/#include "\(.*\)"/\1/')
+  done
+done
+stray=$(find editor -maxdepth 1 -name '*.[ch]pp')
+[ -z "$stray" ] || { echo "editor files outside any folder: $stray"; fail=1; }
+unset colour; declare -A colour
+evisit() {
+  local m=$1 d
+  colour[$m]=grey
+  for d in ${edeps[$m]}; do
+    if [ "${colour[$d]:-white}" = grey ]; then echo "editor cycle through $m -> $d"; fail=1
+    elif [ "${colour[$d]:-white}" = white ]; then evisit "$d"; fi
+  done
+  colour[$m]=black
+}
+for m in "${!edeps[@]}"; do [ "${colour[$m]:-white}" = white ] && evisit "$m"; done
+
+[ $fail -eq 0 ] && echo "layering: ${#deps[@]} engine modules and ${#edeps[@]} editor folders, every include declared"
 exit $fail

@@ -1,6 +1,6 @@
 // The slider limits of library_rules.hpp: every value inside a hard range is allowed by the
 // rules, just beyond it not, and the soft range lies inside it. (How a slider widens from the
-// soft range is the editor's: tests/editor/slider_range_test.cpp.)
+// soft range is the editor's: tests/editor/ui/slider_range_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>

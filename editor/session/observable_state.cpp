@@ -1,0 +1,114 @@
+// What the ui-map reports of the editor's state, for the GUI tests and for scripts.
+#include <imgui.h>
+
+#include "articula/library/pose_coverage.hpp"
+#include "audio/audio_player.hpp"
+#include "present/frame_stats.hpp"
+#include "session/editor.hpp"
+
+namespace articula::editor {
+
+// ---- The ui-map's state ----------------------------------------------------------------------
+
+nlohmann::json Editor::observableState() const {
+    using nlohmann::json;
+    const PoseLibrary& lib = doc_.library();
+    json sounds = json::array();
+    int current = -1;
+    if (playback_.timeline) {
+        for (const TimedSound& t : playback_.timeline->sounds())
+            sounds.push_back({{"key", t.sound.key},
+                              {"text", t.sound.text},
+                              {"start", t.start},
+                              {"end", t.end},
+                              {"phoneme", t.sound.phoneme},
+                              {"kind", t.sound.kind == Sound::Kind::Letter  ? "letter"
+                                       : t.sound.kind == Sound::Kind::Pause ? "pause"
+                                                                            : "rest"}});
+        current = int(playback_.timeline->soundAt(playback_.playhead));
+    }
+    json activations = json::object();
+    if (const Pose* p = selectedPose())
+        for (const auto& [name, a] : p->muscles) {
+            activations[name] = {{"alpha0", a.alpha0}, {"beta0", a.beta0}, {"r0", a.r0}};
+            if (a.sigma) activations[name]["sigma"] = *a.sigma;
+        }
+    const PoseCoverage coverage = poseCoverage(lib);
+    const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
+    json names = json::array();
+    for (const Muscle& m : lib.muscles) names.push_back(m.name);
+    json centre = nullptr;
+    if (muscles_.selected >= 0 && muscles_.selected < int(lib.muscles.size())) {
+        const Muscle m = resolveMirrors(lib)[muscles_.selected];
+        centre = {m.centerI, m.centerJ};
+    }
+    const char* sourceName = view_.source == FaceSource::Pose ? "pose" : "timeline";
+    const char* toolName = view_.tool == Tool::Orbit         ? "orbit"
+                           : view_.tool == Tool::PlaceMuscle ? "place muscle"
+                                                             : "grid";
+    return {
+        {"title", title_},
+        {"path", doc_.path()},
+        {"dirty", doc_.isDirty()},
+        {"revision", doc_.revision()},
+        {"undo", undoesTake() ? take_.history.undoName() : doc_.undoName()},
+        {"redo", redoesTake() ? take_.history.redoName() : doc_.redoName()},
+        {"take", takeState()},
+        {"library",
+         {{"name", lib.name},
+          {"poses", lib.poses.size()},
+          {"muscles", lib.muscles.size()},
+          {"coverage", {{"covered", coverage.covered}, {"total", coverage.total()}}}}},
+        {"selected_pose", poses_.selected},
+        {"selected_pose_muscles", activations},
+        {"selected_muscle", muscles_.selected >= 0 && muscles_.selected < int(lib.muscles.size())
+                                ? lib.muscles[muscles_.selected].name
+                                : ""},
+        {"selected_muscle_centre", centre},
+        {"muscle_names", names},
+        {"selected_points", std::vector<int>(grid_.selected.begin(), grid_.selected.end())},
+        {"tool", toolName},
+        {"face_source", sourceName},
+        {"shown_pose", shownPose() ? shownPose()->key : ""},
+        {"compare",
+         {{"mode", compare_.mode == CompareMode::Off  ? "off"
+                   : compare_.mode == CompareMode::AB ? "ab"
+                                                      : "onion"},
+          {"with", compare_.key}}},
+        {"text", playback_.text},
+        {"spoken_text", playback_.spokenText},
+        {"cue_file", playback_.cueFile},
+        {"sounds", sounds},
+        {"current_sound", current},
+        {"playhead", playback_.playhead},
+        {"duration", playback_.timeline ? playback_.timeline->duration() : 0.0},
+        {"playing", playback_.playing},
+        {"loop", playback_.loop},
+        {"speed", playback_.speed},
+        {"source", std::string(soundSourceName(playback_.source))},
+        {"audio",
+         {{"device", audio_->hasDevice()},
+          {"description", audio_->description()},
+          {"sounding", audio_->playing()},
+          {"clock", playback_.onSound ? "sound" : "frame"},
+          {"has_sound", playbackSound().has_value()},
+          {"waveform_draw_ms", waveDrawMs_}}},
+        {"blend", std::string(blendModeName(playback_.blend))},
+        {"mouth",
+         {{"open", mouth_.open}, {"width", mouth_.width}, {"protrusion", mouth_.protrusion}}},
+        {"camera",
+         {{"yaw", view_.camera.yaw},
+          {"pitch", view_.camera.pitch},
+          {"distance", view_.camera.distance}}},
+        {"modal", openModal_},
+        {"file_dialog", dialog_.mode == FileDialogMode::None ? "" : dialog_.path},
+        {"file_dialog_error", dialog_.error},
+        {"status", statusShown()},
+        {"error", modals_.errorMessage},
+        {"jobs", (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0)},
+        {"scale", scale_},
+        {"tessellation", tessellationInfo()},
+        {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};
+}
+
+}  // namespace articula::editor
