@@ -19,9 +19,8 @@ endif()
 if(TARGET articula_render)
   add_executable(articula-render-bench render/render_video_bench.cpp)
   target_link_libraries(articula-render-bench PRIVATE articula_engine articula_render)
-  # The user's own character speaking, against the same encode (the CLI's own drawing code).
-  add_executable(articula-character-render-bench render/character_video_bench.cpp
-    ${CMAKE_SOURCE_DIR}/cli/character_video.cpp)
+  # The user's own character speaking, against the same encode (render/character_scene.hpp).
+  add_executable(articula-character-render-bench render/character_video_bench.cpp)
   target_link_libraries(articula-character-render-bench PRIVATE articula_engine articula_render)
   add_custom_target(bench-render
     COMMAND articula-render-bench ${CMAKE_SOURCE_DIR}/poses/ru.json --size 640x480

@@ -10,10 +10,10 @@
 #include "articula/io/atomic_file.hpp"
 #include "articula/io/terminal_text.hpp"
 #include "articula/library/library_io.hpp"
+#include "articula/render/character_scene.hpp"
 #include "articula/render/contact_sheet.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/offscreen_renderer.hpp"
-#include "character_video.hpp"
 #include "command_registry.hpp"
 #include "finite_range.hpp"
 #include "head_source.hpp"
@@ -122,19 +122,21 @@ int runRender(RenderOptions& o) {
                 "--library");
         int cw = 0, ch = 0;
         std::tie(cw, ch) = parseSize(o.size.empty() ? "800x800" : o.size);
-        std::optional<CharacterVideo> video;
+        std::optional<render::CharacterScene> video;
         Pose pose;
         try {
-            video.emplace(loadCharacterVideo(
-                o.character, view,
-                o.framing == "mouth" ? CharacterFraming::Mouth : CharacterFraming::Face));
-            pose = o.source.pose.empty() ? Pose{} : characterStillPose(*video, o.source.pose);
+            video.emplace(render::loadCharacterScene(o.character, view,
+                                                     o.framing == "mouth"
+                                                         ? render::CharacterFraming::Mouth
+                                                         : render::CharacterFraming::Face));
+            pose =
+                o.source.pose.empty() ? Pose{} : render::characterStillPose(*video, o.source.pose);
         } catch (const character::CharacterError& e) {
             std::fprintf(stderr, "articula render: %s\n", printable(e.what()).c_str());
             return 1;
         }
         return renderOrExit3([&] {
-            const render::Image image = renderCharacterStill(*video, pose, cw, ch);
+            const render::Image image = render::renderCharacterStill(*video, pose, cw, ch);
             writePngOutput(o.output, image);
             std::fprintf(stderr, "articula render: wrote %s (%dx%d, %s)\n", o.output.c_str(), cw,
                          ch, o.source.pose.empty() ? "at rest" : printable(o.source.pose).c_str());

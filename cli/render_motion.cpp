@@ -15,10 +15,10 @@
 #include "articula/head/muscle_field.hpp"
 #include "articula/io/pending_temp_files.hpp"
 #include "articula/io/terminal_text.hpp"
+#include "articula/render/character_scene.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/phrase_frames.hpp"
 #include "articula/render/video_render.hpp"
-#include "character_video.hpp"
 
 namespace articula::cli {
 namespace {
@@ -60,12 +60,12 @@ class TemporaryWav {
 
 int renderMotion(const MotionOptions& o) {
     Phrase phrase = preparePhrase(o.phrase, "render");
-    std::optional<CharacterVideo> character;
+    std::optional<render::CharacterScene> character;
     if (!o.character.empty()) {
         try {
-            character.emplace(loadCharacterVideo(
+            character.emplace(render::loadCharacterScene(
                 o.character, o.view,
-                o.mouthFraming ? CharacterFraming::Mouth : CharacterFraming::Face));
+                o.mouthFraming ? render::CharacterFraming::Mouth : render::CharacterFraming::Face));
         } catch (const character::CharacterError& e) {
             throw PhraseError(1, e.what());
         }
@@ -116,7 +116,7 @@ int renderMotion(const MotionOptions& o) {
     const render::VideoSampler head = render::phraseFrames(timeline, field, o.fps);
     if (character)
         render::renderMeshVideo(character->scene, character->camera, settings, frames,
-                                characterFrames(*character, head), *sink, progress,
+                                render::characterFrames(*character, head), *sink, progress,
                                 phases ? &times : nullptr);
     else
         render::renderVideo(phrase.library.head, settings, frames, head, *sink, progress,

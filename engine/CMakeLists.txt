@@ -125,6 +125,7 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/sr
 add_library(articula_render STATIC ${RENDER_SOURCES})
 target_include_directories(articula_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include
   /usr/include/stb)
-target_link_libraries(articula_render PUBLIC articula_speech articula_head articula_surface
-  articula_io PkgConfig::OPENGL
+# The user's character as a scene (character_scene.hpp): render sits above character.
+target_link_libraries(articula_render PUBLIC articula_character articula_speech articula_head
+  articula_surface articula_io PkgConfig::OPENGL
   PRIVATE PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::WEBP stb)

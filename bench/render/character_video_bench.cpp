@@ -6,7 +6,8 @@
 //   render only (msaa 4x)  the same with 4x multisampling instead, for the comparison
 //   ffmpeg only            the fxaa frames piped into the same ffmpeg command (H.264) alone
 //   render + encode        the whole export, frames rendered while the writer thread encodes
-// The character's mesh and drawing are the CLI's own (cli/character_video.cpp, compiled in).
+// The character's mesh and drawing are the engine's (articula/render/character_scene.hpp), as the
+// CLI's.
 #include <unistd.h>
 
 #include <chrono>
@@ -14,9 +15,9 @@
 #include <filesystem>
 #include <string>
 
-#include "../../cli/character_video.hpp"
 #include "articula/character/character_mesh.hpp"
 #include "articula/head/muscle_field.hpp"
+#include "articula/render/character_scene.hpp"
 #include "articula/render/phrase_frames.hpp"
 #include "articula/speech/text_to_sounds.hpp"
 #include "articula/speech/timeline.hpp"
@@ -46,8 +47,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        const cli::CharacterVideo video =
-            cli::loadCharacterVideo(characterPath, render::ViewPreset::Front);
+        const render::CharacterScene video =
+            render::loadCharacterScene(characterPath, render::ViewPreset::Front);
         const PoseLibrary& lib = video.file->library;
         TextOptions textOptions;
         textOptions.lenient = true;
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
         const double fps = 30.0;
         const std::size_t frames = frameCount(timeline.duration(), fps);
         const render::VideoSampler head = render::phraseFrames(timeline, field, fps);
-        const auto sampler = cli::characterFrames(video, head);
+        const auto sampler = render::characterFrames(video, head);
         render::VideoSettings fxaa;
         fxaa.width = width;
         fxaa.height = height;

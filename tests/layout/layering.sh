@@ -13,9 +13,9 @@ while read -r name rest; do
   deps[$name]="$rest"
 done < <(sed -n 's/^articula_module(\([a-z_]*\)\( DEPENDS\)\{0,1\}\([^)]*\)).*/\1 \3/p' engine/CMakeLists.txt)
 [ ${#deps[@]} -ge 5 ] || { echo "layering: could not read the module table"; exit 1; }
-# render is its own target: it may draw what speech samples, and never edits (no library,
-# no editing).
-deps[render]="speech head surface io"
+# render is its own target: it may draw what speech samples and the user's character (whose
+# file holds a library, read, never edited: no editing).
+deps[render]="character library speech head surface io"
 
 allowed() {  # allowed MODULE DEP
   [ "$1" = "$2" ] && return 0

@@ -1,4 +1,4 @@
-#include "character_video.hpp"
+#include "articula/render/character_scene.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -14,7 +14,7 @@
 #include "articula/render/offscreen_context.hpp"
 #include "articula/render/texture_decode.hpp"
 
-namespace articula::cli {
+namespace articula::render {
 namespace {
 
 // Display colours for parts whose file gives none (OBJ without its .mtl, FBX, DAE): by role,
@@ -69,21 +69,21 @@ glm::mat3 uvTransform(const character::GltfBaseColor& c) {
 
 // The materials of a glTF character: its own base colours and textures (each image decoded
 // once, however many parts use it).
-void gltfMaterials(const std::string& meshPath, CharacterVideo& v) {
+void gltfMaterials(const std::string& meshPath, CharacterScene& v) {
     const character::GltfDocument doc = character::readGltfDocument(meshPath);
     std::map<int, int> textureOfImage;
     for (std::size_t k = 0; k < v.mesh->primitives.size(); ++k) {
         const auto& p = v.mesh->primitives[k];
-        render::MeshMaterial& m = v.scene.parts[k].material;
+        MeshMaterial& m = v.scene.parts[k].material;
         const character::GltfBaseColor c = character::baseColorOf(doc, p.materialIndex);
         m.baseColour = display(c.factor);
         if (p.materialIndex >= 0) {
             const auto& material = doc.model.materials[p.materialIndex];
             m.doubleSided = material.doubleSided;
             m.alphaCutoff = float(material.alphaCutoff);
-            m.alpha = material.alphaMode == "MASK"    ? render::MeshAlpha::Mask
-                      : material.alphaMode == "BLEND" ? render::MeshAlpha::Blend
-                                                      : render::MeshAlpha::Opaque;
+            m.alpha = material.alphaMode == "MASK"    ? MeshAlpha::Mask
+                      : material.alphaMode == "BLEND" ? MeshAlpha::Blend
+                                                      : MeshAlpha::Opaque;
         }
         if (c.image < 0) continue;
         if (c.texCoord != 0 || p.uv.empty()) {
@@ -96,7 +96,7 @@ void gltfMaterials(const std::string& meshPath, CharacterVideo& v) {
             const std::string what = meshPath + ": /images/" + std::to_string(c.image);
             try {
                 v.scene.textures.push_back(
-                    render::decodeTexture(character::imageBytes(doc, c.image), c.mimeType, what));
+                    decodeTexture(character::imageBytes(doc, c.image), c.mimeType, what));
                 at->second = static_cast<int>(v.scene.textures.size()) - 1;
             } catch (const std::runtime_error& e) {
                 // A texture that cannot be shown is not a reason to show nothing.
@@ -128,35 +128,32 @@ bool isGltfFamily(const std::string& path) {
     return ext == ".glb" || ext == ".gltf" || ext == ".vrm";
 }
 
-// Frames the face: between the eyes and the mouth, the head's height, seen along the face's
-// forward (the fit's rotation of the head's +z) turned by the view preset's yaw.
-render::Camera faceCameraOf(const character::CharacterFile& c, render::ViewPreset view,
-                            CharacterFraming framing) {
+}  // namespace
+
+Camera characterCamera(const character::CharacterFile& c, ViewPreset view,
+                       CharacterFraming framing) {
     const auto& l = c.landmarks;
     const glm::dvec3 eyes =
         0.25 * (l.eyeOuterLeft + l.eyeInnerLeft + l.eyeInnerRight + l.eyeOuterRight);
     const glm::dvec3 mouth = 0.5 * (l.upperLip + l.lowerLip);
     const bool close = framing == CharacterFraming::Mouth;
     const glm::vec3 target = glm::vec3(close ? mouth : 0.5 * (eyes + mouth));
-    render::Camera camera =
-        render::faceCamera(target, float(l.headHeight() * (close ? 0.4 : 1.0)), view);
+    Camera camera = faceCamera(target, float(l.headHeight() * (close ? 0.4 : 1.0)), view);
+    // The face's forward is the fit's rotation of the head's +z.
     const glm::dvec3 forward = c.headToMesh.rotation * glm::dvec3(0, 0, 1);
     camera.yaw += float(std::atan2(forward.x, forward.z));
     return camera;
 }
 
-}  // namespace
-
-CharacterVideo loadCharacterVideo(const std::string& characterPath, render::ViewPreset view,
-                                  CharacterFraming framing) {
-    CharacterVideo v;
-    v.file =
-        std::make_unique<character::CharacterFile>(character::readCharacterFile(characterPath));
-    v.mesh = std::make_unique<character::CharacterMesh>(
-        character::loadCharacterMesh(*v.file, characterPath));
+CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
+                              const std::string& meshPath, ViewPreset view,
+                              CharacterFraming framing) {
+    CharacterScene v;
+    v.file = std::make_unique<character::CharacterFile>(std::move(file));
+    v.mesh = std::make_unique<character::CharacterMesh>(std::move(mesh));
     v.deformer = std::make_unique<character::Deformer>(*v.file, *v.mesh);
     for (const auto& p : v.mesh->primitives) {
-        render::MeshScenePart part;
+        MeshScenePart part;
         part.positions = p.positions;
         part.uvs = p.uv;
         part.triangles = p.triangles;
@@ -164,21 +161,45 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
         part.material.doubleSided = true;
         part.closed = p.role == character::PartRole::Skin && woundOutward(p);
         if (p.role == character::PartRole::Other && eyeShell(p)) {
-            part.material.alpha = render::MeshAlpha::Blend;
+            part.material.alpha = MeshAlpha::Blend;
             part.material.baseColour = {0.2f, 0.15f, 0.15f, 0.12f};
         }
         v.scene.parts.push_back(std::move(part));
     }
-    const std::string meshPath = character::resolvedMeshPath(*v.file, characterPath);
     if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
-    v.camera = faceCameraOf(*v.file, view, framing);
+    v.camera = characterCamera(*v.file, view, framing);
     // The jaw opens by a tenth of the head's height at most: a quarter is a safe bound.
     v.scene.motionBound = float(0.25 * v.file->landmarks.headHeight());
     return v;
 }
 
-Pose characterStillPose(const CharacterVideo& video, const std::string& key) {
-    const PoseLibrary& library = video.file->library;
+CharacterScene loadCharacterScene(const std::string& characterPath, ViewPreset view,
+                                  CharacterFraming framing) {
+    character::CharacterFile file = character::readCharacterFile(characterPath);
+    character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath);
+    const std::string meshPath = character::resolvedMeshPath(file, characterPath);
+    return characterScene(std::move(file), std::move(mesh), meshPath, view, framing);
+}
+
+void posedPositions(const CharacterScene& scene, const std::vector<glm::dvec3>& net,
+                    std::vector<std::vector<glm::vec3>>& positions,
+                    std::vector<std::vector<glm::vec3>>& deltas) {
+    scene.deformer->deformNet(net, deltas);
+    const auto& moving = scene.deformer->movingPrimitives();
+    if (positions.size() < scene.mesh->primitives.size())
+        positions.resize(scene.mesh->primitives.size());
+    for (std::size_t m = 0; m < moving.size() && m < deltas.size(); ++m) {
+        const int p = moving[m];
+        const auto& rest = scene.mesh->primitives[p].positions;
+        const auto& d = deltas[m];
+        auto& posed = positions[p];
+        posed.resize(rest.size());
+        for (std::size_t i = 0; i < rest.size(); ++i) posed[i] = rest[i] + d[i];
+    }
+}
+
+Pose characterStillPose(const CharacterScene& scene, const std::string& key) {
+    const PoseLibrary& library = scene.file->library;
     if (const Pose* p = library.findPose(key)) return *p;
     const std::string viseme = key.rfind("viseme_", 0) == 0 ? key : "viseme_" + key;
     std::string names;
@@ -190,46 +211,30 @@ Pose characterStillPose(const CharacterVideo& video, const std::string& key) {
                                     library.name + ") nor an Oculus viseme (" + names + ")");
 }
 
-render::Image renderCharacterStill(const CharacterVideo& video, const Pose& pose, int width,
-                                   int height) {
-    const auto context = render::OffscreenContext::create();
-    render::Framebuffer framebuffer(width, height, 4);
-    render::MeshRenderer renderer;
-    for (const auto& texture : video.scene.textures) renderer.addTexture(texture);
-    for (const auto& p : video.scene.parts)
+Image renderCharacterStill(const CharacterScene& scene, const Pose& pose, int width, int height) {
+    const auto context = OffscreenContext::create();
+    Framebuffer framebuffer(width, height, 4);
+    MeshRenderer renderer;
+    for (const auto& texture : scene.scene.textures) renderer.addTexture(texture);
+    for (const auto& p : scene.scene.parts)
         renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed});
-    std::vector<std::vector<glm::vec3>> deltas;
-    video.deformer->deformNet(deformedNet(video.file->library, pose), deltas);
-    const auto& moving = video.deformer->movingPrimitives();
-    for (std::size_t m = 0; m < moving.size() && m < deltas.size(); ++m) {
-        std::vector<glm::vec3> posed = video.mesh->primitives[moving[m]].positions;
-        for (std::size_t i = 0; i < posed.size(); ++i) posed[i] += deltas[m][i];
-        renderer.setPositions(moving[m], posed);
-    }
+    std::vector<std::vector<glm::vec3>> positions, deltas;
+    posedPositions(scene, deformedNet(scene.file->library, pose), positions, deltas);
+    for (const int p : scene.deformer->movingPrimitives()) renderer.setPositions(p, positions[p]);
     framebuffer.bind();
-    renderer.draw(video.camera, width, height);
+    renderer.draw(scene.camera, width, height);
     return framebuffer.read();
 }
 
-render::MeshVideoSampler characterFrames(const CharacterVideo& video,
-                                         const render::VideoSampler& head) {
-    auto net = std::make_shared<render::VideoFrameContent>();
+MeshVideoSampler characterFrames(const CharacterScene& scene, const VideoSampler& head) {
+    auto net = std::make_shared<VideoFrameContent>();
     auto deltas = std::make_shared<std::vector<std::vector<glm::vec3>>>();
-    return [&video, &head, net, deltas](std::size_t k, render::MeshFrameContent& out) {
+    return [&scene, &head, net, deltas](std::size_t k, MeshFrameContent& out) {
         head(k, *net);
         out.captionOffset = net->captionOffset;
         out.captionLength = net->captionLength;
-        video.deformer->deformNet(net->net, *deltas);
-        const auto& moving = video.deformer->movingPrimitives();
-        for (std::size_t m = 0; m < moving.size() && m < deltas->size(); ++m) {
-            const int p = moving[m];
-            const auto& rest = video.mesh->primitives[p].positions;
-            const auto& d = (*deltas)[m];
-            auto& posed = out.positions[p];
-            posed.resize(rest.size());
-            for (std::size_t i = 0; i < rest.size(); ++i) posed[i] = rest[i] + d[i];
-        }
+        posedPositions(scene, net->net, out.positions, *deltas);
     };
 }
 
-}  // namespace articula::cli
+}  // namespace articula::render
