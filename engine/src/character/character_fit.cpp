@@ -21,12 +21,18 @@ std::string sealedMouthMessage(const std::string& meshPath) {
            "(split the edge loop between the lips, so the mouth opens into a cavity) and fit again";
 }
 
+namespace {
+void step(const FitOptions& o, double fraction, std::string_view what) {
+    if (o.progress && !o.progress(fraction, what)) throw FitCancelled();
+}
+}  // namespace
+
 FittedCharacter fitCharacter(const std::string& meshPath, const PoseLibrary& library,
                              const FitOptions& o) {
-    FittedCharacter out;
-    CharacterMesh& mesh = out.mesh;
-    mesh = readCharacterMeshFile(meshPath);
+    step(o, 0.0, "reading the mesh");
+    CharacterMesh mesh = readCharacterMeshFile(meshPath);
     classifyByName(mesh, o.parts);
+    step(o, 0.15, "finding the landmarks");
     FaceLandmarks l;
     if (o.landmarksFile.empty())
         l = findLandmarks(mesh);
@@ -41,8 +47,20 @@ FittedCharacter fitCharacter(const std::string& meshPath, const PoseLibrary& lib
     }
     if (mouthSealed(mesh, l)) throw CharacterError(sealedMouthMessage(meshPath));
     classifyTeeth(mesh, l, o.parts);
+    return fitCharacterFrom(std::move(mesh), l, library, o);
+}
+
+FittedCharacter fitCharacterFrom(CharacterMesh mesh_, const FaceLandmarks& l,
+                                 const PoseLibrary& library, const FitOptions& o) {
+    FittedCharacter out;
+    CharacterMesh& mesh = out.mesh;
+    mesh = std::move(mesh_);
+    const std::string& meshPath = mesh.path;
+    if (mouthSealed(mesh, l)) throw CharacterError(sealedMouthMessage(meshPath));
+    step(o, 0.25, "fitting the surface");
     const FaceRegions regions = faceRegions(mesh, l);
     const FitResult fit = fitHead(mesh, l, regions, library.head);
+    step(o, 0.7, "retargeting the library");
     CharacterFile& c = out.file;
     try {
         c.library = retarget(library, fit.head);
@@ -66,7 +84,9 @@ FittedCharacter fitCharacter(const std::string& meshPath, const PoseLibrary& lib
     c.landmarks = l;
     c.headToMesh = fit.headToMesh;
     c.figures = fit.figures;
+    step(o, 0.85, "binding");
     out.boundVertices = Deformer(c, mesh).boundVertices();
+    step(o, 1.0, "done");
     return out;
 }
 

@@ -376,6 +376,17 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
     for (const auto& s : jawSamples_) jawRest_.push_back(place(s, glm::dvec3(0.0), restNet_));
 }
 
+const Deformer::SurfaceBinding* Deformer::bindingOf(int primitive, std::uint32_t vertex) const {
+    for (const auto& m : parts_) {
+        if (m.primitive != primitive) continue;
+        // The bound vertices are in increasing order (the bind walks them so).
+        const auto at = std::lower_bound(m.vertices.begin(), m.vertices.end(), vertex);
+        if (at == m.vertices.end() || *at != vertex) return nullptr;
+        return &m.bindings[std::size_t(at - m.vertices.begin())];
+    }
+    return nullptr;
+}
+
 std::size_t Deformer::boundVertices() const {
     std::size_t n = 0;
     for (const auto& m : parts_) n += m.vertices.size() + m.jawVertices.size();

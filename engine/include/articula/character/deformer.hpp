@@ -70,6 +70,11 @@ class Deformer {
         glm::vec3 offset{0.0f};
     };
 
+    // The binding of vertex `vertex` of mesh primitive `primitive`, or null when it is not a
+    // bound skin vertex (outside the face's falloff, or not skin). The pointer lives as long as
+    // the deformer.
+    const SurfaceBinding* bindingOf(int primitive, std::uint32_t vertex) const;
+
   private:
     struct Moving {
         int primitive = -1, mesh = -1, primitiveIndex = -1;
