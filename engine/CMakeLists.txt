@@ -54,7 +54,7 @@ articula_module(speech DEPENDS voice audio head io)
 # Rhubarb XML cue files (speech/cue_reader.hpp).
 find_package(pugixml REQUIRED)
 target_link_libraries(articula_speech PRIVATE pugixml::pugixml)
-articula_module(editing DEPENDS library speech head surface io)
+articula_module(editing DEPENDS character library speech head surface io)
 # Files other tools read: glTF 2.0 (Debian's header-only tinygltf, PNG through the system stb)
 # and OBJ.
 articula_module(exchange DEPENDS speech head surface io)

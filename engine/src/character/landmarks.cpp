@@ -380,6 +380,11 @@ FaceLandmarks findLandmarks(const CharacterMesh& mesh) {
     return l;
 }
 
+void retraceSeam(const CharacterMesh& mesh, FaceLandmarks& l) {
+    const HeadBox box = findHead(mesh);
+    traceSeam(headMap(mesh, box), l);
+}
+
 bool mouthSealed(const CharacterMesh& mesh, const FaceLandmarks& l) {
     // An open mouth (even with the lips touching) has two lips joined only around the corners:
     // the shortest path on the skin from the upper lip's middle to the lower lip's is at least

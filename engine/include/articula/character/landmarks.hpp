@@ -37,6 +37,11 @@ std::array<glm::dvec3*, 11> landmarkPoints(FaceLandmarks& landmarks);
 // surface ...") and what to do (--landmarks FILE, --part NAME=skin).
 FaceLandmarks findLandmarks(const CharacterMesh& mesh);
 
+// Traces the lip seam again between the landmarks' mouth corners and lips (after they were
+// moved by hand), as findLandmarks and readLandmarksFile do. Throws CharacterError when the
+// mesh has no skin.
+void retraceSeam(const CharacterMesh& mesh, FaceLandmarks& landmarks);
+
 // True when the skin has no mouth opening at all although a face is there (the lips are fused
 // into one surface): the fit refuses such a mesh (docs/CHARACTER.md, "Sealed mouths").
 bool mouthSealed(const CharacterMesh& mesh, const FaceLandmarks& landmarks);

@@ -1,5 +1,6 @@
 #pragma once
-// An undoable edit of a pose library (the editor changes a document only through these).
+// An undoable edit of a pose library (the editor changes a document only through these), or of
+// the state the editor keeps beside it (the character's setup: character_commands.hpp).
 //
 // Contract between a command and the UndoStack that runs it:
 // - canRun() is asked first (Blender's "poll"); when it returns false it must leave the
