@@ -62,6 +62,15 @@ void Editor::buildViewActions() {
            .run = toggle(&view_.showHeat),
            .checked = state(&view_.showHeat),
            .help = "Paint the selected muscle's influence on the surface"});
+    t.add({.id = "view.headSurface",
+           .name = "Head surface over the character",
+           .menu = "View",
+           .enabled = [this] { return character_ != nullptr; },
+           .run = toggle(&characterSurface_),
+           .why = [] { return std::string("No character is open (File > Open a character file)"); },
+           .checked = state(&characterSurface_),
+           .help = "Draw the fitted B-spline surface translucent over the character's mesh "
+                   "(the heat map is painted on it)"});
     t.add({.id = "view.scale",
            .name = "UI scale",
            .menu = "View",

@@ -123,6 +123,7 @@ void Editor::drawModals() {
             ImGui::CloseCurrentPopup();
         ui::endPopup();
     }
+    drawFindMeshModal();
 }
 
 }  // namespace articula::editor

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "articula/character/character.hpp"
 #include "articula/io/terminal_text.hpp"
 #include "session/editor.hpp"
 
@@ -29,14 +30,17 @@ void Editor::updateTitle() {
 }
 
 void Editor::newDocument() {
+    closeCharacter();
     adoptDocument(Document());
     setStatus("New library");
 }
 
 bool Editor::openDocument(const std::string& path) {
+    if (character::isCharacterFile(path)) return openCharacter(path);
     try {
         Document opened = Document::open(path);
         const std::size_t warnings = opened.loadWarnings().size();
+        closeCharacter();
         adoptDocument(std::move(opened));
         settings_.addRecentFile(path);
         saveSettings();
@@ -92,7 +96,8 @@ bool Editor::saveDocument() {
         return false;
     }
     if (doc_.inGroup()) doc_.endGroup();
-    const std::string err = doc_.save();
+    const std::string err = character_ ? saveCharacterAs(doc_.path()) : doc_.save();
+    if (character_ && err.empty()) return true;
     if (!err.empty()) {
         showError("Cannot save " + doc_.displayName(), err);
         return false;
@@ -118,6 +123,11 @@ void Editor::afterSave(const std::string& previousPath) {
 bool Editor::saveDocumentAs(const std::string& path) {
     if (doc_.inGroup()) doc_.endGroup();
     const std::string before = doc_.path();
+    if (character_) {
+        const std::string err = saveCharacterAs(path);
+        if (!err.empty()) dialog_.error = err;
+        return err.empty();
+    }
     const std::string err = doc_.saveAs(path);
     if (!err.empty()) {
         dialog_.error = err;

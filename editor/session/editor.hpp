@@ -43,6 +43,7 @@
 #include "jobs/mesh_export_job.hpp"
 #include "present/ui_damage.hpp"
 #include "present/view_cache.hpp"
+#include "session/character_document.hpp"
 #include "session/derived.hpp"
 #include "session/panel_state.hpp"
 #include "settings/editor_options.hpp"
@@ -52,6 +53,10 @@
 #include "ui/ui_map.hpp"
 
 struct GLFWwindow;
+
+namespace articula::render {
+class MeshRenderer;
+}
 
 namespace articula::editor {
 class AudioPlayer;
@@ -301,6 +306,18 @@ class Editor {
     bool undoesTake() const;  // Undo / Redo act on the take (edited last) rather than the library
     bool redoesTake() const;
 
+    // ---- session/character_files.cpp: the character (character_document.hpp)
+    // Opens a character file: its library becomes the document, its mesh the viewport's face.
+    // A mesh that moved or changed asks where it is (dialogs/character_mesh_dialog.cpp).
+    bool openCharacter(const std::string& path, const std::string& meshPath = {});
+    // The character file, atomically, with the document's library ("" or the error).
+    std::string saveCharacterAs(const std::string& path);
+    void closeCharacter();
+    void drawFindMeshModal();  // dialogs/character_mesh_dialog.cpp
+    // ---- viewport/character_view.cpp
+    void drawCharacter(int w, int h);  // into the bound framebuffer and viewport
+    std::optional<GridPosition> pickCharacterGrid(ImVec2 mouse) const;
+
     // ---- dialogs/file_dialog.cpp
     void openFileDialog(FileDialogMode mode);
     void drawFileDialog();
@@ -461,6 +478,20 @@ class Editor {
     MeshExportSettings meshExport_;           // the glTF / OBJ dialog's options
     std::unique_ptr<MeshExportJob> meshJob_;  // the glTF / OBJ being exported
     std::unique_ptr<AudioPlayer> audio_;      // sound out (silent without a device)
+
+    // The open character (none: the built-in head is shown), its renderer (made on the first
+    // draw, in the window's context), the pose it was last given, and the find-the-mesh
+    // question (a moved or changed mesh).
+    std::unique_ptr<CharacterDocument> character_;
+    std::unique_ptr<render::MeshRenderer> characterRenderer_;
+    std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
+    bool characterSurface_ = false;                     // View > Head surface over the character
+    struct FindMesh {
+        std::optional<MeshProblem> problem;
+        std::string path;  // the field
+        std::string error;
+        bool opening = false;
+    } findMesh_;
 };
 
 }  // namespace articula::editor

@@ -46,8 +46,18 @@ nlohmann::json Editor::observableState() const {
     const char* toolName = view_.tool == Tool::Orbit         ? "orbit"
                            : view_.tool == Tool::PlaceMuscle ? "place muscle"
                                                              : "grid";
+    json character = nullptr;
+    if (character_) {
+        character = {{"path", character_->path()},
+                     {"mesh", character_->meshPath()},
+                     {"parts", character_->scene().mesh->primitives.size()},
+                     {"vertices", character_->scene().mesh->vertexCount()},
+                     {"posed", character_->poseRevision()},
+                     {"surface", characterSurface_}};
+    }
     return {
         {"title", title_},
+        {"character", character},
         {"path", doc_.path()},
         {"dirty", doc_.isDirty()},
         {"revision", doc_.revision()},

@@ -263,7 +263,14 @@ void Editor::updateFace() {
     }
     if (changed) {
         scene_->setNet(net_);
-        surfaceMoved();
+        if (character_) {
+            // The mesh moves with the net: all of the canvas may change (the damage boxes
+            // follow the head's surface only).
+            character_->pose(net_);
+            sceneChanged();
+        } else {
+            surfaceMoved();
+        }
         try {
             surface_.emplace(lib.head.spec, net_);
         } catch (const std::exception&) {

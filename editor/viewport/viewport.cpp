@@ -257,6 +257,7 @@ Ray Editor::viewRay(ImVec2 mouse) const {
 }
 
 std::optional<GridPosition> Editor::pickGrid(ImVec2 mouse) const {
+    if (character_) return pickCharacterGrid(mouse);
     if (!surface_ || !scene_) return std::nullopt;
     const auto hit =
         pickSurface(*surface_, scene_->tessellator(), scene_->vertices(), viewRay(mouse));
@@ -411,7 +412,18 @@ void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
         glScissor(x, y, w, h);
     }
     glViewport(x, y, w, h);
-    scene_->draw(view_.camera, w, h, o);
+    if (character_) {
+        // The character, then the head's surface (translucent: the heat map, or on request),
+        // its net and markers over it.
+        drawCharacter(w, h);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        o.clear = false;
+        o.surface = characterSurface_ || o.overlay;
+        o.surfaceAlpha = 0.45f;
+        scene_->draw(view_.camera, w, h, o);
+    } else {
+        scene_->draw(view_.camera, w, h, o);
+    }
     if (compare_.mode == CompareMode::Onion && compareScene_ && onionShown_) {
         render::DrawOptions g;
         g.clear = false;

@@ -62,4 +62,15 @@ std::string Document::saveAs(const std::string& path) {
     return {};
 }
 
+std::string Document::saveWith(
+    const std::string& path,
+    const std::function<std::string(const PoseLibrary&, const std::string&)>& write) {
+    if (path.empty()) return "Choose a file name to save to.";
+    if (history_.inGroup()) return "Finish the current edit before saving.";
+    if (std::string err = write(library_, path); !err.empty()) return err;
+    path_ = path;
+    history_.markSaved();
+    return {};
+}
+
 }  // namespace articula

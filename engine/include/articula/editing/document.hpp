@@ -11,6 +11,7 @@
 //     if (std::string err = doc.save(); !err.empty()) showError(err);
 //     window.setTitle(doc.title());                         // "• ru.json — articula"
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -87,6 +88,12 @@ class Document {
     // an untitled document (use saveAs).
     std::string save();
     std::string saveAs(const std::string& path);
+    // Saving through another writer (a character file holding the library): `write(library,
+    // path)` writes atomically and returns "" or the error; the same rules as save() (refused
+    // while a group is open; on success the document adopts `path` and is clean).
+    std::string saveWith(
+        const std::string& path,
+        const std::function<std::string(const PoseLibrary&, const std::string&)>& write);
 
   private:
     PoseLibrary library_;

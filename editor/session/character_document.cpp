@@ -1,0 +1,113 @@
+#include "session/character_document.hpp"
+
+#include <filesystem>
+
+#include "articula/character/character.hpp"
+
+namespace articula::editor {
+namespace {
+
+glm::vec3 toHead(const character::Similarity& s, const glm::vec3& p) {
+    return glm::vec3(s.toHead(glm::dvec3(p)));
+}
+
+// The mesh path as the character file writes it: relative to its folder when it can be.
+std::string pathFromCharacter(const std::string& meshPath, const std::string& characterPath) {
+    namespace fs = std::filesystem;
+    const fs::path mesh = fs::absolute(meshPath).lexically_normal();
+    const fs::path rel = mesh.lexically_relative(fs::absolute(characterPath).parent_path());
+    return rel.empty() ? mesh.string() : rel.string();
+}
+
+}  // namespace
+
+std::optional<MeshProblem> checkCharacterMesh(const character::CharacterFile& file,
+                                              const std::string& characterPath) {
+    MeshProblem p;
+    p.characterPath = characterPath;
+    p.meshPath = character::resolvedMeshPath(file, characterPath);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p.meshPath, ec)) {
+        p.kind = MeshProblem::Kind::Missing;
+        p.message = "The character's mesh is not where " + characterPath + " says: " + p.meshPath +
+                    " is missing (moved or deleted). Where is it now?";
+        return p;
+    }
+    std::string sha;
+    try {
+        sha = character::sha256File(p.meshPath);
+    } catch (const std::exception& e) {
+        p.kind = MeshProblem::Kind::Missing;
+        p.message = std::string(e.what()) + ". Where is the mesh now?";
+        return p;
+    }
+    if (sha == file.meshSha256) return std::nullopt;
+    p.kind = MeshProblem::Kind::Changed;
+    p.message = p.meshPath + " was changed since the fit: its sha256 is " + sha.substr(0, 12) +
+                "..., the fit's was " + file.meshSha256.substr(0, 12) +
+                "... Give the mesh the character was fitted to, or fit the changed mesh again "
+                "(File > New character from mesh, or articula character fit).";
+    return p;
+}
+
+std::unique_ptr<CharacterDocument> CharacterDocument::open(const std::string& characterPath,
+                                                           const std::string& meshPath) {
+    character::CharacterFile file = character::readCharacterFile(characterPath);
+    std::unique_ptr<CharacterDocument> d(new CharacterDocument());
+    d->path_ = characterPath;
+    std::string where = character::resolvedMeshPath(file, characterPath);
+    if (!meshPath.empty() && meshPath != where) {
+        // loadCharacterMesh checks the sha256: a different mesh is refused, naming it.
+        file.meshPath = std::filesystem::absolute(meshPath).lexically_normal().string();
+        where = file.meshPath;
+        d->meshMoved_ = true;
+    }
+    d->meshPath_ = where;
+    character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath);
+    d->scene_ =
+        render::characterScene(std::move(file), std::move(mesh), where, render::ViewPreset::Front);
+    const character::Similarity& s = d->scene_.file->headToMesh;
+    for (const auto& p : d->scene_.mesh->primitives) {
+        std::vector<glm::vec3> head(p.positions.size());
+        for (std::size_t i = 0; i < head.size(); ++i) head[i] = toHead(s, p.positions[i]);
+        d->restHead_.push_back(std::move(head));
+    }
+    d->shownHead_ = d->restHead_;
+    return d;
+}
+
+void CharacterDocument::pose(const std::vector<glm::dvec3>& net) {
+    render::posedPositions(scene_, net, posedFit_, deltas_);
+    const character::Similarity& s = scene_.file->headToMesh;
+    for (const int p : scene_.deformer->movingPrimitives()) {
+        const auto& fit = posedFit_[p];
+        auto& head = shownHead_[p];
+        head.resize(fit.size());
+        for (std::size_t i = 0; i < fit.size(); ++i) head[i] = toHead(s, fit[i]);
+    }
+    ++poseRevision_;
+}
+
+std::optional<character::SurfacePoint> CharacterDocument::pick(const Ray& ray) const {
+    const auto hit = character::pickMesh(*scene_.mesh, ray.origin, ray.direction,
+                                         character::PickParts::SkinOnly, &shownHead_);
+    if (!hit) return std::nullopt;
+    return character::surfacePointOf(*scene_.deformer, *scene_.mesh, *hit);
+}
+
+std::string CharacterDocument::save(const PoseLibrary& library, const std::string& path) {
+    character::CharacterFile out = *scene_.file;
+    out.library = library;
+    out.meshPath = pathFromCharacter(meshPath_, path);
+    try {
+        character::saveCharacterFile(out, path);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    path_ = path;
+    scene_.file->meshPath = out.meshPath;
+    meshMoved_ = false;
+    return {};
+}
+
+}  // namespace articula::editor

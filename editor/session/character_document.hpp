@@ -1,0 +1,78 @@
+#pragma once
+// The character the editor shows instead of the built-in head (`articula-editor CHAR.json`,
+// File > Open of a character file): the character file, its mesh bound to the fitted head,
+// and the mesh's positions for the face the viewport shows.
+//
+// Space: the editor works in the head's space (its camera, picking, the net, the markers), so
+// the mesh is carried into it once (headToMesh's inverse: the fitted surface then lies on the
+// mesh's face) and every posed frame too. The library the character file holds is the editor's
+// document; this keeps everything else of the file (mesh path and sha256, parts, landmarks,
+// fit figures) for saving it back.
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "articula/character/mesh_picking.hpp"
+#include "articula/render/character_scene.hpp"
+#include "articula/surface/surface_pick.hpp"
+
+namespace articula::editor {
+
+// What stops a character's mesh from being read as the fit left it: missing (moved or
+// deleted) or changed (its sha256 differs). The editor then asks for the mesh's new place.
+struct MeshProblem {
+    enum class Kind { Missing, Changed } kind = Kind::Missing;
+    std::string characterPath, meshPath;  // meshPath: where the file says it is (resolved)
+    std::string message;                  // what happened, as a sentence to show
+};
+
+// Looks at the mesh the character file names: nullopt when it is there and unchanged.
+std::optional<MeshProblem> checkCharacterMesh(const character::CharacterFile& file,
+                                              const std::string& characterPath);
+
+class CharacterDocument {
+  public:
+    // Reads the character file and its mesh (at `meshPath` when not empty: the place the user
+    // gave for a moved mesh, whose sha256 must match). Throws character::CharacterError (what
+    // and where) or std::runtime_error.
+    static std::unique_ptr<CharacterDocument> open(const std::string& characterPath,
+                                                   const std::string& meshPath = {});
+
+    const std::string& path() const { return path_; }
+    const std::string& meshPath() const { return meshPath_; }
+    const render::CharacterScene& scene() const { return scene_; }
+    // The file as last read or saved (its library is the one the editor opened, not edits).
+    const character::CharacterFile& file() const { return *scene_.file; }
+    // True when the mesh was found elsewhere than the file said: saving writes the new path.
+    bool meshMoved() const { return meshMoved_; }
+
+    // Poses the mesh for a deformed head net (head space, nu*nv).
+    void pose(const std::vector<glm::dvec3>& net);
+    // Per part, its rest positions in head space (the renderer's rest).
+    const std::vector<std::vector<glm::vec3>>& restHead() const { return restHead_; }
+    // Per part, its positions as last posed in head space (the rest for parts that never move).
+    const std::vector<std::vector<glm::vec3>>& shownHead() const { return shownHead_; }
+    std::uint64_t poseRevision() const { return poseRevision_; }
+
+    // The skin under a view ray (head space), as (u, v) on the head's surface through the
+    // bind; nullopt when the ray misses the skin or hits it outside the face.
+    std::optional<character::SurfacePoint> pick(const Ray& ray) const;
+
+    // Writes the character file atomically at `path` (and makes it path()): the file's parts,
+    // landmarks and fit with `library`, the mesh's path relative to the new file's folder.
+    // "" on success, else the error.
+    std::string save(const PoseLibrary& library, const std::string& path);
+
+  private:
+    CharacterDocument() = default;
+    std::string path_, meshPath_;
+    bool meshMoved_ = false;
+    render::CharacterScene scene_;
+    std::vector<std::vector<glm::vec3>> restHead_, posedFit_, shownHead_, deltas_;
+    std::uint64_t poseRevision_ = 0;
+};
+
+}  // namespace articula::editor

@@ -1,0 +1,62 @@
+// The character as the editor's document: opening a character file (its library is edited, its
+// mesh shown), a mesh that moved or changed (asked for, never a silent failure), saving it.
+#include <filesystem>
+
+#include "articula/character/character.hpp"
+#include "session/editor.hpp"
+
+namespace articula::editor {
+
+bool Editor::openCharacter(const std::string& path, const std::string& meshPath) {
+    const std::string name = std::filesystem::path(path).filename().string();
+    try {
+        if (meshPath.empty()) {
+            const character::CharacterFile file = character::readCharacterFile(path);
+            if (auto problem = checkCharacterMesh(file, path)) {
+                findMesh_ = {};
+                findMesh_.problem = std::move(problem);
+                findMesh_.path = findMesh_.problem->meshPath;
+                findMesh_.opening = true;
+                setStatus(findMesh_.problem->message);
+                return false;
+            }
+        }
+        std::unique_ptr<CharacterDocument> opened = CharacterDocument::open(path, meshPath);
+        Document doc(opened->file().library, path);
+        character_ = std::move(opened);
+        characterRenderer_.reset();
+        characterDrawn_ = ~std::uint64_t(0);
+        adoptDocument(std::move(doc));
+        if (character_->meshMoved()) doc_.markUnsaved();  // the new mesh path is to be saved
+        settings_.addRecentFile(path);
+        saveSettings();
+        setStatus("Opened the character " + path + " (its mesh: " + character_->meshPath() + ")");
+        return true;
+    } catch (const std::exception& e) {
+        if (!meshPath.empty()) {
+            findMesh_.error = e.what();  // the question stays open: another path may be given
+            return false;
+        }
+        showError("Cannot open " + name, e.what());
+    }
+    return false;
+}
+
+std::string Editor::saveCharacterAs(const std::string& path) {
+    if (doc_.inGroup()) doc_.endGroup();
+    const std::string before = doc_.path();
+    const std::string err =
+        doc_.saveWith(path, [this](const PoseLibrary& library, const std::string& where) {
+            return character_->save(library, where);
+        });
+    if (err.empty()) afterSave(before);
+    return err;
+}
+
+void Editor::closeCharacter() {
+    character_.reset();
+    characterRenderer_.reset();
+    characterDrawn_ = ~std::uint64_t(0);
+}
+
+}  // namespace articula::editor

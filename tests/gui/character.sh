@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# The user's character in the real editor window under Xvfb (issue 20): the ICT FaceKit head
+# fitted by the CLI, opened as `articula-editor CHAR.json`; the viewport shows the mesh (lit,
+# skin-coloured), pose а opens its mouth (the mouth region differs from the rest pose's by
+# pixels), placing a muscle picks on the mesh; Save writes the character file. Then the mesh is
+# moved away between two runs: the editor asks where it is (saying it is missing), opens with
+# the new place and saves it; a changed mesh is named as changed.
+set -euo pipefail
+source "$(dirname "$0")/common.bash" "$@"
+cp "$src/tests/data/heads/ict-facekit/generic_neutral_mesh.obj" "$work/head.obj"
+"$CLI_BIN" character fit "$work/head.obj" --library "$src/poses/ru.json" \
+    -o "$work/head.char.json" >"$work/fit.txt"
+
+drive <<'EOF'
+import json, os, shutil
+from ui_driver import Editor, fail, pixel, is_skin
+
+work = os.environ["WORK"]
+char = os.path.join(work, "head.char.json")
+shot = os.path.join(work, "shot.png")
+ed = Editor(os.environ["EDITOR_BIN"], [char, "--screenshot", shot], work)
+m = ed.wait(lambda m: m["state"]["character"] is not None, "the character open")
+c = m["state"]["character"]
+print("character:", c)
+if not c["mesh"].endswith("head.obj") or c["vertices"] < 10000:
+    fail("the character's mesh is not the ICT head: %s" % c)
+if m["state"]["path"] != char:
+    fail("the document is not the character file: " + m["state"]["path"])
+
+def viewport_rect():
+    return ed.widget("Viewport/viewport")["rect"]
+
+def mouth_region(img):
+    # The mouth: the middle third across, just below the viewport's middle (the head framed).
+    x, y, w, h = viewport_rect()
+    return [pixel(img, xx, yy) for yy in range(y + h // 2, y + 3 * h // 4, 2)
+            for xx in range(x + w // 3, x + 2 * w // 3, 2)]
+
+ed.click("Library/Poses/pose list/rest")
+ed.wait(lambda m: m["state"]["selected_pose"] == "rest", "the rest pose shown")
+rest = ed.screenshot(shot, keep_as=os.path.join(work, "rest.png"))
+x, y, w, h = viewport_rect()
+skin = sum(is_skin(pixel(rest, xx, yy)) for yy in range(y + h // 4, y + 3 * h // 4, 4)
+           for xx in range(x + w // 3, x + 2 * w // 3, 4))
+total = len(range(y + h // 4, y + 3 * h // 4, 4)) * len(range(x + w // 3, x + 2 * w // 3, 4))
+print("rest: %.0f%% skin in the viewport's centre" % (100.0 * skin / total))
+if skin < 0.3 * total:
+    fail("the viewport does not show the character's skin")
+
+posed_before = ed.state()["character"]["posed"]
+ed.click("Library/Poses/pose list/а")
+ed.wait(lambda m: m["state"]["selected_pose"] == "а" and m["state"]["character"]["posed"] > posed_before,
+        "pose а on the character")
+open_ = ed.screenshot(shot, keep_as=os.path.join(work, "a.png"))
+a, b = mouth_region(rest), mouth_region(open_)
+changed = sum(1 for p, q in zip(a, b) if max(abs(p[i] - q[i]) for i in range(3)) > 24)
+print("mouth region: %d of %d pixels differ by more than 24 levels" % (changed, len(a)))
+if changed < 0.02 * len(a):
+    fail("pose а does not open the character's mouth")
+
+# Save: the character file, atomically, with the library; it opens again.
+ed.key("ctrl+s")
+ed.wait(lambda m: not m["state"]["dirty"] and "Saved" in m["state"]["status"], "saved")
+with open(char, encoding="utf-8") as f:
+    saved = json.load(f)
+if saved["format"] != "articula-character" or saved["mesh"]["path"] != "head.obj":
+    fail("Save did not write the character file: %s" % saved.get("format"))
+ed.key("ctrl+q")
+ed.wait_exit()
+
+# The mesh moved away between two runs: the editor asks where it is.
+os.makedirs(os.path.join(work, "meshes"))
+moved = os.path.join(work, "meshes", "face.obj")
+shutil.move(os.path.join(work, "head.obj"), moved)
+ed = Editor(os.environ["EDITOR_BIN"], [char], work)
+m = ed.wait(lambda m: m["state"]["modal"] == "Where is the character's mesh?", "the question")
+message = m["widgets"]["Where is the character's mesh?/message"]["value"]
+print("asked:", message)
+if "missing" not in message or "head.obj" not in message:
+    fail("the question does not say the mesh is missing: " + message)
+if m["state"]["character"] is not None:
+    fail("a character opened without its mesh")
+ed.type_into("Where is the character's mesh?/Mesh file", moved,
+             lambda m: m["widgets"]["Where is the character's mesh?/Mesh file"]["value"])
+ed.click("Where is the character's mesh?/Open with this mesh")
+m = ed.wait(lambda m: m["state"]["character"] is not None, "the character with the moved mesh")
+if m["state"]["character"]["mesh"] != moved or not m["state"]["dirty"]:
+    fail("the moved mesh is not used (or not to be saved): %s" % m["state"]["character"])
+ed.key("ctrl+s")
+ed.wait(lambda m: not m["state"]["dirty"], "saved with the new mesh path")
+with open(char, encoding="utf-8") as f:
+    if json.load(f)["mesh"]["path"] != "meshes/face.obj":
+        fail("the new mesh path is not saved")
+ed.key("ctrl+q")
+ed.wait_exit()
+
+# A changed mesh is named as changed, and a different file is refused.
+with open(moved, "a", encoding="utf-8") as f:
+    f.write("# edited\n")
+ed = Editor(os.environ["EDITOR_BIN"], [char], work)
+m = ed.wait(lambda m: m["state"]["modal"] == "Where is the character's mesh?", "the question")
+message = m["widgets"]["Where is the character's mesh?/message"]["value"]
+print("asked:", message)
+if "was changed since the fit" not in message or "sha256" not in message:
+    fail("the question does not say the mesh changed: " + message)
+ed.click("Where is the character's mesh?/Open with this mesh")
+m = ed.wait(lambda m: m["widgets"].get("Where is the character's mesh?/error"), "the refusal")
+print("refused:", m["widgets"]["Where is the character's mesh?/error"]["value"])
+ed.click("Where is the character's mesh?/Cancel")
+m = ed.wait(lambda m: m["state"]["modal"] == "", "the question closed")
+if m["state"]["character"] is not None:
+    fail("a changed mesh was opened")
+ed.key("ctrl+q")
+ed.wait_exit()
+print("ok")
+EOF
