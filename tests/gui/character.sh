@@ -58,6 +58,22 @@ print("mouth region: %d of %d pixels differ by more than 24 levels" % (changed, 
 if changed < 0.02 * len(a):
     fail("pose а does not open the character's mouth")
 
+# Place muscle picks on the character's mesh: a click on the cheek left of the mouth (the
+# head's right side) puts the new muscle's centre there, (u, v) through the bind.
+ed.click("Library/Muscles")
+n0 = len(ed.state()["muscle_names"])
+ed.click("Library/Muscles/Add")
+m = ed.wait(lambda m: len(m["state"]["muscle_names"]) == n0 + 1 and m["state"]["tool"] == "place muscle",
+            "a new muscle and the place tool")
+start = m["state"]["selected_muscle_centre"]
+ed.click("Viewport/viewport", fx=0.43, fy=0.64)
+m = ed.wait(lambda m: m["state"]["selected_muscle_centre"] != start, "the click to place the centre")
+placed = m["state"]["selected_muscle_centre"]
+print("placed on the mesh at", placed, "undo:", m["state"]["undo"])
+if not (placed[0] < 20 and 3 < placed[1] < 15):
+    fail("the centre %s is not where the click on the mesh was (left of the midline, mouth height)"
+         % placed)
+
 # Save: the character file, atomically, with the library; it opens again.
 ed.key("ctrl+s")
 ed.wait(lambda m: not m["state"]["dirty"] and "Saved" in m["state"]["status"], "saved")
@@ -65,6 +81,8 @@ with open(char, encoding="utf-8") as f:
     saved = json.load(f)
 if saved["format"] != "articula-character" or saved["mesh"]["path"] != "head.obj":
     fail("Save did not write the character file: %s" % saved.get("format"))
+if len(saved["library"]["muscles"]) != n0 + 1:
+    fail("the saved character's library lacks the placed muscle")
 ed.key("ctrl+q")
 ed.wait_exit()
 
