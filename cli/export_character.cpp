@@ -6,6 +6,7 @@
 
 #include "articula/character/character.hpp"
 #include "articula/character/character_export.hpp"
+#include "articula/character/character_file_export.hpp"
 #include "articula/character/deformer.hpp"
 #include "articula/character/gltf_document.hpp"
 #include "articula/character/speech_animation.hpp"
@@ -14,22 +15,8 @@
 #include "articula/exchange/gltf_export.hpp"
 
 namespace articula::cli {
-namespace {
 
 using namespace articula::character;
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-bool isGltfFamily(const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    return ext == ".glb" || ext == ".gltf" || ext == ".vrm";
-}
-
-}  // namespace
 
 void addCharacterExportOptions(CLI::App& sub, CharacterExportCliOptions& o) {
     sub.add_option("--character", o.character,
@@ -75,71 +62,27 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
                          output.c_str(), meshPath.c_str());
             return 2;
         }
-        const std::vector<TargetRecipe> recipes = visemeTargets(c.library, sets);
-        CharacterMesh mesh = loadCharacterMesh(c, o.character);  // checks the sha256, sets roles
-        const GltfDocument doc =
-            isGltfFamily(meshPath) ? readGltfDocument(meshPath) : gltfDocumentFromMesh(mesh);
-        const Deformer deformer(c, mesh);
-
-        // A name already in the file: said before the slow part.
-        MorphTargets names;
-        for (const TargetRecipe& r : recipes) names.names.push_back(r.name);
-        for (int i : deformer.movingPrimitives()) {
-            PrimitiveTargets p;
-            p.mesh = mesh.primitives[std::size_t(i)].mesh;
-            p.primitive = mesh.primitives[std::size_t(i)].primitive;
-            names.primitives.push_back(p);
-        }
-        if (!o.replace) {
-            const std::string clash = firstClashingTarget(doc, names);
-            if (!clash.empty()) {
-                std::fprintf(stderr,
-                             "articula export: %s already has a morph target %s: use --replace to "
-                             "replace it\n",
-                             meshPath.c_str(), clash.c_str());
-                return 1;
-            }
-        }
-
-        std::optional<SpeechAnimation> speech;
+        CharacterFileExportOptions options;
+        options.sets = sets;
+        options.replace = o.replace;
+        if (o.compress == "meshopt") options.compress = GltfCompression::Meshopt;
+        options.fps = o.fps;
+        std::optional<Phrase> p;
         if (hasPhrase(phrase)) {
             phrase.library = o.character;  // the character's fitted library speaks
-            const Phrase p = preparePhrase(phrase, "export");
+            p.emplace(preparePhrase(phrase, "export"));
             // Named after the text; after the cue file or recording when there is none (their
             // bytes are not a name).
             const std::string source = !phrase.cues.empty() ? phrase.cues : phrase.audio;
             const std::string name = textGiven(phrase) || !phrase.file.empty() || source.empty()
-                                         ? p.input.bytes
+                                         ? p->input.bytes
                                          : std::filesystem::path(source).stem().string();
-            speech =
-                speechAnimation(c.library, *p.timeline, recipes, o.fps, gltfAnimationName(name));
-            if (!speech->driver) {
-                std::fprintf(
-                    stderr,
-                    "articula export: no --visemes set can carry speech (arkit-mouth cannot): add "
-                    "--visemes oculus, vrchat or poses, or leave out the text\n");
-                return 2;
-            }
+            options.timeline = &*p->timeline;
+            options.animationName = gltfAnimationName(name);
         }
-
-        std::vector<TargetSpec> specs;
-        for (const TargetRecipe& r : recipes) {
-            TargetSpec s;
-            s.name = r.name;
-            s.poses = r.poses;
-            if (r.poses.empty()) s.muscles = r.pose.muscles;
-            specs.push_back(std::move(s));
-        }
-        MorphTargets targets = deformer.targets(specs);
-        applyTargetSides(targets, recipes, mesh, c.landmarks);
-
-        CharacterExportOptions options;
-        options.replace = o.replace;
-        if (o.compress == "meshopt") options.compress = GltfCompression::Meshopt;
-        std::optional<WeightAnimation> animation;
-        if (speech) animation = speech->animation;
-        const CharacterExportSummary s =
-            writeCharacterGltf(doc, targets, animation, options, output);
+        const CharacterFileExportResult r = exportCharacterFile(c, o.character, options, output);
+        const CharacterExportSummary& s = r.summary;
+        const std::optional<SpeechAnimation>& speech = r.speech;
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -171,7 +114,7 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
                          e.c_str());
         for (const std::string& e : s.vrmExpressions)
             std::fprintf(stderr, "articula export: VRM expression %s\n", e.c_str());
-        if (!isGltfFamily(meshPath))
+        if (!r.meshIsGltf)
             std::fprintf(
                 stderr,
                 "articula export: %s is not glTF: a new glTF with its geometry was written\n",
@@ -180,6 +123,9 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
     } catch (const PhraseError& e) {
         std::fprintf(stderr, "articula export: %s\n", e.what());
         return e.code;
+    } catch (const NoSpeakingSet& e) {
+        std::fprintf(stderr, "articula export: %s\n", e.what());
+        return 2;
     } catch (const CharacterError& e) {
         std::fprintf(stderr, "articula export: %s\n", e.what());
         return 1;
