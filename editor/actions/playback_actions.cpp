@@ -135,6 +135,20 @@ void Editor::buildPlaybackActions() {
            .run = [this] { openFileDialog(FileDialogMode::ExportObj); },
            .why = [] { return std::string("A mesh is being exported."); },
            .help = "The head at a pose or at a time of the phrase, with normals and UVs"});
+    t.add({.id = "export.character",
+           .name = "Character with visemes…",
+           .menu = "Export",
+           .enabled = [this] { return character_ && !characterJob_; },
+           .run = [this] { openFileDialog(FileDialogMode::ExportCharacter); },
+           .why =
+               [this] {
+                   return std::string(character_ ? "The character is being exported."
+                                                 : "No character is open (open a character "
+                                                   "file, articula character fit's output).");
+               },
+           .help = "The character's own file with viseme morph targets (Oculus, VRChat, poses, "
+                   "ARKit mouth) and optionally the phrase's animation, as articula export "
+                   "--character writes it; a progress bar and Cancel"});
     for (CueFormat format : {CueFormat::MohoDat, CueFormat::RhubarbTsv, CueFormat::RhubarbJson,
                              CueFormat::RhubarbXml}) {
         static const char* const names[] = {"Cues: Moho switch data (.dat)…", "Cues: Rhubarb TSV…",

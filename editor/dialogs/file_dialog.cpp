@@ -36,6 +36,8 @@ const char* titleOf(FileDialogMode mode) {
             return "Export glTF of the phrase###file dialog";
         case FileDialogMode::ExportObj:
             return "Export OBJ of the face###file dialog";
+        case FileDialogMode::ExportCharacter:
+            return "Export the character with visemes###file dialog";
         case FileDialogMode::ExportCues:
             return "Export cues###file dialog";
         case FileDialogMode::ImportCues:
@@ -90,6 +92,7 @@ bool isExport(FileDialogMode mode) {
         case FileDialogMode::ExportGltf:
         case FileDialogMode::ExportObj:
         case FileDialogMode::ExportCues:
+        case FileDialogMode::ExportCharacter:
             return true;
         default:
             return false;
@@ -111,6 +114,8 @@ const char* exportSuffix(FileDialogMode mode) {
             return "-phrase";
         case FileDialogMode::ExportObj:
             return "-face";
+        case FileDialogMode::ExportCharacter:
+            return "-visemes";
         case FileDialogMode::ExportCues:
             return "-cues";
         default:
@@ -173,6 +178,10 @@ void Editor::openFileDialog(FileDialogMode mode) {
             break;
         case FileDialogMode::ImportCues:
             dialog_.path = (dir / "").string();
+            break;
+        case FileDialogMode::ExportCharacter:
+            dialog_.path =
+                (dir / (stem(doc_) + exportSuffix(mode) + characterExportExtension())).string();
             break;
         case FileDialogMode::ExportGltf:
         case FileDialogMode::ExportObj:
@@ -261,7 +270,7 @@ void Editor::drawFileDialog() {
     const float shapesH =
         dialog_.mode == FileDialogMode::ExportCues ? ImGui::GetFrameHeightWithSpacing() : 0.0f;
     const float footer = ImGui::GetFrameHeightWithSpacing() + errorH + style.ItemSpacing.y +
-                         meshExportOptionsHeight() + shapesH;
+                         meshExportOptionsHeight() + characterExportOptionsHeight() + shapesH;
     ui::beginChild("files", {0, -footer}, true);
     std::string navigate;
     if (ui::selectable("../", false)) navigate = fs::path(dialog_.directory).parent_path().string();
@@ -287,6 +296,7 @@ void Editor::drawFileDialog() {
     }
 
     if (meshExportOptionsHeight() > 0.0f) drawMeshExportOptions();
+    if (characterExportOptionsHeight() > 0.0f) drawCharacterExportOptions();
     if (!dialog_.error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
         ImGui::TextWrapped("%s", dialog_.error.c_str());
@@ -430,6 +440,9 @@ void Editor::acceptFileDialog() {
         case FileDialogMode::ExportGltf:
         case FileDialogMode::ExportObj:
             if (exportMesh(path)) dialog_.mode = FileDialogMode::None;
+            return;
+        case FileDialogMode::ExportCharacter:
+            if (exportCharacter(path)) dialog_.mode = FileDialogMode::None;
             return;
         case FileDialogMode::ExportJson:
         case FileDialogMode::ExportCsv:

@@ -168,6 +168,7 @@ void Editor::frame(double dt) {
     openModal_.clear();
     pollVideoJob();
     pollMeshExportJob();
+    pollCharacterExportJob();
 
     advancePlayback(dt);
 
@@ -177,6 +178,7 @@ void Editor::frame(double dt) {
     drawModals();
     drawVideoProgress();
     drawMeshExportProgress();
+    drawCharacterExportProgress();
     drawHelpWindow();
     drawFileDialog();
     handleShortcuts();

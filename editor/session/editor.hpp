@@ -40,6 +40,7 @@
 #include "articula/surface/surface_occlusion.hpp"
 #include "articula/surface/surface_pick.hpp"
 #include "audio/waveform.hpp"
+#include "jobs/character_export_job.hpp"
 #include "jobs/mesh_export_job.hpp"
 #include "present/ui_damage.hpp"
 #include "present/view_cache.hpp"
@@ -81,7 +82,8 @@ enum class FileDialogMode {
     ExportCsv,
     ExportGltf,
     ExportObj,
-    ExportCues,  // FileDialog::cueFormat, cueSet
+    ExportCharacter,  // the character's own file with visemes (character_export_job.hpp)
+    ExportCues,       // FileDialog::cueFormat, cueSet
     ImportCues,
     OpenAudio,
     OpenTake,
@@ -318,6 +320,14 @@ class Editor {
     void drawCharacter(int w, int h);  // into the bound framebuffer and viewport
     std::optional<GridPosition> pickCharacterGrid(ImVec2 mouse) const;
 
+    // ---- dialogs/character_export_dialog.cpp
+    std::string characterExportExtension() const;  // the mesh's family: .vrm, .gltf or .glb
+    float characterExportOptionsHeight() const;    // 0 unless exporting the character
+    void drawCharacterExportOptions();
+    bool exportCharacter(const std::string& path);  // starts characterJob_
+    void pollCharacterExportJob();
+    void drawCharacterExportProgress();
+
     // ---- dialogs/file_dialog.cpp
     void openFileDialog(FileDialogMode mode);
     void drawFileDialog();
@@ -483,6 +493,8 @@ class Editor {
     // draw, in the window's context), the pose it was last given, and the find-the-mesh
     // question (a moved or changed mesh).
     std::unique_ptr<CharacterDocument> character_;
+    CharacterExportSettings characterExport_;           // the Export dialog's options
+    std::unique_ptr<CharacterExportJob> characterJob_;  // the character being exported
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
     std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
     bool characterSurface_ = false;                     // View > Head surface over the character

@@ -2,17 +2,19 @@
 # The user's character in the real editor window under Xvfb (issue 20): the ICT FaceKit head
 # fitted by the CLI, opened as `articula-editor CHAR.json`; the viewport shows the mesh (lit,
 # skin-coloured), pose а opens its mouth (the mouth region differs from the rest pose's by
-# pixels), placing a muscle picks on the mesh; Save writes the character file. Then the mesh is
+# pixels), placing a muscle picks on the mesh, Export writes the user's file with the Oculus
+# visemes (the validator and three.js read it); Save writes the character file. Then the mesh is
 # moved away between two runs: the editor asks where it is (saying it is missing), opens with
 # the new place and saves it; a changed mesh is named as changed.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
+export VALIDATOR=${ARTICULA_GLTF_VALIDATOR:-$src/tools/gltf-validator/node_modules/gltf-validator}
 cp "$src/tests/data/heads/ict-facekit/generic_neutral_mesh.obj" "$work/head.obj"
 "$CLI_BIN" character fit "$work/head.obj" --library "$src/poses/ru.json" \
     -o "$work/head.char.json" >"$work/fit.txt"
 
 drive <<'EOF'
-import json, os, shutil
+import json, os, shutil, subprocess
 from ui_driver import Editor, fail, pixel, is_skin
 
 work = os.environ["WORK"]
@@ -73,6 +75,39 @@ print("placed on the mesh at", placed, "undo:", m["state"]["undo"])
 if not (placed[0] < 20 and 3 < placed[1] < 15):
     fail("the centre %s is not where the click on the mesh was (left of the midline, mouth height)"
          % placed)
+
+# Export > Character with visemes…: the user's own file with the Oculus visemes, on a worker
+# thread; the Khronos validator and three.js read it back (when ./test installed them).
+out = os.path.join(work, "visemes.glb")
+ed.click("Menu/Export")
+ed.click("Menu/Export/Character with visemes…")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the export dialog")
+ed.type_into("file dialog/##path", out, lambda m: m["widgets"]["file dialog/##path"]["value"])
+ed.click("file dialog/Export")
+m = ed.wait(lambda m: m["state"]["modal"] != "file dialog" and m["state"]["jobs"] == 0,
+            "the character export", timeout=120)
+if m["state"]["modal"] == "Error":
+    fail("the character export failed: " + m["state"]["error"])
+print("status:", m["state"]["status"])
+if not os.path.exists(out) or "15 morph targets" not in m["state"]["status"]:
+    fail("the export did not write 15 morph targets: " + m["state"]["status"])
+validator = os.environ["VALIDATOR"]
+three = os.path.join(os.environ["SRC"], "tools", "three")
+oculus = ["viseme_" + v for v in "sil PP FF TH DD kk CH SS nn RR aa E I O U".split()]
+if os.path.exists(os.path.join(validator, "package.json")) and os.path.isdir(
+        os.path.join(three, "node_modules", "three")):
+    r = subprocess.run(["node", os.path.join(os.environ["SRC"], "tests/cli/character_validate.js"),
+                        validator, out, "-"], capture_output=True, text=True)
+    print(r.stdout.strip())
+    if r.returncode != 0:
+        fail("the validator rejects the editor's character export: " + r.stderr)
+    r = subprocess.run(["node", os.path.join(os.environ["SRC"], "tests/cli/character_three.mjs"),
+                        three, out, "defaultobject", "9409"] + oculus, capture_output=True, text=True)
+    print(r.stdout.strip())
+    if r.returncode != 0:
+        fail("three.js does not read the editor's character export: " + r.stdout + r.stderr)
+else:
+    print("no glTF-Validator / three.js installed: the export is checked by its status only")
 
 # Save: the character file, atomically, with the library; it opens again.
 ed.key("ctrl+s")
