@@ -23,6 +23,7 @@ bool Editor::openCharacter(const std::string& path, const std::string& meshPath)
         }
         std::unique_ptr<CharacterDocument> opened = CharacterDocument::open(path, meshPath);
         Document doc(opened->file().library, path);
+        clearVisemeStrip();
         character_ = std::move(opened);
         characterRenderer_.reset();
         characterDrawn_ = ~std::uint64_t(0);
@@ -54,6 +55,7 @@ std::string Editor::saveCharacterAs(const std::string& path) {
 }
 
 void Editor::closeCharacter() {
+    clearVisemeStrip();
     character_.reset();
     characterRenderer_.reset();
     characterDrawn_ = ~std::uint64_t(0);

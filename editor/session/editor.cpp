@@ -169,6 +169,7 @@ void Editor::frame(double dt) {
     pollVideoJob();
     pollMeshExportJob();
     pollCharacterExportJob();
+    updateVisemeStrip();
 
     advancePlayback(dt);
 

@@ -42,6 +42,7 @@
 #include "audio/waveform.hpp"
 #include "jobs/character_export_job.hpp"
 #include "jobs/mesh_export_job.hpp"
+#include "jobs/viseme_thumbnails_job.hpp"
 #include "present/ui_damage.hpp"
 #include "present/view_cache.hpp"
 #include "session/character_document.hpp"
@@ -316,6 +317,10 @@ class Editor {
     std::string saveCharacterAs(const std::string& path);
     void closeCharacter();
     void drawFindMeshModal();  // dialogs/character_mesh_dialog.cpp
+    // ---- viewport/viseme_strip.cpp
+    void updateVisemeStrip();  // polls and starts the thumbnails' job
+    void drawVisemeStrip();    // in the viewport window, above the canvas
+    void clearVisemeStrip();   // its textures (the window's context current)
     // ---- viewport/character_view.cpp
     void drawCharacter(int w, int h);  // into the bound framebuffer and viewport
     std::optional<GridPosition> pickCharacterGrid(ImVec2 mouse) const;
@@ -495,6 +500,16 @@ class Editor {
     std::unique_ptr<CharacterDocument> character_;
     CharacterExportSettings characterExport_;           // the Export dialog's options
     std::unique_ptr<CharacterExportJob> characterJob_;  // the character being exported
+    // The viseme strip: its thumbnails (GL textures), what they were made for (document serial,
+    // revision), the job making the next ones.
+    struct VisemeStripEntry {
+        std::string name, poseKey;
+        unsigned texture = 0;
+    };
+    std::vector<VisemeStripEntry> visemeStrip_;
+    std::optional<std::tuple<std::uint64_t, std::uint64_t>> visemeStripFor_;
+    std::unique_ptr<VisemeThumbnailsJob> visemeJob_;
+    std::string visemeStripError_;
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
     std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
     bool characterSurface_ = false;                     // View > Head surface over the character

@@ -48,12 +48,16 @@ nlohmann::json Editor::observableState() const {
                                                              : "grid";
     json character = nullptr;
     if (character_) {
-        character = {{"path", character_->path()},
-                     {"mesh", character_->meshPath()},
-                     {"parts", character_->scene().mesh->primitives.size()},
-                     {"vertices", character_->scene().mesh->vertexCount()},
-                     {"posed", character_->poseRevision()},
-                     {"surface", characterSurface_}};
+        character = {
+            {"path", character_->path()},
+            {"mesh", character_->meshPath()},
+            {"parts", character_->scene().mesh->primitives.size()},
+            {"vertices", character_->scene().mesh->vertexCount()},
+            {"posed", character_->poseRevision()},
+            {"surface", characterSurface_},
+            {"visemes", visemeStrip_.size()},
+            {"visemes_current",
+             visemeStripFor_ == std::make_tuple(documentSerial_, doc_.revision()) && !visemeJob_}};
     }
     return {
         {"title", title_},

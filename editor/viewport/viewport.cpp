@@ -73,6 +73,7 @@ void Editor::drawViewport() {
             ImGui::TextDisabled("%s", shows);
             ui::record("showing", "text", shows);
         }
+        drawVisemeStrip();
         const ImVec2 avail = ImGui::GetContentRegionAvail();
         if (avail.x > 4 && avail.y > 4) {
             ui::invisibleButton("viewport", avail,

@@ -2,7 +2,8 @@
 # The user's character in the real editor window under Xvfb (issue 20): the ICT FaceKit head
 # fitted by the CLI, opened as `articula-editor CHAR.json`; the viewport shows the mesh (lit,
 # skin-coloured), pose а opens its mouth (the mouth region differs from the rest pose's by
-# pixels), placing a muscle picks on the mesh, Export writes the user's file with the Oculus
+# pixels), the viseme strip shows the 15 Oculus visemes (a click shows one), placing a muscle
+# picks on the mesh, Export writes the user's file with the Oculus
 # visemes (the validator and three.js read it); Save writes the character file. Then the mesh is
 # moved away between two runs: the editor asks where it is (saying it is missing), opens with
 # the new place and saves it; a changed mesh is named as changed.
@@ -38,6 +39,8 @@ def mouth_region(img):
     return [pixel(img, xx, yy) for yy in range(y + h // 2, y + 3 * h // 4, 2)
             for xx in range(x + w // 3, x + 2 * w // 3, 2)]
 
+# The strip of thumbnails above the canvas first: the screenshots compare the same canvas.
+ed.wait(lambda m: m["state"]["character"]["visemes"] == 15, "the viseme strip", timeout=90)
 ed.click("Library/Poses/pose list/rest")
 ed.wait(lambda m: m["state"]["selected_pose"] == "rest", "the rest pose shown")
 rest = ed.screenshot(shot, keep_as=os.path.join(work, "rest.png"))
@@ -59,6 +62,16 @@ changed = sum(1 for p, q in zip(a, b) if max(abs(p[i] - q[i]) for i in range(3))
 print("mouth region: %d of %d pixels differ by more than 24 levels" % (changed, len(a)))
 if changed < 0.02 * len(a):
     fail("pose а does not open the character's mouth")
+
+# The viseme strip: 15 thumbnails of the character's mouth (waited for above); a click shows
+# that viseme's pose.
+m = ed.fresh()
+pp = m["widgets"]["Viewport/visemes/viseme_PP"]
+print("viseme_PP is pose", pp["value"])
+if pp["value"] == m["state"]["selected_pose"]:
+    fail("viseme_PP is the pose shown already: the click would prove nothing")
+ed.click("Viewport/visemes/viseme_PP")
+ed.wait(lambda m: m["state"]["selected_pose"] == pp["value"], "viseme_PP's pose shown")
 
 # Place muscle picks on the character's mesh: a click on the cheek left of the mouth (the
 # head's right side) puts the new muscle's centre there, (u, v) through the bind.

@@ -226,6 +226,28 @@ Image renderCharacterStill(const CharacterScene& scene, const Pose& pose, int wi
     return framebuffer.read();
 }
 
+std::vector<Image> renderCharacterStills(const CharacterScene& scene,
+                                         const std::vector<Pose>& poses, int width, int height,
+                                         const Camera& camera) {
+    const auto context = OffscreenContext::create();
+    Framebuffer framebuffer(width, height, 4);
+    MeshRenderer renderer;
+    for (const auto& texture : scene.scene.textures) renderer.addTexture(texture);
+    for (const auto& p : scene.scene.parts)
+        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed});
+    std::vector<std::vector<glm::vec3>> positions, deltas;
+    std::vector<Image> out;
+    for (const Pose& pose : poses) {
+        posedPositions(scene, deformedNet(scene.file->library, pose), positions, deltas);
+        for (const int p : scene.deformer->movingPrimitives())
+            renderer.setPositions(p, positions[p]);
+        framebuffer.bind();
+        renderer.draw(camera, width, height);
+        out.push_back(framebuffer.read());
+    }
+    return out;
+}
+
 MeshVideoSampler characterFrames(const CharacterScene& scene, const VideoSampler& head) {
     auto net = std::make_shared<VideoFrameContent>();
     auto deltas = std::make_shared<std::vector<std::vector<glm::vec3>>>();

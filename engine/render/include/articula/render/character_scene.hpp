@@ -62,6 +62,13 @@ Pose characterStillPose(const CharacterScene& scene, const std::string& key);
 // A still of the character in `pose` (4x multisampled), framed as the videos are.
 Image renderCharacterStill(const CharacterScene& scene, const Pose& pose, int width, int height);
 
+// Stills of the character in each of `poses` (one offscreen context and renderer for all, 4x
+// multisampled), seen by `camera` (e.g. characterCamera(..., Mouth) for thumbnails). Needs no
+// current context: it makes its own on the calling thread.
+std::vector<Image> renderCharacterStills(const CharacterScene& scene,
+                                         const std::vector<Pose>& poses, int width, int height,
+                                         const Camera& camera);
+
 // Frame k of the character: the head's frame k from `head` (phraseFrames), its net deformed
 // onto the mesh. Keeps a reference to video and head: both must outlive it.
 MeshVideoSampler characterFrames(const CharacterScene& scene, const VideoSampler& head);
