@@ -38,6 +38,7 @@ void Editor::drawModals() {
         if (ui::button("Restore", {120 * s, 0})) {
             try {
                 adoptDocument(restoreRecovery(*modals_.recovery));
+                attachCharacterOfDocument();  // autosaved work on a character stays one
                 setStatus("Restored the autosaved library (not saved yet)");
             } catch (const std::exception& e) {
                 showError("Cannot restore the autosaved library", e.what());

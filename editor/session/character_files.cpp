@@ -54,6 +54,17 @@ std::string Editor::saveCharacterAs(const std::string& path) {
     return err;
 }
 
+void Editor::attachCharacterOfDocument() {
+    closeCharacter();
+    if (doc_.isUntitled() || !character::isCharacterFile(doc_.path())) return;
+    try {
+        character_ = CharacterDocument::open(doc_.path());
+        documentChanged();  // the face follows the character
+    } catch (const std::exception& e) {
+        showError("The restored library's character cannot be shown", e.what());
+    }
+}
+
 void Editor::closeCharacter() {
     clearVisemeStrip();
     character_.reset();

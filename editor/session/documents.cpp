@@ -96,6 +96,14 @@ bool Editor::saveDocument() {
         return false;
     }
     if (doc_.inGroup()) doc_.endGroup();
+    if (!character_ && character::isCharacterFile(doc_.path())) {
+        // A bare library written over a character file would lose its mesh, parts and fit.
+        showError("Cannot save " + doc_.displayName(),
+                  doc_.path() +
+                      " is a character file, but its character is not open (its mesh could not "
+                      "be read): save the library under another name with Save As.");
+        return false;
+    }
     const std::string err = character_ ? saveCharacterAs(doc_.path()) : doc_.save();
     if (character_ && err.empty()) return true;
     if (!err.empty()) {

@@ -316,6 +316,9 @@ class Editor {
     // The character file, atomically, with the document's library ("" or the error).
     std::string saveCharacterAs(const std::string& path);
     void closeCharacter();
+    // The document's file is a character file but no character is open (restored autosaved
+    // work): its mesh is opened under the document, so Save writes the character file again.
+    void attachCharacterOfDocument();
     void drawFindMeshModal();  // dialogs/character_mesh_dialog.cpp
     // ---- viewport/viseme_strip.cpp
     void updateVisemeStrip();  // polls and starts the thumbnails' job

@@ -4,7 +4,8 @@
 # skin-coloured), pose а opens its mouth (the mouth region differs from the rest pose's by
 # pixels), the viseme strip shows the 15 Oculus visemes (a click shows one), placing a muscle
 # picks on the mesh, Export writes the user's file with the Oculus
-# visemes (the validator and three.js read it); Save writes the character file. Then the mesh is
+# visemes (the validator and three.js read it); after a crash the restored work shows the
+# character again; Save writes the character file. Then the mesh is
 # moved away between two runs: the editor asks where it is (saying it is missing), opens with
 # the new place and saves it; a changed mesh is named as changed.
 set -euo pipefail
@@ -15,7 +16,7 @@ cp "$src/tests/data/heads/ict-facekit/generic_neutral_mesh.obj" "$work/head.obj"
     -o "$work/head.char.json" >"$work/fit.txt"
 
 drive <<'EOF'
-import json, os, shutil, subprocess
+import json, os, shutil, subprocess, time
 from ui_driver import Editor, fail, pixel, is_skin
 
 work = os.environ["WORK"]
@@ -122,7 +123,27 @@ if os.path.exists(os.path.join(validator, "package.json")) and os.path.isdir(
 else:
     print("no glTF-Validator / three.js installed: the export is checked by its status only")
 
+# A crash with the placed muscle unsaved: the next start offers the autosaved work, and Restore
+# brings back the character too (its mesh under the restored library), so Save writes the
+# character file, never a bare library over it.
+recovery_dir = os.path.join(work, "state", "recovery")
+deadline = time.time() + 30
+while not (os.path.isdir(recovery_dir) and os.listdir(recovery_dir)) and time.time() < deadline:
+    time.sleep(0.2)
+if not os.listdir(recovery_dir):
+    fail("no recovery file was autosaved")
+ed.kill()
+ed = Editor(os.environ["EDITOR_BIN"], [], work)
+ed.wait(lambda m: m["state"]["modal"] == "Recover unsaved work?", "the recovery offer")
+ed.click("Recover unsaved work?/Restore")
+m = ed.wait(lambda m: m["state"]["path"] == char and m["state"]["dirty"], "the restored work")
+if m["state"]["character"] is None:
+    fail("the restored work on a character does not show the character")
+if len(m["state"]["muscle_names"]) != n0 + 1:
+    fail("the restored work lacks the placed muscle")
+
 # Save: the character file, atomically, with the library; it opens again.
+ed.move(5, 300)
 ed.key("ctrl+s")
 ed.wait(lambda m: not m["state"]["dirty"] and "Saved" in m["state"]["status"], "saved")
 with open(char, encoding="utf-8") as f:
