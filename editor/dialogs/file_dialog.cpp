@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "articula/character/character.hpp"
 #include "session/editor.hpp"
 #include "ui/widgets.hpp"
 
@@ -403,6 +404,12 @@ void Editor::acceptFileDialog() {
     }
     switch (dialog_.mode) {
         case FileDialogMode::Open: {
+            if (character::isCharacterFile(path)) {  // the character: its library and mesh
+                dialog_.mode = FileDialogMode::None;
+                guardUnsaved("opening " + fs::path(path).filename().string(),
+                             [this, path] { openCharacter(path); });
+                return;
+            }
             // Load first: an invalid library is reported here and nothing else changes.
             try {
                 auto opened = std::make_shared<Document>(Document::open(path));

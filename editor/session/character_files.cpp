@@ -23,11 +23,8 @@ bool Editor::openCharacter(const std::string& path, const std::string& meshPath)
         }
         std::unique_ptr<CharacterDocument> opened = CharacterDocument::open(path, meshPath);
         Document doc(opened->file().library, path);
-        clearVisemeStrip();
+        adoptDocument(std::move(doc));  // closes the character shown before
         character_ = std::move(opened);
-        characterRenderer_.reset();
-        characterDrawn_ = ~std::uint64_t(0);
-        adoptDocument(std::move(doc));
         if (character_->meshMoved()) doc_.markUnsaved();  // the new mesh path is to be saved
         settings_.addRecentFile(path);
         saveSettings();

@@ -56,6 +56,7 @@ bool Editor::openDocument(const std::string& path) {
 }
 
 void Editor::adoptDocument(Document doc) {
+    closeCharacter();  // another document: openCharacter sets its character after this
     doc_ = std::move(doc);
     autosave_.givenUp.reset();  // another document's revisions
     documentChanged();

@@ -6,7 +6,8 @@
 # picks on the mesh, Export writes the user's file with the Oculus
 # visemes (the validator and three.js read it); after a crash the restored work shows the
 # character again; Save writes the character file. Then the mesh is
-# moved away between two runs: the editor asks where it is (saying it is missing), opens with
+# moved away between two runs: File > Open of the character asks where it is (saying it is
+# missing), opens with
 # the new place and saves it; a changed mesh is named as changed.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
@@ -159,7 +160,13 @@ ed.wait_exit()
 os.makedirs(os.path.join(work, "meshes"))
 moved = os.path.join(work, "meshes", "face.obj")
 shutil.move(os.path.join(work, "head.obj"), moved)
-ed = Editor(os.environ["EDITOR_BIN"], [char], work)
+# This time through File > Open….
+ed = Editor(os.environ["EDITOR_BIN"], [], work)
+ed.click("Menu/File")
+ed.click("Menu/File/Open…")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the open dialog")
+ed.type_into("file dialog/##path", char, lambda m: m["widgets"]["file dialog/##path"]["value"])
+ed.key("Return")
 m = ed.wait(lambda m: m["state"]["modal"] == "Where is the character's mesh?", "the question")
 message = m["widgets"]["Where is the character's mesh?/message"]["value"]
 print("asked:", message)
