@@ -38,7 +38,16 @@ void Editor::buildFileActions() {
            .menu = "File",
            .shortcuts = {ctrl(GLFW_KEY_O, "Ctrl+O", false, true)},
            .run = [this] { openFileDialog(FileDialogMode::Open); },
-           .help = "Open a pose library"});
+           .help = "Open a pose library or a character file"});
+    t.add({.id = "file.newCharacter",
+           .name = "New character from mesh…",
+           .menu = "File",
+           .enabled = [this] { return !fitJob_; },
+           .run = [this] { openFileDialog(FileDialogMode::NewCharacter); },
+           .why = [] { return std::string("A fit is running."); },
+           .help = "Fit the open library's head to your mesh (glTF / GLB / VRM, OBJ, FBX, DAE; "
+                   "parts and landmarks found automatically, as articula character fit) on a "
+                   "worker thread with progress and Cancel, then open the character"});
     t.add({.id = "file.recent",
            .name = "Open Recent",
            .menu = "File",

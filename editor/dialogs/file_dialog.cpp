@@ -39,6 +39,8 @@ const char* titleOf(FileDialogMode mode) {
             return "Export OBJ of the face###file dialog";
         case FileDialogMode::ExportCharacter:
             return "Export the character with visemes###file dialog";
+        case FileDialogMode::NewCharacter:
+            return "New character from mesh###file dialog";
         case FileDialogMode::ExportCues:
             return "Export cues###file dialog";
         case FileDialogMode::ImportCues:
@@ -152,6 +154,7 @@ void Editor::openFileDialog(FileDialogMode mode) {
     const fs::path dir(dialog_.directory);
     switch (mode) {
         case FileDialogMode::Open:
+        case FileDialogMode::NewCharacter:
         case FileDialogMode::OpenAudio:
         case FileDialogMode::OpenTake:
             dialog_.path = (dir / "").string();
@@ -217,10 +220,13 @@ void Editor::listDirectory() {
         const bool dir = it->is_directory(typeError);
         const std::string e = it->path().extension().string();
         const bool audio = e == ".wav" || e == ".flac" || e == ".ogg" || e == ".oga";
+        const bool mesh =
+            e == ".glb" || e == ".gltf" || e == ".vrm" || e == ".obj" || e == ".fbx" || e == ".dae";
         const bool gltf =
             dialog_.mode == FileDialogMode::ExportGltf && it->path().extension() == ".gltf";
-        if (!dir &&
-            (dialog_.mode == FileDialogMode::OpenAudio ? !audio : !listed(it->path()) && !gltf))
+        if (!dir && (dialog_.mode == FileDialogMode::OpenAudio      ? !audio
+                     : dialog_.mode == FileDialogMode::NewCharacter ? !mesh
+                                                                    : !listed(it->path()) && !gltf))
             continue;
         dialog_.entries.push_back({name, dir});
     }
@@ -450,6 +456,9 @@ void Editor::acceptFileDialog() {
             return;
         case FileDialogMode::ExportCharacter:
             if (exportCharacter(path)) dialog_.mode = FileDialogMode::None;
+            return;
+        case FileDialogMode::NewCharacter:
+            if (startFit(path)) dialog_.mode = FileDialogMode::None;
             return;
         case FileDialogMode::ExportJson:
         case FileDialogMode::ExportCsv:

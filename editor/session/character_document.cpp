@@ -46,7 +46,7 @@ std::optional<MeshProblem> checkCharacterMesh(const character::CharacterFile& fi
     p.message = p.meshPath + " was changed since the fit: its sha256 is " + sha.substr(0, 12) +
                 "..., the fit's was " + file.meshSha256.substr(0, 12) +
                 "... Give the mesh the character was fitted to, or fit the changed mesh again "
-                "(articula character fit).";
+                "(File > New character from mesh…, or articula character fit).";
     return p;
 }
 

@@ -169,6 +169,7 @@ void Editor::frame(double dt) {
     pollVideoJob();
     pollMeshExportJob();
     pollCharacterExportJob();
+    pollFitJob();
     updateVisemeStrip();
 
     advancePlayback(dt);
@@ -180,6 +181,7 @@ void Editor::frame(double dt) {
     drawVideoProgress();
     drawMeshExportProgress();
     drawCharacterExportProgress();
+    drawFitProgress();
     drawHelpWindow();
     drawFileDialog();
     handleShortcuts();

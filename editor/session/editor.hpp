@@ -41,6 +41,7 @@
 #include "articula/surface/surface_pick.hpp"
 #include "audio/waveform.hpp"
 #include "jobs/character_export_job.hpp"
+#include "jobs/fit_job.hpp"
 #include "jobs/mesh_export_job.hpp"
 #include "jobs/viseme_thumbnails_job.hpp"
 #include "present/ui_damage.hpp"
@@ -84,6 +85,7 @@ enum class FileDialogMode {
     ExportGltf,
     ExportObj,
     ExportCharacter,  // the character's own file with visemes (character_export_job.hpp)
+    NewCharacter,     // a mesh to fit (fit_job.hpp)
     ExportCues,       // FileDialog::cueFormat, cueSet
     ImportCues,
     OpenAudio,
@@ -336,6 +338,11 @@ class Editor {
     void pollCharacterExportJob();
     void drawCharacterExportProgress();
 
+    // ---- dialogs/new_character_dialog.cpp
+    bool startFit(const std::string& meshPath);  // starts fitJob_
+    void pollFitJob();
+    void drawFitProgress();
+
     // ---- dialogs/file_dialog.cpp
     void openFileDialog(FileDialogMode mode);
     void drawFileDialog();
@@ -503,6 +510,7 @@ class Editor {
     std::unique_ptr<CharacterDocument> character_;
     CharacterExportSettings characterExport_;           // the Export dialog's options
     std::unique_ptr<CharacterExportJob> characterJob_;  // the character being exported
+    std::unique_ptr<FitJob> fitJob_;                    // File > New character from mesh
     // The viseme strip: its thumbnails (GL textures), what they were made for (document serial,
     // revision), the job making the next ones.
     struct VisemeStripEntry {

@@ -8,7 +8,8 @@
 # character again; Save writes the character file. Then the mesh is
 # moved away between two runs: File > Open of the character asks where it is (saying it is
 # missing), opens with
-# the new place and saves it; a changed mesh is named as changed.
+# the new place and saves it; a changed mesh is named as changed, and File > New character
+# from mesh… fits it in the editor.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 export VALIDATOR=${ARTICULA_GLTF_VALIDATOR:-$src/tools/gltf-validator/node_modules/gltf-validator}
@@ -204,6 +205,26 @@ ed.click("Where is the character's mesh?/Cancel")
 m = ed.wait(lambda m: m["state"]["modal"] == "", "the question closed")
 if m["state"]["character"] is not None:
     fail("a changed mesh was opened")
+ed.key("ctrl+q")
+ed.wait_exit()
+# File > New character from mesh…: the changed mesh fitted again in the editor, on a worker
+# thread with its steps as progress; the new character opens with its figures.
+ed = Editor(os.environ["EDITOR_BIN"], [os.path.join(os.environ["SRC"], "poses", "ru.json")], work)
+ed.wait(lambda m: m["state"]["path"].endswith("ru.json"), "the library")
+ed.click("Menu/File")
+ed.click("Menu/File/New character from mesh…")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the mesh dialog")
+ed.type_into("file dialog/##path", moved, lambda m: m["widgets"]["file dialog/##path"]["value"])
+ed.key("Return")
+m = ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["jobs"] == 0, "the fit",
+            timeout=120)
+print("fitted:", m["state"]["status"])
+fitted = os.path.join(work, "meshes", "face.char.json")
+if m["state"]["character"]["path"] != fitted or "fit mean" not in m["state"]["status"]:
+    fail("the new character is not %s with its figures: %s" % (fitted, m["state"]["status"]))
+with open(fitted, encoding="utf-8") as f:
+    if json.load(f)["mesh"]["path"] != "face.obj":
+        fail("the new character file does not name its mesh relative to itself")
 ed.key("ctrl+q")
 ed.wait_exit()
 print("ok")
