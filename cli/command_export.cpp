@@ -72,7 +72,7 @@ int exportGltf(const ExportOptions& o, const Phrase& phrase) {
     g.allPoses = o.allPoses;
     g.bake = o.bake;
     g.fps = o.fps;
-    g.animationName = gltfAnimationName(phrase.input.bytes);
+    g.animationName = gltfAnimationName(phraseName(o.phrase, phrase));
     const Timeline& timeline = *phrase.timeline;
     GltfExportSummary summary;
     try {

@@ -105,14 +105,8 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
         if (hasPhrase(phrase)) {
             phrase.library = o.character;  // the character's fitted library speaks
             const Phrase p = preparePhrase(phrase, "export");
-            // Named after the text; after the cue file or recording when there is none (their
-            // bytes are not a name).
-            const std::string source = !phrase.cues.empty() ? phrase.cues : phrase.audio;
-            const std::string name = textGiven(phrase) || !phrase.file.empty() || source.empty()
-                                         ? p.input.bytes
-                                         : std::filesystem::path(source).stem().string();
-            speech =
-                speechAnimation(c.library, *p.timeline, recipes, o.fps, gltfAnimationName(name));
+            speech = speechAnimation(c.library, *p.timeline, recipes, o.fps,
+                                     gltfAnimationName(phraseName(phrase, p)));
             if (!speech->driver) {
                 std::fprintf(
                     stderr,

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -191,6 +192,12 @@ bool textGiven(const PhraseOptions& o) {
 
 bool hasPhrase(const PhraseOptions& o) {
     return textGiven(o) || !o.file.empty() || !o.cues.empty() || !o.audio.empty();
+}
+
+std::string phraseName(const PhraseOptions& o, const Phrase& phrase) {
+    const std::string& source = !o.cues.empty() ? o.cues : o.audio;
+    if (textGiven(o) || !o.file.empty() || source.empty()) return phrase.input.bytes;
+    return std::filesystem::path(source).stem().string();
 }
 
 Phrase preparePhrase(const PhraseOptions& o, const std::string& command) {

@@ -103,6 +103,9 @@ SpeechOptions speechOptions(const PhraseOptions& options, const PoseLibrary& lib
 bool textGiven(const PhraseOptions& options);
 // True when TEXT, -f, --cues or --audio was given.
 bool hasPhrase(const PhraseOptions& options);
+// What names the phrase (a glTF animation, Blender's action): the text; the cue file's or the
+// recording's file stem when there is no text (their bytes are not a name).
+std::string phraseName(const PhraseOptions& options, const Phrase& phrase);
 // Reads the text and the library, prints reports to stderr prefixed by `command`, builds
 // the timeline. Throws PhraseError.
 Phrase preparePhrase(const PhraseOptions& options, const std::string& command);

@@ -26,6 +26,11 @@ expect_eq "$(sed -n 3p "$tmp/pb.dat")" "7 MBP" "Preston Blair names at 30 fps (0
 expect_eq "$(jq -r '[.mouthCues[].value] | join(" ")' "$tmp/oc.json")" \
     "sil PP aa PP aa sil PP ih nn aa sil RR aa PP ou sil" "oculus visemes"
 
+# A glTF of a cue file is named after the file, not after its bytes (Blender's action name).
+"$articula" export --cues "$tmp/m.rhubarb-tsv" --format gltf -o "$tmp/cues.gltf" 2>/dev/null ||
+    fail "export --cues to glTF"
+expect_eq "$(jq -r '.animations[0].name' "$tmp/cues.gltf")" "m" "the cue file's glTF animation name"
+
 # 2. Read back: the track from each file has the same shapes at the same times.
 "$articula" say "$text" > "$tmp/ours.json" 2>/dev/null
 for f in rhubarb-tsv rhubarb-json rhubarb-xml dat; do
