@@ -1,19 +1,15 @@
 #include "render_motion.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <vector>
 
-#include "articula/audio/wav_writer.hpp"
+#include "articula/audio/temporary_wav.hpp"
 #include "articula/head/muscle_field.hpp"
-#include "articula/io/pending_temp_files.hpp"
 #include "articula/io/terminal_text.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/phrase_frames.hpp"
@@ -32,29 +28,6 @@ void drawProgress(std::size_t done, std::size_t total, double elapsed) {
                  elapsed > 0 ? done / elapsed : 0.0);
     std::fflush(stderr);
 }
-
-// The speech as a WAV next to the video while ffmpeg muxes it, removed afterwards (and on
-// Ctrl+C, as a pending temporary file).
-class TemporaryWav {
-  public:
-    TemporaryWav(const std::string& output, const AudioClip& audio) {
-        const auto target = std::filesystem::path(output);
-        std::string name = ".";
-        name.append(target.stem().string()).append(".audio-").append(std::to_string(getpid()));
-        name.append(".wav");
-        path_ = (target.parent_path() / name).string();
-        pending_ = std::make_unique<PendingTempFile>(path_);
-        writeWav(path_, audio);
-    }
-    ~TemporaryWav() { std::remove(path_.c_str()); }
-    TemporaryWav(const TemporaryWav&) = delete;
-    TemporaryWav& operator=(const TemporaryWav&) = delete;
-    const std::string& path() const { return path_; }
-
-  private:
-    std::string path_;
-    std::unique_ptr<PendingTempFile> pending_;
-};
 
 }  // namespace
 

@@ -1,12 +1,9 @@
 #include "jobs/video_job.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
 
 #include "articula/align/aligned_source.hpp"
-#include "articula/audio/wav_writer.hpp"
+#include "articula/audio/temporary_wav.hpp"
 #include "articula/head/muscle_field.hpp"
 #include "articula/render/frame_sink.hpp"
 #include "articula/render/phrase_frames.hpp"
@@ -14,29 +11,6 @@
 #include "articula/speech/pipeline.hpp"
 
 namespace articula::editor {
-namespace {
-
-// What is heard, as a hidden WAV next to the video while ffmpeg muxes it (as `articula
-// render` does), removed afterwards.
-class TemporaryWav {
-  public:
-    TemporaryWav(const std::string& output, const AudioClip& audio) {
-        const std::filesystem::path target(output);
-        path_ = (target.parent_path() /
-                 ("." + target.stem().string() + ".audio-" + std::to_string(getpid()) + ".wav"))
-                    .string();
-        writeWav(path_, audio);
-    }
-    ~TemporaryWav() { std::remove(path_.c_str()); }
-    TemporaryWav(const TemporaryWav&) = delete;
-    TemporaryWav& operator=(const TemporaryWav&) = delete;
-    const std::string& path() const { return path_; }
-
-  private:
-    std::string path_;
-};
-
-}  // namespace
 
 Speech speakExportPhrase(const ExportPhrase& phrase, const PoseLibrary& library) {
     if (!phrase.alignment) return speak(phrase.text, library, phrase.speech);
