@@ -86,10 +86,12 @@ expect_eq "$?" 3 "unwritable output exit code"
 grep -q "cannot write $tmp/no-such-dir/x.json" "$tmp/err" || fail "unwritable: $(cat "$tmp/err")"
 
 # 5. Files and stdin; reports carry file:line:column and never stop the track.
-printf 'мир\nм7р\n' >"$tmp/text.txt"
+printf 'мир\nм%%р 12\n' >"$tmp/text.txt"
 say -f "$tmp/text.txt" >"$tmp/file.json" 2>"$tmp/err" || fail "say -f exited $?"
-grep -q "^articula say: $tmp/text.txt:2:2: byte 9: no pose for '7' (U+0037)" "$tmp/err" ||
-    fail "report with line:column: $(cat "$tmp/err")"
+grep -q "^articula say: $tmp/text.txt:2:2: byte 9: no pose for '%' (U+0025) in 'м%р'" "$tmp/err" ||
+    fail "report with line:column and the word: $(cat "$tmp/err")"
+grep -q "^articula say: $tmp/text.txt:2:5: byte 13: the number '12' is not spoken" "$tmp/err" ||
+    fail "a number is said not to be spoken: $(cat "$tmp/err")"
 expect_eq "$(printf 'мир' | say - | jq -r '[.sounds[] | select(.kind == "letter") | .key] | join("")')" \
     "мир" "TEXT - reads stdin"
 expect_eq "$(printf 'мир' | say -f - | jq '.sounds | length')" 5 "-f - reads stdin"

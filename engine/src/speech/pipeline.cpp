@@ -3,7 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "articula/io/utf8.hpp"
+
 namespace articula {
+
+namespace {
+
+// Each report's line:column in the input (one index for all of them).
+void placeReports(std::string_view input, std::vector<TextReport>& reports) {
+    if (reports.empty()) return;
+    const LineIndex lines(input);
+    for (TextReport& r : reports) {
+        const LineColumn at = lines.at(r.offset);
+        r.line = at.line;
+        r.column = at.column;
+    }
+}
+
+}  // namespace
 
 AudioClip timelineAudio(const Timeline& timeline, const AudioClip& sourceAudio) {
     AudioClip out;
@@ -28,6 +45,7 @@ Speech speak(std::string_view input, const PoseLibrary& library, const SpeechOpt
 Speech speak(std::string_view input, const PoseLibrary& library, const SpeechOptions& options,
              const SoundSource& source) {
     SoundSequence sequence = source.sounds(input, library, options);
+    placeReports(input, sequence.reports);
     Speech speech{Timeline(library, std::move(sequence.sounds), options.timelineOptions()),
                   std::move(sequence.reports), std::nullopt};
     if (sequence.audio) speech.audio = timelineAudio(speech.timeline, *sequence.audio);
@@ -57,6 +75,7 @@ SpeechCache::Rebuilt SpeechCache::update(std::string_view input, const PoseLibra
             SoundSequence sequence = source.sounds(input, library, options);
             sounds_ = std::move(sequence.sounds);
             reports = std::move(sequence.reports);
+            placeReports(input, reports);
             sourceAudio_ = std::move(sequence.audio);
         } else {
             reports = std::move(speech_->reports);

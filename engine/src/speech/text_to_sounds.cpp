@@ -210,6 +210,41 @@ double checkedPause(std::optional<double> override, double fromLibrary, const ch
     return value;
 }
 
+bool isDigit(char32_t c) {
+    return c >= '0' && c <= '9';
+}
+
+// The number starting at units[i] (a digit): digits, and "." or "," between two digits.
+std::size_t numberEnd(const std::vector<Unit>& units, std::size_t i) {
+    std::size_t end = i;
+    while (end < units.size() && !units[end].replaced) {
+        const char32_t c = units[end].value;
+        const bool separator = (c == '.' || c == ',') && end + 1 < units.size() && end > i &&
+                               isDigit(units[end + 1].value) && !units[end + 1].replaced;
+        if (!isDigit(c) && !separator) break;
+        ++end;
+    }
+    return end;
+}
+
+// Source bytes of units [first, last) shown in a message: printable, at most 32 characters.
+std::string excerpt(std::string_view text, const std::vector<Unit>& units, std::size_t first,
+                    std::size_t last) {
+    constexpr std::size_t kMax = 32;
+    const bool cut = last - first > kMax;
+    if (cut) last = first + kMax;
+    std::string out;
+    for (std::size_t k = first; k < last; ++k) {
+        if (units[k].replaced)
+            appendUtf8(out, kReplacementCharacter);
+        else
+            out.append(text.substr(units[k].offset, units[k].length));
+    }
+    out = printable(out);
+    if (cut) out += "\u2026";
+    return out;
+}
+
 std::string quoted(const Unit& u) {
     std::string c;
     appendUtf8(c, u.value);
@@ -284,6 +319,22 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
         out.sounds.push_back(std::move(s));
         spans.emplace_back(unit, unit + 1);
     };
+    // The word around a unit (the non-whitespace run it is in), found once per word.
+    std::size_t wordStart = 0, wordEnd = 0;
+    const auto inWord = [&](std::size_t i) {
+        if (i >= wordEnd) {
+            wordEnd = i;
+            while (wordEnd < units.size() &&
+                   (units[wordEnd].replaced || !isWhitespace(units[wordEnd].value)))
+                ++wordEnd;
+        }
+        return excerpt(text, units, wordStart, wordEnd);
+    };
+    const auto fallbackOrSkip = [&]() {
+        return fallback >= 0
+                   ? "; spoken as the fallback pose '" + printable(library.fallbackPose) + "'"
+                   : std::string("; skipped");
+    };
     const auto unknown = [&](std::size_t i, TextReport::Kind kind, const std::string& what) {
         const Unit& u = units[i];
         TextReport r;
@@ -292,12 +343,33 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
         r.length = u.length;
         appendUtf8(r.text, u.value);
         r.spokenAsFallback = fallback >= 0;
+        const std::string word = inWord(i);
         r.message = "byte " + std::to_string(u.offset) + ": " + what +
-                    (fallback >= 0
-                         ? "; spoken as the fallback pose '" + printable(library.fallbackPose) + "'"
-                         : "; skipped");
+                    (wordEnd - wordStart > 1 ? " in '" + word + "'" : "") + fallbackOrSkip();
         out.reports.push_back(std::move(r));
         if (fallback >= 0) addLetter(fallback, i, i + 1);
+    };
+    // A number: one report for all its digits (the header's rule 5).
+    const auto number = [&](std::size_t i, std::size_t end) {
+        TextReport r;
+        r.kind = TextReport::Kind::Number;
+        r.offset = units[i].offset;
+        r.length = units[end - 1].offset + units[end - 1].length - r.offset;
+        r.text.assign(text.substr(r.offset, r.length));
+        r.spokenAsFallback = fallback >= 0;
+        const std::string word = inWord(i);
+        const std::string shown = excerpt(text, units, i, end);
+        r.message = "byte " + std::to_string(r.offset) + ": the number '" + shown + "'" +
+                    (word != shown ? " in '" + word + "'" : "") +
+                    " is not spoken: letters have no number words (write it in words, or speak "
+                    "with the eSpeak source, which reads numbers)" +
+                    (fallback >= 0 ? "; its digits are spoken as the fallback pose '" +
+                                         printable(library.fallbackPose) + "'"
+                                   : std::string("; skipped"));
+        out.reports.push_back(std::move(r));
+        if (fallback >= 0)
+            for (std::size_t k = i; k < end; ++k)
+                if (isDigit(units[k].value)) addLetter(fallback, k, k + 1);
     };
     const auto spaceAt = [&](std::size_t i) {
         return i >= units.size() || isWhitespace(units[i].value);
@@ -314,11 +386,18 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
         }
         if (isWhitespace(u.value)) {
             addPause(PauseKind::Word, i++);
+            wordStart = i;
             continue;
         }
         if (const auto [pose, used] = matcher.match(units, i); used > 0) {
             addLetter(pose, i, i + used);
             i += used;
+            continue;
+        }
+        if (isDigit(u.value)) {
+            const std::size_t end = numberEnd(units, i);
+            number(i, end);
+            i = end;
             continue;
         }
         PauseKind pause = punctuationPause(u.value);
@@ -352,6 +431,12 @@ SoundSequence textToSounds(std::string_view text, const PoseLibrary& library,
     if (out.sounds.capacity() > out.sounds.size() + out.sounds.size() / 4)
         out.sounds.shrink_to_fit();
     return out;
+}
+
+std::string placedMessage(const TextReport& report) {
+    if (report.line == 0) return report.message;
+    return std::to_string(report.line) + ":" + std::to_string(report.column) + ": " +
+           report.message;
 }
 
 }  // namespace articula

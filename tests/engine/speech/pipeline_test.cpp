@@ -48,6 +48,24 @@ TEST(Speak, IsTextToSoundsThenTheTimelineWithTheSameOptions) {
     EXPECT_EQ(speech.reports[0].offset, text.find('7'));
 }
 
+TEST(Speak, PlacesEachReportAtItsLineAndColumn) {
+    const PoseLibrary lib = speechTestLibrary();
+    const std::string text = "мама\nа hм";
+    const Speech speech = speak(text, lib);
+    ASSERT_EQ(speech.reports.size(), 1u);
+    EXPECT_EQ(speech.reports[0].line, 2u);
+    EXPECT_EQ(speech.reports[0].column, 3u);  // in characters, not bytes
+    EXPECT_EQ(placedMessage(speech.reports[0]),
+              "2:3: byte 12: no pose for 'h' (U+0068) in 'hм'; skipped");
+    SpeechCache cache;
+    cache.update(text, lib, {});
+    ASSERT_EQ(cache.speech()->reports.size(), 1u);
+    EXPECT_EQ(placedMessage(cache.speech()->reports[0]), placedMessage(speech.reports[0]));
+    TextReport unplaced;
+    unplaced.message = "byte 0: x";
+    EXPECT_EQ(placedMessage(unplaced), "byte 0: x");
+}
+
 TEST(Speak, DecodesStrictlyUnlessTheOptionsSayLenient) {
     const PoseLibrary lib = speechTestLibrary();
     const std::string bad = "ма\x80ма";

@@ -134,12 +134,12 @@ TEST(TextToSounds, UnknownCharactersAreReportedAndSkipped) {
     const SoundSequence seq = textToSounds("м7аж%", lib);
     EXPECT_EQ(keys(seq), "м а");
     ASSERT_EQ(seq.reports.size(), 3u);
-    EXPECT_EQ(seq.reports[0].kind, TextReport::Kind::UnknownCharacter);
+    EXPECT_EQ(seq.reports[0].kind, TextReport::Kind::Number);
     EXPECT_EQ(seq.reports[0].offset, 2u);
     EXPECT_EQ(seq.reports[0].text, "7");
     EXPECT_FALSE(seq.reports[0].spokenAsFallback);
-    EXPECT_EQ(seq.reports[0].message, "byte 2: no pose for '7' (U+0037); skipped");
-    EXPECT_EQ(seq.reports[1].message, "byte 5: no pose for 'ж' (U+0436); skipped");
+    EXPECT_EQ(seq.reports[1].kind, TextReport::Kind::UnknownCharacter);
+    EXPECT_EQ(seq.reports[1].message, "byte 5: no pose for 'ж' (U+0436) in 'м7аж%'; skipped");
     EXPECT_EQ(seq.reports[2].offset, 7u);
     // The word "rest" is text, not the rest pose.
     const SoundSequence latin = textToSounds("rest", lib);
@@ -149,7 +149,50 @@ TEST(TextToSounds, UnknownCharactersAreReportedAndSkipped) {
     const SoundSequence spaced = textToSounds("м 7 а", lib);
     EXPECT_EQ(keys(spaced), "м _80 а");
     EXPECT_EQ(spaced.sounds[1].text, " 7 ");
-    EXPECT_EQ(textToSounds("м\x01", lib).reports[0].message, "byte 2: no pose for U+0001; skipped");
+    EXPECT_EQ(textToSounds("м\x01", lib).reports[0].message,
+              "byte 2: no pose for U+0001 in 'м\\x01'; skipped");
+    // A letter alone is its own word: no "in".
+    EXPECT_EQ(textToSounds("м ж", lib).reports[0].message,
+              "byte 3: no pose for 'ж' (U+0436); skipped");
+}
+
+TEST(TextToSounds, AReportNamesTheLetterAndTheWordItIsIn) {
+    const PoseLibrary lib = speechTestLibrary();
+    const SoundSequence seq = textToSounds("мама hello", lib);
+    ASSERT_EQ(seq.reports.size(), 5u);
+    EXPECT_EQ(seq.reports[0].message, "byte 9: no pose for 'h' (U+0068) in 'hello'; skipped");
+    EXPECT_EQ(seq.reports[4].message, "byte 13: no pose for 'o' (U+006F) in 'hello'; skipped");
+    // A long word is shown by its first 32 characters.
+    const std::string longWord(40, 'x');
+    EXPECT_EQ(textToSounds(longWord, lib).reports[39].message,
+              "byte 39: no pose for 'x' (U+0078) in '" + std::string(32, 'x') + "\u2026'; skipped");
+}
+
+TEST(TextToSounds, ANumberIsOneReportSayingItIsNotSpoken) {
+    const PoseLibrary lib = speechTestLibrary();
+    const SoundSequence seq = textToSounds("мама 2026, 2,5м", lib);
+    EXPECT_EQ(keys(seq), "м а м а _250 м");
+    ASSERT_EQ(seq.reports.size(), 2u);
+    EXPECT_EQ(seq.reports[0].kind, TextReport::Kind::Number);
+    EXPECT_EQ(seq.reports[0].offset, 9u);
+    EXPECT_EQ(seq.reports[0].length, 4u);
+    EXPECT_EQ(seq.reports[0].text, "2026");
+    EXPECT_EQ(seq.reports[0].message,
+              "byte 9: the number '2026' in '2026,' is not spoken: letters have no number words "
+              "(write it in words, or speak with the eSpeak source, which reads numbers); skipped");
+    EXPECT_EQ(seq.reports[1].text, "2,5");  // a comma between digits is part of the number
+    EXPECT_NE(seq.reports[1].message.find("the number '2,5' in '2,5м' is not spoken"),
+              std::string::npos);
+    // With a fallback pose, each digit is spoken as it.
+    PoseLibrary fallback = lib;
+    fallback.unknown = UnknownPolicy::Fallback;
+    fallback.fallbackPose = "а";
+    const SoundSequence spoken = textToSounds("3.14", fallback);
+    EXPECT_EQ(keys(spoken), "а а а");
+    ASSERT_EQ(spoken.reports.size(), 1u);
+    EXPECT_TRUE(spoken.reports[0].spokenAsFallback);
+    EXPECT_NE(spoken.reports[0].message.find("its digits are spoken as the fallback pose 'а'"),
+              std::string::npos);
 }
 
 TEST(TextToSounds, UnknownCharactersCanFallBackToAPose) {
@@ -162,8 +205,10 @@ TEST(TextToSounds, UnknownCharactersCanFallBackToAPose) {
     EXPECT_EQ(seq.sounds[1].pose, test::kA);
     ASSERT_EQ(seq.reports.size(), 1u);
     EXPECT_TRUE(seq.reports[0].spokenAsFallback);
-    EXPECT_EQ(seq.reports[0].message,
-              "byte 2: no pose for '7' (U+0037); spoken as the fallback pose 'а'");
+    EXPECT_TRUE(seq.reports[0].spokenAsFallback);
+    const SoundSequence letter = textToSounds("м%", lib);
+    EXPECT_EQ(letter.reports[0].message,
+              "byte 2: no pose for '%' (U+0025) in 'м%'; spoken as the fallback pose 'а'");
     lib.fallbackPose = "ж";
     EXPECT_THROW(textToSounds("м", lib), std::invalid_argument);
 }
@@ -193,7 +238,8 @@ TEST(TextToSounds, InvalidUtf8IsAnErrorOrReplacedAndReported) {
     EXPECT_EQ(seq.reports[0].kind, TextReport::Kind::InvalidUtf8);
     EXPECT_EQ(seq.reports[0].offset, 6u);
     EXPECT_EQ(seq.reports[0].message,
-              "byte 6: invalid UTF-8: unexpected continuation byte 0x80; skipped");
+              "byte 6: invalid UTF-8: unexpected continuation byte 0x80 in 'мам\xEF\xBF\xBDа'; "
+              "skipped");
     // With a fallback the replaced bytes are spoken, and the sound's text is valid UTF-8.
     PoseLibrary fallback = lib;
     fallback.unknown = UnknownPolicy::Fallback;

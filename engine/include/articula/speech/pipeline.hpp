@@ -26,7 +26,7 @@ namespace articula {
 struct Speech {
     Timeline timeline;
     // What the source could not speak as written, in input order, each with its byte offset
-    // into the input (callers turn it into file:line:column, utf8.hpp's LineIndex).
+    // into the input and its line:column there (TextReport::line, column; placedMessage).
     std::vector<TextReport> reports;
     // The speech heard, on the timeline's clock, for a source that speaks (espeak; none for
     // the letter rules): silence over the opening padding, the source's audio from the first

@@ -15,8 +15,14 @@
 //     U+0300..U+036F (e.g. the stress accent in "мáма"). A combining mark is part of the
 //     character before it (its bytes are in that sound's text), except that и + U+0306 and
 //     е + U+0308 (decomposed й and ё, either case) are composed, and spoken as й and ё.
-//  5. Anything else (digits, symbols such as % or @, letters the library lacks) is reported
-//     with its byte offset, and either skipped or spoken as library.fallbackPose, as
+//  5. A number the library has no keys for (ASCII digits, with "." or "," between digits:
+//     "2026", "2,5") is one report of its own (TextReport::Kind::Number) saying it is not
+//     spoken: letters have no number words, so write it out in words or speak with the
+//     eSpeak source, which reads numbers in the voice's language. Its digits are skipped or
+//     spoken as library.fallbackPose, as library.unknown says.
+//  6. Anything else (symbols such as % or @, letters the library lacks) is reported with its
+//     byte offset, the character and the word it is in ("byte 0: no pose for 'h' (U+0068)
+//     in 'hello'; skipped"), and either skipped or spoken as library.fallbackPose, as
 //     library.unknown says. Never silently.
 // Pauses next to each other (only whitespace, pause punctuation, silent marks or skipped
 // characters between them) collapse into one pause as long as the longest of them; it
@@ -65,17 +71,26 @@ struct TextReport {
     enum class Kind {
         UnknownCharacter,  // no pose, not a separator or a silent mark
         InvalidUtf8,       // lenient mode: ill-formed bytes replaced by U+FFFD
-        UnmappedPhoneme    // an eSpeak phoneme the library's map has no pose for
+        UnmappedPhoneme,   // an eSpeak phoneme the library's map has no pose for
+        Number             // digits the letter rules cannot speak (rule 5 above)
     };
     Kind kind = Kind::UnknownCharacter;
     std::size_t offset = 0;         // first byte in the source
     std::size_t length = 0;         // bytes
-    std::string text;               // the character (U+FFFD for ill-formed bytes)
+    std::string text;               // the character (U+FFFD for ill-formed bytes), the number
     bool spokenAsFallback = false;  // false: skipped
-    // "byte 12: no pose for '7' (U+0037); skipped" or
+    // "byte 12: no pose for 'ж' (U+0436) in 'жук'; skipped" or
     // "byte 12: invalid UTF-8: unexpected continuation byte 0x80; spoken as fallback 'а'"
+    // (always starting "byte N: ", so a caller may put file:line:column before it).
     std::string message;
+    // 1-based line and column (in code points) of `offset` in the input: filled by speak()
+    // and SpeechCache (pipeline.hpp); 0 where a source made the report and nobody placed it.
+    std::size_t line = 0;
+    std::size_t column = 0;
 };
+
+// "2:5: byte 9: no pose for ..." once line and column are filled, else the message.
+std::string placedMessage(const TextReport& report);
 
 struct SoundSequence {
     std::vector<Sound> sounds;        // Letter and Pause sounds in source order
