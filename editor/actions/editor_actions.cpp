@@ -67,6 +67,7 @@ void Editor::handleShortcuts() {
             if (s.empty() || !ImGui::IsKeyPressed(s.key, s.repeats)) continue;
             if (actions_.forKey(s.key, io.KeyCtrl, io.KeyShift, typing) != &a) continue;
             if (a.run && a.canRun()) a.run();
+            break;  // once a press, also where two of its shortcuts share the key (+ and =)
         }
 }
 

@@ -1,4 +1,5 @@
-// The View and Help menus' actions: camera presets, overlays, the Help window.
+// The View and Help menus' actions: camera presets, overlays, the timeline's zoom, the Help
+// window.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -90,6 +91,36 @@ void Editor::buildViewActions() {
            .menu = "View",
            .run = [this] { layout_.reset = true; },
            .help = "Put the panels back to their first sizes"});
+
+    // The timeline's zoom (docs/EDITOR.md, "Zoom and pan"): Audacity's Ctrl+F fits, + and -
+    // (either row) zoom about the playhead; the wheel zooms about the cursor.
+    auto hasTimeline = [this] { return playback_.timeline.has_value(); };
+    Shortcut plus = key(GLFW_KEY_EQUAL, "+", true);
+    plus.shift = true;  // + is Shift+= on most layouts; = alone zooms too
+    t.add({.id = "timeline.fit",
+           .name = "Fit the timeline",
+           .menu = "View",
+           .shortcuts = {ctrl(GLFW_KEY_F, "Ctrl+F")},
+           .enabled = hasTimeline,
+           .run = [this] { timelineView_.fit(); },
+           .separatorBefore = true,
+           .help = "Show the whole timeline (undoes its zoom)"});
+    t.add({.id = "timeline.zoomIn",
+           .name = "Zoom the timeline in",
+           .menu = "View",
+           .shortcuts = {plus, key(GLFW_KEY_EQUAL, "=", true),
+                         key(GLFW_KEY_KP_ADD, "Keypad +", true)},
+           .enabled = hasTimeline,
+           .run = [this] { zoomTimeline(2.0); },
+           .help = "Twice the detail, about the playhead (the wheel: about the cursor)"});
+    t.add(
+        {.id = "timeline.zoomOut",
+         .name = "Zoom the timeline out",
+         .menu = "View",
+         .shortcuts = {key(GLFW_KEY_MINUS, "-", true), key(GLFW_KEY_KP_SUBTRACT, "Keypad -", true)},
+         .enabled = hasTimeline,
+         .run = [this] { zoomTimeline(0.5); },
+         .help = "Half the detail (out to the whole timeline)"});
 }
 
 void Editor::buildHelpActions() {

@@ -18,6 +18,7 @@
 #include "articula/io/terminal_text.hpp"
 #include "audio/audio_player.hpp"
 #include "session/editor.hpp"
+#include "ui/boundary_fan.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -202,31 +203,60 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
         const Sound& sound = playback_.timeline->sounds()[playback_.timeline->soundAt(t)].sound;
         return sound.kind == Sound::Kind::Letter ? sound.key : "";
     };
-    int index = 0;
+    // Every boundary drawn: each phoneme's start, and its end where the next does not start
+    // there. Stacked ones (zero-length phonemes) spread under the cursor (boundary_fan.hpp).
+    struct Boundary {
+        std::size_t phoneme = 0;
+        BoundaryCorrection::Edge edge = BoundaryCorrection::Edge::Start;
+        double time = 0.0;
+    };
+    std::vector<Boundary> boundaries;
+    std::vector<float> xs;
     for (std::size_t k = 0; k < al.phonemes.size(); ++k) {
         const AlignedPhoneme& p = al.phonemes[k];
-        const bool endShown = k + 1 == al.phonemes.size() || al.phonemes[k + 1].start != p.end;
-        for (int e = 0; e < (endShown ? 2 : 1); ++e) {
-            const auto edge =
-                e == 0 ? BoundaryCorrection::Edge::Start : BoundaryCorrection::Edge::End;
-            const double t = e == 0 ? p.start : p.end;
-            const float x = xOf(t);
-            const bool fixed = corrected(k, edge);
-            const ImU32 colour = fixed             ? IM_COL32(255, 210, 80, 255)
-                                 : p.lowConfidence ? IM_COL32(230, 110, 90, 200)
-                                                   : IM_COL32(200, 200, 220, 140);
+        boundaries.push_back({k, BoundaryCorrection::Edge::Start, p.start});
+        if (k + 1 == al.phonemes.size() || al.phonemes[k + 1].start != p.end)
+            boundaries.push_back({k, BoundaryCorrection::Edge::End, p.end});
+    }
+    for (const Boundary& b : boundaries) xs.push_back(xOf(b.time));
+    const bool inBand = hovered && mouse.y >= min.y && mouse.y <= max.y;
+    const BoundaryFan fan = spreadUnderCursor(
+        xs, r, 2.0f * s, inBand && !drag.active() ? std::optional<float>(mouse.x) : std::nullopt);
+    for (std::size_t index = 0; index < boundaries.size(); ++index) {
+        const Boundary& bd = boundaries[index];
+        const AlignedPhoneme& p = al.phonemes[bd.phoneme];
+        const bool spread = int(index) >= fan.first && int(index) <= fan.last;
+        const float x = fan.xs[index];
+        const bool fixed = corrected(bd.phoneme, bd.edge);
+        const ImU32 colour = fixed             ? IM_COL32(255, 210, 80, 255)
+                             : p.lowConfidence ? IM_COL32(230, 110, 90, 200)
+                                               : IM_COL32(200, 200, 220, 140);
+        if (spread) {
+            // Drawn where it can be grabbed, a leg down to where it is.
+            const float knee = max.y - 8.0f * s;
+            dl->AddLine({x, min.y}, {x, knee}, colour, 2.0f * s);
+            dl->AddLine({x, knee}, {xs[index], max.y}, colour, 1.0f);
+        } else {
             dl->AddLine({x, min.y}, {x, max.y}, colour, fixed ? 2.0f * s : 1.0f);
-            ui::recordRect("boundary " + std::to_string(index), p.mnemonic, "boundary",
-                           {x - r, min.y}, {x + r, max.y},
-                           {{"phoneme", k},
-                            {"edge", e == 0 ? "start" : "end"},
-                            {"time", t},
-                            {"mnemonic", p.mnemonic},
-                            {"corrected", fixed}});
-            ++index;
-            if (hovered && std::abs(mouse.x - x) <= r && mouse.y >= min.y && mouse.y <= max.y)
-                hit = Hit{k, edge};
         }
+        const bool start = bd.edge == BoundaryCorrection::Edge::Start;
+        ui::recordRect("boundary " + std::to_string(index), p.mnemonic, "boundary", {x - r, min.y},
+                       {x + r, max.y},
+                       {{"phoneme", bd.phoneme},
+                        {"edge", start ? "start" : "end"},
+                        {"time", bd.time},
+                        {"mnemonic", p.mnemonic},
+                        {"corrected", fixed},
+                        {"spread", spread}});
+        if (inBand && std::abs(mouse.x - x) <= r) {
+            hit = Hit{bd.phoneme, bd.edge};
+            if (spread && !drag.active())
+                ImGui::SetTooltip("%s of %s at %.3f s", start ? "start" : "end", p.mnemonic.c_str(),
+                                  bd.time);
+        }
+    }
+    for (std::size_t k = 0; k < al.phonemes.size(); ++k) {
+        const AlignedPhoneme& p = al.phonemes[k];
         // The phoneme over its span and the pose it speaks ("m → м"), where that fits, else the
         // mnemonic alone; hovering the span says all of it.
         const float a = xOf(p.start), b = xOf(p.end);
@@ -244,8 +274,7 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
                         IM_COL32(220, 230, 220, 255), shown.c_str());
         ui::recordRect("phoneme " + std::to_string(k), p.mnemonic, "phoneme", {a, min.y},
                        {b, max.y}, {{"label", full}, {"shown", shown}, {"pose", pose}});
-        if (hovered && !hit && !drag.active() && mouse.x >= a && mouse.x < b && mouse.y >= min.y &&
-            mouse.y <= max.y)
+        if (inBand && !hit && !drag.active() && fan.first < 0 && mouse.x >= a && mouse.x < b)
             ImGui::SetTooltip("phoneme %s%s\n%.3f – %.3f s, confidence %.2f%s", p.mnemonic.c_str(),
                               pose.empty() ? "" : (" → pose " + pose).c_str(), p.start, p.end,
                               p.confidence, p.lowConfidence ? " (low)" : "");

@@ -60,7 +60,10 @@ std::string segmentLabel(const Sound& sound, float width) {
 }  // namespace
 
 void Editor::drawTimelineWindow() {
-    if (!ui::begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) {
+    // The wheel zooms and pans the canvas (drawTimelineCanvas), never scrolls the panel.
+    if (!ui::begin(
+            "Timeline", nullptr,
+            kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         ui::end();
         return;
     }
@@ -111,6 +114,8 @@ void Editor::drawTimelineWindow() {
             actionButton("take.align", "Re-align the edited transcript###realign offer", true);
             ImGui::SameLine();
         }
+        actionButton("timeline.fit", "Fit###timeline fit", true);
+        ImGui::SameLine();
         ImGui::Text("%.2f / %.2f s", playback_.playhead, playback_.timeline->duration());
         ImGui::SameLine(0, 16.0f * s);
         const char* text = playback_.spokenText.c_str();
@@ -169,10 +174,20 @@ void Editor::drawTimelineCanvas() {
                                 : std::max(playback_.timeline->duration(), 1e-6);
     const float pad = 6.0f * s;
     const float x0 = min.x + pad, x1 = max.x - pad;
-    auto xOf = [&](double t) { return x0 + float(t / duration) * (x1 - x0); };
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    zoomAndPanTimeline(hovered, x0, x1, duration);
+    // The seconds shown (all of them when fitted: timeline_view.hpp).
+    const TimelineView::Window view = timelineView_.window(duration);
+    auto xOf = [&](double t) { return x0 + float((t - view.start) / view.span()) * (x1 - x0); };
     auto tOf = [&](float x) {
-        return std::clamp(double(x - x0) / (x1 - x0) * duration, 0.0, duration);
+        return std::clamp(view.start + double(x - x0) / (x1 - x0) * view.span(), 0.0, duration);
     };
+    const double secondsPerPixel = view.span() / std::max(1.0f, x1 - x0);
+    ui::recordRect("timeline view", "timeline view", "view", {x0, min.y}, {x1, max.y},
+                   {{"start", view.start},
+                    {"end", view.end},
+                    {"fitted", timelineView_.fitted()},
+                    {"seconds_per_pixel", secondsPerPixel}});
     // A timeline that grew under a drag runs past the canvas: clip it there.
     dl->PushClipRect(min, max, true);
     const float segTop = min.y + 4.0f * s;
@@ -180,7 +195,6 @@ void Editor::drawTimelineCanvas() {
 
     const auto& sounds = playback_.timeline->sounds();
     const std::size_t current = playback_.timeline->soundAt(playback_.playhead);
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
     int hoveredEnd = -1;
     for (std::size_t k = 0; k < sounds.size(); ++k) {
         const TimedSound& t = sounds[k];
@@ -227,12 +241,12 @@ void Editor::drawTimelineCanvas() {
             curvesTop + std::min((take_.take ? 80.0f : 48.0f) * s, (max.y - curvesTop) * 0.5f);
         curvesTop = waveMax.y + 4.0f * s;
     }
-    if (playbackSound()) drawWaveform(waveMin, waveMax, 0.0, duration);
+    if (playbackSound()) drawWaveform(waveMin, waveMax, view.start, view.end);
     if (wordRow)
-        drawTakeWords(wordMin, wordMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
-                      deactivated, hovered);
-    drawTakeBoundaries(waveMin, waveMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
-                       deactivated, hovered);
+        drawTakeWords(wordMin, wordMax, xOf, secondsPerPixel, activated, active, deactivated,
+                      hovered);
+    drawTakeBoundaries(waveMin, waveMax, xOf, secondsPerPixel, activated, active, deactivated,
+                       hovered);
     const bool boundaryDrag = take_.drag.active();
 
     TimelineDrag::Retime& drag = timelineDrag_.retime;
@@ -245,7 +259,7 @@ void Editor::drawTimelineCanvas() {
             drag.sound = hoveredEnd;
             drag.mouseX = mouse.x;
             drag.canvasDuration = duration;
-            drag.secondsPerPixel = duration / std::max(1.0f, x1 - x0);
+            drag.secondsPerPixel = secondsPerPixel;
             drag.startDuration = t.end - t.start;
             if (doc_.inGroup()) doc_.endGroup();
             // A letter by its text; a pause by its kind (its text is ", " or " ").
@@ -293,7 +307,7 @@ void Editor::drawTimelineCanvas() {
     }
 
     // The curves of the selected muscle under the waveform.
-    drawCurves({x0, curvesTop}, {x1, max.y - 4.0f * s});
+    drawCurves({x0, curvesTop}, {x1, max.y - 4.0f * s}, view.start, view.end);
 
     const float px = xOf(playback_.playhead);
     dl->AddLine({px, min.y}, {px, max.y}, IM_COL32(255, 80, 70, 255), 2.0f * s);
@@ -302,6 +316,55 @@ void Editor::drawTimelineCanvas() {
     ui::recordRect("playhead", "playhead", "playhead", {px - 3 * s, min.y}, {px + 3 * s, max.y},
                    playback_.playhead);
     dl->PopClipRect();
+}
+
+void Editor::zoomAndPanTimeline(bool hovered, float x0, float x1, double duration) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const TimelineView::Window view = timelineView_.window(duration);
+    const double secondsPerPixel = view.span() / std::max(1.0f, x1 - x0);
+    const double atCursor = view.start + double(io.MousePos.x - x0) * secondsPerPixel;
+    // Not during a drag of an end or a boundary: their time scale is the one they began with.
+    const bool dragging = timelineDrag_.retime.sound >= 0 || take_.drag.active();
+    if (hovered && !dragging) {
+        // The wheel (and Ctrl+wheel) zooms about the time under the cursor; Shift+wheel and a
+        // horizontal wheel pan (a notch: a tenth of the view), as in Audacity and Blender.
+        const float panNotches = io.MouseWheelH != 0.0f ? io.MouseWheelH
+                                 : io.KeyShift          ? io.MouseWheel
+                                                        : 0.0f;
+        if (panNotches != 0.0f)
+            timelineView_.pan(-double(panNotches) * TimelineView::kPanPerNotch * view.span(),
+                              duration);
+        else if (io.MouseWheel != 0.0f)
+            timelineView_.zoom(std::pow(TimelineView::kWheelFactor, double(io.MouseWheel)),
+                               atCursor, duration);
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+            timelineDrag_.panning = true;
+            timelineDrag_.panX = io.MousePos.x;
+        }
+    }
+    if (timelineDrag_.panning) {
+        // A middle-button drag: the time under the pointer stays under it.
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+            timelineDrag_.panning = false;
+        } else if (io.MousePos.x != timelineDrag_.panX) {
+            timelineView_.pan(-double(io.MousePos.x - timelineDrag_.panX) * secondsPerPixel,
+                              duration);
+            timelineDrag_.panX = io.MousePos.x;
+        }
+    }
+    // Playing, the view pages along with the playhead.
+    if (playback_.playing) timelineView_.reveal(playback_.playhead, duration);
+}
+
+// Zooms the timeline by `factor` about the playhead where it shows, else the view's middle.
+void Editor::zoomTimeline(double factor) {
+    if (!playback_.timeline) return;
+    const double duration = std::max(playback_.timeline->duration(), 1e-6);
+    const TimelineView::Window view = timelineView_.window(duration);
+    const double at = playback_.playhead >= view.start && playback_.playhead <= view.end
+                          ? playback_.playhead
+                          : 0.5 * (view.start + view.end);
+    timelineView_.zoom(factor, at, duration);
 }
 
 void Editor::drawWaveform(ImVec2 min, ImVec2 max, double t0, double t1) {
@@ -337,7 +400,7 @@ void Editor::drawWaveform(ImVec2 min, ImVec2 max, double t0, double t1) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
 }
 
-void Editor::drawCurves(ImVec2 min, ImVec2 max) {
+void Editor::drawCurves(ImVec2 min, ImVec2 max, double t0, double t1) {
     const PoseLibrary& lib = doc_.library();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (max.y - min.y < 12) return;
@@ -355,7 +418,7 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
     // playback redraws the cached polylines, with no sampling or layout a frame.
     const CurvePolylines& curve = curve_.get(
         {documentSerial_, doc_.revision(), playback_.spokenText, playback_.blend, muscles_.selected,
-         samples, playback_.timeline->duration(), min.x, min.y, max.x, max.y},
+         samples, playback_.timeline->duration(), t0, t1, min.x, min.y, max.x, max.y},
         [&] {
             // The engine's frame recipe, amplitudes only (no net, no landmarks).
             SamplerOptions amplitudesOnly;
@@ -363,7 +426,7 @@ void Editor::drawCurves(ImVec2 min, ImVec2 max) {
             FrameSampler sampler(*playback_.timeline, *field_, amplitudesOnly);
             std::vector<MuscleActivation> values(samples);
             for (int k = 0; k < samples; ++k) {
-                sampler.sample(playback_.timeline->duration() * k / (samples - 1));
+                sampler.sample(t0 + (t1 - t0) * k / (samples - 1));
                 values[k] = sampler.amplitudes()[muscles_.selected];
             }
             CurvePolylines out;

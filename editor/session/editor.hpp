@@ -45,6 +45,7 @@
 #include "present/view_cache.hpp"
 #include "session/derived.hpp"
 #include "session/panel_state.hpp"
+#include "session/timeline_view.hpp"
 #include "settings/editor_options.hpp"
 #include "settings/editor_settings.hpp"
 #include "ui/action_table.hpp"
@@ -266,7 +267,11 @@ class Editor {
     void drawTimelineWindow();
     void drawTimelineCanvas();
     void drawSourceChoice();  // letters / espeak, next to Speak
-    void drawCurves(ImVec2 min, ImVec2 max);
+    void drawCurves(ImVec2 min, ImVec2 max, double t0, double t1);  // seconds t0..t1 across
+    // The timeline's wheel, Shift+wheel and middle-drag (timeline_view.hpp); keys zoom with
+    // zoomTimeline (about the playhead).
+    void zoomAndPanTimeline(bool hovered, float x0, float x1, double duration);
+    void zoomTimeline(double factor);
     // The sound's waveform in [min, max] for timeline times [t0, t1] (xOf maps a time to x).
     void drawWaveform(ImVec2 min, ImVec2 max, double t0, double t1);
 
@@ -360,6 +365,7 @@ class Editor {
     CompareState compare_;
     PlaybackState playback_;
     TimelineDrag timelineDrag_;
+    TimelineView timelineView_;  // the timeline's zoom and pan (view state, not undoable)
     TakeState take_;
     ModalState modals_;
 
@@ -428,13 +434,13 @@ class Editor {
     DerivedKey<std::tuple<std::uint64_t, std::uint64_t, std::uint64_t>> timelineKey_;
     // Curves of the selected muscle as polylines in window pixels (α0, β0, r0 one after the
     // other), so playback redraws them without sampling: per document, revision, text, blend,
-    // muscle, samples, duration and canvas rectangle.
+    // muscle, samples, duration, the view's seconds and canvas rectangle.
     struct CurvePolylines {
         std::vector<ImVec2> points;  // 3 * samples
         double peak = 1e-9;          // the largest |amplitude|, the scale of the plot
     };
     Derived<CurvePolylines, std::uint64_t, std::uint64_t, std::string, BlendMode, int, int, double,
-            float, float, float, float>
+            double, double, float, float, float, float>
         curve_;
     // The waveform under the timeline: the clip's block summary (per clip), and its columns
     // per clip, view range (seconds on the clip) and width in pixels, so scrubbing and

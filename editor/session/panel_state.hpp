@@ -145,6 +145,8 @@ struct TimelineDrag {
     Retime retime;
     bool scrubbing = false;
     double scrubStart = 0.0;  // the playhead when the scrub began (Esc goes back to it)
+    bool panning = false;     // a middle-button drag moving the view (timeline_view.hpp)
+    float panX = 0.0f;        // the pointer's x at the last frame of that drag
 };
 
 // The open take (take_panel.cpp): a recording, its transcript and alignment, a document of

@@ -9,7 +9,11 @@
 # step). Save take writes the *.take.json (read back here: the word's number is in it). Then
 # unsaved take edits ask before they are lost: Open take (Cancel), Open audio (Don't save: the
 # dialog opens, Esc closes it), Quit (Save: saved, then quit). A fresh editor's File > Open take
-# shows the phoneme and both word boundaries where they were dropped.
+# shows the phoneme and both word boundaries where they were dropped. Zoom and pan (issue 22
+# item 8): the wheel zooms 1.25x a notch about the time under the cursor, Shift+wheel and the
+# horizontal wheel pan a tenth of the view, a middle drag pans with the pointer, - = + zoom,
+# Ctrl+F and the Fit button fit, none of it an undo step; four stacked (zero-length) phoneme
+# boundaries spread apart under the cursor and each one is dragged, one undo step each.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
@@ -215,7 +219,135 @@ if abs(word1["start"] - moved) > 2e-6 or abs(word1["end"] - end1) > 2e-6 or \
     fail("the word's dropped boundaries did not stick: %r" % word1)
 if abs(again - p2) > 1e-6:
     fail("the dropped phoneme boundary did not stick")
+
+# Zoom and pan (view state: no undo step). The wheel zooms about the time under the cursor.
+def view(m):
+    return m["widgets"]["Timeline/timeline view"]["value"]
+
+def view_rect(m):
+    return m["widgets"]["Timeline/timeline view"]["rect"]
+
+m = ed.fresh()
+undo_before = m["state"]["undo"]
+v0 = view(m)
+if not v0["fitted"] or abs(v0["end"] - m["state"]["duration"]) > 1e-9:
+    fail("the timeline does not start fitted: %r" % v0)
+vx, vy, vw, vh = view_rect(m)
+fx = 0.3
+cursor_t = v0["start"] + fx * (v0["end"] - v0["start"])
+ed.wheel("Timeline/waveform", 2, fx=fx)
+m = ed.wait(lambda m: not view(m)["fitted"], "the wheel to zoom in")
+v1 = view(m)
+span0, span1 = v0["end"] - v0["start"], v1["end"] - v1["start"]
+under = v1["start"] + fx * span1
+print("wheel: %.3f-%.3f s -> %.3f-%.3f s; %.3f s under the cursor -> %.3f s" %
+      (v0["start"], v0["end"], v1["start"], v1["end"], cursor_t, under))
+if abs(span1 - span0 / 1.25 ** 2) > 1e-6 or abs(under - cursor_t) > 2 * v1["seconds_per_pixel"]:
+    fail("the wheel did not zoom 1.25x a notch about the cursor: %r -> %r" % (v0, v1))
+# The waveform and the boundaries are drawn at the zoomed scale.
+bkeys = [k for k in m["widgets"] if k.startswith("Timeline/boundary ")]
+bk = next(k for k in bkeys if v1["start"] < m["widgets"][k]["value"]["time"] < v1["end"])
+bx = m["widgets"][bk]["rect"][0] + m["widgets"][bk]["rect"][2] / 2
+want = vx + (m["widgets"][bk]["value"]["time"] - v1["start"]) / v1["seconds_per_pixel"]
+if abs(bx - want) > 1.5:
+    fail("boundary %s drawn at x %.1f, the zoomed view puts it at %.1f" % (bk, bx, want))
+# Shift+wheel and the horizontal wheel pan (a notch: a tenth of the view); so does a middle drag.
+ed.wheel("Timeline/waveform", -1, fx=fx, modifier="shift")
+m = ed.wait(lambda m: view(m)["start"] > v1["start"] + 1e-6, "Shift+wheel to pan later")
+v2 = view(m)
+if abs((v2["start"] - v1["start"]) - 0.1 * span1) > 1e-6:
+    fail("Shift+wheel panned %.4f s, a tenth of the view is %.4f s" %
+         (v2["start"] - v1["start"], 0.1 * span1))
+ed.wheel("Timeline/waveform", 1, fx=fx, horizontal=True)
+m = ed.wait(lambda m: view(m)["start"] < v2["start"] - 1e-6, "the horizontal wheel to pan back")
+v3 = view(m)
+ed.drag("Timeline/waveform", -60, fx=0.5, fy=0.5, button="2")
+m = ed.wait(lambda m: view(m)["start"] > v3["start"] + 1e-6, "a middle drag to pan")
+v4 = view(m)
+moved_px = (v4["start"] - v3["start"]) / v4["seconds_per_pixel"]
+print("pan: Shift+wheel %.3f s, horizontal wheel back to %.3f s, middle drag %.0f px" %
+      (v2["start"] - v1["start"], v3["start"], moved_px))
+if abs(moved_px - 60) > 3:
+    fail("a 60 px middle drag panned %.1f px" % moved_px)
+# Keys: - and = zoom out and in (about the playhead), Ctrl+F fits; and the Fit button.
+ed.move(*ed.centre("Timeline/waveform"))
+ed.key("minus")  # twice the view's span is more than the timeline: all of it
+m = ed.wait(lambda m: view(m)["fitted"], "- to zoom out to the whole timeline")
+ed.key("equal")
+m = ed.wait(lambda m: abs((view(m)["end"] - view(m)["start"]) - span0 / 2) < 1e-6, "= to zoom in")
+ed.key("ctrl+f")
+m = ed.wait(lambda m: view(m)["fitted"], "Ctrl+F to fit")
+ed.key("plus", "plus")
+m = ed.wait(lambda m: abs((view(m)["end"] - view(m)["start"]) - span0 / 4) < 1e-6, "+ + to zoom in")
+ed.click("Timeline/timeline fit")
+m = ed.wait(lambda m: view(m)["fitted"], "the Fit button")
+if m["state"]["undo"] != undo_before or m["state"]["take"]["dirty"]:
+    fail("zoom and pan made an undo step or an edit: %r" % m["state"]["undo"])
+
+# Stacked boundaries: four zero-length phonemes at one time (as an align can leave them).
+# Under the cursor they spread apart, each one can be dragged, one undo step each.
+stacked = json.load(open(takefile, encoding="utf-8"))
+ph = stacked["alignment"]["phonemes"]
+j = len(ph) - 6
+at = ph[j]["end"]
+for q in range(j + 1, j + 4):
+    ph[q]["start"] = ph[q]["end"] = at
+ph[j + 4]["start"] = at
+stacked["corrections"] = [c for c in stacked["corrections"] if c["phoneme"] < j]
+stackfile = os.path.join(work, "stacked.take.json")
+json.dump(stacked, open(stackfile, "w", encoding="utf-8"))
+ed.click("Menu/File")
+ed.click("Menu/File/Open take…")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Open take dialog (stacked)")
+ed.type_into("file dialog/##path", stackfile, lambda m: m["widgets"]["file dialog/##path"]["value"])
+ed.key("Return")
+m = ed.wait(lambda m: m["state"]["take"] and m["state"]["take"]["aligned"] and
+            abs(m["state"]["take"]["phonemes"][j + 2]["end"] - at) < 1e-9 and
+            "Timeline/waveform" in m["widgets"], "the stacked take")
+
+def stack(m):
+    return sorted((w for k, w in m["widgets"].items() if k.startswith("Timeline/boundary ") and
+                   abs(w["value"]["time"] - at) < 1e-9), key=lambda w: w["value"]["phoneme"])
+
+def centre_x(w):
+    return w["rect"][0] + w["rect"][2] / 2.0
+
+xs = [centre_x(w) for w in stack(m)]
+print("stacked at %.3f s: boundaries at x %s" % (at, xs))
+if len(xs) != 4 or max(xs) - min(xs) > 1:
+    fail("the take does not stack four boundaries at one x: %r" % xs)
+ed.move(int(xs[0]), int(m["widgets"]["Timeline/waveform"]["rect"][1] + 10))
+m = ed.wait(lambda m: all(w["value"]["spread"] for w in stack(m)), "the stack spread under the cursor")
+spread = stack(m)
+sx = [centre_x(w) for w in spread]
+print("spread: x %s (phonemes %s)" % (sx, [w["value"]["phoneme"] for w in spread]))
+if any(b - a <= 12 for a, b in zip(sx, sx[1:])):
+    fail("the spread boundaries are not a grab zone apart: %r" % sx)
+fixes = m["state"]["take"]["corrections"]
+for n, w in enumerate(spread):
+    # Each of them in turn, from the right: grabbed where it is spread, dragged right.
+    target = spread[len(spread) - 1 - n]
+    k = next(key for key, v in ed.fresh()["widgets"].items() if v is not None and
+             key.startswith("Timeline/boundary ") and
+             v["value"]["phoneme"] == target["value"]["phoneme"] and
+             v["value"]["edge"] == target["value"]["edge"])
+    ed.move(int(centre_x(ed.widget(k))), int(ed.widget(k)["rect"][1] + 10))
+    ed.drag(k, 40 - 8 * n, fy=0.1)
+    q = target["value"]["phoneme"]
+    m = ed.wait(lambda m: m["state"]["take"]["phonemes"][q]["start"] > at + 1e-4,
+                "stacked phoneme %d's start dragged" % q)
+    print("phoneme %d (%s) starts at %.3f s" %
+          (q, target["value"]["mnemonic"], m["state"]["take"]["phonemes"][q]["start"]))
+if m["state"]["take"]["corrections"] != fixes + len(spread):
+    fail("four drags left %d fixes, %d before" % (m["state"]["take"]["corrections"], fixes))
+ed.move(*ed.centre("Viewport/viewport"))
+ed.key("ctrl+z")
+m = ed.wait(lambda m: m["state"]["take"]["corrections"] == fixes + len(spread) - 1 and
+            abs(m["state"]["take"]["phonemes"][spread[0]["value"]["phoneme"]]["start"] - at) < 1e-9,
+            "the last drag undone (one step)")
 ed.key("ctrl+q")
+ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question")
+ed.click("Unsaved take/Don't save")
 ed.wait_exit()
 print("ok")
 PY

@@ -158,6 +158,23 @@ class Editor:
         self.xdo("mouseup", button)
         time.sleep(0.3)
 
+    def wheel(self, key, notches, fx=0.5, fy=0.5, modifier=None, horizontal=False):
+        """Turns the mouse wheel over widget `key`: notches > 0 up (or left), < 0 down (right),
+        one X button press each (4/5, horizontal 6/7), with `modifier` ("shift") held."""
+        x, y = self.centre(key, fx, fy)
+        self.move(x, y)
+        button = (6 if notches > 0 else 7) if horizontal else (4 if notches > 0 else 5)
+        if modifier:
+            self.xdo("keydown", modifier)
+            time.sleep(0.15)
+        for _ in range(abs(notches)):
+            self.xdo("click", str(button))
+            time.sleep(0.2)
+        if modifier:
+            time.sleep(0.15)
+            self.xdo("keyup", modifier)
+        time.sleep(0.3)
+
     def key(self, *keys):
         for k in keys:
             self.xdo("key", "--delay", "60", k)
