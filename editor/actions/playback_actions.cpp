@@ -20,12 +20,23 @@ void Editor::buildPlaybackActions() {
     ActionTable& t = actions_;
     // ---- Playback
     auto hasTimeline = [this] { return playback_.timeline.has_value(); };
-    t.add(
-        {.id = "play.speak",
-         .name = "Speak",
-         .menu = "Playback",
-         .run = [this] { speak(); },
-         .help = "Build the timeline of the text field's phrase and play it (Enter in the field)"});
+    t.add({.id = "play.speak",
+           .name = "Speak",
+           .menu = "Playback",
+           .run = [this] { speak(settings_.speakPlays); },
+           .help = "Build the timeline of the text field's phrase (Enter in the field); it plays "
+                   "too when Speak starts playback is on"});
+    t.add({.id = "play.speakPlays",
+           .name = "Speak starts playback",
+           .menu = "Playback",
+           .run =
+               [this] {
+                   settings_.speakPlays = !settings_.speakPlays;
+                   saveSettings();  // a choice of the user's: kept at once, not only at quit
+               },
+           .checked = [this] { return settings_.speakPlays; },
+           .help = "Whether Speak (and Enter in the text field) also plays the phrase (off: it "
+                   "builds the timeline, Space plays it; remembered)"});
     t.add({.id = "play.toggle",
            .name = "Play / pause",
            .menu = "Playback",
@@ -34,7 +45,7 @@ void Editor::buildPlaybackActions() {
                [this] {
                    if (!playback_.timeline ||
                        (playback_.cueFile.empty() && playback_.spokenText != playback_.text)) {
-                       speak();
+                       speak(true);
                        return;
                    }
                    if (!playback_.playing && playback_.playhead >= playback_.timeline->duration())

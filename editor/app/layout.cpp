@@ -11,6 +11,7 @@
 #include "articula/library/pose_coverage.hpp"
 #include "present/frame_stats.hpp"
 #include "session/editor.hpp"
+#include "ui/fitted_text.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -134,20 +135,28 @@ void Editor::drawStatusBar() {
     if (ui::begin("Status", nullptr, flags)) {
         const bool fresh = now_ - status_.time < 10.0;
         const std::string shown = statusShown();
-        if (!shown.empty() && fresh)
-            ImGui::TextUnformatted(shown.c_str());
-        else
-            ImGui::TextDisabled("%s%s", doc_.isDirty() ? "unsaved changes · " : "",
-                                doc_.isUntitled() ? "untitled library" : doc_.path().c_str());
-        ui::record("status", "text", shown);
         const FrameTimeSummary ft = summarizeFrameTimes(frameTimes_);
         char right[160];
         std::snprintf(right, sizeof right, "frame %.1f ms (p95 %.1f) · %.0f fps · %s%s", ft.p50,
                       ft.p95, ft.mean > 0 ? 1000.0 / ft.mean : 0.0, tessellationInfo().c_str(),
                       view_.coarse ? " · coarse while dragging" : "");
-        const float w = ImGui::CalcTextSize(right).x;
-        ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.0f * float(scale_),
-                                 ImGui::GetCursorPosX() + 20.0f));
+        const float s = float(scale_), w = ImGui::CalcTextSize(right).x;
+        const float rightX =
+            std::max(ImGui::GetWindowWidth() - w - 10.0f * s, ImGui::GetCursorPosX() + 40.0f * s);
+        // The message ends short of the frame time: cut with "…" (all of it in a tooltip).
+        const float room = rightX - ImGui::GetCursorPosX() - 20.0f * s;
+        const std::string left = !shown.empty() && fresh
+                                     ? shown
+                                     : std::string(doc_.isDirty() ? "unsaved changes · " : "") +
+                                           (doc_.isUntitled() ? "untitled library" : doc_.path());
+        const std::string fitted = ui::fittedText(left, room);
+        if (!shown.empty() && fresh)
+            ImGui::TextUnformatted(fitted.c_str());
+        else
+            ImGui::TextDisabled("%s", fitted.c_str());
+        if (fitted != left && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", left.c_str());
+        ui::record("status", "text", shown);
+        ImGui::SameLine(rightX);
         ImGui::TextUnformatted(right);
         ui::record("frame time", "text", ft.p50);
     }

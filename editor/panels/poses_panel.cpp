@@ -92,6 +92,11 @@ void Editor::drawPosesList() {
     for (const Pose& p : lib.poses) {
         const bool selected = p.key == poses_.selected;
         if (ui::selectable(p.key.c_str(), selected, 0, {40 * s, 0})) selectPose(p.key);
+        // A pose just recorded or added is brought into view (the middle of the list).
+        if (p.key == poses_.scrollTo) {
+            if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.5f);
+            poses_.scrollTo.clear();
+        }
         ImGui::SameLine();
         std::string info = p.label;
         if (p.keepsPrevious) info += info.empty() ? "keeps previous" : " · keeps previous";
@@ -111,6 +116,7 @@ void Editor::drawPosesList() {
             p.key = key;
             if (!push(makeAddPose(p))) return false;
             selectPose(key);
+            poses_.scrollTo = key;
             return true;
         },
         &openModal_);
@@ -167,6 +173,7 @@ void Editor::drawRecordPopup() {
         if (command && push(std::move(command))) {
             setStatus("Recorded the face as " + poses_.recordKey);
             selectPose(poses_.recordKey);
+            poses_.scrollTo = poses_.recordKey;
             poses_.recordReplacing.clear();
             ImGui::CloseCurrentPopup();
         }

@@ -169,7 +169,9 @@ bool Editor::takeTimeline() {
                                         kDefaultLeadSeconds);
     Speech speech = articula::speak(take_.take->transcript, doc_.library(), options, source);
     playback_.textReports.clear();
-    for (const TextReport& r : speech.reports) playback_.textReports.push_back(r.message);
+    playback_.unmappedPhonemes = playback_.unspokenNumbers = 0;
+    playback_.firstNumberReport.clear();
+    for (const TextReport& r : speech.reports) playback_.textReports.push_back(placedMessage(r));
     playback_.timeline.emplace(std::move(speech.timeline));
     playback_.spokenText = take_.take->transcript;
     return true;

@@ -272,7 +272,7 @@ void Editor::onCloseRequest() {
 
 void Editor::startDemo(const std::string& text) {
     playback_.text = text;
-    speak();
+    speak(true);
     playback_.loop = true;
     playback_.playing = true;
 }

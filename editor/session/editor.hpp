@@ -202,7 +202,9 @@ class Editor {
     void ensureField();
     void rebuildTimeline();
     SpeechOptions speechOptions() const;  // the timeline's options, for the face and exports
-    void speak();
+    // The text field's phrase on the timeline; `play` starts playback from its start
+    // (Speak plays only when settings_.speakPlays says so; Space always plays).
+    void speak(bool play);
     // The sound of the spoken phrase and where it lies on the timeline (none: silent).
     struct PlaybackSound {
         std::shared_ptr<const AudioClip> clip;

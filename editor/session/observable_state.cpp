@@ -83,6 +83,7 @@ nlohmann::json Editor::observableState() const {
         {"playhead", playback_.playhead},
         {"duration", playback_.timeline ? playback_.timeline->duration() : 0.0},
         {"playing", playback_.playing},
+        {"speak_plays", settings_.speakPlays},
         {"loop", playback_.loop},
         {"speed", playback_.speed},
         {"source", std::string(soundSourceName(playback_.source))},

@@ -46,6 +46,7 @@ struct PosesPanelState {
     std::string recordKey;        // Record face as…: the letter
     bool recordOpening = false;   // open the Record popup on the next frame
     std::string recordReplacing;  // the existing pose the Record popup asks to replace
+    std::string scrollTo;         // a pose to scroll the list to when it is next drawn
     NamePrompt newPrompt{"New pose", "Key (a letter, a phoneme or a name):", "Key", "Add"};
     NamePrompt renamePrompt{"Rename pose", "", "New key", "Rename"};
 };
@@ -115,6 +116,8 @@ struct PlaybackState {
     std::optional<Timeline> timeline;
     std::vector<std::string> textReports;  // characters (or phonemes) without a pose
     std::size_t unmappedPhonemes = 0;      // of textReports: eSpeak phonemes the map lacks
+    std::size_t unspokenNumbers = 0;       // of textReports: numbers the letters cannot say
+    std::string firstNumberReport;         // the first of those, "" when none
     // Where the sounds come from: the letter rules or eSpeak NG (the library's sound_source
     // when a library is opened; the Source combo next to Speak).
     SoundSourceKind source = SoundSourceKind::LetterRules;

@@ -55,7 +55,8 @@ class SettingsReader {
         JsonFields f;
         // Unknown fields are ignored: a newer editor may have written them.
         r_.object(doc, "",
-                  {"version", "recent_files", "window", "last_library", "ui_scale", "imgui_layout"},
+                  {"version", "recent_files", "window", "last_library", "ui_scale", "imgui_layout",
+                   "speak_plays"},
                   f, JsonReader::Unknown::Ignore);
         long long version = 0;
         if (auto* v = f.get("version"); v && r_.integer(*v, "/version", version) && version < 1)
@@ -74,6 +75,7 @@ class SettingsReader {
                                           jsonNumberText(scale));
         }
         if (auto* v = f.get("imgui_layout")) r_.string(*v, "/imgui_layout", s_.imguiLayout);
+        if (auto* v = f.get("speak_plays")) r_.boolean(*v, "/speak_plays", s_.speakPlays);
     }
 
     JsonReader& reader() { return r_; }
@@ -186,6 +188,7 @@ std::string serializeEditorSettings(const EditorSettings& s) {
     j["last_library"] = s.lastLibrary;
     j["ui_scale"] = s.uiScale;
     j["imgui_layout"] = s.imguiLayout;
+    j["speak_plays"] = s.speakPlays;
     // Paths are bytes on Linux; ones that are not UTF-8 are written with U+FFFD, not refused.
     return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }

@@ -41,6 +41,7 @@ struct EditorSettings {
     std::string lastLibrary;  // the library open at the last quit ("" = none / untitled)
     double uiScale = 0.0;     // 0 = follow the monitor's content scale; else [0.5, 4]
     std::string imguiLayout;  // ImGui's .ini text (SaveIniSettingsToMemory), "" = default
+    bool speakPlays = false;  // Speak also starts playback (Playback › Speak starts playback)
 
     // Puts path (made absolute and normalised) first, removing an earlier entry of the same
     // file and dropping the oldest beyond kMaxRecentFiles. An empty path is ignored.

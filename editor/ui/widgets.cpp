@@ -4,6 +4,8 @@
 // GetActiveID: the held slider keeps its range.
 #include <imgui_internal.h>
 
+#include <algorithm>
+#include <unordered_map>
 #include <vector>
 
 #include "ui/ui_map.hpp"
@@ -232,18 +234,54 @@ bool sliderParameter(const char* label, float* value, SliderParameter parameter,
 
 bool sliderWidening(const char* label, float* value, ValueRange soft, ValueRange hard,
                     const char* format) {
-    // The one slider held (only one can be) and the range it had when grabbed.
+    // The one slider held (only one can be), the range it had when grabbed, and how far the
+    // pointer's place on it was from the value: a click grabs the value where it is (no jump
+    // to the click), the range shifted by that much, so the pointer's place maps to the value
+    // and a drag moves it by as much as the pointer moves. Ctrl+click types a value as before.
     static ImGuiID heldId = 0;
     static ValueRange held;
+    static double offset = 0.0;
+    // After a drag each slider keeps its range while its value is the one the drag left, so
+    // the handle stays where it was let go; a value changed elsewhere (undo, another pose)
+    // gets the range sliderRange gives it.
+    struct Kept {
+        ValueRange range;
+        float value = 0.0f;
+    };
+    static std::unordered_map<ImGuiID, Kept> kept;
     const ImGuiID id = ImGui::GetID(label);
-    const ValueRange range =
-        ImGui::GetActiveID() == id && heldId == id ? held : sliderRange(double(*value), soft, hard);
-    const bool changed = sliderFloat(label, value, float(range.min), float(range.max), format);
+    const bool holding = ImGui::GetActiveID() == id && heldId == id;
+    ValueRange range = sliderRange(double(*value), soft, hard);
+    if (holding) {
+        range = held;
+    } else if (const auto k = kept.find(id); k != kept.end() && k->second.value == *value) {
+        // Widened where the value reached the kept range's end (dragging on reaches further).
+        range = {std::min(range.min, k->second.range.min),
+                 std::max(range.max, k->second.range.max)};
+    }
+    const float before = *value;
+    const bool typing = ImGui::TempInputIsActive(id);  // Ctrl+click: a value typed in
+    if (holding && !typing) range = {range.min + offset, range.max + offset};
+    bool changed = ImGui::SliderFloat(label, value, float(range.min), float(range.max), format);
+    record(label, "slider", {{"value", *value}, {"min", range.min}, {"max", range.max}});
+    if (ImGui::IsItemActivated() && ImGui::TempInputIsActive(id)) {
+        offset = 0.0;  // typed, not dragged
+    } else if (ImGui::IsItemActivated()) {
+        // The click: the value stays, the drag moves it from there.
+        offset = double(before) - double(*value);
+        *value = before;
+        changed = false;
+    } else if (holding && !typing && changed) {
+        *value = std::clamp(*value, float(hard.min), float(hard.max));
+        changed = *value != before;
+    }
     if (ImGui::IsItemActive()) {
         if (heldId != id) held = range;
         heldId = id;
     } else if (heldId == id) {
         heldId = 0;
+        // Let go: the range it was dragged on stays (the handle stays where it was let go).
+        kept[id] = {typing ? range : ValueRange{held.min + offset, held.max + offset}, *value};
     }
     return changed;
 }

@@ -131,9 +131,13 @@ void Editor::rebuildTimeline() {
         const Speech& speech = *speech_.speech();
         playback_.textReports.clear();
         playback_.unmappedPhonemes = 0;
+        playback_.unspokenNumbers = 0;
+        playback_.firstNumberReport.clear();
         for (const TextReport& r : speech.reports) {
-            playback_.textReports.push_back(r.message);
+            playback_.textReports.push_back(placedMessage(r));
             playback_.unmappedPhonemes += r.kind == TextReport::Kind::UnmappedPhoneme;
+            if (r.kind == TextReport::Kind::Number && playback_.unspokenNumbers++ == 0)
+                playback_.firstNumberReport = playback_.textReports.back();
         }
         // New sounds: a new clip (on the timeline's clock, so its span is the timeline). What
         // was playing stops; the clock starts it again from the playhead.
@@ -171,7 +175,7 @@ bool Editor::espeakUsable(std::string* whyNot) const {
     return why.empty();
 }
 
-void Editor::speak() {
+void Editor::speak(bool play) {
     if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
         setStatus(
             "The text is not the take's transcript any more: Re-align the edited "
@@ -182,7 +186,7 @@ void Editor::speak() {
             "A take is open: its timeline is the recording's (File › Close take to speak "
             "the text)");
         view_.source = FaceSource::Timeline;
-        playback_.playing = true;
+        playback_.playing = play;
         return;
     }
     playback_.cueFile.clear();  // the text field speaks again, not an imported cue file
@@ -191,16 +195,31 @@ void Editor::speak() {
     rebuildTimeline();
     if (!playback_.timeline) return;
     view_.source = FaceSource::Timeline;
-    playback_.playing = true;
-    const std::size_t phonemes = playback_.unmappedPhonemes;
-    const std::size_t characters = playback_.textReports.size() - phonemes;
-    if (!playback_.textReports.empty())
-        setStatus(count(characters, "character") + (characters && phonemes ? " and " : "") +
-                  count(phonemes, "phoneme") + (characters + phonemes == 1 ? " has" : " have") +
-                  " no pose: " + playback_.textReports.front());
-    else
-        setStatus("Speaking " + std::to_string(playback_.timeline->sounds().size()) + " sounds, " +
-                  std::to_string(playback_.timeline->duration()).substr(0, 4) + " s");
+    playback_.playing = play;
+    // What was not spoken, by kind, then the first report (line:column: what, in which word)
+    // and the first number's when that is not the first report: digits never pass unnoticed.
+    const std::size_t phonemes = playback_.unmappedPhonemes, numbers = playback_.unspokenNumbers;
+    const std::size_t characters = playback_.textReports.size() - phonemes - numbers;
+    if (!playback_.textReports.empty()) {
+        std::string what;
+        if (characters + phonemes > 0)
+            what = count(characters, "character") + (characters && phonemes ? " and " : "") +
+                   count(phonemes, "phoneme") + (characters + phonemes == 1 ? " has" : " have") +
+                   " no pose";
+        if (numbers > 0)
+            what += (what.empty() ? "" : ", ") + count(numbers, "number") +
+                    (numbers == 1 ? " is" : " are") + " not spoken";
+        std::string shown = what + ": " + playback_.textReports.front();
+        if (!playback_.firstNumberReport.empty() &&
+            playback_.firstNumberReport != playback_.textReports.front())
+            shown += " · " + playback_.firstNumberReport;
+        setStatus(shown);
+    } else {
+        setStatus((play ? "Speaking " : "Spoken: ") +
+                  std::to_string(playback_.timeline->sounds().size()) + " sounds, " +
+                  std::to_string(playback_.timeline->duration()).substr(0, 4) + " s" +
+                  (play ? "" : " (Space plays)"));
+    }
 }
 
 std::vector<MuscleActivation> Editor::currentAmplitudes() const {

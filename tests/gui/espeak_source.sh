@@ -42,7 +42,10 @@ def speak_with_espeak(ed):
         sys.exit(0)
     ed.type_into("Timeline/Text", "мама мыла раму", lambda m: m["state"]["text"])
     ed.key("Return")
-    return ed.wait(lambda m: any(s["phoneme"] for s in m["state"]["sounds"]), "eSpeak's phonemes")
+    m = ed.wait(lambda m: any(s["phoneme"] for s in m["state"]["sounds"]), "eSpeak's phonemes")
+    ed.move(*ed.centre("Viewport/viewport"))
+    ed.key("space")  # Speak built the timeline; Space plays it
+    return m
 
 # ---- With a sound device.
 shot = os.path.join(work, "shot.png")

@@ -12,7 +12,14 @@
 # - an idle editor's frame time is that of its drawn frames, not of the waits between them;
 # - "Redid …" leaves the status line with the next edit;
 # - α0, β0, r0 and σ say in a tooltip what they do, in words and units;
-# - a value set by a slider is saved as its shortest decimal (0.451, not 0.451000005).
+# - a value set by a slider is saved as its shortest decimal (0.451, not 0.451000005);
+# - Speak does not start playback unless Playback › Speak starts playback is chosen (saved
+#   with the settings at once);
+# - a click on a slider keeps its value, Ctrl+click types one, and the range a slider was
+#   dragged on stays after the release;
+# - a number the letters cannot speak is reported as such at its line:column, and a long
+#   status message is cut short of the frame time;
+# - a pose recorded with Record face as… is scrolled into view in the pose list.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 for l in en ru uk; do cp "$src/poses/$l.json" "$work/$l.json"; done
@@ -51,6 +58,21 @@ def tools(ed):
 
     ed.type_into("Timeline/Text", "hi", lambda m: m["state"]["text"])
     ed.key("Return")
+    # Speak does not play unless the user chose so (Playback › Speak starts playback).
+    ed.wait(lambda m: m["state"]["spoken_text"] == "hi" and m["state"]["duration"] > 0, "the phrase")
+    time.sleep(0.5)
+    m = ed.fresh()
+    if m["state"]["playing"] or m["state"]["playhead"] != 0 or m["state"]["speak_plays"]:
+        fail("Speak started playback with the choice off: playing %r, playhead %r" %
+             (m["state"]["playing"], m["state"]["playhead"]))
+    ed.click("Menu/Playback")
+    ed.click("Menu/Playback/Speak starts playback")
+    ed.wait(lambda m: m["state"]["speak_plays"], "Speak starts playback chosen")
+    with open(os.path.join(work, "config", "editor.json"), encoding="utf-8") as f:
+        if json.load(f).get("speak_plays") is not True:
+            fail("the choice is not saved with the settings")
+    ed.click("Timeline/Speak")
+    ed.wait(lambda m: m["state"]["playing"] or m["state"]["playhead"] > 0, "Speak to play")
     m = ed.wait(lambda m: m["state"]["face_source"] == "timeline" and not m["state"]["playing"] and
                 m["widgets"]["Viewport/showing"]["value"].startswith("Showing: timeline at"),
                 "the spoken phrase played out")
@@ -88,9 +110,73 @@ def tools(ed):
     if m["state"]["face_source"] != "pose" or m["widgets"]["Viewport/showing"]["value"] != "Showing: pose ɪ":
         fail("the slider of pose ɪ left the viewport on %r" % m["widgets"]["Viewport/showing"]["value"])
 
+    # A click on a slider keeps its value (no jump to the click); Ctrl+click types a value; the
+    # range the slider was dragged on stays after the release (the handle stays put).
+    r0 = "Inspector/pose/jaw_open/r0"
+    def slider(m):
+        return m["widgets"][r0]["value"]
+    m = ed.fresh()
+    v0, undo0 = slider(m)["value"], m["state"]["undo"]
+    ed.click(r0, fx=0.92)
+    m = ed.fresh()
+    print("r0 %.4f, clicked at 92 %% of [%.3f, %.3f]: %.4f" %
+          (v0, slider(m)["min"], slider(m)["max"], slider(m)["value"]))
+    if slider(m)["value"] != v0 or m["state"]["undo"] != undo0:
+        fail("a click on the slider changed r0 %r -> %r (undo %r)" %
+             (v0, slider(m)["value"], m["state"]["undo"]))
+    top = slider(m)["max"]
+    x, y = ed.centre(r0)
+    ed.move(x, y)
+    ed.xdo("keydown", "ctrl")
+    ed.xdo("mousedown", "1")
+    time.sleep(0.2)
+    ed.xdo("mouseup", "1")
+    ed.xdo("keyup", "ctrl")
+    ed.wait(lambda m: m["widgets"][r0]["active"], "Ctrl+click to type into r0")
+    ed.key("ctrl+a", "BackSpace")
+    ed.type("%g" % top)
+    ed.key("Return")
+    m = ed.wait(lambda m: abs(slider(m)["value"] - top) < 1e-6 and not m["widgets"][r0]["active"],
+                "r0 typed at the end of its range")
+    widened = (slider(m)["min"], slider(m)["max"])
+    rx, ry, rw, rh = m["widgets"][r0]["rect"]
+    ed.move(int(rx + rw * 0.5), int(ry + rh / 2))
+    ed.xdo("mousedown", "1")
+    time.sleep(0.25)
+    for step in range(1, 7):
+        ed.move(int(rx + rw * 0.5) - int(0.4 * rw) * step // 6, int(ry + rh / 2))
+    m = ed.wait(lambda m: slider(m)["value"] < top - 1e-6, "r0 dragged")
+    held = (slider(m)["min"], slider(m)["max"])
+    ed.xdo("mouseup", "1")
+    time.sleep(0.3)
+    m = ed.fresh()
+    after = (slider(m)["min"], slider(m)["max"])
+    moved = top - slider(m)["value"]
+    print("r0 typed %g: range %r; dragged 40 %% left: %.4f on %r, after the release %r" %
+          (top, widened, slider(m)["value"], held, after))
+    if after != held:
+        fail("the slider's range changed on release: %r -> %r" % (held, after))
+    if abs(moved - 0.4 * rw / (rw - 4) * (held[1] - held[0])) > 0.06 * (held[1] - held[0]):
+        fail("the drag moved r0 by %.4f, not as far as the pointer (%r)" % (moved, held))
+
     ed.click("Timeline/Source")
     ed.click("Timeline/Source/letters")
     ed.wait(lambda m: m["state"]["source"] == "letters", "the letter rules")
+    # A number the letters cannot speak is said so, at its line:column; the long message is
+    # cut short of the frame time, not drawn over it.
+    number = "42" * 20
+    ed.type_into("Timeline/Text", "hi " + number, lambda m: m["state"]["text"])
+    ed.key("Return")
+    m = ed.wait(lambda m: "not spoken" in m["state"]["status"], "the unspoken number reported")
+    status = m["state"]["status"]
+    print("status:", status)
+    if "1 number is not spoken" not in status or "1:4: byte 3: the number '4242" not in status:
+        fail("the number is not reported with its place: %r" % status)
+    st, ft = m["widgets"]["Status/status"]["rect"], m["widgets"]["Status/frame time"]["rect"]
+    print("status line: message x %.0f-%.0f, frame time x %.0f-%.0f" %
+          (st[0], st[0] + st[2], ft[0], ft[0] + ft[2]))
+    if st[0] + st[2] > ft[0] or ft[0] + ft[2] > 1280:
+        fail("the status message runs into the frame time: %r, %r" % (st, ft))
     ed.type_into("Timeline/Text", "hi, hi", lambda m: m["state"]["text"])
     ed.key("Return")
     m = ed.wait(lambda m: any("," in x["text"] for x in m["state"]["sounds"]) and
@@ -101,6 +187,19 @@ def tools(ed):
     print("undo:", m["state"]["undo"])
     if m["state"]["undo"] != "Retime the comma pause":
         fail("the pause's retime is named %r" % m["state"]["undo"])
+
+    # A recorded pose is scrolled into view in the pose list (it is the list's last).
+    ed.click("Timeline/Record face as…")
+    ed.wait(lambda m: m["state"]["modal"] == "Record face", "the Record popup")
+    ed.type_into("Record face/Letter", "zz", lambda m: m["widgets"]["Record face/Letter"]["value"])
+    ed.key("Return")
+    ed.wait(lambda m: m["state"]["selected_pose"] == "zz", "the face recorded as zz")
+    shown = ed.until(lambda m: m["widgets"]["Library/Poses/pose list/zz"]["visible"],
+                     "zz in view", timeout=5)
+    if shown is None:
+        fail("the recorded pose zz is not scrolled into view: %r" %
+             ed.map["widgets"].get("Library/Poses/pose list/zz"))
+    ed.key("ctrl+z")
 
     def places(m):
         return [m["widgets"]["Timeline/" + k]["rect"][0] for k in ("Loop", "Speed", "Blend")]

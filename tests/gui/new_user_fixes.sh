@@ -25,9 +25,9 @@ def speak(text, letters):
     ed.key("Return")
     m = ed.wait(lambda m: [s["key"] for s in m["state"]["sounds"] if s["kind"] == "letter"] == letters,
                 "the timeline of " + text)
-    ed.move(*ed.centre("Viewport/viewport"))
-    ed.key("space")  # pause the playback
-    return ed.wait(lambda m: not m["state"]["playing"], "the pause")
+    # Speak builds the timeline without playing it (Speak starts playback is off).
+    return ed.wait(lambda m: not m["state"]["playing"] and m["state"]["playhead"] == 0,
+                   "the timeline at rest")
 
 def pixels_per_second(m):
     """The timeline's scale as drawn: the segments span the whole phrase."""

@@ -25,13 +25,15 @@ m = ed.wait(lambda m: [s["text"] for s in m["state"]["sounds"]] == ["", "м", "�
             "the timeline of мама")
 sounds = m["state"]["sounds"]
 
-# Space pauses and plays (with the pointer over the viewport, not in a text field).
+# Space plays and pauses (with the pointer over the viewport, not in a text field); Speak
+# only built the timeline (Speak starts playback is off by default).
 ed.move(*ed.centre("Viewport/viewport"))
-ed.wait(lambda m: m["state"]["playing"] or m["state"]["playhead"] > 0, "playback to start")
 ed.key("Home", "space")
+ed.wait(lambda m: m["state"]["playing"], "Space to play")
+ed.key("space")
 m = ed.wait(lambda m: not m["state"]["playing"], "Space to pause")
 ed.key("space")
-ed.wait(lambda m: m["state"]["playing"], "Space to play")
+ed.wait(lambda m: m["state"]["playing"], "Space to play again")
 ed.key("space")
 m = ed.wait(lambda m: not m["state"]["playing"], "Space to pause again")
 t0 = m["state"]["playhead"]

@@ -23,6 +23,7 @@ void expectSameSettings(const EditorSettings& a, const EditorSettings& b) {
     EXPECT_EQ(a.lastLibrary, b.lastLibrary);
     EXPECT_EQ(a.uiScale, b.uiScale);
     EXPECT_EQ(a.imguiLayout, b.imguiLayout);
+    EXPECT_EQ(a.speakPlays, b.speakPlays);
 }
 
 TEST(EditorSettings, RoundTripThroughTheFile) {
@@ -34,6 +35,8 @@ TEST(EditorSettings, RoundTripThroughTheFile) {
     s.lastLibrary = "/data/en.json";
     s.uiScale = 1.5;
     s.imguiLayout = "[Window][Poses]\nPos=0,0\nSize=300,700\n";
+    EXPECT_FALSE(s.speakPlays);  // Speak does not start playback unless asked to
+    s.speakPlays = true;
     const std::string path = dir.file("config/editor.json");  // the directory is created
     saveEditorSettings(s, path);
     const std::string first = readText(path);
@@ -88,14 +91,16 @@ TEST(EditorSettings, BadContentGivesDefaultsWithWarnings) {
 
     loaded = parseEditorSettings(R"({"version": 1, "ui_scale": 9, "recent_files": ["/a.json", 3],
         "window": {"width": -5, "height": 500, "x": 10}, "last_library": "/a.json",
-        "future_field": {"x": 1}})",
+        "speak_plays": "yes", "future_field": {"x": 1}})",
                                  "editor.json");
-    ASSERT_EQ(loaded.warnings.size(), 3u);
+    ASSERT_EQ(loaded.warnings.size(), 4u);
     EXPECT_EQ(loaded.warnings[0], "editor.json: /recent_files/1: must be a string, got 3");
     EXPECT_EQ(loaded.warnings[1], "editor.json: /window/width: must be in 1..1048576, got -5");
     EXPECT_EQ(loaded.warnings[2],
               "editor.json: /ui_scale: must be 0 (automatic) or a number in "
               "[0.5, 4], got 9");
+    EXPECT_EQ(loaded.warnings[3], "editor.json: /speak_plays: must be true or false, got \"yes\"");
+    EXPECT_FALSE(loaded.settings.speakPlays);
     // What was valid is kept.
     EXPECT_EQ(loaded.settings.uiScale, 0.0);
     EXPECT_EQ(loaded.settings.recentFiles, std::vector<std::string>{"/a.json"});
