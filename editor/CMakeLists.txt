@@ -24,7 +24,7 @@ articula_editor_folder(app DEPENDS session ui present audio settings)   # main, 
 # sanitizer build, which has no editor) can test it.
 set(EDITOR_MODEL_SOURCES settings/editor_settings.cpp present/frame_stats.cpp ui/slider_range.cpp
   present/ui_damage.cpp ui/action_table.cpp audio/playback_clock.cpp audio/waveform.cpp
-  session/timeline_view.cpp ui/boundary_fan.cpp)
+  session/timeline_view.cpp session/language_hint.cpp ui/boundary_fan.cpp)
 add_library(articula_editor_model STATIC ${EDITOR_MODEL_SOURCES})
 target_include_directories(articula_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(articula_editor_model PUBLIC articula_engine)

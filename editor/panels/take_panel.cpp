@@ -18,6 +18,7 @@
 #include "articula/io/terminal_text.hpp"
 #include "audio/audio_player.hpp"
 #include "session/editor.hpp"
+#include "session/language_hint.hpp"
 #include "ui/boundary_fan.hpp"
 #include "ui/widgets.hpp"
 
@@ -72,8 +73,11 @@ void Editor::openAudio(const std::string& path) {
         take.voice = takeVoice();
         const double length = clip->duration();
         adoptTake(std::move(take), std::move(clip), "");
-        setStatus("Opened " + path + " (" + seconds(length) + "): press Align to align \"" +
-                  take_.take->transcript + "\" (voice " + take_.take->voice + ")");
+        const auto mismatch = languageMismatch(take_.take->transcript, take_.take->voice);
+        setStatus(mismatch
+                      ? *mismatch
+                      : "Opened " + path + " (" + seconds(length) + "): press Align to align \"" +
+                            take_.take->transcript + "\" (voice " + take_.take->voice + ")");
     } catch (const std::exception& e) {
         showError("Cannot open the recording", e.what());
     }
@@ -131,7 +135,11 @@ void Editor::alignTake() {
             playback_.text != take_.take->transcript
                 ? makeAlignTranscript(*take_.take, playback_.text, *take_.recording, options)
                 : makeRealign(*take_.take, *take_.recording, options);
-        if (pushTake(std::move(command)))
+        const auto mismatch = languageMismatch(playback_.text, take_.take->voice);
+        if (!pushTake(std::move(command))) return;
+        if (mismatch)
+            setStatus(*mismatch);
+        else
             setStatus("Aligned " + std::to_string(take_.take->alignment->phonemes.size()) +
                       " phonemes of " + std::to_string(take_.take->alignment->words.size()) +
                       " words" +

@@ -18,6 +18,7 @@
 #include "articula/speech/frame_sampler.hpp"
 #include "audio/audio_player.hpp"
 #include "session/editor.hpp"
+#include "session/language_hint.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -113,6 +114,15 @@ void Editor::drawTimelineWindow() {
         if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
             actionButton("take.align", "Re-align the edited transcript###realign offer", true);
             ImGui::SameLine();
+        }
+        // A transcript in another alphabet than the take's voice reads: say so, and what to do.
+        if (take_.take) {
+            if (const auto hint = languageMismatch(playback_.text, take_.take->voice)) {
+                ImGui::TextColored({1.0f, 0.75f, 0.3f, 1.0f}, "Language?");
+                ui::record("language hint", "text", *hint);
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", hint->c_str());
+                ImGui::SameLine();
+            }
         }
         actionButton("timeline.fit", "Fit###timeline fit", true);
         ImGui::SameLine();

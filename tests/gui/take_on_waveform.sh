@@ -13,7 +13,8 @@
 # item 8): the wheel zooms 1.25x a notch about the time under the cursor, Shift+wheel and the
 # horizontal wheel pan a tenth of the view, a middle drag pans with the pointer, - = + zoom,
 # Ctrl+F and the Fit button fit, none of it an undo step; four stacked (zero-length) phoneme
-# boundaries spread apart under the cursor and each one is dragged, one undo step each.
+# boundaries spread apart under the cursor and each one is dragged, one undo step each. An
+# English transcript for the Russian voice shows a hint naming both and what to do.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 cp "$src/tests/data/libraries/editor_face.json" "$work/lib.json"
@@ -345,6 +346,16 @@ ed.key("ctrl+z")
 m = ed.wait(lambda m: m["state"]["take"]["corrections"] == fixes + len(spread) - 1 and
             abs(m["state"]["take"]["phonemes"][spread[0]["value"]["phoneme"]]["start"] - at) < 1e-9,
             "the last drag undone (one step)")
+
+# English text for this Russian recording and voice: a hint names both and what to do.
+if "Timeline/language hint" in ed.fresh()["widgets"]:
+    fail("a language hint for a Russian transcript read by ru")
+ed.type_into("Timeline/Text", "hello world", lambda m: m["state"]["text"])
+m = ed.wait(lambda m: "Timeline/language hint" in m["widgets"], "the language hint")
+hint = m["widgets"]["Timeline/language hint"]["value"]
+print("hint:", hint)
+if "Latin" not in hint or "voice is ru" not in hint or "poses/en.json" not in hint:
+    fail("the hint does not name the transcript's letters, the voice and what to do: %r" % hint)
 ed.key("ctrl+q")
 ed.wait(lambda m: m["state"]["modal"] == "Unsaved take", "the unsaved-take question")
 ed.click("Unsaved take/Don't save")
