@@ -201,7 +201,7 @@ if abs(saved["alignment"]["words"][1]["end"] - end1) > 2e-6:
     fail("Save on quit did not save the take")
 
 os.remove(os.path.join(work, "ui.json"))
-ed = Editor(os.environ["EDITOR_BIN"], [lib], work, env)
+ed = Editor(os.environ["EDITOR_BIN"], [lib, "--screenshot", shot], work, env)
 ed.wait(lambda m: m["state"]["path"] == lib, "the library again")
 ed.click("Menu/File")
 ed.click("Menu/File/Open take…")
@@ -324,6 +324,7 @@ sx = [centre_x(w) for w in spread]
 print("spread: x %s (phonemes %s)" % (sx, [w["value"]["phoneme"] for w in spread]))
 if any(b - a <= 12 for a, b in zip(sx, sx[1:])):
     fail("the spread boundaries are not a grab zone apart: %r" % sx)
+ed.screenshot(shot, os.path.join(keep, "take_spread.png") if keep else None)
 fixes = m["state"]["take"]["corrections"]
 for n, w in enumerate(spread):
     # Each of them in turn, from the right: grabbed where it is spread, dragged right.
