@@ -155,8 +155,15 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
     v.mesh = std::make_unique<character::CharacterMesh>(
         character::loadCharacterMesh(*v.file, characterPath));
     v.deformer = std::make_unique<character::Deformer>(*v.file, *v.mesh);
-    for (const auto& p : v.mesh->primitives) {
+    for (std::size_t k = 0; k < v.mesh->primitives.size(); ++k) {
+        const auto& p = v.mesh->primitives[k];
         render::MeshScenePart part;
+        // What stands still or rides on the jaw may be drawn simplified; bound skin never.
+        using Motion = character::Deformer::VertexMotion;
+        for (const Motion m : v.deformer->vertexMotion(int(k)))
+            part.motionGroups.push_back(m == Motion::Still ? 0
+                                        : m == Motion::Jaw ? 1
+                                                           : render::kOwnMotion);
         part.positions = p.positions;
         part.uvs = p.uv;
         part.triangles = p.triangles;
@@ -174,6 +181,7 @@ CharacterVideo loadCharacterVideo(const std::string& characterPath, render::View
     v.camera = faceCameraOf(*v.file, view, framing);
     // The jaw opens by a tenth of the head's height at most: a quarter is a safe bound.
     v.scene.motionBound = float(0.25 * v.file->landmarks.headHeight());
+    v.scene.simplifyPixels = 0.5f;
     return v;
 }
 

@@ -128,3 +128,5 @@ target_include_directories(articula_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/re
 target_link_libraries(articula_render PUBLIC articula_speech articula_head articula_surface
   articula_io PkgConfig::OPENGL
   PRIVATE PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::WEBP stb)
+# A character's parts that never bend are drawn simplified (meshoptimizer, as character/ uses).
+target_link_libraries(articula_render PRIVATE meshoptimizer::meshoptimizer)

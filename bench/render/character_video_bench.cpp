@@ -2,7 +2,11 @@
 // --character CHAR.json` against ffmpeg's own encode of the same frames, in the same run
 // (issue: at most 4x the encode). Passes, wall clock (the machine is shared: run it a few
 // times, and quote `lscpu`'s model):
-//   render only (fxaa)     the character's frames into memory, FXAA on each (the default)
+//   render only (full)     the character's frames into memory, FXAA on each, every triangle of
+//                          the file (before the simplification: MeshScene::simplifyPixels)
+//   render only (fxaa)     the same as `render` draws it (the default): what stands still or
+//                          rides on the jaw simplified; the pixels that differ from the full
+//                          mesh's frames are counted (most in one frame, by more than 24/255)
 //   render only (msaa 4x)  the same with 4x multisampling instead, for the comparison
 //   ffmpeg only            the fxaa frames piped into the same ffmpeg command (H.264) alone
 //   render + encode        the whole export, frames rendered while the writer thread encodes
@@ -11,6 +15,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -71,25 +76,52 @@ int main(int argc, char** argv) {
         std::printf(
             "articula-character-render-bench: \"%s\", %zu frames at %dx%d, %zu vertices (%s)\n",
             text.c_str(), frames, width, height, video.mesh->vertexCount(), characterPath.c_str());
-        MemorySink kept;
+        render::MeshScene full = video.scene;
+        full.simplifyPixels = -1.0f;
+        MemorySink kept, fullFrames;
         double renderOnly = 0;
-        for (const auto* s : {&fxaa, &msaa}) {
+        struct Pass {
+            const char* name;
+            const render::MeshScene* scene;
+            const render::VideoSettings* settings;
+        };
+        for (const Pass& pass :
+             {Pass{"full   ", &full, &fxaa}, Pass{"fxaa   ", &video.scene, &fxaa},
+              Pass{"msaa 4x", &video.scene, &msaa}}) {
             MemorySink memory;
             render::VideoTimes times;
             const double cpu0 = cpuSeconds();
-            render::renderMeshVideo(video.scene, video.camera, *s, frames, sampler, memory, {},
-                                    &times);
+            render::renderMeshVideo(*pass.scene, video.camera, *pass.settings, frames, sampler,
+                                    memory, {}, &times);
             const double n = double(frames) / 1000.0;
             std::printf(
                 "  render only (%s)       %6.2f s  %5.1f frames/s   CPU %.1f ms a frame; "
-                "wall ms a frame: draw %.1f, read-back + AA %.1f, sample %.2f\n",
-                s == &fxaa ? "fxaa   " : "msaa 4x", times.total, frames / times.total,
-                (cpuSeconds() - cpu0) / n, times.draw / n, times.readBack / n, times.sample / n);
-            if (s == &fxaa) {
+                "wall ms a frame: draw %.1f, read-back %.1f, sample %.2f\n",
+                pass.name, times.total, frames / times.total, (cpuSeconds() - cpu0) / n,
+                times.draw / n, times.readBack / n, times.sample / n);
+            if (pass.scene == &full) fullFrames = std::move(memory);
+            if (pass.scene == &video.scene && pass.settings == &fxaa) {
                 renderOnly = times.total;
                 kept = std::move(memory);
             }
         }
+        std::size_t worst = 0, worstFrame = 0;
+        for (std::size_t k = 0; k < kept.frames.size() && k < fullFrames.frames.size(); ++k) {
+            const auto& a = kept.frames[k].rgb;
+            const auto& b = fullFrames.frames[k].rgb;
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3)
+                for (int c = 0; c < 3; ++c)
+                    if (std::abs(int(a[i + c]) - int(b[i + c])) > 24) {
+                        ++differ;
+                        break;
+                    }
+            if (differ > worst) worst = differ, worstFrame = k;
+        }
+        std::printf(
+            "  simplified vs full mesh: at most %zu of %d pixels differ by > 24/255 "
+            "(frame %zu)\n",
+            worst, width * height, worstFrame);
         const std::string out =
             (std::filesystem::temp_directory_path() /
              ("articula-character-bench-" + std::to_string(::getpid()) + ".mp4"))

@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 #include <webp/encode.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
+#include <glm/geometric.hpp>
 
 #include "articula/render/framebuffer.hpp"
 #include "articula/render/image.hpp"
@@ -180,6 +183,118 @@ TEST_F(MeshRendering, CullingLeavesOutOnlyWhatCannotBeSeen) {
     fb.bind();
     r.draw(facing(), 64, 64, {.background = {0, 0, 0}});
     EXPECT_EQ(fb.read().rgb, all.rgb) << "a margin wide enough keeps it";
+}
+
+// A unit sphere of rings x segments quads (the seam's and the poles' vertices repeated, as a
+// file's UV seams are), every triangle wound counter-clockwise seen from outside.
+struct Sphere {
+    std::vector<glm::vec3> positions;
+    std::vector<std::uint32_t> triangles;
+    explicit Sphere(int rings = 48, int segments = 96) {
+        for (int i = 0; i <= rings; ++i)
+            for (int j = 0; j <= segments; ++j) {
+                const float t = 3.14159265f * float(i) / float(rings);
+                const float f = 2.0f * 3.14159265f * float(j) / float(segments);
+                positions.push_back(
+                    {std::sin(t) * std::cos(f), std::cos(t), std::sin(t) * std::sin(f)});
+            }
+        const auto at = [&](int i, int j) { return std::uint32_t(i * (segments + 1) + j); };
+        for (int i = 0; i < rings; ++i)
+            for (int j = 0; j < segments; ++j)
+                for (const auto& tri : {std::array{at(i, j), at(i + 1, j), at(i + 1, j + 1)},
+                                        std::array{at(i, j), at(i + 1, j + 1), at(i, j + 1)}}) {
+                    const glm::vec3 &a = positions[tri[0]], &b = positions[tri[1]],
+                                    &c = positions[tri[2]];
+                    if (glm::length(glm::cross(b - a, c - a)) < 1e-9f) continue;  // at a pole
+                    const bool outward = glm::dot(glm::cross(b - a, c - a), a + b + c) > 0.0f;
+                    triangles.insert(triangles.end(), {tri[0], outward ? tri[1] : tri[2],
+                                                       outward ? tri[2] : tri[1]});
+                }
+    }
+};
+
+// Pixels whose colour differs by more than 24 of 255 in a channel.
+std::size_t differing(const Image& a, const Image& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) > 24) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
+TEST_F(MeshRendering, WhatStandsStillIsDrawnSimplifiedAndLooksTheSame) {
+    auto context = OffscreenContext::create();
+    Framebuffer fb(128, 128, 0);
+    const Sphere sphere;
+    const std::size_t all = sphere.triangles.size() / 3;
+    const Camera camera = facing(5.0f);  // the sphere ~45 pixels in radius
+    const auto drawn = [&](MeshRenderer& r) {
+        fb.bind();
+        r.draw(camera, 128, 128, {.background = {0, 0, 0}});
+        return fb.read();
+    };
+    MeshMaterial m;
+    m.baseColour = {0.9f, 0.7f, 0.6f, 1.0f};
+    // Still: far fewer triangles within a pixel's error, the picture all but the same.
+    const std::vector<std::uint8_t> still(sphere.positions.size(), 0);
+    MeshRenderer r;
+    r.addPart({sphere.positions, {}, {}, sphere.triangles, m, true, still});
+    const Image full = drawn(r);
+    const float pixel = pixelSize(camera, 128);
+    const std::size_t simplified = r.simplifyRigid(0.5f * pixel);
+    EXPECT_LT(simplified, all / 2) << "of " << all;
+    EXPECT_GT(simplified, 0u);
+    EXPECT_LT(differing(drawn(r), full), 128u * 128u / 100u) << "under 1 % of the pixels";
+    // The back half of a closed still part never shows: culled, the picture unchanged.
+    EXPECT_EQ(r.simplifyRigid(-1.0f), all) << "a negative error: the part's own triangles";
+    r.cullOutsideView(camera, 1.0f, 0.0f);
+    EXPECT_LT(r.drawnTriangles(), all * 6 / 10);
+    EXPECT_EQ(differing(drawn(r), full), 0u);
+
+    // Moving on its own: nothing simplified, nothing culled for facing away.
+    MeshRenderer own;
+    const std::vector<std::uint8_t> bends(sphere.positions.size(), kOwnMotion);
+    own.addPart({sphere.positions, {}, {}, sphere.triangles, m, true, bends});
+    EXPECT_EQ(own.simplifyRigid(10.0f * pixel), all);
+    own.cullOutsideView(camera, 1.0f, 0.0f);
+    EXPECT_EQ(own.drawnTriangles(), all);
+
+    // A moving cap facing the camera, the rest still: the still part is simplified up to the
+    // seam, which keeps its vertices, so the cap, pushed out, leaves no crack (no background
+    // shows inside the outline: the sphere's back faces are culled).
+    std::vector<std::uint8_t> half(sphere.positions.size(), 0);
+    for (std::size_t k = 0; k < half.size(); ++k)
+        if (sphere.positions[k].z > 0.5f) half[k] = kOwnMotion;
+    MeshRenderer mixed;
+    const int part = mixed.addPart({sphere.positions, {}, {}, sphere.triangles, m, true, half});
+    const std::size_t kept = mixed.simplifyRigid(20.0f * pixel);  // coarse: a torn seam would show
+    EXPECT_LT(kept, all * 8 / 10);
+    std::size_t touching = 0;
+    for (std::size_t t = 0; t < sphere.triangles.size(); t += 3)
+        if (half[sphere.triangles[t]] || half[sphere.triangles[t + 1]] ||
+            half[sphere.triangles[t + 2]])
+            ++touching;
+    EXPECT_GT(kept, touching) << "every triangle touching a moving vertex is drawn as it is";
+    auto pushed = sphere.positions;
+    for (std::size_t k = 0; k < pushed.size(); ++k)
+        if (half[k]) pushed[k] *= 1.0f + 0.2f * (pushed[k].z - 0.5f);
+    mixed.setPositions(part, pushed);
+    const Image moved = drawn(mixed);
+    std::size_t holes = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) {
+            const float dx = float(x) - 63.5f, dy = float(y) - 63.5f;
+            const auto* p = moved.pixel(x, y);
+            if (dx * dx + dy * dy < 30.0f * 30.0f && p[0] + p[1] + p[2] == 0) ++holes;
+        }
+    EXPECT_EQ(holes, 0u);
+    EXPECT_THROW(
+        mixed.addPart(
+            {sphere.positions, {}, {}, sphere.triangles, m, true, std::vector<std::uint8_t>(3, 0)}),
+        std::invalid_argument);
 }
 
 TEST_F(MeshRendering, BadPartsAreRefused) {

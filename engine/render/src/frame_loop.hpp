@@ -1,8 +1,10 @@
 #pragma once
 // The loop every video shares, whatever it draws (the built-in head, a character's mesh):
-// per frame, sample what the face does, draw it into the framebuffer, read it back, caption
-// it on the CPU, hand it to the sink through the bounded queue (frame k+1 draws while frame k
-// is encoded), report progress; the times of each phase.
+// per frame, sample what the face does, draw it into the framebuffer, read it back, hand it to
+// the sink through the bounded queue, whose writer thread smooths its edges (FXAA) and
+// captions it before the sink encodes it (frame k+1 draws while frame k is finished and
+// encoded), report progress; the times of each phase (with no queue, the smoothing and the
+// caption are done on this thread and timed as readBack and caption).
 #include <chrono>
 #include <cstddef>
 #include <functional>

@@ -1,5 +1,8 @@
 #include "articula/render/mesh_renderer.hpp"
 
+#include <meshoptimizer.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -152,6 +155,9 @@ int MeshRenderer::addPart(const MeshPartData& data) {
         if (i >= n)
             throw std::invalid_argument("mesh part: index " + std::to_string(i) + " of " +
                                         std::to_string(n) + " vertices");
+    if (!data.motionGroups.empty() && data.motionGroups.size() != n)
+        throw std::invalid_argument("mesh part: " + std::to_string(data.motionGroups.size()) +
+                                    " motion groups for " + std::to_string(n) + " positions");
     if (data.material.texture >= static_cast<int>(textures_.size()))
         throw std::invalid_argument("mesh part: texture " + std::to_string(data.material.texture) +
                                     " was not added");
@@ -160,6 +166,8 @@ int MeshRenderer::addPart(const MeshPartData& data) {
     p.closed = data.closed;
     p.rest.assign(data.positions.begin(), data.positions.end());
     p.triangles.assign(data.triangles.begin(), data.triangles.end());
+    p.simplified = p.triangles;
+    p.motionGroups.assign(data.motionGroups.begin(), data.motionGroups.end());
     p.indexCount = static_cast<int>(data.triangles.size());
     p.restFaceNormals = vertexNormals(data.positions, data.triangles);
     p.restNormals = data.normals.empty()
@@ -230,29 +238,86 @@ void MeshRenderer::cullOutsideView(const Camera& camera, float aspect, float mar
         d[4] = v.z + nearZ;             // in front of the near plane
         d[5] = -v.z - farZ;             // beyond the far plane
     };
+    const glm::vec3 eye = camera.eye();
     std::vector<std::array<float, 6>> distance;
     std::vector<std::uint32_t> kept;
     for (Part& p : parts_) {
         distance.resize(p.rest.size());
         for (std::size_t k = 0; k < p.rest.size(); ++k) outside(p.rest[k], distance[k].data());
+        const bool backCulled = p.closed || !p.material.doubleSided;
         kept.clear();
-        for (std::size_t t = 0; t + 2 < p.triangles.size(); t += 3) {
-            const auto& a = distance[p.triangles[t]];
-            const auto& b = distance[p.triangles[t + 1]];
-            const auto& c = distance[p.triangles[t + 2]];
+        const auto& tri = p.simplified;
+        for (std::size_t t = 0; t + 2 < tri.size(); t += 3) {
+            const auto& a = distance[tri[t]];
+            const auto& b = distance[tri[t + 1]];
+            const auto& c = distance[tri[t + 2]];
             bool out = false;
             for (int side = 0; side < 6 && !out; ++side)
                 out = a[side] > margin && b[side] > margin && c[side] > margin;
-            if (!out)
-                kept.insert(kept.end(), {p.triangles[t], p.triangles[t + 1], p.triangles[t + 2]});
+            if (!out && backCulled && !p.motionGroups.empty() && p.motionGroups[tri[t]] == 0 &&
+                p.motionGroups[tri[t + 1]] == 0 && p.motionGroups[tri[t + 2]] == 0) {
+                // Counter-clockwise seen from the eye is the front (glFrontFace(GL_CCW)).
+                const glm::vec3 &pa = p.rest[tri[t]], &pb = p.rest[tri[t + 1]],
+                                &pc = p.rest[tri[t + 2]];
+                out = glm::dot(glm::cross(pb - pa, pc - pa), eye - pa) < 0.0f;
+            }
+            if (!out) kept.insert(kept.end(), {tri[t], tri[t + 1], tri[t + 2]});
         }
-        glBindVertexArray(p.vao);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
-                        static_cast<long>(kept.size() * sizeof(std::uint32_t)), kept.data());
-        p.indexCount = static_cast<int>(kept.size());
+        uploadIndices(p, kept);
     }
     glBindVertexArray(0);
+}
+
+std::size_t MeshRenderer::simplifyRigid(float maxError) {
+    std::size_t drawn = 0;
+    std::vector<std::uint32_t> group, simplified;
+    for (Part& p : parts_) {
+        p.simplified.clear();
+        const auto& tri = p.triangles;
+        std::vector<bool> grouped(tri.size() / 3, false);
+        if (!p.motionGroups.empty() && maxError >= 0.0f) {
+            const auto& g = p.motionGroups;
+            const float scale =
+                meshopt_simplifyScale(&p.rest[0].x, p.rest.size(), sizeof(glm::vec3));
+            for (int id = 0; id < kOwnMotion; ++id) {
+                group.clear();
+                for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+                    if (g[tri[t]] == id && g[tri[t + 1]] == id && g[tri[t + 2]] == id) {
+                        group.insert(group.end(), {tri[t], tri[t + 1], tri[t + 2]});
+                        grouped[t / 3] = true;
+                    }
+                if (group.empty()) continue;
+                simplified.resize(group.size());
+                const std::size_t n = meshopt_simplify(
+                    simplified.data(), group.data(), group.size(), &p.rest[0].x, p.rest.size(),
+                    sizeof(glm::vec3), 0, scale > 0.0f ? maxError / scale : 0.0f,
+                    meshopt_SimplifyLockBorder, nullptr);
+                p.simplified.insert(p.simplified.end(), simplified.begin(),
+                                    simplified.begin() + static_cast<long>(n));
+            }
+        }
+        for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+            if (!grouped[t / 3])
+                p.simplified.insert(p.simplified.end(), {tri[t], tri[t + 1], tri[t + 2]});
+        uploadIndices(p, p.simplified);
+        drawn += p.simplified.size() / 3;
+    }
+    glBindVertexArray(0);
+    return drawn;
+}
+
+std::size_t MeshRenderer::drawnTriangles() const {
+    std::size_t n = 0;
+    for (const auto& p : parts_) n += std::size_t(p.indexCount) / 3;
+    return n;
+}
+
+void MeshRenderer::uploadIndices(Part& p, const std::vector<std::uint32_t>& triangles) {
+    glBindVertexArray(p.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
+                    static_cast<long>(triangles.size() * sizeof(std::uint32_t)), triangles.data());
+    p.indexCount = static_cast<int>(triangles.size());
 }
 
 void MeshRenderer::drawPart(const Part& p) {

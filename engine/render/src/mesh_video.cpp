@@ -1,5 +1,6 @@
 #include "articula/render/mesh_video.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -17,6 +18,10 @@ Camera faceCamera(const glm::vec3& target, float headHeight, ViewPreset view) {
     return camera;
 }
 
+float pixelSize(const Camera& camera, int height) {
+    return 2.0f * camera.distance * std::tan(camera.fovY / 2.0f) / float(std::max(height, 1));
+}
+
 bool renderMeshVideo(const MeshScene& scene, const Camera& camera, const VideoSettings& s,
                      std::size_t frames, const MeshVideoSampler& sampler, FrameSink& sink,
                      const VideoProgress& progress, VideoTimes* times) {
@@ -29,7 +34,10 @@ bool renderMeshVideo(const MeshScene& scene, const Camera& camera, const VideoSe
     MeshRenderer renderer;
     for (const auto& texture : scene.textures) renderer.addTexture(texture);
     for (const auto& p : scene.parts)
-        renderer.addPart({p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed});
+        renderer.addPart(
+            {p.positions, p.normals, p.uvs, p.triangles, p.material, p.closed, p.motionGroups});
+    if (scene.simplifyPixels >= 0.0f)
+        renderer.simplifyRigid(scene.simplifyPixels * pixelSize(camera, s.height));
     if (scene.motionBound >= 0.0f)
         renderer.cullOutsideView(camera, float(s.width) / float(s.height), scene.motionBound);
     MeshFrameContent content;

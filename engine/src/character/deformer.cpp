@@ -157,6 +157,7 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
 
 Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
     : character_(&character),
+      mesh_(&mesh),
       field_(character.library),
       spec_(character.library.head.spec),
       basisU_(spec_.nu, spec_.orderU),
@@ -374,6 +375,19 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
             jawSamples_.push_back(stencil(u, v));
         }
     for (const auto& s : jawSamples_) jawRest_.push_back(place(s, glm::dvec3(0.0), restNet_));
+}
+
+std::vector<Deformer::VertexMotion> Deformer::vertexMotion(int primitive) const {
+    std::vector<VertexMotion> motion(mesh_->primitives.at(std::size_t(primitive)).positions.size(),
+                                     VertexMotion::Still);
+    for (const Moving& m : parts_) {
+        if (m.primitive != primitive) continue;
+        for (const auto v : m.vertices) motion[v] = VertexMotion::Bends;
+        for (std::size_t k = 0; k < m.jawVertices.size(); ++k)
+            motion[m.jawVertices[k]] =
+                m.jawWeight[k] == 1.0f ? VertexMotion::Jaw : VertexMotion::Bends;
+    }
+    return motion;
 }
 
 std::size_t Deformer::boundVertices() const {

@@ -6,6 +6,7 @@
 // lower-lip ones only below; the mouth interior blends the two lips' motion; lower teeth (and
 // tongue) move rigidly with the jaw; everything else stays.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <span>
 #include <string>
@@ -35,7 +36,13 @@ class Deformer {
   public:
     // Binds `mesh` (roles set) to the character's fitted head; both must outlive the deformer.
     // Throws CharacterError.
+    // Lifetime: the deformer keeps pointers into both (the library, the fit, each primitive's
+    // positions) and copies neither: moving or destroying either while the deformer lives
+    // leaves it dangling (hold them by unique_ptr, as cli/character_video.hpp does).
     Deformer(const CharacterFile& character, const CharacterMesh& mesh);
+    // Copying or moving a deformer would keep those pointers, not re-bind: not offered.
+    Deformer(const Deformer&) = delete;
+    Deformer& operator=(const Deformer&) = delete;
 
     // Evaluates each spec; unknown pose keys or muscle names throw CharacterError naming them.
     MorphTargets targets(const std::vector<TargetSpec>& specs) const;
@@ -53,6 +60,15 @@ class Deformer {
     // Indices into mesh.primitives of the primitives that can move (skin with bound vertices,
     // lower teeth).
     const std::vector<int>& movingPrimitives() const { return moving_; }
+
+    // How a vertex can move under any pose: not at all, rigidly with the jaw (the lower teeth's
+    // pieces wholly on it), or on its own (bound skin, a gum-and-tongue piece's soft band).
+    // A drawing may simplify triangles whose vertices share Still or Jaw (edge collapses stay
+    // valid under a motion shared by all of them), never Bends.
+    enum class VertexMotion : std::uint8_t { Still, Jaw, Bends };
+    // One per vertex of mesh.primitives[primitive] (every Still for a primitive that does not
+    // move). Throws std::out_of_range for an index outside mesh.primitives.
+    std::vector<VertexMotion> vertexMotion(int primitive) const;
     const PoseField& field() const { return field_; }
     std::size_t boundVertices() const;
 
@@ -108,6 +124,7 @@ class Deformer {
                   std::vector<std::vector<glm::vec3>>& out) const;
 
     const CharacterFile* character_;
+    const CharacterMesh* mesh_;
     PoseField field_;
     SurfaceSpec spec_;
     PeriodicBasis basisU_;

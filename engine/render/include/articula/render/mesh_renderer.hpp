@@ -37,6 +37,11 @@ struct MeshMaterial {
     bool doubleSided = false;
 };
 
+// How a part's vertices may move between frames, for MeshRenderer::simplifyRigid: the vertices
+// of one group move together rigidly (group 0: they stand still); kOwnMotion: each moves on its
+// own, and no triangle touching one is simplified.
+inline constexpr std::uint8_t kOwnMotion = 255;
+
 // One drawable part: fixed topology and UVs, positions set per frame.
 struct MeshPartData {
     std::span<const glm::vec3> positions;      // rest positions, n
@@ -48,6 +53,8 @@ struct MeshPartData {
     // are always hidden): they are skipped whatever the material's doubleSided says, half the
     // triangles llvmpipe sets up.
     bool closed = false;
+    // n motion groups (kOwnMotion or a group), or empty: every vertex moves on its own.
+    std::span<const std::uint8_t> motionGroups{};
 };
 
 struct MeshDrawOptions {
@@ -75,12 +82,27 @@ class MeshRenderer {
     // New positions for a part (same count as its rest positions); normals follow them.
     void setPositions(int part, std::span<const glm::vec3> positions);
     int partCount() const { return static_cast<int>(parts_.size()); }
+    // The triangles draw() sets up now, over every part.
+    std::size_t drawnTriangles() const;
+
+    // Draws, of each part's triangles whose three vertices share one motion group (not
+    // kOwnMotion), a simplified copy (meshoptimizer's edge collapses) that stays within
+    // `maxError` (world units) of them, each group's open border and the seams to the moving
+    // triangles kept vertex for vertex, so nothing cracks. Vertices, UVs and normals are
+    // unchanged (normals still come from the full triangles); a texture may slide where an edge
+    // collapses across it. llvmpipe sets up every triangle it is given: fewer is faster. Call
+    // before cullOutsideView; a new call starts again from the full triangles (a negative
+    // error: leaves them so). Returns the triangles drawn now (before culling).
+    std::size_t simplifyRigid(float maxError);
 
     // Leaves out of each part the triangles that lie wholly outside what `camera` sees at
     // `aspect`, the view grown by `margin` (world units) on every side, at the rest positions:
     // a posed vertex that moves less than the margin cannot bring a left-out triangle into
-    // view. For a fixed camera (a video): llvmpipe sets up every triangle it is given, seen or
-    // not. Until called, every triangle is drawn; a new call replaces the last.
+    // view. Also the triangles of group 0 (they stand still) that face away from the camera, in
+    // parts whose back faces are culled (closed, or single-sided): they can never be seen. For
+    // a fixed camera (a video): llvmpipe sets up every triangle it is given, seen or not. Until
+    // called, every triangle is drawn; a new call replaces the last (after simplifyRigid, if
+    // at all).
     void cullOutsideView(const Camera& camera, float aspect, float margin);
 
     // Opaque and masked parts first, then blended ones without depth writes.
@@ -92,12 +114,15 @@ class MeshRenderer {
         int indexCount = 0;  // drawn (after cullOutsideView)
         bool hasUv = false, closed = false;
         MeshMaterial material;
-        std::vector<std::uint32_t> triangles;
+        std::vector<std::uint32_t> triangles;   // all of them: the normals
+        std::vector<std::uint32_t> simplified;  // what simplifyRigid left: culled from, drawn
+        std::vector<std::uint8_t> motionGroups;
         std::vector<glm::vec3> rest;                          // rest positions
         std::vector<glm::vec3> restNormals, restFaceNormals;  // file normals; computed at rest
         std::vector<glm::vec3> normals;                       // scratch
     };
     void drawPart(const Part& part);
+    static void uploadIndices(Part& part, const std::vector<std::uint32_t>& triangles);
     unsigned program_ = 0;
     std::vector<unsigned> textures_;
     std::vector<Part> parts_;

@@ -3,6 +3,7 @@
 // (video_render.hpp: EGL offscreen, captions, the queued sink), drawing a MeshScene whose
 // moving parts the sampler gives for each frame. `articula render TEXT --character` uses it.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -20,7 +21,8 @@ struct MeshScenePart {
     std::vector<glm::vec2> uvs;                 // may be empty
     std::vector<std::uint32_t> triangles;
     MeshMaterial material;
-    bool closed = false;  // MeshPartData::closed
+    bool closed = false;                       // MeshPartData::closed
+    std::vector<std::uint8_t> motionGroups{};  // MeshPartData::motionGroups (may be empty)
 };
 
 struct MeshScene {
@@ -30,6 +32,10 @@ struct MeshScene {
     // the triangles further than that outside the view (MeshRenderer::cullOutsideView);
     // negative draws every triangle.
     float motionBound = -1.0f;
+    // How far (pixels of the video, at the camera's target distance) renderMeshVideo may draw
+    // the parts' rigid groups from their own triangles (MeshRenderer::simplifyRigid); negative
+    // draws the file's triangles.
+    float simplifyPixels = -1.0f;
 };
 
 // What a sampler gives for frame k.
@@ -45,6 +51,9 @@ using MeshVideoSampler = std::function<void(std::size_t frame, MeshFrameContent&
 // middle of the picture, a head of `headHeight` filling about 70% of it, seen as `view` from
 // the front (+z, glTF's forward).
 Camera faceCamera(const glm::vec3& target, float headHeight, ViewPreset view);
+
+// The height (world units) of one of `height` pixel rows at the camera's target distance.
+float pixelSize(const Camera& camera, int height);
 
 // As renderVideo: frames 0..frames-1 into sink, then sink.finish(); false when progress
 // cancelled. settings.multisamples, caption, queueDepth, width and height are used (not
