@@ -3,6 +3,7 @@
 # character/gltf_document.hpp): each is refused with exit 1 and a message naming the file and
 # the place (a JSON pointer, or the GLB byte), never a crash, a hang or a guess; a header
 # claiming 100M vertices is refused before anything is allocated (under a 1 GB memory cap).
+# Hostile OBJ files too (NaN, indices out of range, no triangles, huge numbers), at their line.
 # Usage: bash character_hostile.sh <path-to-articula> <source-dir>
 source "$(dirname "$0")/common.bash" "$@"
 need python3
@@ -58,4 +59,34 @@ check nan_position.glb "/accessors/0" "not a finite number"
 check no_triangles.glb "/meshes" "no triangles"
 check hundred_million_vertices.glb "/accessors/0/count" "exceeds the limit"
 check unknown_required.glb "/extensionsRequired/0" "ACME_teleport"
+check_at() {  # FILE LINE:COLUMN WHAT: a text file's place
+    local file=$tmp/$1
+    "$articula" character fit "$file" -o "$tmp/c.json" >"$tmp/out" 2>"$tmp/err"
+    local rc=$?
+    [ "$rc" = 1 ] || fail "$1: exit $rc, expected 1 ($(head -c 300 "$tmp/err"))"
+    grep -qF -- "$file:$2: $3" "$tmp/err" || fail "$1: the message does not say '$file:$2: $3': $(head -c 300 "$tmp/err")"
+    [ -e "$tmp/c.json" ] && fail "$1: a character file was written"
+}
+
+# Hostile OBJ files (read through Assimp, checked line by line first: assimp_mesh.cpp): each
+# refused at its line and column.
+tri='v 0 0 0\nv 1 0 0\nv 0 1 0\n'
+printf "${tri}v nan 0 0\nf 1 2 3\n" > "$tmp/nan.obj"
+printf 'v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$tmp/overflow.obj"
+printf "${tri}f 1 2 9\n" > "$tmp/index.obj"
+printf "${tri}f 1 2 -4\n" > "$tmp/relative_index.obj"
+printf "${tri}f 1 2 0\n" > "$tmp/zero_index.obj"
+printf "${tri}f 1 2 4000000000\n" > "$tmp/huge_index.obj"
+printf "${tri}f 1/1 2/2 99999999999999999999999/3\n" > "$tmp/huge_number.obj"
+printf "${tri}l 1 2\nf 1 2\n" > "$tmp/no_faces.obj"
+printf "${tri}f 1 2 x\n" > "$tmp/not_a_number.obj"
+check_at nan.obj "4:3" "vertex 4 is not a finite position"
+check_at overflow.obj "1:3" "vertex 1 is not a finite position"
+check_at index.obj "4:7" "a face names vertex 9 of 3"
+check_at relative_index.obj "4:7" "a face names vertex -4 of 3"
+check_at zero_index.obj "4:7" "a face names vertex 0 of 3"
+check_at huge_index.obj "4:7" "a face names vertex 4000000000 of 3"
+check_at huge_number.obj "4:11" "a face names vertex"
+check no_faces.obj "no triangles" "no face (f line) of three or more vertices"
+check_at not_a_number.obj "4:7" "a face's vertex is not a number"
 finish
