@@ -94,6 +94,9 @@ glm::dvec3 templatePoint(const BSplineSurface& s, const HeadModel& head, const c
 
 }  // namespace
 
+// How much taller the falloff's ellipse is below its middle than the face's (1: the same).
+constexpr double kBelowChinReach = 1.5;
+
 FaceRegions faceRegions(const CharacterMesh& mesh, const FaceLandmarks& l) {
     FaceRegions out;
     const double eyeY =
@@ -117,9 +120,13 @@ FaceRegions faceRegions(const CharacterMesh& mesh, const FaceLandmarks& l) {
         for (std::size_t k = 0; k < p.positions.size(); ++k) {
             const glm::dvec3 v(p.positions[k]);
             const double d = std::hypot((v.x - cx) / rx, (v.y - cy) / ry);
+            // The falloff reaches further below the chin than the face does: the jaw's motion
+            // fades over the throat instead of folding the skin in a crease under the chin.
+            const double fy = v.y < cy ? ry * kBelowChinReach : ry;
+            const double dFall = std::hypot((v.x - cx) / rx, (v.y - cy) / fy);
             const double depth = front - v.z;
             const double w =
-                (1 - smoothstep(0.8, 1.0, d)) * (1 - smoothstep(0.45 * W, 0.7 * W, depth));
+                (1 - smoothstep(0.8, 1.0, dFall)) * (1 - smoothstep(0.45 * W, 0.7 * W, depth));
             if (!(w > 0)) continue;
             fall[k] = float(w);
             FaceRegion r = d <= 0.85 && depth < 0.5 * W ? FaceRegion::Face : FaceRegion::Outside;
