@@ -125,10 +125,25 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
         std::sort(n.begin(), n.end());
         n.erase(std::unique(n.begin(), n.end()), n.end());
     }
+    // The smoothing's reach is a share of the mouth, whatever the mesh's density: neighbour
+    // averaging spreads about sqrt(rounds) edges, so the rounds grow with the square of how
+    // much shorter the edges are than the VALID avatar's (4 rounds at 0.136 of the mouth's
+    // half-width; the denser ICT head gets 8 and loses most of its folds under U).
+    double edgeSum = 0;
+    std::size_t edges = 0;
+    for (std::size_t k = 0; k < next.size(); ++k)
+        for (const int q : next[k]) {
+            edgeSum +=
+                glm::length(p.positions[vertices[k]] - p.positions[vertices[std::size_t(q)]]);
+            ++edges;
+        }
+    const double edge = edges > 0 ? edgeSum / double(edges) / std::max(1e-12, mouthHalfWidth) : 1.0;
+    const double reference = 0.136;
+    const int kRounds =
+        int(std::clamp(std::lround(4.0 * (reference / edge) * (reference / edge)), 4L, 16L));
     const int nc = spec_.nu * spec_.nv;
     std::vector<float> dense(nc, 0.0f);
     std::vector<int> touched;
-    constexpr int kRounds = 4;
     for (int round = 0; round < kRounds; ++round) {
         std::vector<std::vector<std::pair<int, float>>> next_weights(weights.size());
         for (std::size_t k = 0; k < weights.size(); ++k) {
