@@ -23,8 +23,13 @@ Image smoothEdges(const Image& in, const EdgeSmoothing& s) {
     Image out = in;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const float c = L(x, y), n = L(x, y - 1), south = L(x, y + 1), e = L(x + 1, y),
-                        west = L(x - 1, y);
+            // Inside the picture the neighbours are read directly (most pixels, and most are
+            // left as they are); along its border they are clamped.
+            const bool inner = x > 0 && y > 0 && x < w - 1 && y < h - 1;
+            const float* at = &luma[std::size_t(y) * w + x];
+            const float c = *at, n = inner ? at[-w] : L(x, y - 1),
+                        south = inner ? at[w] : L(x, y + 1), e = inner ? at[1] : L(x + 1, y),
+                        west = inner ? at[-1] : L(x - 1, y);
             const float lo = std::min({c, n, south, e, west}),
                         hi = std::max({c, n, south, e, west});
             const float range = hi - lo;
