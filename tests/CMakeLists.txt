@@ -43,6 +43,15 @@ endforeach()
 set_tests_properties(cli.gltf_validator cli.gltf_blender PROPERTIES SKIP_RETURN_CODE 77)
 # The character export's consumers (validator, three.js + three-vrm in node, Blender).
 set_tests_properties(cli.character_consumers PROPERTIES SKIP_RETURN_CODE 77)
+# The character tests share one fit of each head (their slow part, ten times that under the
+# sanitizers): cli.character_fit fits and checks them and leaves them here (character_of in
+# tests/cli/common.bash); the others wait for it.
+set(ARTICULA_CHARACTER_FITS ${CMAKE_CURRENT_BINARY_DIR}/character-fits)
+set_tests_properties(cli.character_fit PROPERTIES FIXTURES_SETUP character_fits)
+set_tests_properties(cli.character_consumers cli.character_render PROPERTIES
+  FIXTURES_REQUIRED character_fits)
+set_property(TEST cli.character_fit cli.character_consumers cli.character_render APPEND PROPERTY
+  ENVIRONMENT ARTICULA_CHARACTER_FITS=${ARTICULA_CHARACTER_FITS})
 if(ARTICULA_BUILD_EDITOR)
   file(GLOB GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.sh)
   foreach(script ${GUI_TESTS})

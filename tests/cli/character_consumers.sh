@@ -33,22 +33,15 @@ run() {  # WHAT COMMAND...: runs it, failing the test with its messages when it 
     shift
     "$@" >"$tmp/out" 2>&1 || { cat "$tmp/out"; fail "$what"; return 1; }
 }
-# The fit is the slow part (seconds, ten times that under the sanitizers), so VALID is fitted
-# once: the VRM made from it, a copy of it and its export have the same meshes, primitives and
-# vertices, and get the same character file with the mesh's path and sha256 changed.
-same_fit() {  # CHAR.json MESH OUT.json
-    python3 - "$@" <<'PY'
-import hashlib, json, os, sys
-src, mesh, out = sys.argv[1:]
-c = json.load(open(src, encoding="utf-8"))
-c["mesh"] = {"path": os.path.abspath(mesh), "sha256": hashlib.sha256(open(mesh, "rb").read()).hexdigest()}
-json.dump(c, open(out, "w", encoding="utf-8"), ensure_ascii=False)
-PY
-}
+# The fit is the slow part (seconds, ten times that under the sanitizers): each head is fitted
+# once for all the character tests (character_of, common.bash), and the VRM made from VALID, a
+# copy of it and its export, with the same meshes, primitives and vertices, get its character
+# file with the mesh's path and sha256 changed.
+same_fit() { repoint_character "$@"; }  # CHAR.json MESH OUT.json
 python3 "$src/tests/cli/make_vrm.py" "$valid" "$tmp/valid.vrm" || fail "make_vrm.py"
-run "fit VALID" "$articula" character fit "$valid" -o "$tmp/valid.json"
+character_of valid "$valid" "$tmp/valid.json" || fail "fit VALID"
 same_fit "$tmp/valid.json" "$tmp/valid.vrm" "$tmp/vrm.json" || fail "the VRM's character file"
-run "fit ICT" "$articula" character fit "$ict" -o "$tmp/ict.json"
+character_of ict "$ict" "$tmp/ict.json" || fail "fit ICT"
 run "export VALID" "$articula" export "Мама мыла раму" --character "$tmp/valid.json" --visemes oculus \
     --visemes vrchat -o "$tmp/valid.glb"
 grep -q "EXT_meshopt_compression was decoded and is written plain" "$tmp/out" ||

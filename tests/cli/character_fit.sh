@@ -5,10 +5,22 @@
 source "$(dirname "$0")/common.bash" "$@"
 need jq
 heads="$src/tests/data/heads"
-for head in "ict-facekit/generic_neutral_mesh.obj" "valid-avatar/White_M_1_Casual.glb"; do
+# This test is the CTest fixture character_fits (tests/CMakeLists.txt): each head is fitted
+# once here, checked, and left in $ARTICULA_CHARACTER_FITS for the other character tests
+# (character_of, common.bash). ICT is fitted from a copy beside its character file, so the
+# mesh path written is relative ("head.obj") and the two can move together.
+fits=${ARTICULA_CHARACTER_FITS:-}
+if [ -n "$fits" ]; then
+    mkdir -p "$fits" && rm -f "$fits/ict.json" "$fits/valid.json"
+fi
+mkdir -p "$tmp/moved"
+cp "$heads/ict-facekit/generic_neutral_mesh.obj" "$tmp/moved/head.obj"
+for entry in "ict ict-facekit/generic_neutral_mesh.obj $tmp/moved/head.obj $tmp/moved/head.char.json" \
+    "valid valid-avatar/White_M_1_Casual.glb $heads/valid-avatar/White_M_1_Casual.glb $tmp/valid.char.json"; do
+    read -r key head mesh out <<<"$entry"
     name=$(basename "$head")
-    out="$tmp/$name.char.json"
-    if ! "$articula" character fit "$heads/$head" -o "$out" >"$tmp/fit.txt" 2>"$tmp/err"; then
+    before=$failures
+    if ! "$articula" character fit "$mesh" -o "$out" >"$tmp/fit.txt" 2>"$tmp/err"; then
         fail "character fit $name: $(cat "$tmp/err")"
         continue
     fi
@@ -28,29 +40,26 @@ for head in "ict-facekit/generic_neutral_mesh.obj" "valid-avatar/White_M_1_Casua
     "$articula" info "$out" >/dev/null 2>"$tmp/err" || fail "$name: info takes the character file: $(cat "$tmp/err")"
     "$articula" say "мама" --library "$out" -o "$tmp/track.json" >/dev/null 2>"$tmp/err" ||
         fail "$name: say takes the character file: $(cat "$tmp/err")"
+    if [ -n "$fits" ] && [ "$failures" = "$before" ]; then cp "$out" "$fits/$key.json" || fail "$name: shared"; fi
 done
 
 # The mesh path is written relative to the character file, so both can move together.
-mkdir -p "$tmp/moved"
-cp "$heads/ict-facekit/generic_neutral_mesh.obj" "$tmp/moved/head.obj"
-"$articula" character fit "$tmp/moved/head.obj" -o "$tmp/moved/head.char.json" >/dev/null 2>&1 || fail "fit a copy"
 expect_eq "$(jq -r '.mesh.path' "$tmp/moved/head.char.json")" "head.obj" "relative mesh path"
 
-# --part overrides a role; an unknown part is an error naming it.
+# --part overrides a role and a landmarks file overrides (one fit for both); an unknown part
+# is an error naming it; a bad landmarks file is located.
+echo '{"nose_tip": [0, 0.2, 13.1]}' > "$tmp/marks.json"
 "$articula" character fit "$heads/ict-facekit/generic_neutral_mesh.obj" --part M_EyeLashes=eyes \
-    -o "$tmp/p.json" >/dev/null 2>&1 || fail "--part M_EyeLashes=eyes"
+    --landmarks "$tmp/marks.json" -o "$tmp/p.json" >"$tmp/fit.txt" 2>"$tmp/err" ||
+    fail "--part M_EyeLashes=eyes --landmarks: $(cat "$tmp/err")"
 expect_eq "$(jq -r '.parts[] | select(.material == "M_EyeLashes") | .role' "$tmp/p.json")" "eyes" "--part role saved"
+grep -q "nose_tip.*0.2000" "$tmp/fit.txt" || fail "--landmarks nose tip used"
 "$articula" character fit "$heads/ict-facekit/generic_neutral_mesh.obj" --part Nope=skin -o "$tmp/x.json" 2>"$tmp/err" >/dev/null
 expect_eq "$?" "1" "unknown --part exits 1"
 grep -q "Nope" "$tmp/err" || fail "the unknown part is named: $(cat "$tmp/err")"
 "$articula" character fit "$heads/ict-facekit/generic_neutral_mesh.obj" --part M_Face=hair -o "$tmp/x.json" 2>"$tmp/err" >/dev/null
 expect_eq "$?" "1" "unknown role exits 1"
 
-# A landmarks file overrides; a bad one is located.
-echo '{"nose_tip": [0, 0.2, 13.1]}' > "$tmp/marks.json"
-"$articula" character fit "$heads/ict-facekit/generic_neutral_mesh.obj" --landmarks "$tmp/marks.json" \
-    -o "$tmp/m.json" >"$tmp/fit.txt" 2>"$tmp/err" || fail "--landmarks: $(cat "$tmp/err")"
-grep -q "nose_tip.*0.2000" "$tmp/fit.txt" || fail "--landmarks nose tip used"
 echo '{"nose_tip": [0, "up"]}' > "$tmp/bad.json"
 "$articula" character fit "$heads/ict-facekit/generic_neutral_mesh.obj" --landmarks "$tmp/bad.json" -o "$tmp/x.json" 2>"$tmp/err" >/dev/null
 expect_eq "$?" "1" "bad landmarks exit 1"

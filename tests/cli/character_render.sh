@@ -7,8 +7,7 @@ source "$(dirname "$0")/common.bash" "$@"
 need python3 ffmpeg ffprobe
 avatar="$src/tests/data/heads/valid-avatar/White_M_1_Casual.glb"
 
-"$articula" character fit "$avatar" -o "$tmp/valid.json" >"$tmp/fit.out" 2>&1 \
-  || { cat "$tmp/fit.out"; fail "character fit of the VALID avatar failed"; finish; }
+character_of valid "$avatar" "$tmp/valid.json" || { fail "character fit of the VALID avatar failed"; finish; }
 
 # "ма" with the Russian library: 0.2 s rest + 2 sounds x 0.2 s + 0.2 s rest = 0.8 s, at 10 fps
 # frames 0..8; frame 0 is the rest, а (0.4..0.6 s) is widest as its pose is reached, frame 6.

@@ -30,3 +30,26 @@ finish() {
     echo "$test_name: $failures failure(s)"
     exit 1
 }
+# Points a character file at MESH (its absolute path and sha256), written to OUT: for a mesh
+# with the same meshes, primitives and vertices as the one fitted (a copy, a VRM made from it).
+repoint_character() {  # CHAR.json MESH OUT.json
+    python3 - "$@" <<'PY'
+import hashlib, json, os, sys
+src, mesh, out = sys.argv[1:]
+c = json.load(open(src, encoding="utf-8"))
+c["mesh"] = {"path": os.path.abspath(mesh), "sha256": hashlib.sha256(open(mesh, "rb").read()).hexdigest()}
+json.dump(c, open(out, "w", encoding="utf-8"), ensure_ascii=False)
+PY
+}
+# The character file of a test head (NAME: valid or ict) fitted once for all the character
+# tests by cli.character_fit (the CTest fixture character_fits leaves it in
+# $ARTICULA_CHARACTER_FITS): the fit is their slow part, ten times that under the sanitizers.
+# Run alone, without the fixture, the head is fitted here.
+character_of() {  # NAME MESH OUT.json
+    local shared=${ARTICULA_CHARACTER_FITS:-}/$1.json
+    if [ -n "${ARTICULA_CHARACTER_FITS:-}" ] && [ -f "$shared" ]; then
+        repoint_character "$shared" "$2" "$3"
+    else
+        "$articula" character fit "$2" -o "$3" >"$tmp/fit-$1.out" 2>&1 || { cat "$tmp/fit-$1.out"; return 1; }
+    fi
+}
