@@ -138,13 +138,19 @@ int main(int argc, char** argv) {
             "  ffmpeg only              %6.2f s  %5.1f frames/s   ffmpeg's CPU %.1f ms a frame\n",
             encode, frames / encode, (childCpuSeconds() - child0) * 1000.0 / double(frames));
         start = std::chrono::steady_clock::now();
+        render::VideoTimes times;
         {
             auto sink = render::openFrameSink(out, width, height, fps);
-            render::renderMeshVideo(video.scene, video.camera, fxaa, frames, sampler, *sink);
+            render::renderMeshVideo(video.scene, video.camera, fxaa, frames, sampler, *sink, {},
+                                    &times);
         }
         const double whole = seconds(start);
         std::filesystem::remove(out);
-        std::printf("  render + encode (fxaa)   %6.2f s  %5.1f frames/s\n", whole, frames / whole);
+        const double n = double(frames) / 1000.0;
+        std::printf(
+            "  render + encode (fxaa)   %6.2f s  %5.1f frames/s   wall ms a frame: draw %.1f, "
+            "waiting for the writer %.1f; the encoder's finish %.0f ms\n",
+            whole, frames / whole, times.draw / n, times.queueWait / n, times.finish * 1000.0);
         std::printf(
             "  ratio to the encode alone: render + encode %.2fx, render only %.2fx "
             "(goal: at most 4x)\n",

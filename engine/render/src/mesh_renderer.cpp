@@ -16,7 +16,10 @@
 namespace articula::render {
 namespace {
 
-const char* kMeshVs = R"(#version 330 core
+// The vertex shader, after "#version 330 core" and "#define ONE_SIDED 0|1": a part whose back
+// faces are culled (closed, or single-sided) is never seen from behind, so its back lighting
+// is not computed (llvmpipe runs the whole shader for every vertex).
+const char* kMeshVs = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
@@ -49,7 +52,12 @@ void main() {
     vec3 n = normalize(mat3(uView) * aNormal);
     vec3 v = normalize(-p.xyz);
     light(n, v, vFront, vSpecFront);
+#if ONE_SIDED
+    vBack = vFront;
+    vSpecBack = vSpecFront;
+#else
     light(-n, v, vBack, vSpecBack);
+#endif
     vUv = (uUvTransform * vec3(aUv, 1.0)).xy;
     gl_Position = uProj * p;
 })";
@@ -103,7 +111,11 @@ std::vector<glm::vec3> vertexNormals(std::span<const glm::vec3> positions,
 MeshRenderer::MeshRenderer() {
     if (!glGetString(GL_VERSION))
         throw std::runtime_error("no current OpenGL context for the mesh renderer");
-    program_ = linkProgram(kMeshVs, kMeshFs);
+    for (int oneSided = 0; oneSided < 2; ++oneSided) {
+        const std::string vs = std::string("#version 330 core\n#define ONE_SIDED ") +
+                               (oneSided ? "1" : "0") + "\n" + kMeshVs;
+        programs_[oneSided] = linkProgram(vs.c_str(), kMeshFs);
+    }
 }
 
 MeshRenderer::~MeshRenderer() {
@@ -113,7 +125,7 @@ MeshRenderer::~MeshRenderer() {
         glDeleteVertexArrays(1, &p.vao);
     }
     if (!textures_.empty()) glDeleteTextures(static_cast<int>(textures_.size()), textures_.data());
-    glDeleteProgram(program_);
+    for (const unsigned p : programs_) glDeleteProgram(p);
 }
 
 int MeshRenderer::addTexture(const MeshTexture& t) {
@@ -323,16 +335,19 @@ void MeshRenderer::uploadIndices(Part& p, const std::vector<std::uint32_t>& tria
 void MeshRenderer::drawPart(const Part& p) {
     const MeshMaterial& m = p.material;
     if (p.indexCount == 0) return;
-    if (m.doubleSided && !p.closed)
+    const bool twoSided = m.doubleSided && !p.closed;
+    if (twoSided)
         glDisable(GL_CULL_FACE);
     else
         glEnable(GL_CULL_FACE);
-    glUniform4fv(glGetUniformLocation(program_, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
+    const unsigned program = programs_[twoSided ? 0 : 1];
+    glUseProgram(program);
+    glUniform4fv(glGetUniformLocation(program, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
     const bool textured = m.texture >= 0 && p.hasUv;
-    glUniform1i(glGetUniformLocation(program_, "uTextured"), textured ? 1 : 0);
-    glUniform1i(glGetUniformLocation(program_, "uMask"), m.alpha == MeshAlpha::Mask ? 1 : 0);
-    glUniform1f(glGetUniformLocation(program_, "uCutoff"), m.alphaCutoff);
-    glUniformMatrix3fv(glGetUniformLocation(program_, "uUvTransform"), 1, GL_FALSE,
+    glUniform1i(glGetUniformLocation(program, "uTextured"), textured ? 1 : 0);
+    glUniform1i(glGetUniformLocation(program, "uMask"), m.alpha == MeshAlpha::Mask ? 1 : 0);
+    glUniform1f(glGetUniformLocation(program, "uCutoff"), m.alphaCutoff);
+    glUniformMatrix3fv(glGetUniformLocation(program, "uUvTransform"), 1, GL_FALSE,
                        glm::value_ptr(m.uvTransform));
     if (textured) glBindTexture(GL_TEXTURE_2D, textures_[m.texture]);
     glBindVertexArray(p.vao);
@@ -345,8 +360,10 @@ void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshD
     beginDraw(o.clear, o.background);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    setCameraUniforms(program_, camera, aspect);
-    glUniform1i(glGetUniformLocation(program_, "uTexture"), 0);
+    for (const unsigned program : programs_) {
+        setCameraUniforms(program, camera, aspect);
+        glUniform1i(glGetUniformLocation(program, "uTexture"), 0);
+    }
     glActiveTexture(GL_TEXTURE0);
     for (const auto& p : parts_)
         if (p.material.alpha != MeshAlpha::Blend) drawPart(p);

@@ -123,7 +123,7 @@ class MeshRenderer {
     };
     void drawPart(const Part& part);
     static void uploadIndices(Part& part, const std::vector<std::uint32_t>& triangles);
-    unsigned program_ = 0;
+    unsigned programs_[2] = {0, 0};  // lit on both sides, on the front only
     std::vector<unsigned> textures_;
     std::vector<Part> parts_;
 };
