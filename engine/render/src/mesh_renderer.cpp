@@ -62,21 +62,26 @@ void main() {
     gl_Position = uProj * p;
 })";
 
-const char* kMeshFs = R"(#version 330 core
+// The fragment shader, after "#version 330 core" and "#define MASKED 0|1": only masked parts
+// may discard, so llvmpipe tests the depth of every other part before it shades (a shader that
+// may discard is shaded first, then tested: the teeth behind the lips would all be shaded).
+const char* kMeshFs = R"(
 in vec3 vFront, vBack, vSpecFront, vSpecBack;
 in vec2 vUv;
 uniform vec4 uBaseColour;
-uniform int uTextured, uMask;
+uniform int uTextured;
 uniform float uCutoff;
 uniform sampler2D uTexture;
 out vec4 fragColour;
 void main() {
     vec4 base = uBaseColour;
     if (uTextured != 0) base *= texture(uTexture, vUv);
-    if (uMask != 0 && base.a < uCutoff) discard;
+#if MASKED
+    if (base.a < uCutoff) discard;
+#endif
     vec3 albedo = base.rgb * base.rgb;
     vec3 c = gl_FrontFacing ? albedo * vFront + vSpecFront : albedo * vBack + vSpecBack;
-    fragColour = vec4(sqrt(c), uMask != 0 ? 1.0 : base.a);
+    fragColour = vec4(sqrt(c), MASKED != 0 ? 1.0 : base.a);
 })";
 
 void upload(unsigned vbo, std::span<const float> data, unsigned usage) {
@@ -111,11 +116,14 @@ std::vector<glm::vec3> vertexNormals(std::span<const glm::vec3> positions,
 MeshRenderer::MeshRenderer() {
     if (!glGetString(GL_VERSION))
         throw std::runtime_error("no current OpenGL context for the mesh renderer");
-    for (int oneSided = 0; oneSided < 2; ++oneSided) {
-        const std::string vs = std::string("#version 330 core\n#define ONE_SIDED ") +
-                               (oneSided ? "1" : "0") + "\n" + kMeshVs;
-        programs_[oneSided] = linkProgram(vs.c_str(), kMeshFs);
-    }
+    for (int masked = 0; masked < 2; ++masked)
+        for (int oneSided = 0; oneSided < 2; ++oneSided) {
+            const std::string vs = std::string("#version 330 core\n#define ONE_SIDED ") +
+                                   (oneSided ? "1" : "0") + "\n" + kMeshVs;
+            const std::string fs = std::string("#version 330 core\n#define MASKED ") +
+                                   (masked ? "1" : "0") + "\n" + kMeshFs;
+            programs_[masked * 2 + oneSided] = linkProgram(vs.c_str(), fs.c_str());
+        }
 }
 
 MeshRenderer::~MeshRenderer() {
@@ -340,12 +348,11 @@ void MeshRenderer::drawPart(const Part& p) {
         glDisable(GL_CULL_FACE);
     else
         glEnable(GL_CULL_FACE);
-    const unsigned program = programs_[twoSided ? 0 : 1];
+    const unsigned program = programs_[(m.alpha == MeshAlpha::Mask ? 2 : 0) + (twoSided ? 0 : 1)];
     glUseProgram(program);
     glUniform4fv(glGetUniformLocation(program, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
     const bool textured = m.texture >= 0 && p.hasUv;
     glUniform1i(glGetUniformLocation(program, "uTextured"), textured ? 1 : 0);
-    glUniform1i(glGetUniformLocation(program, "uMask"), m.alpha == MeshAlpha::Mask ? 1 : 0);
     glUniform1f(glGetUniformLocation(program, "uCutoff"), m.alphaCutoff);
     glUniformMatrix3fv(glGetUniformLocation(program, "uUvTransform"), 1, GL_FALSE,
                        glm::value_ptr(m.uvTransform));
@@ -365,8 +372,14 @@ void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshD
         glUniform1i(glGetUniformLocation(program, "uTexture"), 0);
     }
     glActiveTexture(GL_TEXTURE0);
+    // Closed parts first (a head's skin): what lies inside them (teeth, eyes, the mouth's
+    // inside) then fails the depth test before it is shaded.
     for (const auto& p : parts_)
-        if (p.material.alpha != MeshAlpha::Blend) drawPart(p);
+        if (p.material.alpha == MeshAlpha::Opaque && p.closed) drawPart(p);
+    for (const auto& p : parts_)
+        if (p.material.alpha != MeshAlpha::Blend &&
+            !(p.material.alpha == MeshAlpha::Opaque && p.closed))
+            drawPart(p);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);

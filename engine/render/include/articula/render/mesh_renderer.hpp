@@ -105,7 +105,8 @@ class MeshRenderer {
     // at all).
     void cullOutsideView(const Camera& camera, float aspect, float margin);
 
-    // Opaque and masked parts first, then blended ones without depth writes.
+    // Opaque and masked parts first (closed opaque ones before the rest), then blended ones
+    // without depth writes.
     void draw(const Camera& camera, int width, int height, const MeshDrawOptions& options = {});
 
   private:
@@ -123,7 +124,8 @@ class MeshRenderer {
     };
     void drawPart(const Part& part);
     static void uploadIndices(Part& part, const std::vector<std::uint32_t>& triangles);
-    unsigned programs_[2] = {0, 0};  // lit on both sides, on the front only
+    // [masked * 2 + one-sided]: lit on both sides or the front only, discarding or not.
+    unsigned programs_[4] = {0, 0, 0, 0};
     std::vector<unsigned> textures_;
     std::vector<Part> parts_;
 };
