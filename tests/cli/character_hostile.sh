@@ -3,7 +3,8 @@
 # character/gltf_document.hpp): each is refused with exit 1 and a message naming the file and
 # the place (a JSON pointer, or the GLB byte), never a crash, a hang or a guess; a header
 # claiming 100M vertices is refused before anything is allocated (under a 1 GB memory cap).
-# Hostile OBJ files too (NaN, indices out of range, no triangles, huge numbers), at their line.
+# Hostile OBJ files too (NaN, indices out of range, no triangles, huge numbers), at their line,
+# and FBX files whose connections form a cycle.
 # Usage: bash character_hostile.sh <path-to-articula> <source-dir>
 source "$(dirname "$0")/common.bash" "$@"
 need python3
@@ -89,4 +90,28 @@ check_at huge_index.obj "4:7" "a face names vertex 4000000000 of 3"
 check_at huge_number.obj "4:11" "a face names vertex"
 check no_faces.obj "no triangles" "no face (f line) of three or more vertices"
 check_at not_a_number.obj "4:7" "a face's vertex is not a number"
+
+# FBX whose object connections form a cycle (Assimp 5.2.5 recursed into it until the stack
+# overflowed: found by fuzz/fuzz_assimp.cpp), ASCII and binary: refused before Assimp reads it.
+printf '; FBX 7.4.0 project file\nObjects:  {\n\tModel: 2, "Model::Face", "Mesh" {\n\t}\n}\nConnections:  {\n\tC: "OO",2,2\n}\n' \
+    > "$tmp/cycle_ascii.fbx"
+python3 - "$tmp/cycle_binary.fbx" <<'PY'
+import struct, sys
+def rec(start, name, props, kids=()):
+    p = b"".join(props)
+    at = start + 13 + len(name) + len(p)
+    k = b""
+    for kid in kids:
+        k += rec(at + len(k), *kid)
+    if kids:
+        k += b"\0" * 13
+    return struct.pack("<IIIB", start + 13 + len(name) + len(p) + len(k), len(props), len(p), len(name)) + name + p + k
+L = lambda v: b"L" + struct.pack("<q", v)
+oo = b"S" + struct.pack("<I", 2) + b"OO"
+doc = b"Kaydara FBX Binary  \x00\x1a\x00" + struct.pack("<I", 7400)
+doc += rec(len(doc), b"Connections", [], [(b"C", [oo, L(a), L(b)]) for a, b in [(1, 2), (2, 3), (3, 1)]])
+open(sys.argv[1], "wb").write(doc + b"\0" * 13)
+PY
+check cycle_ascii.fbx "Connections: object 2" "a cycle of connections"
+check cycle_binary.fbx "Connections: object 1" "a cycle of connections"
 finish
