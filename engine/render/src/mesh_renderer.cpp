@@ -1,5 +1,8 @@
 #include "articula/render/mesh_renderer.hpp"
 
+#include <meshoptimizer.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -13,7 +16,10 @@
 namespace articula::render {
 namespace {
 
-const char* kMeshVs = R"(#version 330 core
+// The vertex shader, after "#version 330 core" and "#define ONE_SIDED 0|1": a part whose back
+// faces are culled (closed, or single-sided) is never seen from behind, so its back lighting
+// is not computed (llvmpipe runs the whole shader for every vertex).
+const char* kMeshVs = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
@@ -46,26 +52,36 @@ void main() {
     vec3 n = normalize(mat3(uView) * aNormal);
     vec3 v = normalize(-p.xyz);
     light(n, v, vFront, vSpecFront);
+#if ONE_SIDED
+    vBack = vFront;
+    vSpecBack = vSpecFront;
+#else
     light(-n, v, vBack, vSpecBack);
+#endif
     vUv = (uUvTransform * vec3(aUv, 1.0)).xy;
     gl_Position = uProj * p;
 })";
 
-const char* kMeshFs = R"(#version 330 core
+// The fragment shader, after "#version 330 core" and "#define MASKED 0|1": only masked parts
+// may discard, so llvmpipe tests the depth of every other part before it shades (a shader that
+// may discard is shaded first, then tested: the teeth behind the lips would all be shaded).
+const char* kMeshFs = R"(
 in vec3 vFront, vBack, vSpecFront, vSpecBack;
 in vec2 vUv;
 uniform vec4 uBaseColour;
-uniform int uTextured, uMask;
+uniform int uTextured;
 uniform float uCutoff;
 uniform sampler2D uTexture;
 out vec4 fragColour;
 void main() {
     vec4 base = uBaseColour;
     if (uTextured != 0) base *= texture(uTexture, vUv);
-    if (uMask != 0 && base.a < uCutoff) discard;
+#if MASKED
+    if (base.a < uCutoff) discard;
+#endif
     vec3 albedo = base.rgb * base.rgb;
     vec3 c = gl_FrontFacing ? albedo * vFront + vSpecFront : albedo * vBack + vSpecBack;
-    fragColour = vec4(sqrt(c), uMask != 0 ? 1.0 : base.a);
+    fragColour = vec4(sqrt(c), MASKED != 0 ? 1.0 : base.a);
 })";
 
 void upload(unsigned vbo, std::span<const float> data, unsigned usage) {
@@ -100,7 +116,14 @@ std::vector<glm::vec3> vertexNormals(std::span<const glm::vec3> positions,
 MeshRenderer::MeshRenderer() {
     if (!glGetString(GL_VERSION))
         throw std::runtime_error("no current OpenGL context for the mesh renderer");
-    program_ = linkProgram(kMeshVs, kMeshFs);
+    for (int masked = 0; masked < 2; ++masked)
+        for (int oneSided = 0; oneSided < 2; ++oneSided) {
+            const std::string vs = std::string("#version 330 core\n#define ONE_SIDED ") +
+                                   (oneSided ? "1" : "0") + "\n" + kMeshVs;
+            const std::string fs = std::string("#version 330 core\n#define MASKED ") +
+                                   (masked ? "1" : "0") + "\n" + kMeshFs;
+            programs_[masked * 2 + oneSided] = linkProgram(vs.c_str(), fs.c_str());
+        }
 }
 
 MeshRenderer::~MeshRenderer() {
@@ -110,7 +133,7 @@ MeshRenderer::~MeshRenderer() {
         glDeleteVertexArrays(1, &p.vao);
     }
     if (!textures_.empty()) glDeleteTextures(static_cast<int>(textures_.size()), textures_.data());
-    glDeleteProgram(program_);
+    for (const unsigned p : programs_) glDeleteProgram(p);
 }
 
 int MeshRenderer::addTexture(const MeshTexture& t) {
@@ -152,6 +175,9 @@ int MeshRenderer::addPart(const MeshPartData& data) {
         if (i >= n)
             throw std::invalid_argument("mesh part: index " + std::to_string(i) + " of " +
                                         std::to_string(n) + " vertices");
+    if (!data.motionGroups.empty() && data.motionGroups.size() != n)
+        throw std::invalid_argument("mesh part: " + std::to_string(data.motionGroups.size()) +
+                                    " motion groups for " + std::to_string(n) + " positions");
     if (data.material.texture >= static_cast<int>(textures_.size()))
         throw std::invalid_argument("mesh part: texture " + std::to_string(data.material.texture) +
                                     " was not added");
@@ -160,6 +186,8 @@ int MeshRenderer::addPart(const MeshPartData& data) {
     p.closed = data.closed;
     p.rest.assign(data.positions.begin(), data.positions.end());
     p.triangles.assign(data.triangles.begin(), data.triangles.end());
+    p.simplified = p.triangles;
+    p.motionGroups.assign(data.motionGroups.begin(), data.motionGroups.end());
     p.indexCount = static_cast<int>(data.triangles.size());
     p.restFaceNormals = vertexNormals(data.positions, data.triangles);
     p.restNormals = data.normals.empty()
@@ -230,44 +258,103 @@ void MeshRenderer::cullOutsideView(const Camera& camera, float aspect, float mar
         d[4] = v.z + nearZ;             // in front of the near plane
         d[5] = -v.z - farZ;             // beyond the far plane
     };
+    const glm::vec3 eye = camera.eye();
     std::vector<std::array<float, 6>> distance;
     std::vector<std::uint32_t> kept;
     for (Part& p : parts_) {
         distance.resize(p.rest.size());
         for (std::size_t k = 0; k < p.rest.size(); ++k) outside(p.rest[k], distance[k].data());
+        const bool backCulled = p.closed || !p.material.doubleSided;
         kept.clear();
-        for (std::size_t t = 0; t + 2 < p.triangles.size(); t += 3) {
-            const auto& a = distance[p.triangles[t]];
-            const auto& b = distance[p.triangles[t + 1]];
-            const auto& c = distance[p.triangles[t + 2]];
+        const auto& tri = p.simplified;
+        for (std::size_t t = 0; t + 2 < tri.size(); t += 3) {
+            const auto& a = distance[tri[t]];
+            const auto& b = distance[tri[t + 1]];
+            const auto& c = distance[tri[t + 2]];
             bool out = false;
             for (int side = 0; side < 6 && !out; ++side)
                 out = a[side] > margin && b[side] > margin && c[side] > margin;
-            if (!out)
-                kept.insert(kept.end(), {p.triangles[t], p.triangles[t + 1], p.triangles[t + 2]});
+            if (!out && backCulled && !p.motionGroups.empty() && p.motionGroups[tri[t]] == 0 &&
+                p.motionGroups[tri[t + 1]] == 0 && p.motionGroups[tri[t + 2]] == 0) {
+                // Counter-clockwise seen from the eye is the front (glFrontFace(GL_CCW)).
+                const glm::vec3 &pa = p.rest[tri[t]], &pb = p.rest[tri[t + 1]],
+                                &pc = p.rest[tri[t + 2]];
+                out = glm::dot(glm::cross(pb - pa, pc - pa), eye - pa) < 0.0f;
+            }
+            if (!out) kept.insert(kept.end(), {tri[t], tri[t + 1], tri[t + 2]});
         }
-        glBindVertexArray(p.vao);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
-                        static_cast<long>(kept.size() * sizeof(std::uint32_t)), kept.data());
-        p.indexCount = static_cast<int>(kept.size());
+        uploadIndices(p, kept);
     }
     glBindVertexArray(0);
+}
+
+std::size_t MeshRenderer::simplifyRigid(float maxError) {
+    std::size_t drawn = 0;
+    std::vector<std::uint32_t> group, simplified;
+    for (Part& p : parts_) {
+        p.simplified.clear();
+        const auto& tri = p.triangles;
+        std::vector<bool> grouped(tri.size() / 3, false);
+        if (!p.motionGroups.empty() && maxError >= 0.0f) {
+            const auto& g = p.motionGroups;
+            const float scale =
+                meshopt_simplifyScale(&p.rest[0].x, p.rest.size(), sizeof(glm::vec3));
+            for (int id = 0; id < kOwnMotion; ++id) {
+                group.clear();
+                for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+                    if (g[tri[t]] == id && g[tri[t + 1]] == id && g[tri[t + 2]] == id) {
+                        group.insert(group.end(), {tri[t], tri[t + 1], tri[t + 2]});
+                        grouped[t / 3] = true;
+                    }
+                if (group.empty()) continue;
+                simplified.resize(group.size());
+                const std::size_t n = meshopt_simplify(
+                    simplified.data(), group.data(), group.size(), &p.rest[0].x, p.rest.size(),
+                    sizeof(glm::vec3), 0, scale > 0.0f ? maxError / scale : 0.0f,
+                    meshopt_SimplifyLockBorder, nullptr);
+                p.simplified.insert(p.simplified.end(), simplified.begin(),
+                                    simplified.begin() + static_cast<long>(n));
+            }
+        }
+        for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+            if (!grouped[t / 3])
+                p.simplified.insert(p.simplified.end(), {tri[t], tri[t + 1], tri[t + 2]});
+        uploadIndices(p, p.simplified);
+        drawn += p.simplified.size() / 3;
+    }
+    glBindVertexArray(0);
+    return drawn;
+}
+
+std::size_t MeshRenderer::drawnTriangles() const {
+    std::size_t n = 0;
+    for (const auto& p : parts_) n += std::size_t(p.indexCount) / 3;
+    return n;
+}
+
+void MeshRenderer::uploadIndices(Part& p, const std::vector<std::uint32_t>& triangles) {
+    glBindVertexArray(p.vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
+                    static_cast<long>(triangles.size() * sizeof(std::uint32_t)), triangles.data());
+    p.indexCount = static_cast<int>(triangles.size());
 }
 
 void MeshRenderer::drawPart(const Part& p) {
     const MeshMaterial& m = p.material;
     if (p.indexCount == 0) return;
-    if (m.doubleSided && !p.closed)
+    const bool twoSided = m.doubleSided && !p.closed;
+    if (twoSided)
         glDisable(GL_CULL_FACE);
     else
         glEnable(GL_CULL_FACE);
-    glUniform4fv(glGetUniformLocation(program_, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
+    const unsigned program = programs_[(m.alpha == MeshAlpha::Mask ? 2 : 0) + (twoSided ? 0 : 1)];
+    glUseProgram(program);
+    glUniform4fv(glGetUniformLocation(program, "uBaseColour"), 1, glm::value_ptr(m.baseColour));
     const bool textured = m.texture >= 0 && p.hasUv;
-    glUniform1i(glGetUniformLocation(program_, "uTextured"), textured ? 1 : 0);
-    glUniform1i(glGetUniformLocation(program_, "uMask"), m.alpha == MeshAlpha::Mask ? 1 : 0);
-    glUniform1f(glGetUniformLocation(program_, "uCutoff"), m.alphaCutoff);
-    glUniformMatrix3fv(glGetUniformLocation(program_, "uUvTransform"), 1, GL_FALSE,
+    glUniform1i(glGetUniformLocation(program, "uTextured"), textured ? 1 : 0);
+    glUniform1f(glGetUniformLocation(program, "uCutoff"), m.alphaCutoff);
+    glUniformMatrix3fv(glGetUniformLocation(program, "uUvTransform"), 1, GL_FALSE,
                        glm::value_ptr(m.uvTransform));
     if (textured) glBindTexture(GL_TEXTURE_2D, textures_[m.texture]);
     glBindVertexArray(p.vao);
@@ -280,11 +367,19 @@ void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshD
     beginDraw(o.clear, o.background);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    setCameraUniforms(program_, camera, aspect);
-    glUniform1i(glGetUniformLocation(program_, "uTexture"), 0);
+    for (const unsigned program : programs_) {
+        setCameraUniforms(program, camera, aspect);
+        glUniform1i(glGetUniformLocation(program, "uTexture"), 0);
+    }
     glActiveTexture(GL_TEXTURE0);
+    // Closed parts first (a head's skin): what lies inside them (teeth, eyes, the mouth's
+    // inside) then fails the depth test before it is shaded.
     for (const auto& p : parts_)
-        if (p.material.alpha != MeshAlpha::Blend) drawPart(p);
+        if (p.material.alpha == MeshAlpha::Opaque && p.closed) drawPart(p);
+    for (const auto& p : parts_)
+        if (p.material.alpha != MeshAlpha::Blend &&
+            !(p.material.alpha == MeshAlpha::Opaque && p.closed))
+            drawPart(p);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
