@@ -36,9 +36,10 @@ if(ARTICULA_BUILD_TESTS)
   add_test(NAME bench.align_accuracy COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/align/accuracy.py
     ${CMAKE_BINARY_DIR} --quick --check)
   set_tests_properties(bench.align_accuracy PROPERTIES LABELS accuracy TIMEOUT 300)
-  # Closures where PocketSphinx's phone alignment puts them, on two LibriVox clips (both
-  # 100 % now; the check allows one miss in ten, ~1 s).
+  # Closures where PocketSphinx's phone alignment puts them, on three LibriVox clips (24
+  # closures, all hit now; the check allows one miss a clip), and our phone starts against
+  # its (median 10, p95 60 ms on these three; the goal 20 / 60 holds over all six), ~5 s.
   add_test(NAME bench.lipsync_closures COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/align/lipsync.py
-    ${CMAKE_BINARY_DIR} --clips 0890,0930 --check-hits 0.9)
+    ${CMAKE_BINARY_DIR} --clips 0870,0920,0930 --check-hits 0.85 --check-phones 20 70 --no-dtw)
   set_tests_properties(bench.lipsync_closures PROPERTIES LABELS accuracy TIMEOUT 120)
 endif()

@@ -21,7 +21,12 @@ at 24 fps). Per clip and in total:
     by the dictionary's counts): median and 95th percentile of the error;
   - real-time factor: the wall time of `export --format rhubarb-json` over the clip's length.
 
-usage: lipsync.py BUILD_DIR [--data DIR] [--json] [--check-hits MIN]
+  - phone starts against PocketSphinx's: our final track (`align`), and eSpeak NG + DTW
+    (`align --aligner dtw`, what every other language gets) on the same clips, each word's
+    phones matched to PocketSphinx's by edit distance (vowels match vowels): median and p95.
+
+usage: lipsync.py BUILD_DIR [--data DIR] [--json] [--check-hits MIN] [--check-phones MED P95]
+                  [--check-dtw-phones MED P95] [--no-dtw] [--clips A,B]
 """
 import argparse, array, json, resource, math, os, re, statistics, subprocess, sys, tempfile, time, wave
 
@@ -158,11 +163,68 @@ def talking_agreement(with_text, without, duration):
     return same, total
 
 
-def aligned_words(build, clip, text):
-    r = subprocess.run([os.path.join(build, "cli", "articula"), "align", clip, "--text", text,
-                        "--voice", "en", "--format", "json"], capture_output=True, text=True,
-                       check=True)
-    return json.loads(r.stdout)["alignment"]["words"]
+def aligned(build, clip, text, aligner=None):
+    """The take's alignment (words, phonemes) of `articula align` (--aligner when given)."""
+    cmd = [os.path.join(build, "cli", "articula"), "align", clip, "--text", text, "--voice", "en",
+           "--format", "json"]
+    if aligner:
+        cmd += ["--aligner", aligner]
+    r = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    return json.loads(r.stdout)["alignment"]
+
+
+# CMUdict's ARPAbet as eSpeak NG's English mnemonics (pocketsphinx_alignment.cpp's table).
+ARPABET_ESPEAK = dict(AA="A:", AE="a", AH="V", AO="O:", AW="aU", AY="aI", B="b", CH="tS", D="d",
+                      DH="D", EH="E", ER="3:", EY="eI", F="f", G="g", HH="h", IH="I", IY="i:",
+                      JH="dZ", K="k", L="l", M="m", N="n", NG="N", OW="oU", OY="OI", P="p",
+                      R="r", S="s", SH="S", T="t", TH="T", UH="U", UW="u:", V="v", W="w", Y="j",
+                      Z="z", ZH="Z")
+
+
+def phone_class(mnemonic):
+    """Vowels match each other, a consonant its own letters (eSpeak's stress and length marks,
+    variants such as r- or I2, dropped)."""
+    core = "".join(c for c in mnemonic if c.isalpha() or c in "@3")
+    if not core or core[0] in "aeiouAEIOUV@30":
+        return "vowel"
+    return core
+
+
+def phone_start_errors(ps, phonemes):
+    """|our start - PocketSphinx's start| of each phone, word by word, the two phone sequences
+    matched by edit distance on phone_class (a substitution pairs its positions too; an
+    inserted or deleted phone has no counterpart). Seconds."""
+    errors = []
+    words = sorted({k for k, _, _, _ in ps})
+    for k in words:
+        ref = [(phone_class(ARPABET_ESPEAK.get(p, p)), s) for kk, p, s, _ in ps if kk == k]
+        hyp = [(phone_class(x["phoneme"]), x["start"]) for x in phonemes if x["word"] == k]
+        n, m = len(ref), len(hyp)
+        d = [[0] * (m + 1) for _ in range(n + 1)]
+        for i in range(n + 1):
+            d[i][0] = i
+        for j in range(m + 1):
+            d[0][j] = j
+        for i in range(1, n + 1):
+            for j in range(1, m + 1):
+                d[i][j] = min(d[i - 1][j] + 1, d[i][j - 1] + 1,
+                              d[i - 1][j - 1] + (ref[i - 1][0] != hyp[j - 1][0]))
+        i, j = n, m
+        while i > 0 and j > 0:
+            if d[i][j] == d[i - 1][j - 1] + (ref[i - 1][0] != hyp[j - 1][0]):
+                errors.append(abs(ref[i - 1][1] - hyp[j - 1][1]))
+                i, j = i - 1, j - 1
+            elif d[i][j] == d[i - 1][j] + 1:
+                i -= 1
+            else:
+                j -= 1
+    return errors
+
+
+def percentile(sorted_values, q):
+    if not sorted_values:
+        return 0.0
+    return sorted_values[min(len(sorted_values) - 1, int(q * len(sorted_values)))]
 
 
 def overlap(a, b, c, d):
@@ -176,6 +238,11 @@ def main():
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--check-hits", type=float, default=None,
                     help="exit 1 when a clip's closure hit rate is below this (0..1)")
+    ap.add_argument("--check-phones", type=float, nargs=2, default=None, metavar=("MEDIAN", "P95"),
+                    help="exit 1 when our phone starts against PocketSphinx's exceed these (ms)")
+    ap.add_argument("--check-dtw-phones", type=float, nargs=2, default=None,
+                    metavar=("MEDIAN", "P95"), help="the same for --aligner dtw")
+    ap.add_argument("--no-dtw", action="store_true", help="skip the --aligner dtw measure")
     ap.add_argument("--clips", default="", help="comma-separated clip names (default: all)")
     args = ap.parse_args()
     dictionary = cmudict()
@@ -183,6 +250,7 @@ def main():
     failed = []
     wer_errors, agreement = [0, 0], [0, 0]
     cpu_seconds = 0.0
+    phone_errors = dict(ours=[], dtw=[])
     closed_or_rest = 0
     total = dict(printed=0, written=0, closures=0, short=0, dat_closures=0, silences=0,
                  open_in_silence=0.0, worst_open=0.0)
@@ -219,7 +287,12 @@ def main():
             same, frames = talking_agreement(cues, heard_cues, seconds)
             agreement[0] += same
             agreement[1] += frames
-            words = aligned_words(args.build, clip, text)
+            alignment = aligned(args.build, clip, text)
+            words = alignment["words"]
+            phone_errors["ours"] += phone_start_errors(ps, alignment["phonemes"])
+            if not args.no_dtw:
+                phone_errors["dtw"] += phone_start_errors(ps, aligned(args.build, clip, text,
+                                                                      "dtw")["phonemes"])
             starts = {}
             for k, _, s0, _ in ps:
                 starts.setdefault(k, s0)
@@ -262,10 +335,22 @@ def main():
                    word_start_p95_ms=1000 * errors[min(len(errors) - 1, int(0.95 * len(errors)))]
                    if errors else 0.0,
                    speech_seconds=speech_seconds, export_seconds=run_seconds,
+                   **{f"phone_start_{name}_{stat}": 1000 * f(sorted(e))
+                      for name, e in phone_errors.items()
+                      for stat, f in (("median_ms", lambda v: statistics.median(v) if v else 0.0),
+                                      ("p95_ms", lambda v: percentile(v, 0.95)))},
+                   phone_starts_compared=len(phone_errors["ours"]),
+                   phone_starts_compared_dtw=len(phone_errors["dtw"]),
                    export_cpu_seconds=cpu_seconds,
                    wer=wer_errors[0] / wer_errors[1] if wer_errors[1] else 0.0,
                    talking_agreement=agreement[0] / agreement[1] if agreement[1] else 0.0,
                    real_time_factor=run_seconds / speech_seconds if speech_seconds else 0.0)
+    for name, limit in (("ours", args.check_phones), ("dtw", args.check_dtw_phones)):
+        if limit is not None and (round(summary[f"phone_start_{name}_median_ms"], 1) > limit[0] or
+                                  round(summary[f"phone_start_{name}_p95_ms"], 1) > limit[1]):
+            failed.append(f"phone starts ({name}) vs PocketSphinx: median "
+                          f"{summary[f'phone_start_{name}_median_ms']:.0f} ms, p95 "
+                          f"{summary[f'phone_start_{name}_p95_ms']:.0f} ms, over {limit}")
     if args.json:
         print(json.dumps(dict(clips=rows, total=total, summary=summary), indent=1))
     else:
@@ -300,6 +385,11 @@ def print_tables(rows, total, summary):
           f"{s['export_seconds']:.2f} s wall, {s['export_cpu_seconds']:.2f} s CPU for "
           f"{s['speech_seconds']:.1f} s of speech (real-time factor {s['real_time_factor']:.3f} wall, "
           f"{s['export_cpu_seconds'] / s['speech_seconds']:.3f} CPU)")
+    print(f"\nphone starts against PocketSphinx's own phone alignment: ours (the final track) "
+          f"median {s['phone_start_ours_median_ms']:.0f} ms, p95 {s['phone_start_ours_p95_ms']:.0f} ms "
+          f"({s['phone_starts_compared']} phones); eSpeak NG + DTW (--aligner dtw) median "
+          f"{s['phone_start_dtw_median_ms']:.0f} ms, p95 {s['phone_start_dtw_p95_ms']:.0f} ms "
+          f"({s['phone_starts_compared_dtw']} phones)")
 
 
 if __name__ == "__main__":

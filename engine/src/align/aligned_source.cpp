@@ -54,8 +54,7 @@ int genericPose(const PoseLibrary& library, const std::string& mnemonic) {
 // The mouth leads the sound: every phoneme starts `lead` seconds early (into the pause or
 // the phoneme before it, which keeps at least 10 ms), but never before the release of a
 // bilabial closure just before it: a closure never opens before its burst.
-Alignment ledAlignment(Alignment a, double lead) {
-    if (!(lead > 0)) return a;
+Alignment leadShapes(Alignment a, double lead) {
     constexpr double kKeep = 0.01;
     std::vector<double> starts(a.phonemes.size());
     for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
@@ -82,6 +81,27 @@ Alignment ledAlignment(Alignment a, double lead) {
             p.end = std::min(p.end, starts[k + 1]);
         p.end = std::max(p.end, p.start);
     }
+    return a;
+}
+
+// An m before a pause (a phrase end) keeps the lips shut into it: its murmur fades into the
+// silence (the detector calls the quiet tail silence, PocketSphinx runs the m on through it)
+// and the lips part only as the mouth relaxes to rest, so the closure is held
+// kHoldSeconds, up to where the next shape starts. A p or b opens on its burst instead.
+void holdClosedBeforeRest(Alignment& a) {
+    constexpr double kHoldSeconds = 0.25;
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
+        AlignedPhoneme& p = a.phonemes[k];
+        if (p.mnemonic.empty() || p.mnemonic[0] != 'm' || !isBilabialClosure(p.mnemonic)) continue;
+        const double next = k + 1 < a.phonemes.size() ? a.phonemes[k + 1].start : a.duration;
+        if (next > p.end + 1e-9) p.end = std::min(next, p.end + kHoldSeconds);
+    }
+}
+
+// The shapes as they show: led, closures held (see above).
+Alignment ledAlignment(Alignment a, double lead) {
+    if (lead > 0) a = leadShapes(std::move(a), lead);
+    holdClosedBeforeRest(a);
     return a;
 }
 

@@ -93,12 +93,22 @@ std::size_t placeBilabialClosures(Alignment& a, const AudioClip& recording, cons
             before = std::max(before, e[static_cast<std::size_t>(i)]);
         for (long long i = dip; i <= reachHi; ++i)
             after = std::max(after, e[static_cast<std::size_t>(i)]);
-        if (before - floorDb < o.minDepthDb || after - floorDb < o.minDepthDb) continue;
+        // An edge moves only where the signal shows it: after another closure or a nasal
+        // ("and mister": n d m) the lips' shutting is not heard, their opening still is.
+        const bool shuts = before - floorDb >= o.minDepthDb;
+        const bool opens = after - floorDb >= o.minDepthDb;
+        if (!shuts && !opens) continue;
         const float closeAt = 0.5f * (floorDb + before), openAt = 0.5f * (floorDb + after);
         long long s = dip, r = dip;
         while (s > reachLo && e[static_cast<std::size_t>(s - 1)] < closeAt) --s;
         while (r < reachHi && e[static_cast<std::size_t>(r)] < openAt) ++r;
-        double start = std::max(lo, s * kHop), release = std::min(hi, r * kHop);
+        // A window centred on an instant is already loud a few ms before a rise reaches that
+        // instant and still loud a few ms after a fall: the lips shut where the half-window
+        // after the crossing frame's centre begins and open where the half-window before
+        // it ends, so a closure never opens before its burst (nor shuts after the fall).
+        constexpr double kHalfWindow = 0.5 * kWindow / kRate;
+        double start = shuts ? std::max(lo, s * kHop - kHalfWindow) : p.start;
+        double release = opens ? std::min(hi, r * kHop + kHalfWindow) : p.end;
         if (release - start > o.maxClosureSeconds) start = release - o.maxClosureSeconds;
         if (!(release - start >= o.minPhonemeSeconds)) continue;
         const double oldStart = p.start, oldEnd = p.end;

@@ -65,6 +65,38 @@ TEST(BilabialClosures, AnMIsShutThroughItsMurmur) {
     EXPECT_NEAR(a.phonemes[1].end, 0.38, 0.01);
 }
 
+TEST(BilabialClosures, TheLipsNeverOpenBeforeTheBurst) {
+    // The burst starts at 0.38 s exactly; a centred window's rise reads it ~4 ms early.
+    Alignment a = lateAlignment("p");
+    placeBilabialClosures(a, closureClip(false));
+    EXPECT_GE(a.phonemes[1].end, 0.38 - 0.0005);
+    EXPECT_LE(a.phonemes[1].end, 0.3825);
+    Alignment m = lateAlignment("m");
+    placeBilabialClosures(m, closureClip(true));
+    EXPECT_GE(m.phonemes[1].end, 0.38 - 0.0005);
+}
+
+TEST(BilabialClosures, AnEdgeMovesOnlyWhereTheSignalShowsIt) {
+    // An n's murmur (low, like the m's) runs into the m: the shutting is not heard, the
+    // opening is. The model's closure start stays, its late release moves onto the vowel.
+    AudioClip clip = closureClip(true);
+    for (int n = static_cast<int>(0.25 * kRate); n < static_cast<int>(0.30 * kRate); ++n)
+        clip.samples[static_cast<std::size_t>(n)] =
+            static_cast<float>(0.2 * std::sin(2 * kPi * 250.0 * n / kRate));
+    Alignment a;
+    a.duration = 0.7;
+    a.words = {AlignedWord{"anma", 0, 4, 0, 0.7, 1.0}};
+    a.phonemes = {AlignedPhoneme{"a", 0.0, 0.25, 0}, AlignedPhoneme{"n", 0.25, 0.32, 0},
+                  AlignedPhoneme{"m", 0.32, 0.36, 0}, AlignedPhoneme{"a", 0.36, 0.7, 0}};
+    ClosureOptions trained;  // PocketSphinx's reach (forced_alignment.cpp)
+    trained.searchSeconds = 0.02;
+    trained.reachSeconds = 0.03;
+    EXPECT_EQ(placeBilabialClosures(a, clip, trained), 1u);
+    EXPECT_DOUBLE_EQ(a.phonemes[2].start, 0.32);
+    EXPECT_NEAR(a.phonemes[2].end, 0.38, 0.003);
+    EXPECT_DOUBLE_EQ(a.phonemes[3].start, a.phonemes[2].end);
+}
+
 TEST(BilabialClosures, NoDipNoMoveAndAnchorsWin) {
     AudioClip flat = closureClip(false);
     for (std::size_t n = 0; n < flat.samples.size(); ++n)
@@ -101,6 +133,27 @@ TEST(AlignedRecordingSource, TheMouthLeadsButAClosureOpensOnItsBurst) {
     EXPECT_EQ(t.sounds()[t.soundAt(0.385)].sound.pose, test::kA);
     const Speech plain = speak("apa", library, options, AlignedRecordingSource(a, "apa"));
     EXPECT_EQ(plain.timeline.sounds()[plain.timeline.soundAt(0.25)].sound.pose, test::kA);
+}
+
+TEST(AlignedRecordingSource, AnMBeforeAPauseHoldsTheLipsShut) {
+    // "am" then silence: the lips stay shut 0.25 s into the pause, then rest; a final p
+    // opens on its burst.
+    PoseLibrary library = test::speechTestLibrary();
+    library.espeak = EspeakSettings{"en", {{"a", "а"}, {"p", "м"}, {"m", "м"}}};
+    SpeechOptions options;
+    options.restPadding = 0;
+    for (const char* closure : {"m", "p"}) {
+        Alignment a;
+        a.duration = 1.0;
+        a.words = {AlignedWord{"am", 0, 2, 0.1, 0.38, 1.0}};
+        a.phonemes = {AlignedPhoneme{"a", 0.10, 0.30, 0}, AlignedPhoneme{closure, 0.30, 0.38, 0}};
+        const Speech s = speak("am", library, options, AlignedRecordingSource(a, "am", 0.04));
+        const Timeline& t = s.timeline;
+        const bool nasal = closure[0] == 'm';
+        EXPECT_EQ(t.sounds()[t.soundAt(0.55)].sound.pose, nasal ? test::kM : test::kRest)
+            << closure;
+        EXPECT_EQ(t.sounds()[t.soundAt(0.70)].sound.pose, test::kRest) << closure;
+    }
 }
 
 }  // namespace

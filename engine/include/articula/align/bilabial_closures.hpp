@@ -13,8 +13,11 @@
 // the opening after m.
 //
 // The phoneme then spans [closure start, release] (the lips shut exactly there); its
-// neighbours that touched it follow, each keeping at least `minPhonemeSeconds`. A dip
-// shallower than `minDepthDb` on either side is no closure: the aligner's times stay.
+// neighbours that touched it follow, each keeping at least `minPhonemeSeconds`. An edge is
+// measured half a window outward of the crossing frame's centre (a centred 10 ms window
+// rises before the burst it contains): the lips never open before the burst. A side whose
+// dip is shallower than `minDepthDb` keeps the aligner's edge (after a nasal or another
+// closure the shutting is not heard, the opening is); shallow on both sides, no closure.
 #include <cstddef>
 #include <string_view>
 #include <vector>
