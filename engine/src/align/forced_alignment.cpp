@@ -22,6 +22,7 @@ struct Prepared {
     SpectralFeatures features;
     VoiceActivity activity;
     FeatureMatrix matrix;
+    std::vector<bool> quiet;  // per matrix frame: under the speech threshold (a free warp run)
 };
 
 Prepared prepare(const AudioClip& clip, const AlignOptions& o) {
@@ -58,6 +59,9 @@ Prepared prepare(const AudioClip& clip, const AlignOptions& o) {
             1.0f);
         row[2 * d] = loud * static_cast<float>(o.loudnessWeight);
     }
+    p.quiet.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+        p.quiet[k] = p.features.energyDb[k] < static_cast<float>(p.activity.thresholdDb);
     return p;
 }
 
@@ -353,8 +357,12 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
             continue;
         }
         std::size_t cells = 0;
+        const WarpQuiet quiet{{rec.quiet.begin() + static_cast<long>(a.rec),
+                               rec.quiet.begin() + static_cast<long>(b.rec)},
+                              {ref.quiet.begin() + static_cast<long>(a.ref),
+                               ref.quiet.begin() + static_cast<long>(b.ref)}};
         const auto path = warpPath(slice(rec.matrix, a.rec, b.rec), slice(ref.matrix, a.ref, b.ref),
-                                   o.warp, &cells);
+                                   o.warp, &cells, &quiet);
         visited += cells;
         for (const WarpCell& c : path) {
             const std::size_t j = a.ref + c.b;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace articula {
@@ -75,7 +76,9 @@ TEST(WarpPath, RecoversAKnownWarpOnLongSequences) {
     const auto a = sequence(n, [&](std::size_t k) { return signal(static_cast<double>(k)); });
     const auto b = sequence(m, [&](std::size_t k) { return signal(w(static_cast<double>(k))); });
     std::size_t cells = 0;
-    const auto path = warpPath(a, b, {}, &cells);
+    WarpOptions unbounded;  // w's slope goes to 0 at the start, past any bound
+    unbounded.maxRun = 0;
+    const auto path = warpPath(a, b, unbounded, &cells);
     expectValidPath(path, n, m);
     double worst = 0;
     for (const WarpCell& c : path) worst = std::max(worst, std::abs(c.a - w(c.b)));
@@ -94,6 +97,71 @@ TEST(WarpPath, CellsGrowLinearly) {
     };
     const double small = run(2000), big = run(8000);
     EXPECT_LT(big / small, 4.6);  // 4x the length, ~4x the cells
+}
+
+// The rows (recording frames) the path pairs with columns [from, to) of b.
+std::size_t rowsOf(const std::vector<WarpCell>& path, std::uint32_t from, std::uint32_t to) {
+    std::uint32_t lo = UINT32_MAX, hi = 0;
+    for (const WarpCell& c : path)
+        if (c.b >= from && c.b < to) {
+            lo = std::min(lo, c.a);
+            hi = std::max(hi, c.a);
+        }
+    return hi >= lo ? hi - lo + 1 : 0;
+}
+
+TEST(WarpPath, ABoundedSlopeKeepsAWordTheRecordingSaysDifferently) {
+    // The reference's word (10 frames of 5) is said unlike it in the recording (10 frames of
+    // 1, nearer the 0 before it): unbounded, the warp stretches the 0 over them and collapses
+    // the word onto a frame or two; bounded, the word keeps at least a third of its length.
+    auto piecewise = [](float middle) {
+        return sequence(70, [=](std::size_t k) { return k < 30 ? 0.0f : k < 40 ? middle : 6.0f; });
+    };
+    const auto recording = piecewise(1.0f), reference = piecewise(5.0f);
+    WarpOptions unbounded;
+    unbounded.maxRun = 0;
+    EXPECT_LE(rowsOf(warpPath(recording, reference, unbounded), 30, 40), 2u);
+    const auto bounded = warpPath(recording, reference);
+    expectValidPath(bounded, 70, 70);
+    EXPECT_GE(rowsOf(bounded, 30, 40), 4u);
+    // Through quiet frames a run is free: a pause the reference lacks stands still on it.
+    const auto pause = sequence(90, [](std::size_t k) {
+        return k < 30 ? 1.0f : k < 70 ? 0.0f : 2.0f;
+    });
+    const auto noPause = sequence(40, [](std::size_t k) { return k < 30 ? 1.0f : 2.0f; });
+    WarpQuiet quiet;
+    for (std::size_t k = 0; k < 90; ++k) quiet.a.push_back(k >= 30 && k < 70);
+    const auto held = warpPath(pause, noPause, {}, nullptr, &quiet);
+    expectValidPath(held, 90, 40);
+    for (const WarpCell& c : held) {
+        if (c.a < 31 || c.a >= 69) continue;
+        EXPECT_TRUE(c.b == 29 || c.b == 30) << c.a << " " << c.b;
+    }
+}
+
+TEST(WarpPath, EveryPathIsConnectedWhateverTheBoundAndTheQuietFrames) {
+    unsigned seed = 7;
+    auto next = [&]() {
+        seed = seed * 1103515245u + 12345u;
+        return (seed >> 16) & 0x7fff;
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+        const std::size_t n = 1 + next() % 400, m = 1 + next() % 400;
+        const auto a = sequence(n, [&](std::size_t) { return next() % 7; });
+        const auto b = sequence(m, [&](std::size_t) { return next() % 7; });
+        WarpQuiet quiet;
+        if (trial % 2) {
+            for (std::size_t k = 0; k < n; ++k) quiet.a.push_back(next() % 5 == 0);
+            for (std::size_t k = 0; k < m; ++k) quiet.b.push_back(next() % 5 == 0);
+        }
+        WarpOptions o;
+        o.maxRun = trial % 4;
+        o.coarsestFrames = 20 + next() % 100;
+        o.radius = 1 + next() % 8;
+        const auto path = warpPath(a, b, o, nullptr, &quiet);
+        expectValidPath(path, n, m);
+        if (HasFatalFailure()) return;
+    }
 }
 
 TEST(WarpPath, RefusesEmptyOrMismatched) {

@@ -96,7 +96,9 @@ struct AlignOptions {
     std::string voice = "en";  // eSpeak voice for the reference (the transcript's language)
     double minPauseSeconds = 0.1;
     // No phoneme, no word shorter (minimum_durations.hpp; not applied around anchors).
-    double minPhonemeSeconds = 0.015;
+    // 30 ms: three 10 ms frames, PocketSphinx's own floor (15 ms before; with DTW on the
+    // LibriVox clips 30 ms moved the p95 of the phone starts from 125 to 115 ms).
+    double minPhonemeSeconds = 0.03;
     double minWordSeconds = 0.04;
     double lowConfidence = 0.5;
     double loudnessWeight = 3.0;

@@ -16,6 +16,14 @@
 // Steps: (i-1,j-1) with twice the local cost, (i-1,j) and (i,j-1) with the local cost (the
 // symmetric step pattern, so a path's cost does not favour the diagonal); the local cost is
 // the Euclidean distance between the frames.
+//
+// The slope is bounded (issue 21: unbounded, a word the recording says unlike the reference
+// collapsed to one frame while its neighbours stretched): a straight run of steps along one
+// sequence is at most `maxRun` steps long and then takes a diagonal, so a stretch of either
+// sequence maps onto at least 1 / (maxRun + 1) of its length in the other. Runs through quiet
+// frames (WarpQuiet: the pauses one side has and the other lacks) and along the first row and
+// column are free. Where no bounded path exists inside a level's window, that level takes the
+// unbounded one (which always does).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -32,6 +40,13 @@ struct FeatureMatrix {
 struct WarpOptions {
     std::size_t radius = 12;
     std::size_t coarsestFrames = 160;
+    std::size_t maxRun =
+        2;  // 0: unbounded; 3: each sequence at least a quarter of the other's pace
+};
+
+// Frames where a straight run is free, per sequence (empty: none; else one per frame).
+struct WarpQuiet {
+    std::vector<bool> a, b;
 };
 
 struct WarpCell {
@@ -41,9 +56,10 @@ struct WarpCell {
 
 // The cells of the best path from (0,0) to (a.frames-1, b.frames-1), in order, each step one
 // of the three above. Throws std::invalid_argument when a sequence is empty or the dimensions
-// differ. `cellsVisited` (when not null) receives the DP cells computed over all levels.
+// differ, or a quiet mask is neither empty nor one per frame. `cellsVisited` (when not null)
+// receives the DP cells computed over all levels.
 std::vector<WarpCell> warpPath(const FeatureMatrix& a, const FeatureMatrix& b,
-                               const WarpOptions& options = {},
-                               std::size_t* cellsVisited = nullptr);
+                               const WarpOptions& options = {}, std::size_t* cellsVisited = nullptr,
+                               const WarpQuiet* quiet = nullptr);
 
 }  // namespace articula
