@@ -74,6 +74,26 @@ FeatureMatrix slice(const FeatureMatrix& m, std::size_t from, std::size_t to) {
     return s;
 }
 
+// Phonemes under `threshold` flagged low, each word as confident as its least confident
+// phoneme, runs of flagged phonemes the take's low-confidence spans (both aligners).
+void flagLowConfidence(Alignment& a, double threshold) {
+    for (AlignedWord& w : a.words) w.confidence = 1.0;
+    a.lowConfidenceSpans.clear();
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
+        AlignedPhoneme& p = a.phonemes[k];
+        p.lowConfidence = p.confidence < threshold;
+        if (p.word >= 0 && static_cast<std::size_t>(p.word) < a.words.size()) {
+            AlignedWord& w = a.words[static_cast<std::size_t>(p.word)];
+            w.confidence = std::min(w.confidence, p.confidence);
+        }
+        if (!p.lowConfidence) continue;
+        if (k > 0 && a.phonemes[k - 1].lowConfidence && !a.lowConfidenceSpans.empty())
+            a.lowConfidenceSpans.back().end = p.end;
+        else
+            a.lowConfidenceSpans.push_back({p.start, p.end});
+    }
+}
+
 struct SegmentPoint {
     std::size_t rec = 0, ref = 0;  // frames
 };
@@ -263,7 +283,7 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
             placeBilabialClosures(a, recording, closures);
         }
         enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
-        for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
+        flagLowConfidence(a, options.lowConfidence);
         if (stats) {
             *stats = {};
             stats->aligner = "pocketsphinx";
@@ -470,7 +490,6 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         clipOutOfSilence(out, s);
     }
     if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
-    for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
     splitMergedWords(out, transcript);
     if (anchors.empty()) enforceMinimumDurations(out, o.minPhonemeSeconds, o.minWordSeconds);
     std::vector<bool> seen(out.words.size(), false);
@@ -485,15 +504,9 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
             }
             w.start = std::min(w.start, p.start);
             w.end = std::max(w.end, p.end);
-            w.confidence = std::min(w.confidence, p.confidence);
-        }
-        if (p.lowConfidence) {
-            if (k > 0 && out.phonemes[k - 1].lowConfidence && !out.lowConfidenceSpans.empty())
-                out.lowConfidenceSpans.back().end = p.end;
-            else
-                out.lowConfidenceSpans.push_back({p.start, p.end});
         }
     }
+    flagLowConfidence(out, o.lowConfidence);
     if (stats) {
         double total = 0;
         for (float c : pathCosts) total += c;

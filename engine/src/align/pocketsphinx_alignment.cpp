@@ -277,11 +277,14 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
     struct Segment {
         std::string phone;
         double start, end;
+        double score;  // acoustic score a frame (<= 0: against the best senone of each frame)
     };
     std::vector<Segment> segments;
     for (ps_seg_t* seg = ps_seg_iter(decoder); seg; seg = ps_seg_next(seg)) {
         int sf = 0, ef = 0;
         ps_seg_frames(seg, &sf, &ef);
+        int32 ascr = 0, lscr = 0, lback = 0;
+        ps_seg_prob(seg, &ascr, &lscr, &lback);
         const char* name = ps_seg_word(seg);
         std::string phone = name ? name : "";
         const double s = sf * 0.01, e = std::min(a.duration, (ef + 1) * 0.01);
@@ -290,10 +293,24 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
             continue;
         }
         for (char& c : phone) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        segments.push_back({phone, s, e});
+        segments.push_back({phone, s, e, static_cast<double>(ascr) / std::max(1, ef - sf + 1)});
     }
     if (segments.empty())
         throw std::invalid_argument("PocketSphinx found no path through the transcript");
+    // Confidence from the phone's acoustic score a frame (ps_seg_prob; the model scores each
+    // frame against its best senone, so 0 is a perfect match) against the utterance's median
+    // phone: 1 up to the median, 0.5 at 2.5 times it, 0 at 4 times. A phone the path
+    // squeezes into frames it hardly matches scores 4-8 times the median (a word the
+    // transcript has and the actor does not say: "not" added to LibriVox 0930); on the
+    // LibriVox clips 9 % of the phones are flagged.
+    std::vector<double> scores;
+    for (const Segment& g : segments) scores.push_back(g.score);
+    std::nth_element(scores.begin(), scores.begin() + static_cast<long>(scores.size() / 2),
+                     scores.end());
+    const double median = std::min(-1e-6, scores[scores.size() / 2]);
+    auto confidenceOf = [&](const Segment& g) {
+        return std::clamp((4.0 - g.score / median) / 3.0, 0.0, 1.0);
+    };
     std::size_t at = 0;
     for (std::size_t k = 0; k < words.size(); ++k) {
         const auto& prons = dictionary.at(words[k].text);
@@ -315,6 +332,7 @@ Alignment alignWithPocketSphinx(const AudioClip& recording, std::string_view tra
             p.mnemonic = espeakMnemonicOfArpabet(segments[at].phone);
             p.start = segments[at].start;
             p.end = segments[at].end;
+            p.confidence = confidenceOf(segments[at]);
             p.word = static_cast<int>(k);
             a.phonemes.push_back(std::move(p));
         }

@@ -63,6 +63,34 @@ TEST(PocketSphinxAlignment, AutoIsPocketSphinxForEnglishUnknownWordsByESpeakDtwO
     EXPECT_TRUE(pocketsphinxUnknownWords("Hello, himselfz world").empty());
 }
 
+TEST(PocketSphinxAlignment, AWordTheActorDoesNotSayIsLowConfidence) {
+    SKIP_WITHOUT_POCKETSPHINX();
+    const AudioClip clip = clip0930();
+    AlignOptions o;
+    o.aligner = AlignerKind::PocketSphinx;
+    const Alignment right = alignRecording(clip, kText, o);
+    std::size_t flagged = 0;  // the phones the path squeezed (4 of 32)
+    for (const AlignedPhoneme& p : right.phonemes) flagged += p.lowConfidence;
+    EXPECT_GT(flagged, 0u);
+    EXPECT_LE(flagged, right.phonemes.size() / 4);
+    // "not" is not in the recording: the path squeezes it in, its frames hardly match.
+    const Alignment wrong =
+        alignRecording(clip, "he might not even have been made amiable himself", o);
+    ASSERT_EQ(wrong.words.size(), 9u);
+    const AlignedWord& added = wrong.words[2];
+    EXPECT_EQ(added.text, "not");
+    EXPECT_LT(added.confidence, 0.5);
+    bool marked = false;
+    for (const TimeSpan& s : wrong.lowConfidenceSpans)
+        marked = marked || (s.start < added.end && added.start < s.end);
+    EXPECT_TRUE(marked);
+    for (const AlignedPhoneme& p : wrong.phonemes) {
+        if (p.word == 2) {
+            EXPECT_TRUE(p.lowConfidence) << p.mnemonic;
+        }
+    }
+}
+
 TEST(PocketSphinxAlignment, ArpabetToESpeak) {
     EXPECT_EQ(espeakMnemonicOfArpabet("AH"), "V");
     EXPECT_EQ(espeakMnemonicOfArpabet("ER"), "3:");

@@ -14,7 +14,9 @@
 //      libraries' eSpeak phoneme maps (poses/en.json) give their poses;
 //   4. no word shorter than `minWordSeconds`: a shorter one takes the time from its longer
 //      neighbour (PocketSphinx gives every phone at least 3 frames, 30 ms, already).
-// Confidence: 1 for every phoneme (the decoder's forced path has no usable score).
+// Confidence per phoneme: its acoustic score a frame (ps_seg_prob) against the utterance's
+// median phone's, 1 up to the median, 0.5 at 2.5 times it, 0 at 4 times (alignRecording
+// flags those under AlignOptions::lowConfidence and makes the take's low-confidence spans).
 //
 // Built only with ARTICULA_WITH_POCKETSPHINX; otherwise pocketsphinxAvailable() is false and
 // alignWithPocketSphinx throws.
