@@ -284,6 +284,7 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         }
         enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
         flagLowConfidence(a, options.lowConfidence);
+        a.aligner = "pocketsphinx";
         if (stats) {
             *stats = {};
             stats->aligner = "pocketsphinx";
@@ -310,6 +311,7 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         }
     }
     bestStats.aligner = "dtw";
+    best->aligner = "dtw";
     bestStats.fallback = fallback;
     if (stats) *stats = bestStats;
     return std::move(*best);

@@ -67,7 +67,10 @@ bool readSpan(JsonReader& r, const OrderedJson& v, const std::string& at, TimeSp
 void readAlignment(JsonReader& r, const OrderedJson& v, const std::string& at, const Take& take,
                    Alignment& a) {
     JsonFields f;
-    if (!r.object(v, at, {"duration", "phonemes", "words", "pauses", "low_confidence"}, f)) return;
+    if (!r.object(v, at, {"duration", "phonemes", "words", "pauses", "low_confidence", "aligner"},
+                  f))
+        return;
+    if (auto* x = f.get("aligner")) r.string(*x, at + "/aligner", a.aligner);
     if (auto* d = r.required(f, "duration", at);
         d && r.positive(*d, at + "/duration", a.duration) &&
         readTime(r, *d, at + "/duration", a.duration) && !(a.duration > 0))
@@ -300,6 +303,7 @@ std::string takeToJson(const Take& take) {
         for (const TimeSpan& s : a.lowConfidenceSpans) low.push_back(spanJson(s));
         aj["pauses"] = std::move(pauses);
         aj["low_confidence"] = std::move(low);
+        if (!a.aligner.empty()) aj["aligner"] = a.aligner;
         j["alignment"] = std::move(aj);
     }
     OrderedJson corrections = OrderedJson::array();

@@ -64,6 +64,7 @@ struct Alignment {
     std::vector<AlignedWord> words;        // in transcript order
     std::vector<TimeSpan> pauses;          // the recording's silences (lead-in and tail too)
     std::vector<TimeSpan> lowConfidenceSpans;
+    std::string aligner;  // which aligner made it: "pocketsphinx", "dtw" ("" unknown)
 };
 
 // A boundary the animator fixed: phoneme `phoneme` (index into Alignment::phonemes, i.e.
