@@ -538,6 +538,10 @@ nlohmann::json Editor::takeState() const {
                                 {"end", p.end},
                                 {"word", p.word},
                                 {"low_confidence", p.lowConfidence}});
+    nlohmann::json lowConfidence = nlohmann::json::array();
+    if (take_.take->alignment)
+        for (const TimeSpan& span : take_.take->alignment->lowConfidenceSpans)
+            lowConfidence.push_back({span.start, span.end});
     nlohmann::json words = nlohmann::json::array();
     if (take_.take->alignment)
         for (const AlignedWord& w : take_.take->alignment->words)
@@ -548,6 +552,8 @@ nlohmann::json Editor::takeState() const {
             {"transcript", take_.take->transcript},
             {"voice", take_.take->voice},
             {"aligned", take_.take->alignment.has_value()},
+            {"aligner", take_.take->alignment ? take_.take->alignment->aligner : ""},
+            {"low_confidence", lowConfidence},
             {"phonemes", phonemes},
             {"corrections", take_.take->corrections.size()},
             {"words", words},

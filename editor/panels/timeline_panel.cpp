@@ -17,6 +17,7 @@
 #include "articula/editing/sound_retime.hpp"
 #include "articula/speech/frame_sampler.hpp"
 #include "audio/audio_player.hpp"
+#include "panels/low_confidence_markers.hpp"
 #include "session/editor.hpp"
 #include "ui/widgets.hpp"
 
@@ -109,6 +110,19 @@ void Editor::drawTimelineWindow() {
         // The transcript edited after an align: the offer to align it again.
         if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
             actionButton("take.align", "Re-align the edited transcript###realign offer", true);
+            ImGui::SameLine();
+        }
+        // An aligned take: which aligner made it and how many spans to check.
+        if (take_.take && take_.take->alignment) {
+            const Alignment& al = *take_.take->alignment;
+            const std::string said =
+                "aligner " + (al.aligner.empty() ? std::string("?") : al.aligner) + ", " +
+                std::to_string(al.lowConfidenceSpans.size()) + " low-confidence";
+            ImGui::TextDisabled("%s", said.c_str());
+            ui::record("aligner", "text",
+                       {{"text", said},
+                        {"aligner", al.aligner},
+                        {"low_confidence", al.lowConfidenceSpans.size()}});
             ImGui::SameLine();
         }
         ImGui::Text("%.2f / %.2f s", playback_.playhead, playback_.timeline->duration());
@@ -231,6 +245,8 @@ void Editor::drawTimelineCanvas() {
     if (wordRow)
         drawTakeWords(wordMin, wordMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
                       deactivated, hovered);
+    if (take_.take && take_.take->alignment)
+        drawLowConfidenceMarkers(*take_.take->alignment, waveMin, waveMax, xOf, s);
     drawTakeBoundaries(waveMin, waveMax, xOf, duration / std::max(1.0f, x1 - x0), activated, active,
                        deactivated, hovered);
     const bool boundaryDrag = take_.drag.active();

@@ -53,6 +53,20 @@ if len(phonemes) < 8:
     fail("too few phonemes aligned: %r" % phonemes)
 if abs(m["state"]["duration"] - m["state"]["take"]["seconds"]) > 1e-6:
     fail("the timeline is not the recording's time")
+# The take says which aligner made it (Russian: eSpeak NG + DTW) and marks its low-confidence
+# spans on the waveform, one marker a span, where the span is.
+take = m["state"]["take"]
+shown = m["widgets"].get("Timeline/aligner", {}).get("value") or {}
+print("aligner:", shown.get("text"), "spans:", take["low_confidence"])
+if take["aligner"] != "dtw" or shown.get("aligner") != "dtw" or \
+        not shown.get("text", "").startswith("aligner dtw") or \
+        shown.get("low_confidence") != len(take["low_confidence"]):
+    fail("the take panel does not say the aligner and its spans: %r, %r" % (shown, take))
+markers = sorted((w["value"]["start"], w["value"]["end"]) for k, w in m["widgets"].items()
+                 if k.startswith("Timeline/low confidence "))
+if markers != sorted((s, e) for s, e in take["low_confidence"]):
+    fail("the low-confidence markers are not the take's spans: %r vs %r" %
+         (markers, take["low_confidence"]))
 # Each phoneme on the waveform is labelled "mnemonic → pose" (where it speaks a pose).
 labels = [w["value"]["label"] for k, w in sorted(m["widgets"].items())
           if k.startswith("Timeline/phoneme ")]
