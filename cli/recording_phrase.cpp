@@ -90,6 +90,23 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
         p.lowConfidence = alignment.lowConfidenceSpans;
         const AlignedRecordingSource source(std::move(alignment), p.input.bytes, o.lead);
         speech.emplace(speak(p.input.bytes, p.library, options, source));
+    } else if (!haveText && voice.rfind("en", 0) != 0 && pocketsphinxAvailable() &&
+               o.aligner != "dtw" && p.library.espeak && !p.library.espeak->phonemes.empty()) {
+        // No transcript, another language: the phone loop's phones through the library's
+        // eSpeak phoneme map (pocketsphinx_recognition.hpp).
+        Alignment phones;
+        try {
+            phones = recognizePhones(clip);
+        } catch (const std::runtime_error& e) {
+            throw PhraseError(1, o.audio + ": " + e.what());
+        }
+        std::fprintf(stderr,
+                     "articula %s: %s: no transcript: %zu phones heard by PocketSphinx's phone "
+                     "loop (English acoustic model), shown through the library's eSpeak map\n",
+                     command.c_str(), o.audio.c_str(), phones.phonemes.size());
+        p.input = {"", o.audio};
+        const AlignedRecordingSource source(std::move(phones), "", o.lead);
+        speech.emplace(speak("", p.library, options, source));
     } else {
         p.input = {"", o.audio};
         p.rough = true;
@@ -97,10 +114,10 @@ Phrase prepareRecordingPhrase(const PhraseOptions& o, const std::string& command
                      "articula %s: %s: no transcript: ROUGH audio-only lip sync (jaw by "
                      "loudness, lips by spectral shape; no phonemes)%s\n",
                      command.c_str(), o.audio.c_str(),
-                     pocketsphinxAvailable() ? (voice.rfind("en", 0) == 0
-                                                    ? "; PocketSphinx heard no words"
-                                                    : "; recognition is English only (--voice en)")
-                                             : "; this build has no PocketSphinx");
+                     pocketsphinxAvailable()
+                         ? (voice.rfind("en", 0) == 0 ? "; PocketSphinx heard no words"
+                                                      : "; the library has no eSpeak phoneme map")
+                         : "; this build has no PocketSphinx");
         const LoudnessSource source(clip);
         speech.emplace(speak("", p.library, options, source));
     }

@@ -44,7 +44,11 @@ check "say, missing recording: exit 1" "[ $? -eq 1 ]"
 "$bin" align "$tmp/line.wav" > "$tmp/rough.tsv" 2> "$tmp/err"
 check "rough align exits 0" "[ $? -eq 0 ]"
 check "rough align is labelled" "grep -q ROUGH $tmp/rough.tsv && grep -q ROUGH $tmp/err"
-"$bin" say --audio "$tmp/line.wav" -o "$tmp/rough.track.json" 2> "$tmp/err"
+# say without a transcript, Russian: PocketSphinx's phone loop through the library's eSpeak
+# map; without PocketSphinx (--aligner dtw asks for none) the ROUGH fallback, saying so.
+"$bin" say --audio "$tmp/line.wav" -o "$tmp/loop.track.json" 2> "$tmp/err"
+check "no transcript, Russian: the phone loop" "grep -q 'phone loop' $tmp/err && ! grep -q ROUGH $tmp/err"
+"$bin" say --audio "$tmp/line.wav" --aligner dtw -o "$tmp/rough.track.json" 2> "$tmp/err"
 check "rough say labelled" "grep -q 'ROUGH audio-only' $tmp/err"
 
 # The aligned track lasts as long as the recording (no padding: the recording's time).

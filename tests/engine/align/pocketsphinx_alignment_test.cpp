@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/audio/audio_file.hpp"
 
 namespace articula {
@@ -89,6 +90,30 @@ TEST(PocketSphinxAlignment, AWordTheActorDoesNotSayIsLowConfidence) {
             EXPECT_TRUE(p.lowConfidence) << p.mnemonic;
         }
     }
+}
+
+TEST(PocketSphinxPhoneLoop, HearsPhonesOnlyWhereThereIsSpeech) {
+    SKIP_WITHOUT_POCKETSPHINX();
+    // 0930: 0.22 s of lead-in silence, speech to ~3.0 s, then silence to 3.29 s.
+    AudioClip clip = clip0930();
+    // One more second of silence in the middle: the mouth must rest there.
+    const auto at = static_cast<std::size_t>(1.5 * clip.sampleRate);
+    clip.samples.insert(clip.samples.begin() + static_cast<long>(at),
+                        static_cast<std::size_t>(clip.sampleRate), 0.0f);
+    const Alignment a = recognizePhones(clip);
+    EXPECT_EQ(a.aligner, "pocketsphinx phone loop");
+    ASSERT_GE(a.phonemes.size(), 15u);  // ~32 phones spoken
+    bool closure = false;
+    for (const AlignedPhoneme& p : a.phonemes) {
+        EXPECT_FALSE(p.mnemonic.empty());
+        EXPECT_GE(p.start, 0.15) << p.mnemonic;
+        EXPECT_TRUE(p.end <= 1.5 + 0.05 || p.start >= 2.5 - 0.05)
+            << p.mnemonic << " " << p.start << "-" << p.end;
+        closure = closure || p.mnemonic == "m" || p.mnemonic == "b" || p.mnemonic == "p";
+    }
+    EXPECT_TRUE(closure);  // "might", "been made", "amiable", "himself"
+    for (std::size_t k = 1; k < a.phonemes.size(); ++k)
+        EXPECT_GE(a.phonemes[k].start, a.phonemes[k - 1].end - 1e-9);
 }
 
 TEST(PocketSphinxAlignment, ArpabetToESpeak) {
