@@ -3,7 +3,8 @@
 // Input: the transcript up to the first line break (at most 200 bytes), then the recording's
 // file bytes (any container libsndfile reads). A recording it refuses ends the run; one it
 // reads (at most 2 s, to keep each execution short) is aligned to the transcript, or, for an
-// empty transcript, its words are recognised and those aligned. The aligner either refuses
+// empty transcript, its words are recognised and those aligned; for the transcript ".", its
+// phones are heard by the phone loop (recognizePhones: no words). The aligner either refuses
 // with std::invalid_argument (nothing to say, an unknown word, no path) or returns phonemes
 // in order inside the recording, each in a word of the transcript; never a crash, a hang or
 // a leak (the decoder, its grammar and its temporary dictionary are freed on every path).
@@ -43,7 +44,8 @@ void checkAlignment(const articula::Alignment& a, double duration) {
     double previous = 0.0;
     for (const articula::AlignedPhoneme& p : a.phonemes) {
         check(p.start >= previous - 1e-9 && p.end >= p.start && p.end <= duration + 1e-6);
-        check(p.word >= 0 && static_cast<std::size_t>(p.word) < a.words.size());
+        check(a.words.empty() ? p.word == -1
+                              : p.word >= 0 && static_cast<std::size_t>(p.word) < a.words.size());
         check(p.confidence >= 0.0 && p.confidence <= 1.0);
         previous = p.end;
     }
@@ -71,6 +73,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     if (clip.duration() > 2.0) return 0;
+    if (transcript == ".") {
+        checkAlignment(recognizePhones(clip), clip.duration());
+        return 0;
+    }
     try {
         const std::string text = transcript.empty() ? recognizeEnglish(clip) : transcript;
         if (text.empty()) return 0;

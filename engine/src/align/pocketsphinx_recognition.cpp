@@ -100,6 +100,10 @@ Alignment recognizePhones(const AudioClip& recording, double minPauseSeconds) {
         a.phonemes.push_back(std::move(p));
         scores.push_back(static_cast<double>(ascr) / std::max(1, ef - sf + 1));
     }
+    // 5prealpha's allphone search frees an utterance's segment list only when the next one
+    // starts, never in ps_free (LeakSanitizer, fuzz_pocketsphinx): an empty utterance frees it.
+    ps_start_utt(decoder);
+    ps_end_utt(decoder);
     if (!scores.empty()) {
         std::vector<double> sorted = scores;
         std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
