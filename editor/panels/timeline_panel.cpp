@@ -17,6 +17,7 @@
 #include "articula/editing/sound_retime.hpp"
 #include "articula/speech/frame_sampler.hpp"
 #include "audio/audio_player.hpp"
+#include "panels/low_confidence_markers.hpp"
 #include "session/editor.hpp"
 #include "session/language_hint.hpp"
 #include "ui/widgets.hpp"
@@ -113,6 +114,19 @@ void Editor::drawTimelineWindow() {
         // The transcript edited after an align: the offer to align it again.
         if (take_.take && take_.take->alignment && playback_.text != take_.take->transcript) {
             actionButton("take.align", "Re-align the edited transcript###realign offer", true);
+            ImGui::SameLine();
+        }
+        // An aligned take: which aligner made it and how many spans to check.
+        if (take_.take && take_.take->alignment) {
+            const Alignment& al = *take_.take->alignment;
+            const std::string said =
+                "aligner " + (al.aligner.empty() ? std::string("?") : al.aligner) + ", " +
+                std::to_string(al.lowConfidenceSpans.size()) + " low-confidence";
+            ImGui::TextDisabled("%s", said.c_str());
+            ui::record("aligner", "text",
+                       {{"text", said},
+                        {"aligner", al.aligner},
+                        {"low_confidence", al.lowConfidenceSpans.size()}});
             ImGui::SameLine();
         }
         // A transcript in another alphabet than the take's voice reads: say so, and what to do.
@@ -255,6 +269,8 @@ void Editor::drawTimelineCanvas() {
     if (wordRow)
         drawTakeWords(wordMin, wordMax, xOf, secondsPerPixel, activated, active, deactivated,
                       hovered);
+    if (take_.take && take_.take->alignment)
+        drawLowConfidenceMarkers(*take_.take->alignment, waveMin, waveMax, xOf, s);
     drawTakeBoundaries(waveMin, waveMax, xOf, secondsPerPixel, activated, active, deactivated,
                        hovered);
     const bool boundaryDrag = take_.drag.active();

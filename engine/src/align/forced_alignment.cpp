@@ -22,6 +22,7 @@ struct Prepared {
     SpectralFeatures features;
     VoiceActivity activity;
     FeatureMatrix matrix;
+    std::vector<bool> quiet;  // per matrix frame: under the speech threshold (a free warp run)
 };
 
 Prepared prepare(const AudioClip& clip, const AlignOptions& o) {
@@ -58,6 +59,9 @@ Prepared prepare(const AudioClip& clip, const AlignOptions& o) {
             1.0f);
         row[2 * d] = loud * static_cast<float>(o.loudnessWeight);
     }
+    p.quiet.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+        p.quiet[k] = p.features.energyDb[k] < static_cast<float>(p.activity.thresholdDb);
     return p;
 }
 
@@ -68,6 +72,26 @@ FeatureMatrix slice(const FeatureMatrix& m, std::size_t from, std::size_t to) {
     s.values.assign(m.values.begin() + static_cast<long>(from * m.dimension),
                     m.values.begin() + static_cast<long>(to * m.dimension));
     return s;
+}
+
+// Phonemes under `threshold` flagged low, each word as confident as its least confident
+// phoneme, runs of flagged phonemes the take's low-confidence spans (both aligners).
+void flagLowConfidence(Alignment& a, double threshold) {
+    for (AlignedWord& w : a.words) w.confidence = 1.0;
+    a.lowConfidenceSpans.clear();
+    for (std::size_t k = 0; k < a.phonemes.size(); ++k) {
+        AlignedPhoneme& p = a.phonemes[k];
+        p.lowConfidence = p.confidence < threshold;
+        if (p.word >= 0 && static_cast<std::size_t>(p.word) < a.words.size()) {
+            AlignedWord& w = a.words[static_cast<std::size_t>(p.word)];
+            w.confidence = std::min(w.confidence, p.confidence);
+        }
+        if (!p.lowConfidence) continue;
+        if (k > 0 && a.phonemes[k - 1].lowConfidence && !a.lowConfidenceSpans.empty())
+            a.lowConfidenceSpans.back().end = p.end;
+        else
+            a.lowConfidenceSpans.push_back({p.start, p.end});
+    }
 }
 
 struct SegmentPoint {
@@ -259,7 +283,8 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
             placeBilabialClosures(a, recording, closures);
         }
         enforceMinimumDurations(a, options.minPhonemeSeconds, options.minWordSeconds);
-        for (AlignedPhoneme& p : a.phonemes) p.lowConfidence = p.confidence < options.lowConfidence;
+        flagLowConfidence(a, options.lowConfidence);
+        a.aligner = "pocketsphinx";
         if (stats) {
             *stats = {};
             stats->aligner = "pocketsphinx";
@@ -286,6 +311,7 @@ Alignment alignRecording(const AudioClip& recording, std::string_view transcript
         }
     }
     bestStats.aligner = "dtw";
+    best->aligner = "dtw";
     bestStats.fallback = fallback;
     if (stats) *stats = bestStats;
     return std::move(*best);
@@ -353,8 +379,12 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
             continue;
         }
         std::size_t cells = 0;
+        const WarpQuiet quiet{{rec.quiet.begin() + static_cast<long>(a.rec),
+                               rec.quiet.begin() + static_cast<long>(b.rec)},
+                              {ref.quiet.begin() + static_cast<long>(a.ref),
+                               ref.quiet.begin() + static_cast<long>(b.ref)}};
         const auto path = warpPath(slice(rec.matrix, a.rec, b.rec), slice(ref.matrix, a.ref, b.ref),
-                                   o.warp, &cells);
+                                   o.warp, &cells, &quiet);
         visited += cells;
         for (const WarpCell& c : path) {
             const std::size_t j = a.ref + c.b;
@@ -462,7 +492,6 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
         clipOutOfSilence(out, s);
     }
     if (o.closuresFromSignal) placeBilabialClosures(out, recording, o.closures, anchors);
-    for (AlignedPhoneme& p : out.phonemes) p.lowConfidence = p.confidence < o.lowConfidence;
     splitMergedWords(out, transcript);
     if (anchors.empty()) enforceMinimumDurations(out, o.minPhonemeSeconds, o.minWordSeconds);
     std::vector<bool> seen(out.words.size(), false);
@@ -477,15 +506,9 @@ Alignment alignToReference(const AudioClip& recording, const Synthesis& referenc
             }
             w.start = std::min(w.start, p.start);
             w.end = std::max(w.end, p.end);
-            w.confidence = std::min(w.confidence, p.confidence);
-        }
-        if (p.lowConfidence) {
-            if (k > 0 && out.phonemes[k - 1].lowConfidence && !out.lowConfidenceSpans.empty())
-                out.lowConfidenceSpans.back().end = p.end;
-            else
-                out.lowConfidenceSpans.push_back({p.start, p.end});
         }
     }
+    flagLowConfidence(out, o.lowConfidence);
     if (stats) {
         double total = 0;
         for (float c : pathCosts) total += c;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "articula/align/pocketsphinx_recognition.hpp"
 #include "articula/audio/audio_file.hpp"
 
 namespace articula {
@@ -61,6 +62,58 @@ TEST(PocketSphinxAlignment, AutoIsPocketSphinxForEnglishUnknownWordsByESpeakDtwO
     alignRecording(clip, kText, o, {}, &stats);
     EXPECT_EQ(stats.aligner, "dtw");
     EXPECT_TRUE(pocketsphinxUnknownWords("Hello, himselfz world").empty());
+}
+
+TEST(PocketSphinxAlignment, AWordTheActorDoesNotSayIsLowConfidence) {
+    SKIP_WITHOUT_POCKETSPHINX();
+    const AudioClip clip = clip0930();
+    AlignOptions o;
+    o.aligner = AlignerKind::PocketSphinx;
+    const Alignment right = alignRecording(clip, kText, o);
+    std::size_t flagged = 0;  // the phones the path squeezed (4 of 32)
+    for (const AlignedPhoneme& p : right.phonemes) flagged += p.lowConfidence;
+    EXPECT_GT(flagged, 0u);
+    EXPECT_LE(flagged, right.phonemes.size() / 4);
+    // "not" is not in the recording: the path squeezes it in, its frames hardly match.
+    const Alignment wrong =
+        alignRecording(clip, "he might not even have been made amiable himself", o);
+    ASSERT_EQ(wrong.words.size(), 9u);
+    const AlignedWord& added = wrong.words[2];
+    EXPECT_EQ(added.text, "not");
+    EXPECT_LT(added.confidence, 0.5);
+    bool marked = false;
+    for (const TimeSpan& s : wrong.lowConfidenceSpans)
+        marked = marked || (s.start < added.end && added.start < s.end);
+    EXPECT_TRUE(marked);
+    for (const AlignedPhoneme& p : wrong.phonemes) {
+        if (p.word == 2) {
+            EXPECT_TRUE(p.lowConfidence) << p.mnemonic;
+        }
+    }
+}
+
+TEST(PocketSphinxPhoneLoop, HearsPhonesOnlyWhereThereIsSpeech) {
+    SKIP_WITHOUT_POCKETSPHINX();
+    // 0930: 0.22 s of lead-in silence, speech to ~3.0 s, then silence to 3.29 s.
+    AudioClip clip = clip0930();
+    // One more second of silence in the middle: the mouth must rest there.
+    const auto at = static_cast<std::size_t>(1.5 * clip.sampleRate);
+    clip.samples.insert(clip.samples.begin() + static_cast<long>(at),
+                        static_cast<std::size_t>(clip.sampleRate), 0.0f);
+    const Alignment a = recognizePhones(clip);
+    EXPECT_EQ(a.aligner, "pocketsphinx phone loop");
+    ASSERT_GE(a.phonemes.size(), 15u);  // ~32 phones spoken
+    bool closure = false;
+    for (const AlignedPhoneme& p : a.phonemes) {
+        EXPECT_FALSE(p.mnemonic.empty());
+        EXPECT_GE(p.start, 0.15) << p.mnemonic;
+        EXPECT_TRUE(p.end <= 1.5 + 0.05 || p.start >= 2.5 - 0.05)
+            << p.mnemonic << " " << p.start << "-" << p.end;
+        closure = closure || p.mnemonic == "m" || p.mnemonic == "b" || p.mnemonic == "p";
+    }
+    EXPECT_TRUE(closure);  // "might", "been made", "amiable", "himself"
+    for (std::size_t k = 1; k < a.phonemes.size(); ++k)
+        EXPECT_GE(a.phonemes[k].start, a.phonemes[k - 1].end - 1e-9);
 }
 
 TEST(PocketSphinxAlignment, ArpabetToESpeak) {
