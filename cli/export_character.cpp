@@ -71,14 +71,8 @@ int exportCharacter(const CharacterExportCliOptions& o, PhraseOptions phrase,
         if (hasPhrase(phrase)) {
             phrase.library = o.character;  // the character's fitted library speaks
             p.emplace(preparePhrase(phrase, "export"));
-            // Named after the text; after the cue file or recording when there is none (their
-            // bytes are not a name).
-            const std::string source = !phrase.cues.empty() ? phrase.cues : phrase.audio;
-            const std::string name = textGiven(phrase) || !phrase.file.empty() || source.empty()
-                                         ? p->input.bytes
-                                         : std::filesystem::path(source).stem().string();
             options.timeline = &*p->timeline;
-            options.animationName = gltfAnimationName(name);
+            options.animationName = gltfAnimationName(phraseName(phrase, *p));
         }
         const CharacterFileExportResult r = exportCharacterFile(c, o.character, options, output);
         const CharacterExportSummary& s = r.summary;

@@ -18,6 +18,8 @@
 #include "articula/io/terminal_text.hpp"
 #include "audio/audio_player.hpp"
 #include "session/editor.hpp"
+#include "session/language_hint.hpp"
+#include "ui/boundary_fan.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -71,8 +73,11 @@ void Editor::openAudio(const std::string& path) {
         take.voice = takeVoice();
         const double length = clip->duration();
         adoptTake(std::move(take), std::move(clip), "");
-        setStatus("Opened " + path + " (" + seconds(length) + "): press Align to align \"" +
-                  take_.take->transcript + "\" (voice " + take_.take->voice + ")");
+        const auto mismatch = languageMismatch(take_.take->transcript, take_.take->voice);
+        setStatus(mismatch
+                      ? *mismatch
+                      : "Opened " + path + " (" + seconds(length) + "): press Align to align \"" +
+                            take_.take->transcript + "\" (voice " + take_.take->voice + ")");
     } catch (const std::exception& e) {
         showError("Cannot open the recording", e.what());
     }
@@ -130,7 +135,11 @@ void Editor::alignTake() {
             playback_.text != take_.take->transcript
                 ? makeAlignTranscript(*take_.take, playback_.text, *take_.recording, options)
                 : makeRealign(*take_.take, *take_.recording, options);
-        if (pushTake(std::move(command)))
+        const auto mismatch = languageMismatch(playback_.text, take_.take->voice);
+        if (!pushTake(std::move(command))) return;
+        if (mismatch)
+            setStatus(*mismatch);
+        else
             setStatus("Aligned " + std::to_string(take_.take->alignment->phonemes.size()) +
                       " phonemes of " + std::to_string(take_.take->alignment->words.size()) +
                       " words" +
@@ -168,7 +177,9 @@ bool Editor::takeTimeline() {
                                         kDefaultLeadSeconds);
     Speech speech = articula::speak(take_.take->transcript, doc_.library(), options, source);
     playback_.textReports.clear();
-    for (const TextReport& r : speech.reports) playback_.textReports.push_back(r.message);
+    playback_.unmappedPhonemes = playback_.unspokenNumbers = 0;
+    playback_.firstNumberReport.clear();
+    for (const TextReport& r : speech.reports) playback_.textReports.push_back(placedMessage(r));
     playback_.timeline.emplace(std::move(speech.timeline));
     playback_.spokenText = take_.take->transcript;
     return true;
@@ -202,31 +213,60 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
         const Sound& sound = playback_.timeline->sounds()[playback_.timeline->soundAt(t)].sound;
         return sound.kind == Sound::Kind::Letter ? sound.key : "";
     };
-    int index = 0;
+    // Every boundary drawn: each phoneme's start, and its end where the next does not start
+    // there. Stacked ones (zero-length phonemes) spread under the cursor (boundary_fan.hpp).
+    struct Boundary {
+        std::size_t phoneme = 0;
+        BoundaryCorrection::Edge edge = BoundaryCorrection::Edge::Start;
+        double time = 0.0;
+    };
+    std::vector<Boundary> boundaries;
+    std::vector<float> xs;
     for (std::size_t k = 0; k < al.phonemes.size(); ++k) {
         const AlignedPhoneme& p = al.phonemes[k];
-        const bool endShown = k + 1 == al.phonemes.size() || al.phonemes[k + 1].start != p.end;
-        for (int e = 0; e < (endShown ? 2 : 1); ++e) {
-            const auto edge =
-                e == 0 ? BoundaryCorrection::Edge::Start : BoundaryCorrection::Edge::End;
-            const double t = e == 0 ? p.start : p.end;
-            const float x = xOf(t);
-            const bool fixed = corrected(k, edge);
-            const ImU32 colour = fixed             ? IM_COL32(255, 210, 80, 255)
-                                 : p.lowConfidence ? IM_COL32(230, 110, 90, 200)
-                                                   : IM_COL32(200, 200, 220, 140);
+        boundaries.push_back({k, BoundaryCorrection::Edge::Start, p.start});
+        if (k + 1 == al.phonemes.size() || al.phonemes[k + 1].start != p.end)
+            boundaries.push_back({k, BoundaryCorrection::Edge::End, p.end});
+    }
+    for (const Boundary& b : boundaries) xs.push_back(xOf(b.time));
+    const bool inBand = hovered && mouse.y >= min.y && mouse.y <= max.y;
+    const BoundaryFan fan = spreadUnderCursor(
+        xs, r, 2.0f * s, inBand && !drag.active() ? std::optional<float>(mouse.x) : std::nullopt);
+    for (std::size_t index = 0; index < boundaries.size(); ++index) {
+        const Boundary& bd = boundaries[index];
+        const AlignedPhoneme& p = al.phonemes[bd.phoneme];
+        const bool spread = int(index) >= fan.first && int(index) <= fan.last;
+        const float x = fan.xs[index];
+        const bool fixed = corrected(bd.phoneme, bd.edge);
+        const ImU32 colour = fixed             ? IM_COL32(255, 210, 80, 255)
+                             : p.lowConfidence ? IM_COL32(230, 110, 90, 200)
+                                               : IM_COL32(200, 200, 220, 140);
+        if (spread) {
+            // Drawn where it can be grabbed, a leg down to where it is.
+            const float knee = max.y - 8.0f * s;
+            dl->AddLine({x, min.y}, {x, knee}, colour, 2.0f * s);
+            dl->AddLine({x, knee}, {xs[index], max.y}, colour, 1.0f);
+        } else {
             dl->AddLine({x, min.y}, {x, max.y}, colour, fixed ? 2.0f * s : 1.0f);
-            ui::recordRect("boundary " + std::to_string(index), p.mnemonic, "boundary",
-                           {x - r, min.y}, {x + r, max.y},
-                           {{"phoneme", k},
-                            {"edge", e == 0 ? "start" : "end"},
-                            {"time", t},
-                            {"mnemonic", p.mnemonic},
-                            {"corrected", fixed}});
-            ++index;
-            if (hovered && std::abs(mouse.x - x) <= r && mouse.y >= min.y && mouse.y <= max.y)
-                hit = Hit{k, edge};
         }
+        const bool start = bd.edge == BoundaryCorrection::Edge::Start;
+        ui::recordRect("boundary " + std::to_string(index), p.mnemonic, "boundary", {x - r, min.y},
+                       {x + r, max.y},
+                       {{"phoneme", bd.phoneme},
+                        {"edge", start ? "start" : "end"},
+                        {"time", bd.time},
+                        {"mnemonic", p.mnemonic},
+                        {"corrected", fixed},
+                        {"spread", spread}});
+        if (inBand && std::abs(mouse.x - x) <= r) {
+            hit = Hit{bd.phoneme, bd.edge};
+            if (spread && !drag.active())
+                ImGui::SetTooltip("%s of %s at %.3f s", start ? "start" : "end", p.mnemonic.c_str(),
+                                  bd.time);
+        }
+    }
+    for (std::size_t k = 0; k < al.phonemes.size(); ++k) {
+        const AlignedPhoneme& p = al.phonemes[k];
         // The phoneme over its span and the pose it speaks ("m → м"), where that fits, else the
         // mnemonic alone; hovering the span says all of it.
         const float a = xOf(p.start), b = xOf(p.end);
@@ -244,8 +284,7 @@ void Editor::drawTakeBoundaries(ImVec2 min, ImVec2 max, const std::function<floa
                         IM_COL32(220, 230, 220, 255), shown.c_str());
         ui::recordRect("phoneme " + std::to_string(k), p.mnemonic, "phoneme", {a, min.y},
                        {b, max.y}, {{"label", full}, {"shown", shown}, {"pose", pose}});
-        if (hovered && !hit && !drag.active() && mouse.x >= a && mouse.x < b && mouse.y >= min.y &&
-            mouse.y <= max.y)
+        if (inBand && !hit && !drag.active() && fan.first < 0 && mouse.x >= a && mouse.x < b)
             ImGui::SetTooltip("phoneme %s%s\n%.3f – %.3f s, confidence %.2f%s", p.mnemonic.c_str(),
                               pose.empty() ? "" : (" → pose " + pose).c_str(), p.start, p.end,
                               p.confidence, p.lowConfidence ? " (low)" : "");
@@ -538,6 +577,10 @@ nlohmann::json Editor::takeState() const {
                                 {"end", p.end},
                                 {"word", p.word},
                                 {"low_confidence", p.lowConfidence}});
+    nlohmann::json lowConfidence = nlohmann::json::array();
+    if (take_.take->alignment)
+        for (const TimeSpan& span : take_.take->alignment->lowConfidenceSpans)
+            lowConfidence.push_back({span.start, span.end});
     nlohmann::json words = nlohmann::json::array();
     if (take_.take->alignment)
         for (const AlignedWord& w : take_.take->alignment->words)
@@ -548,6 +591,8 @@ nlohmann::json Editor::takeState() const {
             {"transcript", take_.take->transcript},
             {"voice", take_.take->voice},
             {"aligned", take_.take->alignment.has_value()},
+            {"aligner", take_.take->alignment ? take_.take->alignment->aligner : ""},
+            {"low_confidence", lowConfidence},
             {"phonemes", phonemes},
             {"corrections", take_.take->corrections.size()},
             {"words", words},

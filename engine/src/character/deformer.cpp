@@ -125,10 +125,25 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
         std::sort(n.begin(), n.end());
         n.erase(std::unique(n.begin(), n.end()), n.end());
     }
+    // The smoothing's reach is a share of the mouth, whatever the mesh's density: neighbour
+    // averaging spreads about sqrt(rounds) edges, so the rounds grow with the square of how
+    // much shorter the edges are than the VALID avatar's (4 rounds at 0.136 of the mouth's
+    // half-width; the denser ICT head gets 8 and loses most of its folds under U).
+    double edgeSum = 0;
+    std::size_t edges = 0;
+    for (std::size_t k = 0; k < next.size(); ++k)
+        for (const int q : next[k]) {
+            edgeSum +=
+                glm::length(p.positions[vertices[k]] - p.positions[vertices[std::size_t(q)]]);
+            ++edges;
+        }
+    const double edge = edges > 0 ? edgeSum / double(edges) / std::max(1e-12, mouthHalfWidth) : 1.0;
+    const double reference = 0.136;
+    const int kRounds =
+        int(std::clamp(std::lround(4.0 * (reference / edge) * (reference / edge)), 4L, 16L));
     const int nc = spec_.nu * spec_.nv;
     std::vector<float> dense(nc, 0.0f);
     std::vector<int> touched;
-    constexpr int kRounds = 4;
     for (int round = 0; round < kRounds; ++round) {
         std::vector<std::vector<std::pair<int, float>>> next_weights(weights.size());
         for (std::size_t k = 0; k < weights.size(); ++k) {
@@ -157,6 +172,7 @@ void Deformer::smoothWeights(const CharacterPrimitive& p,
 
 Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
     : character_(&character),
+      mesh_(&mesh),
       field_(character.library),
       spec_(character.library.head.spec),
       basisU_(spec_.nu, spec_.orderU),
@@ -374,6 +390,19 @@ Deformer::Deformer(const CharacterFile& character, const CharacterMesh& mesh)
             jawSamples_.push_back(stencil(u, v));
         }
     for (const auto& s : jawSamples_) jawRest_.push_back(place(s, glm::dvec3(0.0), restNet_));
+}
+
+std::vector<Deformer::VertexMotion> Deformer::vertexMotion(int primitive) const {
+    std::vector<VertexMotion> motion(mesh_->primitives.at(std::size_t(primitive)).positions.size(),
+                                     VertexMotion::Still);
+    for (const Moving& m : parts_) {
+        if (m.primitive != primitive) continue;
+        for (const auto v : m.vertices) motion[v] = VertexMotion::Bends;
+        for (std::size_t k = 0; k < m.jawVertices.size(); ++k)
+            motion[m.jawVertices[k]] =
+                m.jawWeight[k] == 1.0f ? VertexMotion::Jaw : VertexMotion::Bends;
+    }
+    return motion;
 }
 
 const Deformer::SurfaceBinding* Deformer::bindingOf(int primitive, std::uint32_t vertex) const {
