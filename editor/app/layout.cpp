@@ -100,6 +100,7 @@ void Editor::drawLibraryWindow() {
             tab("Muscles", Panel::Muscles, &Editor::drawMusclesList);
             tab("Net", Panel::Net, &Editor::drawNetList);
             tab("Info", Panel::Info, &Editor::drawLibraryInfo);
+            if (character_) tab("Parts", Panel::Parts, &Editor::drawCharacterParts);
             panelRequest_.reset();
             ImGui::EndTabBar();
         }
@@ -120,6 +121,7 @@ void Editor::drawInspectorWindow() {
                 drawNetInspector();
                 break;
             case Panel::Info:
+            case Panel::Parts:
                 drawPoseInspector();
                 break;
         }

@@ -66,6 +66,11 @@ std::unique_ptr<CharacterDocument> CharacterDocument::open(const std::string& ch
     character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath);
     d->scene_ =
         render::characterScene(std::move(file), std::move(mesh), where, render::ViewPreset::Front);
+    for (const auto& p : d->scene_.mesh->primitives) {
+        d->setup_.partNames.push_back(p.name);
+        d->setup_.roles.push_back(p.role);
+    }
+    d->setup_.landmarks = d->scene_.file->landmarks;
     const character::Similarity& s = d->scene_.file->headToMesh;
     for (const auto& p : d->scene_.mesh->primitives) {
         std::vector<glm::vec3> head(p.positions.size());
@@ -99,6 +104,13 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
     character::CharacterFile out = *scene_.file;
     out.library = library;
     out.meshPath = pathFromCharacter(meshPath_, path);
+    out.landmarks = setup_.landmarks;
+    // Each file part names its primitive by (mesh, primitive), as loadCharacterMesh read it.
+    const auto& primitives = scene_.mesh->primitives;
+    for (auto& part : out.parts)
+        for (std::size_t k = 0; k < primitives.size() && k < setup_.roles.size(); ++k)
+            if (primitives[k].mesh == part.mesh && primitives[k].primitive == part.primitive)
+                part.role = setup_.roles[k];
     try {
         character::saveCharacterFile(out, path);
     } catch (const std::exception& e) {
@@ -106,8 +118,26 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
     }
     path_ = path;
     scene_.file->meshPath = out.meshPath;
+    scene_.file->landmarks = out.landmarks;
+    scene_.file->parts = out.parts;
     meshMoved_ = false;
     return {};
+}
+
+glm::vec3 partRoleTint(character::PartRole role) {
+    switch (role) {
+        case character::PartRole::Skin:
+            return {0.85f, 0.62f, 0.50f};
+        case character::PartRole::Eyes:
+            return {0.25f, 0.55f, 0.95f};
+        case character::PartRole::UpperTeeth:
+            return {0.95f, 0.90f, 0.30f};
+        case character::PartRole::LowerTeeth:
+            return {0.90f, 0.35f, 0.75f};
+        case character::PartRole::Other:
+            break;
+    }
+    return {0.55f, 0.55f, 0.55f};
 }
 
 }  // namespace articula::editor

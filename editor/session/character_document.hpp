@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "articula/character/mesh_picking.hpp"
+#include "articula/editing/character_commands.hpp"
 #include "articula/render/character_scene.hpp"
 #include "articula/surface/surface_pick.hpp"
 
@@ -32,6 +33,9 @@ struct MeshProblem {
 // Looks at the mesh the character file names: nullopt when it is there and unchanged.
 std::optional<MeshProblem> checkCharacterMesh(const character::CharacterFile& file,
                                               const std::string& characterPath);
+
+// The colour the Parts step tints a part of `role` with (linear RGB, 0..1).
+glm::vec3 partRoleTint(character::PartRole role);
 
 class CharacterDocument {
   public:
@@ -57,12 +61,19 @@ class CharacterDocument {
     const std::vector<std::vector<glm::vec3>>& shownHead() const { return shownHead_; }
     std::uint64_t poseRevision() const { return poseRevision_; }
 
+    // The parts' roles and the landmarks as the user confirms them (the Parts and Landmarks
+    // steps): changed only through character_commands.hpp's Commands on the document's undo
+    // stack, saved with the file. The deformer keeps the roles of the last fit until a refit.
+    CharacterSetup& setup() { return setup_; }
+    const CharacterSetup& setup() const { return setup_; }
+
     // The skin under a view ray (head space), as (u, v) on the head's surface through the
     // bind; nullopt when the ray misses the skin or hits it outside the face.
     std::optional<character::SurfacePoint> pick(const Ray& ray) const;
 
     // Writes the character file atomically at `path` (and makes it path()): the file's parts,
-    // landmarks and fit with `library`, the mesh's path relative to the new file's folder.
+    // landmarks (setup()'s) and fit with `library`, the mesh's path relative to the new file's
+    // folder.
     // "" on success, else the error.
     std::string save(const PoseLibrary& library, const std::string& path);
 
@@ -71,6 +82,7 @@ class CharacterDocument {
     std::string path_, meshPath_;
     bool meshMoved_ = false;
     render::CharacterScene scene_;
+    CharacterSetup setup_;
     std::vector<std::vector<glm::vec3>> restHead_, posedFit_, shownHead_, deltas_;
     std::uint64_t poseRevision_ = 0;
 };

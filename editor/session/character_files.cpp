@@ -66,6 +66,8 @@ void Editor::closeCharacter() {
     clearVisemeStrip();
     character_.reset();
     characterRenderer_.reset();
+    characterTint_.reset();
+    characterTintFor_ = ~std::uint64_t(0);
     characterDrawn_ = ~std::uint64_t(0);
 }
 

@@ -74,7 +74,7 @@ namespace articula::editor {
 inline constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBackground;
 
-enum class Panel { Poses, Muscles, Net, Info };
+enum class Panel { Poses, Muscles, Net, Info, Parts };  // Parts: with a character only
 enum class FileDialogMode {
     None,
     Open,
@@ -335,6 +335,9 @@ class Editor {
     void clearVisemeStrip();   // its textures (the window's context current)
     // ---- viewport/character_view.cpp
     void drawCharacter(int w, int h);  // into the bound framebuffer and viewport
+    bool characterTinted() const;      // the Parts step: each part in its role's colour
+    // ---- panels/character_parts_panel.cpp: the Parts step
+    void drawCharacterParts();
     std::optional<GridPosition> pickCharacterGrid(ImVec2 mouse) const;
 
     // ---- dialogs/character_export_dialog.cpp
@@ -531,6 +534,9 @@ class Editor {
     std::string visemeStripError_;
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
     std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
+    // The Parts step's tinted copy of the mesh, and the setup revision it shows.
+    std::unique_ptr<render::MeshRenderer> characterTint_;
+    std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;
     bool characterSurface_ = false;                     // View > Head surface over the character
     struct FindMesh {
         std::optional<MeshProblem> problem;

@@ -7,6 +7,16 @@
 #include "session/editor.hpp"
 
 namespace articula::editor {
+namespace {
+
+// The parts' roles and the landmarks as the Parts and Landmarks steps left them.
+nlohmann::json rolesOf(const CharacterSetup& setup) {
+    nlohmann::json roles = nlohmann::json::array();
+    for (const auto role : setup.roles) roles.push_back(std::string(character::partRoleName(role)));
+    return roles;
+}
+
+}  // namespace
 
 // ---- The ui-map's state ----------------------------------------------------------------------
 
@@ -55,6 +65,8 @@ nlohmann::json Editor::observableState() const {
             {"vertices", character_->scene().mesh->vertexCount()},
             {"posed", character_->poseRevision()},
             {"surface", characterSurface_},
+            {"roles", rolesOf(character_->setup())},
+            {"tinted", characterTinted()},
             {"visemes", visemeStrip_.size()},
             {"visemes_current",
              visemeStripFor_ == std::make_tuple(documentSerial_, doc_.revision()) && !visemeJob_}};

@@ -27,7 +27,33 @@ void Editor::drawCharacter(int w, int h) {
             characterRenderer_->setPositions(p, shown[p]);
         characterDrawn_ = character_->poseRevision();
     }
-    characterRenderer_->draw(view_.camera, w, h);
+    if (!characterTinted()) {
+        characterRenderer_->draw(view_.camera, w, h);
+        return;
+    }
+    // The Parts step: the shown positions, each part flat in its role's colour, rebuilt when a
+    // role or the pose changes (a still step: no playback to keep up with).
+    const CharacterSetup& setup = character_->setup();
+    const std::uint64_t key = setup.revision * 1000003u + character_->poseRevision();
+    if (!characterTint_ || characterTintFor_ != key) {
+        characterTint_ = std::make_unique<render::MeshRenderer>();
+        const auto& shown = character_->shownHead();
+        for (std::size_t k = 0; k < scene.scene.parts.size(); ++k) {
+            const auto& p = scene.scene.parts[k];
+            render::MeshMaterial m;
+            const glm::vec3 c =
+                k < setup.roles.size() ? partRoleTint(setup.roles[k]) : glm::vec3(0.5f);
+            m.baseColour = {c.r, c.g, c.b, 1.0f};
+            m.doubleSided = p.material.doubleSided;
+            characterTint_->addPart({shown[k], {}, {}, p.triangles, m, p.closed});
+        }
+        characterTintFor_ = key;
+    }
+    characterTint_->draw(view_.camera, w, h);
+}
+
+bool Editor::characterTinted() const {
+    return character_ && panel_ == Panel::Parts;
 }
 
 std::optional<GridPosition> Editor::pickCharacterGrid(ImVec2 mouse) const {

@@ -455,6 +455,9 @@ std::vector<DamageRect> Editor::viewportDamage() {
         return {};
     }
     updateMarkers();
+    // The Parts step's tint (opened, closed, a role changed) is part of the image.
+    const std::uint64_t tint = characterTinted() ? character_->setup().revision * 2 + 1 : 0;
+    if (tint != characterTintKey_) characterTintKey_ = tint, surfaceMoved();
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;
     viewKey_ = {sceneVersion_,

@@ -8,7 +8,8 @@
 # character again; Save writes the character file. Then the mesh is
 # moved away between two runs: File > Open of the character asks where it is (saying it is
 # missing), opens with
-# the new place and saves it; a changed mesh is named as changed, and File > New character
+# the new place and saves it; the Parts tab changes a part's role (tinted by role) and Ctrl+Z
+# restores it; a changed mesh is named as changed, and File > New character
 # from mesh… fits it in the editor.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
@@ -91,6 +92,29 @@ print("placed on the mesh at", placed, "undo:", m["state"]["undo"])
 if not (placed[0] < 20 and 3 < placed[1] < 15):
     fail("the centre %s is not where the click on the mesh was (left of the midline, mouth height)"
          % placed)
+
+# The Parts step: the Parts tab lists the mesh's parts with their roles and tints the viewport
+# by role; one click changes a role through the undo stack, Ctrl+Z restores it.
+ed.click("Library/Parts")
+m = ed.wait(lambda m: m["state"]["character"]["tinted"], "the Parts step's tint")
+roles = m["state"]["character"]["roles"]
+print("roles:", roles)
+if len(roles) != m["state"]["character"]["parts"] or "skin" not in roles:
+    fail("the Parts step does not list every part with a role: %s" % roles)
+k = roles.index("skin")
+tinted = ed.screenshot(shot, keep_as=os.path.join(work, "parts.png"))
+t = mouth_region(tinted)
+if sum(1 for p, q in zip(a, t) if max(abs(p[i] - q[i]) for i in range(3)) > 24) < 0.2 * len(a):
+    fail("the Parts step does not tint the character")
+ed.click("Library/Parts/part %d/other" % k)
+m = ed.wait(lambda m: m["state"]["character"]["roles"][k] == "other", "part %d made other" % k)
+if not m["state"]["dirty"] or "role" not in m["state"]["undo"].lower():
+    fail("the role change is not an undoable edit: %s" % m["state"]["undo"])
+ed.move(5, 300)
+ed.key("ctrl+z")
+ed.wait(lambda m: m["state"]["character"]["roles"] == roles, "the role restored by undo")
+ed.click("Library/Muscles")
+ed.wait(lambda m: not m["state"]["character"]["tinted"], "the tint gone with the Parts step")
 
 # Export > Character with visemes…: the user's own file with the Oculus visemes, on a worker
 # thread; the Khronos validator and three.js read it back (when ./test installed them).
