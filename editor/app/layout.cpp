@@ -101,6 +101,7 @@ void Editor::drawLibraryWindow() {
             tab("Net", Panel::Net, &Editor::drawNetList);
             tab("Info", Panel::Info, &Editor::drawLibraryInfo);
             if (character_) tab("Parts", Panel::Parts, &Editor::drawCharacterParts);
+            if (character_) tab("Landmarks", Panel::Landmarks, &Editor::drawCharacterLandmarks);
             panelRequest_.reset();
             ImGui::EndTabBar();
         }
@@ -122,6 +123,7 @@ void Editor::drawInspectorWindow() {
                 break;
             case Panel::Info:
             case Panel::Parts:
+            case Panel::Landmarks:
                 drawPoseInspector();
                 break;
         }

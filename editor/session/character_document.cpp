@@ -100,6 +100,24 @@ std::optional<character::SurfacePoint> CharacterDocument::pick(const Ray& ray) c
     return character::surfacePointOf(*scene_.deformer, *scene_.mesh, *hit);
 }
 
+glm::dvec3 CharacterDocument::fitToHead(const glm::dvec3& fit) const {
+    return scene_.file->headToMesh.toHead(fit);
+}
+
+std::optional<glm::dvec3> CharacterDocument::pickRestSkin(const Ray& ray) const {
+    const auto hit = character::pickMesh(*scene_.mesh, ray.origin, ray.direction,
+                                         character::PickParts::SkinOnly, &restHead_);
+    if (!hit) return std::nullopt;
+    // The hit's triangle and weights on the fit-space positions (the hit point itself lies on
+    // the head-space copy).
+    const auto& prim = scene_.mesh->primitives[hit->primitive];
+    glm::dvec3 p(0.0);
+    for (int c = 0; c < 3; ++c)
+        p += hit->barycentric[c] *
+             glm::dvec3(prim.positions[prim.triangles[3 * std::size_t(hit->triangle) + c]]);
+    return p;
+}
+
 std::string CharacterDocument::save(const PoseLibrary& library, const std::string& path) {
     character::CharacterFile out = *scene_.file;
     out.library = library;

@@ -71,6 +71,12 @@ class CharacterDocument {
     // bind; nullopt when the ray misses the skin or hits it outside the face.
     std::optional<character::SurfacePoint> pick(const Ray& ray) const;
 
+    // A fit-space point (a landmark) in the head space the viewport shows.
+    glm::dvec3 fitToHead(const glm::dvec3& fit) const;
+    // The rest skin under a view ray (head space), as a fit-space point: where a dragged
+    // landmark snaps to. nullopt when the ray misses the skin.
+    std::optional<glm::dvec3> pickRestSkin(const Ray& ray) const;
+
     // Writes the character file atomically at `path` (and makes it path()): the file's parts,
     // landmarks (setup()'s) and fit with `library`, the mesh's path relative to the new file's
     // folder.

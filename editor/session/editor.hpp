@@ -74,7 +74,7 @@ namespace articula::editor {
 inline constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBackground;
 
-enum class Panel { Poses, Muscles, Net, Info, Parts };  // Parts: with a character only
+enum class Panel { Poses, Muscles, Net, Info, Parts, Landmarks };  // the last two: a character
 enum class FileDialogMode {
     None,
     Open,
@@ -338,6 +338,14 @@ class Editor {
     bool characterTinted() const;      // the Parts step: each part in its role's colour
     // ---- panels/character_parts_panel.cpp: the Parts step
     void drawCharacterParts();
+    // ---- panels/character_landmarks_panel.cpp: the Landmarks step (Re-detect)
+    void drawCharacterLandmarks();
+    // ---- viewport/character_landmarks_view.cpp: the landmarks and lip seam over the mesh
+    bool characterLandmarksShown() const { return character_ && panel_ == Panel::Landmarks; }
+    void drawLandmarkOverlay(ImDrawList* dl);
+    bool beginLandmarkDrag(ImVec2 mouse);  // true: a landmark was grabbed (one undo group)
+    void dragLandmark(ImVec2 mouse);       // snaps it to the rest skin under the mouse
+    void endLandmarkDrag();                // retraces the seam into the same step
     std::optional<GridPosition> pickCharacterGrid(ImVec2 mouse) const;
 
     // ---- dialogs/character_export_dialog.cpp

@@ -16,6 +16,14 @@ nlohmann::json rolesOf(const CharacterSetup& setup) {
     return roles;
 }
 
+nlohmann::json landmarksOf(const CharacterSetup& setup) {
+    nlohmann::json points = nlohmann::json::object();
+    for (const auto& [name, p] : character::namedLandmarks(setup.landmarks))
+        points[name] = {p.x, p.y, p.z};
+    points["seam"] = setup.landmarks.seamUpper.size();
+    return points;
+}
+
 }  // namespace
 
 // ---- The ui-map's state ----------------------------------------------------------------------
@@ -67,6 +75,8 @@ nlohmann::json Editor::observableState() const {
             {"surface", characterSurface_},
             {"roles", rolesOf(character_->setup())},
             {"tinted", characterTinted()},
+            {"landmarks", landmarksOf(character_->setup())},
+            {"landmarks_shown", characterLandmarksShown()},
             {"visemes", visemeStrip_.size()},
             {"visemes_current",
              visemeStripFor_ == std::make_tuple(documentSerial_, doc_.revision()) && !visemeJob_}};

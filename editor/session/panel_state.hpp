@@ -72,13 +72,14 @@ struct LibraryInfoState {
 
 // A mouse gesture in the viewport (viewport.cpp).
 struct ViewportGesture {
-    enum class Kind { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints };
+    enum class Kind { None, Orbit, Pan, PlaceCentre, BoxSelect, MovePoints, MoveLandmark };
     Kind kind = Kind::None;
     ImVec2 start{0, 0};
     render::Camera camera;               // the camera when it began (Esc puts it back)
     std::map<int, Spherical> moveStart;  // rest points at the start of a move
     glm::dvec3 moveAnchor{};             // picked world point the move follows
     double moveDepth = 0.0;              // the anchor's view depth
+    std::string landmark;                // MoveLandmark: its name (namedLandmarks)
 };
 
 // The viewport (viewport.cpp): how it looks at the head, what it overlays, the tool the

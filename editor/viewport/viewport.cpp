@@ -122,6 +122,7 @@ void Editor::drawViewport() {
                     {view_.canvasMin.x + pad, view_.canvasMax.y - ImGui::GetTextLineHeight() - pad},
                     IM_COL32(255, 230, 120, 230),
                     "Click or drag on the face to place the selected muscle's centre");
+            if (characterLandmarksShown()) drawLandmarkOverlay(dl);
             if (view_.gesture.kind == ViewportGesture::Kind::BoxSelect) {
                 const ImVec2 m = ImGui::GetIO().MousePos;
                 dl->AddRectFilled(view_.gesture.start, m, IM_COL32(90, 160, 255, 40));
@@ -173,6 +174,9 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                 if (front && !hiddenBySurface(centre) &&
                     dx * dx + dy * dy <= std::pow(kPickRadius * 1.4f * float(scale_), 2))
                     view_.gesture.kind = ViewportGesture::Kind::PlaceCentre;
+            } else if (view_.tool == Tool::Orbit && characterLandmarksShown()) {
+                if (beginLandmarkDrag(mouse))
+                    view_.gesture.kind = ViewportGesture::Kind::MoveLandmark;
             } else if (view_.tool == Tool::Grid) {
                 const int idx = nearestControlPoint(mouse, kPickRadius * float(scale_));
                 if (idx < 0) {
@@ -212,6 +216,9 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
                     if (auto g = pickGrid(mouse))
                         push(makeSetMuscleCentre(lib.muscles[muscles_.selected].name, g->i, g->j));
                 break;
+            case ViewportGesture::Kind::MoveLandmark:
+                if (d.x != 0.0f || d.y != 0.0f) dragLandmark(mouse);
+                break;
             case ViewportGesture::Kind::MovePoints:
                 if (d.x != 0.0f || d.y != 0.0f) {
                     // Screen movement at the anchor's depth, as a world-space offset.
@@ -243,6 +250,7 @@ void Editor::handleViewportInput(ImVec2 min, ImVec2 max) {
              view_.gesture.kind == ViewportGesture::Kind::MovePoints) &&
             doc_.inGroup())
             doc_.endGroup();
+        if (view_.gesture.kind == ViewportGesture::Kind::MoveLandmark) endLandmarkDrag();
         view_.gesture.kind = ViewportGesture::Kind::None;
     }
 }

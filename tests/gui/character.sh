@@ -9,7 +9,8 @@
 # moved away between two runs: File > Open of the character asks where it is (saying it is
 # missing), opens with
 # the new place and saves it; the Parts tab changes a part's role (tinted by role) and Ctrl+Z
-# restores it; a changed mesh is named as changed, and File > New character
+# restores it; the Landmarks step drags a landmark on the skin (undo, redo, saved and reopened);
+# a changed mesh is named as changed, and File > New character
 # from mesh… fits it in the editor.
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
@@ -77,22 +78,6 @@ if pp["value"] == m["state"]["selected_pose"]:
 ed.click("Viewport/visemes/viseme_PP")
 ed.wait(lambda m: m["state"]["selected_pose"] == pp["value"], "viseme_PP's pose shown")
 
-# Place muscle picks on the character's mesh: a click on the cheek left of the mouth (the
-# head's right side) puts the new muscle's centre there, (u, v) through the bind.
-ed.click("Library/Muscles")
-n0 = len(ed.state()["muscle_names"])
-ed.click("Library/Muscles/Add")
-m = ed.wait(lambda m: len(m["state"]["muscle_names"]) == n0 + 1 and m["state"]["tool"] == "place muscle",
-            "a new muscle and the place tool")
-start = m["state"]["selected_muscle_centre"]
-ed.click("Viewport/viewport", fx=0.43, fy=0.64)
-m = ed.wait(lambda m: m["state"]["selected_muscle_centre"] != start, "the click to place the centre")
-placed = m["state"]["selected_muscle_centre"]
-print("placed on the mesh at", placed, "undo:", m["state"]["undo"])
-if not (placed[0] < 20 and 3 < placed[1] < 15):
-    fail("the centre %s is not where the click on the mesh was (left of the midline, mouth height)"
-         % placed)
-
 # The Parts step: the Parts tab lists the mesh's parts with their roles and tints the viewport
 # by role; one click changes a role through the undo stack, Ctrl+Z restores it.
 ed.click("Library/Parts")
@@ -115,6 +100,55 @@ ed.key("ctrl+z")
 ed.wait(lambda m: m["state"]["character"]["roles"] == roles, "the role restored by undo")
 ed.click("Library/Muscles")
 ed.wait(lambda m: not m["state"]["character"]["tinted"], "the tint gone with the Parts step")
+
+# The Landmarks step: the landmarks drawn over the mesh (ui-map points); one dragged with the
+# mouse moves on the skin as one undo step (the seam traced again in it), Ctrl+Z puts it back,
+# Ctrl+Shift+Z moves it again, and Save writes it into the character file.
+ed.click("Library/Landmarks")
+m = ed.wait(lambda m: m["state"]["character"]["landmarks_shown"] and
+            "Viewport/landmark nose_tip" in m["widgets"], "the landmarks over the mesh")
+before = m["state"]["character"]["landmarks"]
+if before["seam"] < 3:
+    fail("the character has no lip seam: %s" % before)
+ed.drag("Viewport/landmark nose_tip", 14, 6)
+m = ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] != before["nose_tip"]
+            and not m["widgets"]["Viewport/landmark nose_tip"]["active"], "the dragged nose tip")
+moved = m["state"]["character"]["landmarks"]["nose_tip"]
+print("nose tip", before["nose_tip"], "->", moved, "undo:", m["state"]["undo"])
+if m["state"]["undo"] != "Move landmark nose_tip":
+    fail("the drag is not one undo step: " + m["state"]["undo"])
+if abs(moved[0] - before["nose_tip"][0]) < 1e-3 * abs(before["crown"][1] - before["chin"][1]):
+    fail("the drag to the side did not move the nose tip sideways")
+ed.move(5, 300)
+ed.key("ctrl+z")
+m = ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] == before["nose_tip"],
+            "the nose tip put back by undo")
+if m["state"]["character"]["landmarks"] != before:
+    fail("undo did not put every landmark and the seam back")
+ed.key("ctrl+shift+z")
+ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] == moved, "the move redone")
+ed.key("ctrl+s")
+ed.wait(lambda m: not m["state"]["dirty"], "the moved landmark saved")
+with open(char, encoding="utf-8") as f:
+    if json.load(f)["landmarks"]["nose_tip"] != moved:
+        fail("Save did not write the moved landmark")
+ed.click("Library/Poses")
+
+# Place muscle picks on the character's mesh: a click on the cheek left of the mouth (the
+# head's right side) puts the new muscle's centre there, (u, v) through the bind.
+ed.click("Library/Muscles")
+n0 = len(ed.state()["muscle_names"])
+ed.click("Library/Muscles/Add")
+m = ed.wait(lambda m: len(m["state"]["muscle_names"]) == n0 + 1 and m["state"]["tool"] == "place muscle",
+            "a new muscle and the place tool")
+start = m["state"]["selected_muscle_centre"]
+ed.click("Viewport/viewport", fx=0.43, fy=0.64)
+m = ed.wait(lambda m: m["state"]["selected_muscle_centre"] != start, "the click to place the centre")
+placed = m["state"]["selected_muscle_centre"]
+print("placed on the mesh at", placed, "undo:", m["state"]["undo"])
+if not (placed[0] < 20 and 3 < placed[1] < 15):
+    fail("the centre %s is not where the click on the mesh was (left of the midline, mouth height)"
+         % placed)
 
 # Export > Character with visemes…: the user's own file with the Oculus visemes, on a worker
 # thread; the Khronos validator and three.js read it back (when ./test installed them).
@@ -167,6 +201,8 @@ if m["state"]["character"] is None:
     fail("the restored work on a character does not show the character")
 if len(m["state"]["muscle_names"]) != n0 + 1:
     fail("the restored work lacks the placed muscle")
+if m["state"]["character"]["landmarks"]["nose_tip"] != moved:
+    fail("the reopened character lost the moved landmark: %s" % m["state"]["character"]["landmarks"])
 
 # Save: the character file, atomically, with the library; it opens again.
 ed.move(5, 300)
