@@ -542,10 +542,10 @@ class Editor {
     std::string visemeStripError_;
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
     std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
+    bool characterSurface_ = false;                     // View > Head surface over the character
     // The Parts step's tinted copy of the mesh, and the setup revision it shows.
     std::unique_ptr<render::MeshRenderer> characterTint_;
     std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;
-    bool characterSurface_ = false;                     // View > Head surface over the character
     struct FindMesh {
         std::optional<MeshProblem> problem;
         std::string path;  // the field
