@@ -102,6 +102,7 @@ void Editor::drawLibraryWindow() {
             tab("Info", Panel::Info, &Editor::drawLibraryInfo);
             if (character_) tab("Parts", Panel::Parts, &Editor::drawCharacterParts);
             if (character_) tab("Landmarks", Panel::Landmarks, &Editor::drawCharacterLandmarks);
+            if (character_) tab("Fit", Panel::Fit, &Editor::drawCharacterFit);
             panelRequest_.reset();
             ImGui::EndTabBar();
         }
@@ -124,6 +125,7 @@ void Editor::drawInspectorWindow() {
             case Panel::Info:
             case Panel::Parts:
             case Panel::Landmarks:
+            case Panel::Fit:
                 drawPoseInspector();
                 break;
         }

@@ -35,7 +35,9 @@ void FitJob::run() {
     };
     try {
         const character::FittedCharacter fitted =
-            character::fitCharacter(input_.meshPath, input_.library, o);
+            input_.mesh
+                ? character::fitCharacterFrom(*input_.mesh, input_.landmarks, input_.library, o)
+                : character::fitCharacter(input_.meshPath, input_.library, o);
         character::saveCharacterFile(fitted.file, input_.characterPath);
         figures_ = fitted.file.figures;  // read by the editor only after finished_
     } catch (const character::FitCancelled&) {

@@ -4,10 +4,13 @@
 // Cancel between them; the character file is written atomically when the fit succeeded.
 #include <atomic>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "articula/character/character_mesh.hpp"
 #include "articula/character/face_fit.hpp"
+#include "articula/character/landmarks.hpp"
 #include "articula/head/pose_library.hpp"
 
 namespace articula::editor {
@@ -16,6 +19,11 @@ struct FitJobInput {
     std::string meshPath;       // the user's mesh (glTF / GLB / VRM, OBJ, FBX, DAE)
     std::string characterPath;  // where the character file goes
     PoseLibrary library;        // a copy: the library fitted to the mesh
+    // A refit (the character's Fit step): the mesh already read with the roles the user
+    // confirmed and the landmarks as they were left, for fitCharacterFrom; none: fitCharacter
+    // finds both.
+    std::optional<character::CharacterMesh> mesh;
+    character::FaceLandmarks landmarks;
 };
 
 class FitJob {

@@ -118,6 +118,11 @@ std::optional<glm::dvec3> CharacterDocument::pickRestSkin(const Ray& ray) const 
     return p;
 }
 
+const character::FitDistances& CharacterDocument::fitDistances() const {
+    if (!fitDistances_) fitDistances_ = character::fitDistances(*scene_.file, *scene_.mesh);
+    return *fitDistances_;
+}
+
 std::string CharacterDocument::save(const PoseLibrary& library, const std::string& path) {
     character::CharacterFile out = *scene_.file;
     out.library = library;

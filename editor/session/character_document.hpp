@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "articula/character/fit_distance.hpp"
 #include "articula/character/mesh_picking.hpp"
 #include "articula/editing/character_commands.hpp"
 #include "articula/render/character_scene.hpp"
@@ -77,6 +78,10 @@ class CharacterDocument {
     // landmark snaps to. nullopt when the ray misses the skin.
     std::optional<glm::dvec3> pickRestSkin(const Ray& ray) const;
 
+    // How far each skin vertex lies from the fitted surface (the Fit step's heat map), worked
+    // out on the first call. Throws character::CharacterError (no head height).
+    const character::FitDistances& fitDistances() const;
+
     // Writes the character file atomically at `path` (and makes it path()): the file's parts,
     // landmarks (setup()'s) and fit with `library`, the mesh's path relative to the new file's
     // folder.
@@ -89,6 +94,7 @@ class CharacterDocument {
     bool meshMoved_ = false;
     render::CharacterScene scene_;
     CharacterSetup setup_;
+    mutable std::optional<character::FitDistances> fitDistances_;
     std::vector<std::vector<glm::vec3>> restHead_, posedFit_, shownHead_, deltas_;
     std::uint64_t poseRevision_ = 0;
 };

@@ -67,6 +67,8 @@ void Editor::closeCharacter() {
     character_.reset();
     characterRenderer_.reset();
     characterTint_.reset();
+    characterHeat_.reset();
+    characterHeatFor_ = ~std::uint64_t(0);
     characterTintFor_ = ~std::uint64_t(0);
     characterDrawn_ = ~std::uint64_t(0);
 }

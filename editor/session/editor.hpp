@@ -74,7 +74,7 @@ namespace articula::editor {
 inline constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBackground;
 
-enum class Panel { Poses, Muscles, Net, Info, Parts, Landmarks };  // the last two: a character
+enum class Panel { Poses, Muscles, Net, Info, Parts, Landmarks, Fit };  // the last 3: a character
 enum class FileDialogMode {
     None,
     Open,
@@ -334,12 +334,18 @@ class Editor {
     void drawVisemeStrip();    // in the viewport window, above the canvas
     void clearVisemeStrip();   // its textures (the window's context current)
     // ---- viewport/character_view.cpp
-    void drawCharacter(int w, int h);  // into the bound framebuffer and viewport
-    bool characterTinted() const;      // the Parts step: each part in its role's colour
+    void drawCharacter(int w, int h);      // into the bound framebuffer and viewport
+    bool characterTinted() const;          // the Parts step: each part in its role's colour
+    void drawCharacterHeat(int w, int h);  // the Fit step: distances to the fitted surface
     // ---- panels/character_parts_panel.cpp: the Parts step
     void drawCharacterParts();
     // ---- panels/character_landmarks_panel.cpp: the Landmarks step (Re-detect)
     void drawCharacterLandmarks();
+    // ---- panels/character_fit_panel.cpp: the Fit step (Refit, the heat map's worst region)
+    void drawCharacterFit();
+    bool startRefit();  // fitJob_ with the confirmed parts and landmarks, into the same file
+    void frameWorstFitRegion();
+    bool characterHeatShown() const { return character_ && panel_ == Panel::Fit; }
     // ---- viewport/character_landmarks_view.cpp: the landmarks and lip seam over the mesh
     bool characterLandmarksShown() const { return character_ && panel_ == Panel::Landmarks; }
     void drawLandmarkOverlay(ImDrawList* dl);
@@ -546,6 +552,8 @@ class Editor {
     // The Parts step's tinted copy of the mesh, and the setup revision it shows.
     std::unique_ptr<render::MeshRenderer> characterTint_;
     std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;
+    std::unique_ptr<render::MeshRenderer> characterHeat_;  // the Fit step's heat map
+    std::uint64_t characterHeatFor_ = ~std::uint64_t(0);   // the pose revision it shows
     struct FindMesh {
         std::optional<MeshProblem> problem;
         std::string path;  // the field

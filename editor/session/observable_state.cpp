@@ -77,6 +77,13 @@ nlohmann::json Editor::observableState() const {
             {"tinted", characterTinted()},
             {"landmarks", landmarksOf(character_->setup())},
             {"landmarks_shown", characterLandmarksShown()},
+            {"heat_shown", characterHeatShown()},
+            {"fit",
+             {{"mean", character_->file().figures.meanPercent},
+              {"p95", character_->file().figures.p95Percent},
+              {"max", character_->file().figures.maxPercent}}},
+            {"camera_target",
+             {view_.camera.target.x, view_.camera.target.y, view_.camera.target.z}},
             {"visemes", visemeStrip_.size()},
             {"visemes_current",
              visemeStripFor_ == std::make_tuple(documentSerial_, doc_.revision()) && !visemeJob_}};

@@ -464,7 +464,9 @@ std::vector<DamageRect> Editor::viewportDamage() {
     }
     updateMarkers();
     // The Parts step's tint (opened, closed, a role changed) is part of the image.
-    const std::uint64_t tint = characterTinted() ? character_->setup().revision * 2 + 1 : 0;
+    const std::uint64_t tint = characterTinted()      ? character_->setup().revision * 4 + 1
+                               : characterHeatShown() ? 2
+                                                      : 0;
     if (tint != characterTintKey_) characterTintKey_ = tint, surfaceMoved();
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;

@@ -10,6 +10,7 @@
 # missing), opens with
 # the new place and saves it; the Parts tab changes a part's role (tinted by role) and Ctrl+Z
 # restores it; the Landmarks step drags a landmark on the skin (undo, redo, saved and reopened);
+# the Fit step shows the heat map, frames its worst region and refits from the confirmed steps;
 # a changed mesh is named as changed, and File > New character
 # from mesh… fits it in the editor.
 set -euo pipefail
@@ -193,7 +194,7 @@ while not (os.path.isdir(recovery_dir) and os.listdir(recovery_dir)) and time.ti
 if not os.listdir(recovery_dir):
     fail("no recovery file was autosaved")
 ed.kill()
-ed = Editor(os.environ["EDITOR_BIN"], [], work)
+ed = Editor(os.environ["EDITOR_BIN"], ["--screenshot", shot], work)  # the heat map is looked at
 ed.wait(lambda m: m["state"]["modal"] == "Recover unsaved work?", "the recovery offer")
 ed.click("Recover unsaved work?/Restore")
 m = ed.wait(lambda m: m["state"]["path"] == char and m["state"]["dirty"], "the restored work")
@@ -214,6 +215,35 @@ if saved["format"] != "articula-character" or saved["mesh"]["path"] != "head.obj
     fail("Save did not write the character file: %s" % saved.get("format"))
 if len(saved["library"]["muscles"]) != n0 + 1:
     fail("the saved character's library lacks the placed muscle")
+
+# The Fit step: the heat map of the fit's distances on the mesh, "Frame the worst region"
+# points the camera at it, and Refit fits again from the parts and landmarks as left above
+# (the moved nose tip), writing the character file again and reopening it.
+ed.click("Library/Fit")
+m = ed.wait(lambda m: m["state"]["character"]["heat_shown"], "the heat map")
+heat = ed.screenshot(shot, keep_as=os.path.join(work, "heat.png"))
+t = mouth_region(heat)
+if sum(1 for p, q in zip(a, t) if max(abs(p[i] - q[i]) for i in range(3)) > 24) < 0.2 * len(a):
+    fail("the Fit step does not show the heat map on the character")
+before = m["state"]["camera"]["distance"], m["state"]["character"]["camera_target"]
+ed.click("Library/Fit/Frame the worst region")
+m = ed.wait(lambda m: "worst fit region" in m["state"]["status"], "the worst region framed")
+print(m["state"]["status"], m["state"]["camera"], m["state"]["character"]["camera_target"])
+if m["state"]["camera"]["distance"] >= before[0] or m["state"]["character"]["camera_target"] == before[1]:
+    fail("Frame the worst region did not move the camera closer to it")
+ed.click("Library/Fit/Refit")
+m = ed.wait(lambda m: m["state"]["modal"] == "Error" or (m["state"]["jobs"] == 0 and
+            m["state"]["status"].startswith("Refitted")), "the refit", timeout=120)
+if m["state"]["modal"] == "Error":
+    fail("the refit failed: " + m["state"]["error"])
+print("refit:", m["state"]["status"])
+c = m["state"]["character"]
+if c is None or c["landmarks"]["nose_tip"] != moved or m["state"]["dirty"] or c["fit"]["mean"] <= 0:
+    fail("the refit did not keep the confirmed landmarks or left no figures: %s" % c)
+with open(char, encoding="utf-8") as f:
+    refitted = json.load(f)
+if refitted["landmarks"]["nose_tip"] != moved or len(refitted["library"]["muscles"]) != n0 + 1:
+    fail("the refitted character file lacks the moved landmark or the library")
 ed.key("ctrl+q")
 ed.wait_exit()
 
