@@ -2,6 +2,7 @@
 // the head's net deformed onto it), lit and textured as `articula render --character` draws it
 // (render/character_scene.hpp, one path); the head's surface and net drawn over it on request,
 // and the heat map on that surface. Placing a muscle picks on the mesh's skin.
+#include <algorithm>
 #include <glm/vec2.hpp>
 
 #include "articula/render/gl.hpp"
@@ -85,14 +86,19 @@ void Editor::drawCharacterHeat(int w, int h) {
         }
         const int texture = characterHeat_->addTexture(ramp);
         const auto& shown = character_->shownHead();
-        const double top = d && d->maxPercent > 0.0 ? d->maxPercent : 1.0;
+        // Red at the file's max figure: a single outlier of fitDistances (it can exceed that
+        // figure) would leave the rest of the face all blue. Beyond it stays red.
+        const double figure = character_->file().figures.maxPercent;
+        const double top = figure > 0.0 ? figure : d && d->maxPercent > 0.0 ? d->maxPercent : 1.0;
         for (std::size_t k = 0; k < scene.scene.parts.size(); ++k) {
             const auto& p = scene.scene.parts[k];
             std::vector<glm::vec2> uv(shown[k].size(), glm::vec2(0.5f / kRamp, 0.5f));
             if (d && k < d->percent.size())
                 for (std::size_t i = 0; i < uv.size() && i < d->percent[k].size(); ++i)
                     if (d->percent[k][i] >= 0.0f)
-                        uv[i].x = (2.5f + float(d->percent[k][i] / top) * (kRamp - 3.0f)) / kRamp;
+                        uv[i].x =
+                            (2.5f + float(std::min(1.0, d->percent[k][i] / top)) * (kRamp - 3.0f)) /
+                            kRamp;
             render::MeshMaterial m;
             m.texture = texture;
             m.doubleSided = p.material.doubleSided;
