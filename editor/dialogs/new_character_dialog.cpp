@@ -51,15 +51,20 @@ void Editor::pollFitJob() {
     const std::string path = job->input().characterPath;
     const character::FitFigures f = job->figures();
     if (job->input().mesh) {  // a refit: the file holds the document's library and setup
-        const bool reopened = openCharacter(path);
-        if (reopened) {
+        auto reopen = [this, path, f] {
+            if (!openCharacter(path)) return;
             char figures[160];
             std::snprintf(figures, sizeof figures,
                           ": fit mean %.2f %%, p95 %.2f %%, max %.2f %% of the head height",
                           f.meanPercent, f.p95Percent, f.maxPercent);
             setStatus("Refitted " + path + figures);
             panelRequest_ = Panel::Fit;
-        }
+        };
+        // Edited (or another document opened) while it ran: ask before dropping that.
+        if (refitFrom_ == std::make_tuple(documentSerial_, doc_.revision()))
+            reopen();
+        else
+            guardUnsaved("opening the refitted character", reopen);
         return;
     }
     guardUnsaved("opening the new character", [this, path, f] {

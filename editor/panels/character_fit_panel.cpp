@@ -44,6 +44,7 @@ bool Editor::startRefit() {
         input.mesh->primitives[k].role = setup.roles[k];
     input.landmarks = setup.landmarks;
     fitJob_ = std::make_unique<FitJob>(std::move(input));
+    refitFrom_ = {documentSerial_, doc_.revision()};
     setStatus("Refitting " + character_->path() + "…");
     return true;
 }

@@ -554,6 +554,9 @@ class Editor {
     std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;
     std::unique_ptr<render::MeshRenderer> characterHeat_;  // the Fit step's heat map
     std::uint64_t characterHeatFor_ = ~std::uint64_t(0);   // the pose revision it shows
+    // The document (serial, revision) a Refit started from: unchanged when it ends, the
+    // refitted file holds all of it and reopens without asking.
+    std::tuple<std::uint64_t, std::uint64_t> refitFrom_{~std::uint64_t(0), 0};
     struct FindMesh {
         std::optional<MeshProblem> problem;
         std::string path;  // the field

@@ -128,6 +128,15 @@ if m["state"]["character"]["landmarks"] != before:
     fail("undo did not put every landmark and the seam back")
 ed.key("ctrl+shift+z")
 ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] == moved, "the move redone")
+# Re-detect puts back what the fit found (one undo step: Ctrl+Z brings the moved one back).
+ed.click("Library/Landmarks/Re-detect")
+m = ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] != moved, "Re-detect")
+found = m["state"]["character"]["landmarks"]["nose_tip"]
+if max(abs(p - q) for p, q in zip(found, before["nose_tip"])) > 1e-6:
+    fail("Re-detect did not find the nose tip the fit found: %s" % found)
+ed.move(5, 300)
+ed.key("ctrl+z")
+ed.wait(lambda m: m["state"]["character"]["landmarks"]["nose_tip"] == moved, "Re-detect undone")
 ed.key("ctrl+s")
 ed.wait(lambda m: not m["state"]["dirty"], "the moved landmark saved")
 with open(char, encoding="utf-8") as f:
