@@ -1,13 +1,13 @@
 // Export > Character with visemes… (character_export_job.hpp): the options of `articula export
 // --character` under the file dialog's list, the job started on Export, its progress window
 // with Cancel, and the status line when it ends.
-#include <imgui_internal.h>  // BringWindowToDisplayFront
 
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
 
 #include "session/editor.hpp"
+#include "ui/job_progress.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -82,24 +82,9 @@ void Editor::pollCharacterExportJob() {
 
 void Editor::drawCharacterExportProgress() {
     if (!characterJob_) return;
-    const float s = float(scale_);
-    const ImGuiViewport* view = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos({view->Pos.x + view->Size.x * 0.5f, view->Pos.y + 160.0f * s},
-                            ImGuiCond_Always, {0.5f, 0.0f});
-    ImGui::SetNextWindowSize({420.0f * s, 0.0f});
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
-    if (ui::begin("Export character", nullptr, flags)) {
-        ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());  // over the tiles
-        const double fraction = characterJob_->progress();
-        ImGui::TextUnformatted(characterJob_->output().c_str());
-        char overlay[32];
-        std::snprintf(overlay, sizeof overlay, "%.0f %%", 100.0 * fraction);
-        ImGui::ProgressBar(float(fraction), {-1.0f, 0.0f}, overlay);
-        ui::record("progress", "progress", {{"fraction", fraction}});
-        if (ui::button("Cancel")) characterJob_->cancel();
-    }
-    ui::end();
+    if (ui::jobProgressWindow("Export character", float(scale_), characterJob_->output(),
+                              characterJob_->progress()))
+        characterJob_->cancel();
 }
 
 }  // namespace articula::editor

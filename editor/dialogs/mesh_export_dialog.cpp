@@ -1,6 +1,5 @@
 // Export glTF / OBJ (mesh_export_job.hpp): the options under the file dialog's list, the job
 // started on Export, its progress window with Cancel, and the status line when it ends.
-#include <imgui_internal.h>  // BringWindowToDisplayFront
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "jobs/mesh_export_job.hpp"
 #include "session/editor.hpp"
+#include "ui/job_progress.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -119,24 +119,9 @@ void Editor::pollMeshExportJob() {
 
 void Editor::drawMeshExportProgress() {
     if (!meshJob_) return;
-    const float s = float(scale_);
-    const ImGuiViewport* view = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos({view->Pos.x + view->Size.x * 0.5f, view->Pos.y + 160.0f * s},
-                            ImGuiCond_Always, {0.5f, 0.0f});
-    ImGui::SetNextWindowSize({420.0f * s, 0.0f});
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
-    if (ui::begin("Export mesh", nullptr, flags)) {
-        ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());  // over the tiles
-        const double fraction = meshJob_->progress();
-        ImGui::TextUnformatted(meshJob_->output().c_str());
-        char overlay[32];
-        std::snprintf(overlay, sizeof overlay, "%.0f %%", 100.0 * fraction);
-        ImGui::ProgressBar(float(fraction), {-1.0f, 0.0f}, overlay);
-        ui::record("progress", "progress", {{"fraction", fraction}});
-        if (ui::button("Cancel")) meshJob_->cancel();
-    }
-    ui::end();
+    if (ui::jobProgressWindow("Export mesh", float(scale_), meshJob_->output(),
+                              meshJob_->progress()))
+        meshJob_->cancel();
 }
 
 }  // namespace articula::editor

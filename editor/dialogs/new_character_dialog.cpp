@@ -2,12 +2,12 @@
 // thread (jobs/fit_job) with the library open now; its progress window shows the step and
 // Cancel; the character file goes next to the mesh (STEM.char.json, never over another file)
 // and opens when the fit is done, with its figures in the status line.
-#include <imgui_internal.h>  // BringWindowToDisplayFront
 
 #include <cstdio>
 #include <filesystem>
 
 #include "session/editor.hpp"
+#include "ui/job_progress.hpp"
 #include "ui/widgets.hpp"
 
 namespace articula::editor {
@@ -79,23 +79,9 @@ void Editor::pollFitJob() {
 
 void Editor::drawFitProgress() {
     if (!fitJob_) return;
-    const float s = float(scale_);
-    const ImGuiViewport* view = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos({view->Pos.x + view->Size.x * 0.5f, view->Pos.y + 160.0f * s},
-                            ImGuiCond_Always, {0.5f, 0.0f});
-    ImGui::SetNextWindowSize({420.0f * s, 0.0f});
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
-    if (ui::begin("Fit", nullptr, flags)) {
-        ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());  // over the tiles
-        const double fraction = fitJob_->progress();
-        ImGui::TextUnformatted(fitJob_->input().meshPath.c_str());
-        const std::string step = fitJob_->step();
-        ImGui::ProgressBar(float(fraction), {-1.0f, 0.0f}, step.c_str());
-        ui::record("progress", "progress", {{"fraction", fraction}, {"step", step}});
-        if (ui::button("Cancel")) fitJob_->cancel();
-    }
-    ui::end();
+    if (ui::jobProgressWindow("Fit", float(scale_), fitJob_->input().meshPath, fitJob_->progress(),
+                              fitJob_->step()))
+        fitJob_->cancel();
 }
 
 }  // namespace articula::editor
