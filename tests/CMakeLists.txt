@@ -58,7 +58,7 @@ if(ARTICULA_BUILD_EDITOR)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME gui.${name} COMMAND bash ${script} $<TARGET_FILE:articula-editor>
       $<TARGET_FILE:articula> ${CMAKE_SOURCE_DIR})
-    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 600 RUN_SERIAL ON
+    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 600
       SKIP_RETURN_CODE 77)
   endforeach()
 endif()

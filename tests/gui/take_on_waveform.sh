@@ -316,13 +316,15 @@ ed.click("Menu/File/Open take…")
 ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the Open take dialog (stacked)")
 ed.type_into("file dialog/##path", stackfile, lambda m: m["widgets"]["file dialog/##path"]["value"])
 ed.key("Return")
-m = ed.wait(lambda m: m["state"]["take"] and m["state"]["take"]["aligned"] and
-            abs(m["state"]["take"]["phonemes"][j + 2]["end"] - at) < 1e-9 and
-            "Timeline/waveform" in m["widgets"], "the stacked take")
-
 def stack(m):
     return sorted((w for k, w in m["widgets"].items() if k.startswith("Timeline/boundary ") and
                    abs(w["value"]["time"] - at) < 1e-9), key=lambda w: w["value"]["phoneme"])
+
+# The state can show the new take a frame before the timeline has drawn its boundaries (on a
+# loaded machine): wait for the drawing too.
+m = ed.wait(lambda m: m["state"]["take"] and m["state"]["take"]["aligned"] and
+            abs(m["state"]["take"]["phonemes"][j + 2]["end"] - at) < 1e-9 and
+            "Timeline/waveform" in m["widgets"] and len(stack(m)) >= 4, "the stacked take")
 
 def centre_x(w):
     return w["rect"][0] + w["rect"][2] / 2.0
