@@ -22,6 +22,14 @@ if(TARGET articula_render)
   # The user's own character speaking, against the same encode (render/character_scene.hpp).
   add_executable(articula-character-render-bench render/character_video_bench.cpp)
   target_link_libraries(articula-character-render-bench PRIVATE articula_engine articula_render)
+  # It times the real command too (`articula render --character`).
+  if(TARGET articula)
+    target_compile_definitions(articula-character-render-bench PRIVATE
+      ARTICULA_CLI="$<TARGET_FILE:articula>")
+    add_dependencies(articula-character-render-bench articula)
+  else()
+    target_compile_definitions(articula-character-render-bench PRIVATE ARTICULA_CLI="articula")
+  endif()
   add_custom_target(bench-render
     COMMAND articula-render-bench ${CMAKE_SOURCE_DIR}/poses/ru.json --size 640x480
     DEPENDS articula-render-bench USES_TERMINAL)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "articula/render/offscreen_renderer.hpp"
@@ -58,6 +59,44 @@ TEST(EdgeSmoothing, AStaircaseBecomesARamp) {
         }
     EXPECT_GT(between, 30) << "intermediate levels along the steps";
     EXPECT_EQ(farChanged, 0) << "pixels away from the edge are untouched";
+}
+
+TEST(EdgeSmoothing, ThePictureBorderIsSmoothedAsIfItsPixelsWentOn) {
+    // Shapes with aliased edges right up to the border: smoothing the picture alone must give
+    // what smoothing it grown by copies of its border pixels gives inside (the border's
+    // neighbours and the walks along its edges read the nearest pixel), whichever way each
+    // pixel's reads are done.
+    const int w = 61, h = 47, pad = 14;
+    Image image(w, h, 200);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool disc = (x - 5) * (x - 5) + (y - 40) * (y - 40) < 300;
+            const bool band = (x + 2 * y) % 37 < 9;
+            const bool stripe = x * 7 / 5 % 23 == y % 23;
+            auto* p = image.pixel(x, y);
+            if (disc || band || stripe) {
+                p[0] = std::uint8_t(20 + 3 * x);
+                p[1] = std::uint8_t(40 + 2 * y);
+                p[2] = 30;
+            }
+        }
+    Image grown(w + 2 * pad, h + 2 * pad);
+    for (int y = 0; y < grown.height; ++y)
+        for (int x = 0; x < grown.width; ++x) {
+            const auto* src =
+                image.pixel(std::clamp(x - pad, 0, w - 1), std::clamp(y - pad, 0, h - 1));
+            std::copy(src, src + 3, grown.pixel(x, y));
+        }
+    const Image smooth = smoothEdges(image), smoothGrown = smoothEdges(grown);
+    int changed = 0, differ = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                changed += smooth.pixel(x, y)[c] != image.pixel(x, y)[c];
+                differ += smooth.pixel(x, y)[c] != smoothGrown.pixel(x + pad, y + pad)[c];
+            }
+    EXPECT_GT(changed, 300) << "the edges were smoothed";
+    EXPECT_EQ(differ, 0);
 }
 
 TEST(EdgeSmoothing, AnAliasedHeadComesCloserToItsMultisampledRender) {

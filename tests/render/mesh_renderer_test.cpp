@@ -297,6 +297,74 @@ TEST_F(MeshRendering, WhatStandsStillIsDrawnSimplifiedAndLooksTheSame) {
         std::invalid_argument);
 }
 
+TEST_F(MeshRendering, WhatNeverChangesIsDrawnOnceAndThePictureStaysTheSame) {
+    auto context = OffscreenContext::create();
+    Framebuffer fb(128, 128, 0);
+    const Sphere sphere;
+    const Camera camera = facing(5.0f);
+    MeshMaterial m;
+    m.baseColour = {0.9f, 0.7f, 0.6f, 1.0f};
+    // A cap facing the camera moves; the rest of the sphere stands still.
+    std::vector<std::uint8_t> cap(sphere.positions.size(), 0);
+    for (std::size_t k = 0; k < cap.size(); ++k)
+        if (sphere.positions[k].z > 0.5f) cap[k] = kOwnMotion;
+    MeshRenderer each, once;
+    for (MeshRenderer* r : {&each, &once})
+        r->addPart({sphere.positions, {}, {}, sphere.triangles, m, false, cap});
+    const auto drawn = [&](MeshRenderer& r, const Camera& c) {
+        fb.bind();
+        r.draw(c, 128, 128, {.background = {0, 0, 0}});
+        return fb.read();
+    };
+    const std::size_t kept = once.keepStill(camera, 128, 128, {.background = {0, 0, 0}});
+    EXPECT_GT(kept, 0u);
+    EXPECT_LT(kept, once.drawnTriangles());
+    EXPECT_EQ(once.stillTriangles(), kept);
+    const Image rest = drawn(each, camera);
+    EXPECT_EQ(drawn(once, camera).rgb, rest.rgb) << "at rest";
+    // The cap pulled aside: the still triangles around it turn their shading with it, so they
+    // are not in the picture; the frame is the one drawn in full.
+    auto pushed = sphere.positions;
+    for (std::size_t k = 0; k < pushed.size(); ++k)
+        if (cap[k]) pushed[k] += glm::vec3(0.6f, 0.3f, 0.0f) * (pushed[k].z - 0.5f);
+    each.setPositions(0, pushed);
+    once.setPositions(0, pushed);
+    const Image moved = drawn(each, camera);
+    EXPECT_GT(differing(moved, rest), 50u) << "the cap moved";
+    EXPECT_EQ(drawn(once, camera).rgb, moved.rgb) << "the cap pulled aside";
+    // Another camera, or a multisampled target: every triangle is drawn.
+    Camera other = camera;
+    other.yaw += 0.4f;
+    EXPECT_EQ(drawn(once, other).rgb, drawn(each, other).rgb);
+    {
+        Framebuffer ms(128, 128, 4);
+        ms.bind();
+        once.draw(camera, 128, 128, {.background = {0, 0, 0}});
+        const Image a = ms.read();
+        ms.bind();
+        each.draw(camera, 128, 128, {.background = {0, 0, 0}});
+        EXPECT_EQ(a.rgb, ms.read().rgb);
+    }
+    // A still vertex that moves after all (the groups were wrong): the picture is dropped.
+    auto wrong = pushed;
+    for (std::size_t k = 0; k < wrong.size(); ++k)
+        if (!cap[k] && sphere.positions[k].y > 0.6f) wrong[k].x += 0.3f;
+    each.setPositions(0, wrong);
+    once.setPositions(0, wrong);
+    EXPECT_EQ(once.stillTriangles(), 0u);
+    EXPECT_EQ(drawn(once, camera).rgb, drawn(each, camera).rgb) << "a still vertex moved";
+    // Nothing still, nothing kept.
+    MeshRenderer own;
+    own.addPart({sphere.positions,
+                 {},
+                 {},
+                 sphere.triangles,
+                 m,
+                 false,
+                 std::vector<std::uint8_t>(sphere.positions.size(), kOwnMotion)});
+    EXPECT_EQ(own.keepStill(camera, 128, 128), 0u);
+}
+
 TEST_F(MeshRendering, BadPartsAreRefused) {
     auto context = OffscreenContext::create();
     MeshRenderer r;

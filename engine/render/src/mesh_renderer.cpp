@@ -127,6 +127,7 @@ MeshRenderer::MeshRenderer() {
 }
 
 MeshRenderer::~MeshRenderer() {
+    dropStill();
     for (auto& p : parts_) {
         const unsigned buffers[] = {p.positionVbo, p.normalVbo, p.uvVbo, p.ibo};
         glDeleteBuffers(4, buffers);
@@ -187,6 +188,7 @@ int MeshRenderer::addPart(const MeshPartData& data) {
     p.rest.assign(data.positions.begin(), data.positions.end());
     p.triangles.assign(data.triangles.begin(), data.triangles.end());
     p.simplified = p.triangles;
+    p.drawn = p.triangles;
     p.motionGroups.assign(data.motionGroups.begin(), data.motionGroups.end());
     p.indexCount = static_cast<int>(data.triangles.size());
     p.restFaceNormals = vertexNormals(data.positions, data.triangles);
@@ -227,6 +229,12 @@ void MeshRenderer::setPositions(int index, std::span<const glm::vec3> positions)
         throw std::invalid_argument("mesh part " + std::to_string(index) + ": " +
                                     std::to_string(positions.size()) + " positions for " +
                                     std::to_string(p.restNormals.size()) + " vertices");
+    if (still_.fbo != 0)
+        for (const std::uint32_t v : p.stillVertices)
+            if (positions[v] != p.rest[v]) {
+                dropStill();  // group 0 moved after all: the picture is no longer true
+                break;
+            }
     const auto posed = vertexNormals(positions, p.triangles);
     p.normals.resize(posed.size());
     for (std::size_t k = 0; k < posed.size(); ++k) {
@@ -243,6 +251,7 @@ void MeshRenderer::setPositions(int index, std::span<const glm::vec3> positions)
 }
 
 void MeshRenderer::cullOutsideView(const Camera& camera, float aspect, float margin) {
+    dropStill();
     const glm::mat4 view = camera.view();
     const float ty = std::tan(camera.fovY / 2.0f), tx = ty * aspect;
     const float ny = std::sqrt(1.0f + ty * ty), nx = std::sqrt(1.0f + tx * tx);
@@ -289,6 +298,7 @@ void MeshRenderer::cullOutsideView(const Camera& camera, float aspect, float mar
 }
 
 std::size_t MeshRenderer::simplifyRigid(float maxError) {
+    dropStill();
     std::size_t drawn = 0;
     std::vector<std::uint32_t> group, simplified;
     for (Part& p : parts_) {
@@ -338,11 +348,131 @@ void MeshRenderer::uploadIndices(Part& p, const std::vector<std::uint32_t>& tria
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0,
                     static_cast<long>(triangles.size() * sizeof(std::uint32_t)), triangles.data());
     p.indexCount = static_cast<int>(triangles.size());
+    if (&p.drawn != &triangles) p.drawn = triangles;
 }
 
-void MeshRenderer::drawPart(const Part& p) {
+std::size_t MeshRenderer::keepStill(const Camera& camera, int width, int height,
+                                    const MeshDrawOptions& o) {
+    dropStill();
+    if (width < 1 || height < 1 || width > 8192 || height > 8192 || !o.clear) return 0;
+    std::size_t kept = 0;
+    std::vector<std::uint8_t> still;
+    std::vector<std::uint32_t> first, rest;
+    for (Part& p : parts_) {
+        if (p.material.alpha == MeshAlpha::Blend || p.motionGroups.empty()) continue;
+        // Still: in group 0, and on no triangle with a vertex of another group (its normal
+        // would turn with that vertex).
+        still.assign(p.rest.size(), 1);
+        for (std::size_t k = 0; k < still.size(); ++k)
+            if (p.motionGroups[k] != 0) still[k] = 0;
+        const auto& tri = p.triangles;
+        for (std::size_t t = 0; t + 2 < tri.size(); t += 3)
+            if (p.motionGroups[tri[t]] != 0 || p.motionGroups[tri[t + 1]] != 0 ||
+                p.motionGroups[tri[t + 2]] != 0)
+                still[tri[t]] = still[tri[t + 1]] = still[tri[t + 2]] = 0;
+        first.clear();
+        rest.clear();
+        const auto& d = p.drawn;
+        for (std::size_t t = 0; t + 2 < d.size(); t += 3) {
+            auto& into = still[d[t]] && still[d[t + 1]] && still[d[t + 2]] ? first : rest;
+            into.insert(into.end(), {d[t], d[t + 1], d[t + 2]});
+        }
+        p.stillCount = static_cast<int>(first.size());
+        kept += first.size() / 3;
+        p.stillVertices.clear();
+        for (std::size_t k = 0; k < still.size(); ++k)
+            if (still[k]) p.stillVertices.push_back(static_cast<std::uint32_t>(k));
+        first.insert(first.end(), rest.begin(), rest.end());
+        uploadIndices(p, first);
+    }
+    glBindVertexArray(0);
+    if (kept == 0) {
+        dropStill();
+        return 0;
+    }
+    // The picture: drawn as draw() would, the still triangles alone.
+    int previousDraw = 0, previousRead = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousDraw);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    StillPicture& s = still_;
+    glGenFramebuffers(1, &s.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+    const auto attach = [&](unsigned attachment, unsigned format) {
+        unsigned buffer = 0;
+        glGenRenderbuffers(1, &buffer);
+        glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+        return buffer;
+    };
+    s.colour = attach(GL_COLOR_ATTACHMENT0, GL_RGBA8);
+    s.depth = attach(GL_DEPTH_STENCIL_ATTACHMENT, GL_DEPTH24_STENCIL8);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (complete) {
+        const float aspect = float(width) / float(height);
+        s.width = width;
+        s.height = height;
+        s.view = camera.view();
+        s.projection = camera.projection(aspect);
+        s.background = o.background;
+        glViewport(0, 0, width, height);
+        beginFrame(camera, aspect, o.clear, o.background);
+        drawSolid(false, true);
+        endFrame();
+    }
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<unsigned>(previousDraw));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned>(previousRead));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (!complete) {
+        dropStill();
+        return 0;
+    }
+    return kept;
+}
+
+std::size_t MeshRenderer::stillTriangles() const {
+    if (still_.fbo == 0) return 0;
+    std::size_t n = 0;
+    for (const auto& p : parts_) n += std::size_t(p.stillCount) / 3;
+    return n;
+}
+
+void MeshRenderer::dropStill() {
+    if (still_.fbo == 0) return;
+    glDeleteFramebuffers(1, &still_.fbo);
+    const unsigned buffers[] = {still_.colour, still_.depth};
+    glDeleteRenderbuffers(2, buffers);
+    still_ = {};
+    for (auto& p : parts_) {
+        p.stillCount = 0;
+        p.stillVertices.clear();
+    }
+}
+
+bool MeshRenderer::startFromStill(const glm::mat4& view, const glm::mat4& projection, int width,
+                                  int height, const MeshDrawOptions& o) {
+    const StillPicture& s = still_;
+    if (s.fbo == 0 || !o.clear || s.width != width || s.height != height || s.view != view ||
+        s.projection != projection || s.background != o.background)
+        return false;
+    int samples = 0, read = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);  // of the bound draw framebuffer
+    if (samples != 0) return false;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; ++k) {
+    }
+    // Same size, same formats, no scaling: Mesa copies the memory as it is.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned>(read));
+    return glGetError() == GL_NO_ERROR;  // another depth format: drawn in full instead
+}
+
+void MeshRenderer::drawPart(const Part& p, int first, int count) {
     const MeshMaterial& m = p.material;
-    if (p.indexCount == 0) return;
+    if (count <= 0) return;
     const bool twoSided = m.doubleSided && !p.closed;
     if (twoSided)
         glDisable(GL_CULL_FACE);
@@ -359,12 +489,29 @@ void MeshRenderer::drawPart(const Part& p) {
     if (textured) glBindTexture(GL_TEXTURE_2D, textures_[m.texture]);
     glBindVertexArray(p.vao);
     if (!p.hasUv) glVertexAttrib2f(2, 0.0f, 0.0f);
-    glDrawElements(GL_TRIANGLES, p.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
 }
 
-void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshDrawOptions& o) {
-    const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
-    beginDraw(o.clear, o.background);
+void MeshRenderer::drawSolid(bool movingOnly, bool stillOnly) {
+    const auto drawRange = [&](const Part& p) {
+        const int first = movingOnly ? p.stillCount : 0;
+        const int end = stillOnly ? p.stillCount : p.indexCount;
+        drawPart(p, first, end - first);
+    };
+    // Closed parts first (a head's skin): what lies inside them (teeth, eyes, the mouth's
+    // inside) then fails the depth test before it is shaded.
+    for (const auto& p : parts_)
+        if (p.material.alpha == MeshAlpha::Opaque && p.closed) drawRange(p);
+    for (const auto& p : parts_)
+        if (p.material.alpha != MeshAlpha::Blend &&
+            !(p.material.alpha == MeshAlpha::Opaque && p.closed))
+            drawRange(p);
+}
+
+void MeshRenderer::beginFrame(const Camera& camera, float aspect, bool clear,
+                              const glm::vec3& background) {
+    beginDraw(clear, background);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     for (const unsigned program : programs_) {
@@ -372,24 +519,29 @@ void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshD
         glUniform1i(glGetUniformLocation(program, "uTexture"), 0);
     }
     glActiveTexture(GL_TEXTURE0);
-    // Closed parts first (a head's skin): what lies inside them (teeth, eyes, the mouth's
-    // inside) then fails the depth test before it is shaded.
-    for (const auto& p : parts_)
-        if (p.material.alpha == MeshAlpha::Opaque && p.closed) drawPart(p);
-    for (const auto& p : parts_)
-        if (p.material.alpha != MeshAlpha::Blend &&
-            !(p.material.alpha == MeshAlpha::Opaque && p.closed))
-            drawPart(p);
+}
+
+void MeshRenderer::endFrame() {
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void MeshRenderer::draw(const Camera& camera, int width, int height, const MeshDrawOptions& o) {
+    const float aspect = height > 0 ? float(width) / float(height) : 1.0f;
+    const bool fromStill =
+        still_.fbo != 0 &&
+        startFromStill(camera.view(), camera.projection(aspect), width, height, o);
+    beginFrame(camera, aspect, o.clear && !fromStill, o.background);
+    drawSolid(fromStill, false);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (const auto& p : parts_)
-        if (p.material.alpha == MeshAlpha::Blend) drawPart(p);
+        if (p.material.alpha == MeshAlpha::Blend) drawPart(p, 0, p.indexCount);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(0);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    endFrame();
 }
 
 }  // namespace articula::render

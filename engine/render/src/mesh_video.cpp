@@ -40,6 +40,8 @@ bool renderMeshVideo(const MeshScene& scene, const Camera& camera, const VideoSe
         renderer.simplifyRigid(scene.simplifyPixels * pixelSize(camera, s.height));
     if (scene.motionBound >= 0.0f)
         renderer.cullOutsideView(camera, float(s.width) / float(s.height), scene.motionBound);
+    if (scene.keepStill && s.multisamples == 0)
+        renderer.keepStill(camera, s.width, s.height, {.background = s.background});
     MeshFrameContent content;
     FrameLoop loop;
     loop.sample = [&](std::size_t k) {

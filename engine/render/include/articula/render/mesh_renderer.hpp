@@ -10,6 +10,7 @@
 // rest the file's shading is exact and a moving lip turns its shading with it.
 #include <cstdint>
 #include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -105,6 +106,21 @@ class MeshRenderer {
     // at all).
     void cullOutsideView(const Camera& camera, float aspect, float margin);
 
+    // For a fixed camera (a video): draws once, into a picture of its own (RGBA8 colour and
+    // 24-bit depth, width x height), the triangles that can never change: in the parts that are
+    // not blended, those whose vertices, and every triangle around those, stand still (group 0),
+    // so their positions and normals stay the rest ones. From then on a draw() with the same
+    // camera, size and options (clearing), into a single-sampled framebuffer of those formats
+    // (Framebuffer's), starts from a copy of that picture instead of a clear and sets up only
+    // the other triangles: llvmpipe shades a still body, hair and the back of a head once, not
+    // every frame. Anything else draws every triangle, as before. Call after simplifyRigid and
+    // cullOutsideView (each drops the picture); a setPositions that moves a still vertex drops
+    // it too. Returns the triangles the picture holds (0: none, and no picture is kept).
+    std::size_t keepStill(const Camera& camera, int width, int height,
+                          const MeshDrawOptions& options = {});
+    // The triangles in the kept picture (0 when there is none).
+    std::size_t stillTriangles() const;
+
     // Opaque and masked parts first (closed opaque ones before the rest), then blended ones
     // without depth writes.
     void draw(const Camera& camera, int width, int height, const MeshDrawOptions& options = {});
@@ -113,6 +129,11 @@ class MeshRenderer {
     struct Part {
         unsigned vao = 0, positionVbo = 0, normalVbo = 0, uvVbo = 0, ibo = 0;
         int indexCount = 0;  // drawn (after cullOutsideView)
+        // keepStill: the first stillCount of the drawn indices are in the still picture; the
+        // vertices they use (checked by setPositions).
+        int stillCount = 0;
+        std::vector<std::uint32_t> stillVertices;
+        std::vector<std::uint32_t> drawn;  // the indices uploaded (in draw order)
         bool hasUv = false, closed = false;
         MeshMaterial material;
         std::vector<std::uint32_t> triangles;   // all of them: the normals
@@ -122,8 +143,27 @@ class MeshRenderer {
         std::vector<glm::vec3> restNormals, restFaceNormals;  // file normals; computed at rest
         std::vector<glm::vec3> normals;                       // scratch
     };
-    void drawPart(const Part& part);
+    // Draws indices [first, first + count) of the part's drawn ones.
+    void drawPart(const Part& part, int first, int count);
+    // The opaque and masked parts (closed opaque ones first): all their drawn indices, or
+    // those after the still ones (movingOnly) or only the still ones (stillOnly).
+    void drawSolid(bool movingOnly, bool stillOnly);
+    // Whether a draw with these may start from the still picture (and the copy was made).
+    bool startFromStill(const glm::mat4& view, const glm::mat4& projection, int width, int height,
+                        const MeshDrawOptions& options);
+    void dropStill();
+    // The state every pass starts from (the depth test, culling, the camera's uniforms), and
+    // what it leaves (no culling, nothing bound).
+    void beginFrame(const Camera& camera, float aspect, bool clear, const glm::vec3& background);
+    void endFrame();
     static void uploadIndices(Part& part, const std::vector<std::uint32_t>& triangles);
+    struct StillPicture {
+        unsigned fbo = 0, colour = 0, depth = 0;
+        int width = 0, height = 0;
+        glm::mat4 view{1.0f}, projection{1.0f};
+        glm::vec3 background{0.0f};
+    };
+    StillPicture still_;  // fbo 0: none
     // [masked * 2 + one-sided]: lit on both sides or the front only, discarding or not.
     unsigned programs_[4] = {0, 0, 0, 0};
     std::vector<unsigned> textures_;

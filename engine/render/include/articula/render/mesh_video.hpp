@@ -36,6 +36,9 @@ struct MeshScene {
     // the parts' rigid groups from their own triangles (MeshRenderer::simplifyRigid); negative
     // draws the file's triangles.
     float simplifyPixels = -1.0f;
+    // Whether renderMeshVideo draws the triangles that never change once, and each frame
+    // only the others over a copy of them (MeshRenderer::keepStill; single-sampled only).
+    bool keepStill = true;
 };
 
 // What a sampler gives for frame k.
