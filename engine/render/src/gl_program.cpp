@@ -55,7 +55,10 @@ unsigned linkProgram(const char* vs, const char* fs) {
 void beginDraw(bool clear, const glm::vec3& background) {
     if (clear) {
         glClearColor(background.r, background.g, background.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // The stencil too (unused): llvmpipe clears a whole depth-stencil buffer with a fill,
+        // its depth alone by a read-modify-write of every pixel (~0.2 ms more at 640x480).
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);

@@ -462,10 +462,12 @@ bool MeshRenderer::startFromStill(const glm::mat4& view, const glm::mat4& projec
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
     for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; ++k) {
     }
-    // Same size, same formats, no scaling: Mesa copies the memory as it is.
+    // Same size, same formats, no scaling: Mesa copies the memory as it is, but only of whole
+    // buffers: depth without its stencil (unused) goes through a shader, 20 times slower.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned>(read));
     return glGetError() == GL_NO_ERROR;  // another depth format: drawn in full instead
 }
