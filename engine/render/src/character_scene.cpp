@@ -69,8 +69,11 @@ glm::mat3 uvTransform(const character::GltfBaseColor& c) {
 
 // The materials of a glTF character: its own base colours and textures (each image decoded
 // once, however many parts use it).
-void gltfMaterials(const std::string& meshPath, CharacterScene& v) {
-    const character::GltfDocument doc = character::readGltfDocument(meshPath);
+void gltfMaterials(const std::string& meshPath, CharacterScene& v,
+                   const character::GltfDocument* document) {
+    std::optional<character::GltfDocument> read;
+    if (!document) document = &read.emplace(character::readGltfDocument(meshPath));
+    const character::GltfDocument& doc = *document;
     std::map<int, int> textureOfImage;
     for (std::size_t k = 0; k < v.mesh->primitives.size(); ++k) {
         const auto& p = v.mesh->primitives[k];
@@ -147,7 +150,7 @@ Camera characterCamera(const character::CharacterFile& c, ViewPreset view,
 
 CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
                               const std::string& meshPath, ViewPreset view,
-                              CharacterFraming framing) {
+                              CharacterFraming framing, const character::GltfDocument* document) {
     CharacterScene v;
     v.file = std::make_unique<character::CharacterFile>(std::move(file));
     v.mesh = std::make_unique<character::CharacterMesh>(std::move(mesh));
@@ -173,7 +176,7 @@ CharacterScene characterScene(character::CharacterFile file, character::Characte
         }
         v.scene.parts.push_back(std::move(part));
     }
-    if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
+    if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v, document);
     v.camera = characterCamera(*v.file, view, framing);
     // The jaw opens by a tenth of the head's height at most: a quarter is a safe bound.
     v.scene.motionBound = float(0.25 * v.file->landmarks.headHeight());
@@ -184,9 +187,11 @@ CharacterScene characterScene(character::CharacterFile file, character::Characte
 CharacterScene loadCharacterScene(const std::string& characterPath, ViewPreset view,
                                   CharacterFraming framing) {
     character::CharacterFile file = character::readCharacterFile(characterPath);
-    character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath);
+    character::GltfDocument document;  // read once: the mesh, then its materials
+    character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath, &document);
     const std::string meshPath = character::resolvedMeshPath(file, characterPath);
-    return characterScene(std::move(file), std::move(mesh), meshPath, view, framing);
+    return characterScene(std::move(file), std::move(mesh), meshPath, view, framing,
+                          document.path.empty() ? nullptr : &document);
 }
 
 void posedPositions(const CharacterScene& scene, const std::vector<glm::dvec3>& net,

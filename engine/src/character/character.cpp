@@ -3,12 +3,15 @@
 #include "articula/character/character.hpp"
 
 #include <array>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "articula/character/gltf_document.hpp"
+#include "articula/character/gltf_mesh.hpp"
 #include "articula/character/mesh_reader.hpp"
 #include "articula/io/atomic_file.hpp"
 #include "articula/library/library_io.hpp"
@@ -313,13 +316,26 @@ std::string resolvedMeshPath(const CharacterFile& c, const std::string& characte
 }
 
 CharacterMesh loadCharacterMesh(const CharacterFile& c, const std::string& characterPath) {
+    return loadCharacterMesh(c, characterPath, nullptr);
+}
+
+CharacterMesh loadCharacterMesh(const CharacterFile& c, const std::string& characterPath,
+                                GltfDocument* document) {
     const std::string path = resolvedMeshPath(c, characterPath);
     const std::string sha = sha256File(path);
     if (sha != c.meshSha256)
         throw CharacterError(
             characterPath + ": /mesh/sha256: " + path +
             " was changed since the fit (its sha256 differs): run `articula character fit` again");
-    CharacterMesh mesh = readCharacterMeshFile(path);
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    CharacterMesh mesh;
+    if (document && (ext == ".glb" || ext == ".gltf" || ext == ".vrm")) {
+        *document = readGltfDocument(path);
+        mesh = characterMeshFromGltf(*document);
+    } else {
+        mesh = readCharacterMeshFile(path);
+    }
     for (const auto& part : c.parts) {
         bool matched = false;
         for (auto& p : mesh.primitives)

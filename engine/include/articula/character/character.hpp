@@ -60,5 +60,11 @@ std::string sha256File(const std::string& path);
 // checks its sha256 against the file's (a changed mesh: CharacterError "... was changed since
 // the fit: run character fit again") and applies the saved roles.
 CharacterMesh loadCharacterMesh(const CharacterFile& character, const std::string& characterPath);
+// The same; when the mesh is glTF (.glb, .gltf, .vrm) and `document` is not null, the decoded
+// document it was read from is moved into *document (its path set), so a caller that needs
+// its materials reads the file once; otherwise *document is left as it is.
+struct GltfDocument;
+CharacterMesh loadCharacterMesh(const CharacterFile& character, const std::string& characterPath,
+                                GltfDocument* document);
 
 }  // namespace articula::character

@@ -37,9 +37,12 @@ CharacterScene loadCharacterScene(const std::string& characterPath, ViewPreset v
                                   CharacterFraming framing = CharacterFraming::Face);
 // The same from a character already in memory (just fitted, or its mesh found at a new place):
 // `meshPath` is the mesh file its materials and textures are read from.
+// `document`, when given, is that mesh file's glTF document already read (it is not read
+// again).
 CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
                               const std::string& meshPath, ViewPreset view,
-                              CharacterFraming framing = CharacterFraming::Face);
+                              CharacterFraming framing = CharacterFraming::Face,
+                              const character::GltfDocument* document = nullptr);
 
 // The camera that frames the character's face (or its mouth): between the eyes and the mouth,
 // seen along the face's own forward turned by the view preset's yaw.
