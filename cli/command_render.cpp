@@ -217,8 +217,8 @@ const bool registered = registerCommand(
             ->check(CLI::IsMember({"face", "mouth"}))
             ->capture_default_str();
         sub.add_option("--antialias", o->antialias,
-                       "video edges: msaa (4x, the built-in head's default), fxaa (on each "
-                       "frame, a character's default: far cheaper on a software GL), none")
+                       "video edges: fxaa (on each frame, the default: far cheaper on a "
+                       "software GL), msaa (4x multisampling), none")
             ->check(CLI::IsMember({"default", "msaa", "fxaa", "none"}))
             ->capture_default_str();
         sub.add_flag("--no-caption", o->noCaption,

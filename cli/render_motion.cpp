@@ -67,9 +67,9 @@ int renderMotion(const MotionOptions& o) {
     settings.controlNet = o.net;
     settings.caption = o.caption && o.phrase.cues.empty();  // a cue file has no text to show
     settings.captionText = phrase.input.bytes;
-    const Antialias aa = o.antialias != Antialias::Default ? o.antialias
-                         : character                       ? Antialias::Fxaa
-                                                           : Antialias::Msaa;
+    // FXAA by default, the built-in head's too: on llvmpipe 4x multisampling costs about as
+    // much as the rest of the frame (bench/RESULTS.md); --antialias msaa keeps it.
+    const Antialias aa = o.antialias != Antialias::Default ? o.antialias : Antialias::Fxaa;
     settings.multisamples = aa == Antialias::Msaa ? 4 : 0;
     settings.smoothEdges = aa == Antialias::Fxaa;
     const std::size_t frames = frameCount(timeline.duration(), o.fps);

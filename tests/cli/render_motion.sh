@@ -24,6 +24,14 @@ ls -a "$tmp" | grep -q partial && fail "a temporary video was left behind"
 [ -f "$tmp/frames/0000.png" ] && [ -f "$tmp/frames/0008.png" ] || fail "frames are numbered from 0"
 ffprobe -v error "$tmp/frames/0004.png" || fail "frame 4 does not decode"
 
+# The built-in head's video is smoothed by FXAA by default (as a character's), not multisampled.
+for aa in default fxaa msaa; do
+  "$articula" render "ма" --library "$lib" -o "$tmp/aa-$aa/%02d.png" --size 96x96 --fps 10 \
+    --antialias $aa 2>/dev/null || fail "--antialias $aa failed"
+done
+cmp -s "$tmp/aa-default/04.png" "$tmp/aa-fxaa/04.png" || fail "the default is not FXAA"
+cmp -s "$tmp/aa-fxaa/04.png" "$tmp/aa-msaa/04.png" && fail "--antialias msaa changed nothing"
+
 "$articula" render "ма" --library "$lib" -o "$tmp/still.png" 2>"$tmp/err"; [ $? = 2 ] || fail "phrase to .png must exit 2"
 grep -q "frame pattern" "$tmp/err" || fail "the error explains the outputs"
 "$articula" render "ма" --library "$lib" -o "$tmp/x.mp4" --size 63x64 2>"$tmp/err"; [ $? -ne 0 ] || fail "odd video size must fail"
