@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 
 #include "articula/render/offscreen_renderer.hpp"
@@ -97,6 +98,49 @@ TEST(EdgeSmoothing, ThePictureBorderIsSmoothedAsIfItsPixelsWentOn) {
             }
     EXPECT_GT(changed, 300) << "the edges were smoothed";
     EXPECT_EQ(differ, 0);
+}
+
+TEST(EdgeSmoothing, AVideoSmoothedWhereItChangedIsSmoothedAsEachFrameAlone) {
+    // A still striped background with a dark staircase disc moving over it, one or two pixels
+    // a frame, to the picture's border and out; a frame like the last; a new size.
+    const auto frame = [](int w, int h, int cx, int cy) {
+        Image f(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                auto* p = f.pixel(x, y);
+                const bool stripe = (x * 3 + y * 5) % 29 < 11;
+                const bool disc = (x - cx) * (x - cx) + (y - cy) * (y - cy) < 120;
+                p[0] = disc ? 25 : stripe ? 210 : 120;
+                p[1] = disc ? 30 : stripe ? 190 : std::uint8_t(100 + x);
+                p[2] = disc ? 35 : 90;
+            }
+        return f;
+    };
+    EdgeSmoother smoother;
+    int changedPixels = 0;
+    const std::vector<std::array<int, 4>> video = {
+        {90, 60, 40, 30}, {90, 60, 41, 30}, {90, 60, 43, 31}, {90, 60, 43, 31}, {90, 60, 60, 40},
+        {90, 60, 80, 50}, {90, 60, 88, 58}, {90, 60, 95, 66}, {70, 50, 30, 20}, {70, 50, 31, 21}};
+    for (std::size_t k = 0; k < video.size(); ++k) {
+        const auto [w, h, cx, cy] = video[k];
+        const Image f = frame(w, h, cx, cy);
+        const Image alone = smoothEdges(f);
+        EXPECT_EQ(smoother.smooth(f).rgb, alone.rgb) << "frame " << k;
+        for (std::size_t i = 0; i < f.rgb.size(); ++i) changedPixels += alone.rgb[i] != f.rgb[i];
+    }
+    EXPECT_GT(changedPixels, 1000) << "the edges were smoothed";
+    // A long shallow staircase with a notch moving along it: pixels of the edge up to ten
+    // away walk into the notch, so their results change too.
+    EdgeSmoother along;
+    for (int k = 0; k < 6; ++k) {
+        Image f(120, 40, 230);
+        for (int x = 0; x < 120; ++x)
+            for (int y = 30 - x / 8; y < 40; ++y)
+                for (int c = 0; c < 3; ++c) f.pixel(x, y)[c] = 20;
+        const int nx = 50 + 3 * k, ny = 30 - nx / 8 - 1;
+        for (int c = 0; c < 3; ++c) f.pixel(nx, ny)[c] = 20;
+        EXPECT_EQ(along.smooth(f).rgb, smoothEdges(f).rgb) << "notch at " << nx;
+    }
 }
 
 TEST(EdgeSmoothing, AnAliasedHeadComesCloserToItsMultisampledRender) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace articula::render {
@@ -98,32 +99,36 @@ void smoothBorderPixel(const LumaPlane& p, const Image& in, Image& out, const Ed
     smoothPixel(Clamped{p}, in, out, s, x, y, c, n, south, e, west, range);
 }
 
-}  // namespace
-
-Image smoothEdges(const Image& in, const EdgeSmoothing& s) {
-    const int w = in.width, h = in.height;
-    if (w < 3 || h < 3) return in;
-    // Luma (0..1) of every pixel, once: the pass reads each several times.
-    std::vector<float> luma(std::size_t(w) * h);
+// The luma (0..1) of the pixels in rows [y0, y1), columns [x0, x1).
+void computeLuma(const Image& in, std::vector<float>& luma, int x0, int x1, int y0, int y1) {
     const std::uint8_t* rgb = in.rgb.data();
-    for (std::size_t k = 0; k < luma.size(); ++k)
-        luma[k] =
-            (0.299f * rgb[k * 3] + 0.587f * rgb[k * 3 + 1] + 0.114f * rgb[k * 3 + 2]) / 255.0f;
+    for (int y = y0; y < y1; ++y)
+        for (std::size_t k = std::size_t(y) * in.width + x0, end = std::size_t(y) * in.width + x1;
+             k < end; ++k)
+            luma[k] =
+                (0.299f * rgb[k * 3] + 0.587f * rgb[k * 3 + 1] + 0.114f * rgb[k * 3 + 2]) / 255.0f;
+}
+
+// Smooths the pixels of rows [y0, y1), columns [x0, x1) from `in` into `out`, which holds
+// `in`'s pixels there; `luma` is every pixel's (the pass reads each several times).
+void smoothBox(const Image& in, const std::vector<float>& luma, Image& out, const EdgeSmoothing& s,
+               int x0, int x1, int y0, int y1) {
+    const int w = in.width, h = in.height;
     const LumaPlane plane{luma.data(), w, h};
     // Pixels this far from every border read their whole walk directly.
     const int margin = std::max(s.searchSteps, 1) + 1;
-    Image out = in;
     std::vector<float> rangeOf(static_cast<std::size_t>(w));
     std::vector<std::uint8_t> edge(static_cast<std::size_t>(w));
-    for (int y = 0; y < h; ++y) {
+    const int inner0 = std::max(x0, 1), inner1 = std::min(x1, w - 1);
+    for (int y = y0; y < y1; ++y) {
         if (y == 0 || y == h - 1) {
-            for (int x = 0; x < w; ++x) smoothBorderPixel(plane, in, out, s, x, y);
+            for (int x = x0; x < x1; ++x) smoothBorderPixel(plane, in, out, s, x, y);
             continue;
         }
         // Which pixels of the row are edges: one pass over the row, branch-free (most are
         // not, and are left as they are).
         const float* row = luma.data() + std::size_t(y) * w;
-        for (int x = 1; x < w - 1; ++x) {
+        for (int x = inner0; x < inner1; ++x) {
             const float c = row[x], n = row[x - w], south = row[x + w], e = row[x + 1],
                         west = row[x - 1];
             const float lo = std::min(std::min(std::min(c, n), std::min(south, e)), west);
@@ -131,10 +136,10 @@ Image smoothEdges(const Image& in, const EdgeSmoothing& s) {
             rangeOf[x] = hi - lo;
             edge[x] = hi - lo >= std::max(s.edgeThresholdMin, hi * s.edgeThreshold);
         }
-        smoothBorderPixel(plane, in, out, s, 0, y);
-        smoothBorderPixel(plane, in, out, s, w - 1, y);
+        if (x0 == 0) smoothBorderPixel(plane, in, out, s, 0, y);
+        if (x1 == w) smoothBorderPixel(plane, in, out, s, w - 1, y);
         const bool rowInside = y >= margin && y < h - margin;
-        for (int x = 1; x < w - 1; ++x) {
+        for (int x = inner0; x < inner1; ++x) {
             if (!edge[x]) continue;
             const float c = row[x], n = row[x - w], south = row[x + w], e = row[x + 1],
                         west = row[x - 1];
@@ -144,7 +149,65 @@ Image smoothEdges(const Image& in, const EdgeSmoothing& s) {
                 smoothPixel(Clamped{plane}, in, out, s, x, y, c, n, south, e, west, rangeOf[x]);
         }
     }
+}
+
+}  // namespace
+
+Image smoothEdges(const Image& in, const EdgeSmoothing& s) {
+    const int w = in.width, h = in.height;
+    if (w < 3 || h < 3) return in;
+    std::vector<float> luma(std::size_t(w) * h);
+    computeLuma(in, luma, 0, w, 0, h);
+    Image out = in;
+    smoothBox(in, luma, out, s, 0, w, 0, h);
     return out;
+}
+
+EdgeSmoother::EdgeSmoother(const EdgeSmoothing& settings) : settings_(settings) {}
+
+Image EdgeSmoother::smooth(const Image& frame) {
+    const int w = frame.width, h = frame.height;
+    if (w < 3 || h < 3) return frame;
+    const std::size_t rowBytes = std::size_t(w) * 3;
+    int x0 = 0, x1 = w, y0 = 0, y1 = h;  // what changed since the last frame
+    if (last_.width == w && last_.height == h && last_.rgb.size() == frame.rgb.size()) {
+        y0 = h;
+        y1 = -1;
+        x0 = w;
+        x1 = -1;
+        for (int y = 0; y < h; ++y) {
+            const std::uint8_t* a = frame.rgb.data() + y * rowBytes;
+            const std::uint8_t* b = last_.rgb.data() + y * rowBytes;
+            if (std::memcmp(a, b, rowBytes) == 0) continue;
+            y0 = std::min(y0, y);
+            y1 = y;
+            std::size_t first = 0, end = rowBytes;
+            while (a[first] == b[first]) ++first;
+            while (a[end - 1] == b[end - 1]) --end;
+            x0 = std::min(x0, int(first / 3));
+            x1 = std::max(x1, int((end - 1) / 3));
+        }
+        if (y1 < 0) return smoothed_;  // the same picture
+        ++x1;
+        ++y1;
+    } else {
+        luma_.assign(std::size_t(w) * h, 0.0f);
+        smoothed_ = frame;
+    }
+    computeLuma(frame, luma_, x0, x1, y0, y1);
+    // A pixel's result reads the luma at most this far away (the walk along an edge and its
+    // neighbour across) and the colour of its neighbour across: outside the changed box grown
+    // by it, the last result stands.
+    const int reach = std::max(settings_.searchSteps, 1) + 1;
+    x0 = std::max(x0 - reach, 0);
+    y0 = std::max(y0 - reach, 0);
+    x1 = std::min(x1 + reach, w);
+    y1 = std::min(y1 + reach, h);
+    for (int y = y0; y < y1; ++y)
+        std::memcpy(smoothed_.pixel(x0, y), frame.pixel(x0, y), std::size_t(x1 - x0) * 3);
+    smoothBox(frame, luma_, smoothed_, settings_, x0, x1, y0, y1);
+    last_ = frame;
+    return smoothed_;
 }
 
 }  // namespace articula::render

@@ -35,7 +35,7 @@ class FinishingSink : public FrameSink {
             }
         }
         if (!smooth_ && !caption_) return inner_.write(frame);
-        Image finished = smooth_ ? smoothEdges(frame) : frame;
+        Image finished = smooth_ ? smoother_.smooth(frame) : frame;
         if (caption_) caption_->draw(finished, span.offset, span.length);
         inner_.write(finished);
     }
@@ -44,6 +44,7 @@ class FinishingSink : public FrameSink {
   private:
     FrameSink& inner_;
     const bool smooth_;
+    EdgeSmoother smoother_;  // frames come in order: only what changed is smoothed again
     CaptionPainter* caption_;
     std::mutex mutex_;
     std::deque<CaptionSpan> spans_;
@@ -71,6 +72,7 @@ bool runFrameLoop(const VideoSettings& s, Framebuffer& framebuffer, std::size_t 
         finishing = std::make_unique<FinishingSink>(sink, s.smoothEdges, caption.get());
         queue = std::make_unique<QueuedFrameSink>(*finishing, s.queueDepth);
     }
+    EdgeSmoother smoother;  // without the queue
     t.sample += secondsSince(mark);
     for (std::size_t k = 0; k < frames; ++k) {
         const CaptionSpan span = k == 0 && loop.firstSampled ? loop.firstCaption : loop.sample(k);
@@ -80,7 +82,7 @@ bool runFrameLoop(const VideoSettings& s, Framebuffer& framebuffer, std::size_t 
         if (timed) glFinish();  // count the driver's work as drawing
         t.draw += secondsSince(mark);
         Image frame = framebuffer.read();
-        if (s.smoothEdges && !queue) frame = smoothEdges(frame);
+        if (s.smoothEdges && !queue) frame = smoother.smooth(frame);
         t.readBack += secondsSince(mark);
         if (caption && !queue) caption->draw(frame, span.offset, span.length);
         t.caption += secondsSince(mark);

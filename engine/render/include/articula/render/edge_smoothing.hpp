@@ -10,6 +10,8 @@
 // is from the nearer end (the staircase becomes a ramp); thin features blend by their 3x3
 // contrast (the sub-pixel part). Reads the input, writes a new image: no pixel sees another's
 // result.
+#include <vector>
+
 #include "articula/render/image.hpp"
 
 namespace articula::render {
@@ -23,5 +25,20 @@ struct EdgeSmoothing {
 
 // Returns the smoothed image (same size). Images under 3 pixels a side come back as they are.
 Image smoothEdges(const Image& image, const EdgeSmoothing& settings = {});
+
+// The same over a video's frames, one after another: a frame is smoothed again only where it
+// differs from the last one, grown by how far a pixel's smoothing reads (its walk along an
+// edge); elsewhere the last result stands. Each result equals smoothEdges(frame, settings)
+// exactly. A video's still background, body and hair cost only the comparison.
+class EdgeSmoother {
+  public:
+    explicit EdgeSmoother(const EdgeSmoothing& settings = {});
+    Image smooth(const Image& frame);
+
+  private:
+    EdgeSmoothing settings_;
+    Image last_, smoothed_;    // the last frame and its result
+    std::vector<float> luma_;  // the last frame's luma
+};
 
 }  // namespace articula::render
