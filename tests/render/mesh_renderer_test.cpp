@@ -93,6 +93,35 @@ TEST_F(MeshRendering, TheTextureLandsAsGltfUvsMeanIt) {
     EXPECT_EQ(image.pixel(2, 2)[0], 0) << "background outside the quad";
 }
 
+TEST_F(MeshRendering, AFarTextureIsItsMeanNotItsTexels) {
+    // A checkerboard of single texels drawn 8 times smaller than its texels: the mipmaps
+    // (made on the CPU) average it to the grey a uniform mid-grey texture gives.
+    const auto drawnWith = [](std::uint8_t (*texel)(int, int)) {
+        auto context = OffscreenContext::create();
+        Framebuffer fb(64, 64, 0);
+        MeshRenderer r;
+        MeshTexture t;
+        t.width = 96;  // not a power of two: the last level is 1x1 all the same
+        t.height = 64;
+        for (int y = 0; y < t.height; ++y)
+            for (int x = 0; x < t.width; ++x)
+                for (int c = 0; c < 4; ++c) t.rgba.push_back(c == 3 ? 255 : texel(x, y));
+        MeshMaterial m;
+        m.texture = r.addTexture(t);
+        Quad q;
+        r.addPart({q.positions, {}, q.uvs, q.triangles, m});
+        fb.bind();
+        r.draw(facing(40.0f), 64, 64, {.background = {0, 0, 0}});
+        return fb.read();
+    };
+    const Image board = drawnWith([](int x, int y) { return std::uint8_t((x + y) % 2 ? 255 : 0); });
+    const Image grey = drawnWith([](int, int) { return std::uint8_t(128); });
+    const auto* b = board.pixel(32, 32);
+    const auto* g = grey.pixel(32, 32);
+    EXPECT_GT(int(g[1]), 40) << "the quad is drawn there";
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(int(b[c]), int(g[c]), 12) << "channel " << c;
+}
+
 TEST_F(MeshRendering, TheTextureTransformShiftsTheImage) {
     MeshMaterial m;
     // KHR_texture_transform's offset by half the image in u: left and right swap.

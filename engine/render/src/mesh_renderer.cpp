@@ -151,7 +151,33 @@ int MeshRenderer::addTexture(const MeshTexture& t) {
     // (u, v) samples the image as the file means it, with no flip.
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  t.rgba.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
+    // The mipmaps on the CPU: each texel the rounded mean of the 2x2 above it (what Mesa's
+    // glGenerateMipmap gives for even sizes), a few ms for 2048x2048 where llvmpipe's blits
+    // take ~30 ms and compile their shader first.
+    std::vector<std::uint8_t> above, level;
+    const std::vector<std::uint8_t>* from = &t.rgba;
+    int w = t.width, h = t.height;
+    for (int k = 1; w > 1 || h > 1; ++k) {
+        const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+        level.resize(std::size_t(nw) * nh * 4);
+        for (int y = 0; y < nh; ++y) {
+            const std::uint8_t* r0 = from->data() + std::size_t(std::min(2 * y, h - 1)) * w * 4;
+            const std::uint8_t* r1 = from->data() + std::size_t(std::min(2 * y + 1, h - 1)) * w * 4;
+            std::uint8_t* out = level.data() + std::size_t(y) * nw * 4;
+            for (int x = 0; x < nw; ++x) {
+                const int x0 = std::min(2 * x, w - 1) * 4, x1 = std::min(2 * x + 1, w - 1) * 4;
+                for (int c = 0; c < 4; ++c)
+                    out[x * 4 + c] = std::uint8_t(
+                        (unsigned(r0[x0 + c]) + r0[x1 + c] + r1[x0 + c] + r1[x1 + c] + 2) / 4);
+            }
+        }
+        glTexImage2D(GL_TEXTURE_2D, k, GL_RGBA8, nw, nh, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     level.data());
+        above.swap(level);
+        from = &above;
+        w = nw;
+        h = nh;
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
