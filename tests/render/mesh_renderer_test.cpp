@@ -93,6 +93,35 @@ TEST_F(MeshRendering, TheTextureLandsAsGltfUvsMeanIt) {
     EXPECT_EQ(image.pixel(2, 2)[0], 0) << "background outside the quad";
 }
 
+TEST_F(MeshRendering, AFarTextureIsItsMeanNotItsTexels) {
+    // A checkerboard of single texels drawn 8 times smaller than its texels: the mipmaps
+    // (made on the CPU) average it to the grey a uniform mid-grey texture gives.
+    const auto drawnWith = [](std::uint8_t (*texel)(int, int)) {
+        auto context = OffscreenContext::create();
+        Framebuffer fb(64, 64, 0);
+        MeshRenderer r;
+        MeshTexture t;
+        t.width = 96;  // not a power of two: the last level is 1x1 all the same
+        t.height = 64;
+        for (int y = 0; y < t.height; ++y)
+            for (int x = 0; x < t.width; ++x)
+                for (int c = 0; c < 4; ++c) t.rgba.push_back(c == 3 ? 255 : texel(x, y));
+        MeshMaterial m;
+        m.texture = r.addTexture(t);
+        Quad q;
+        r.addPart({q.positions, {}, q.uvs, q.triangles, m});
+        fb.bind();
+        r.draw(facing(40.0f), 64, 64, {.background = {0, 0, 0}});
+        return fb.read();
+    };
+    const Image board = drawnWith([](int x, int y) { return std::uint8_t((x + y) % 2 ? 255 : 0); });
+    const Image grey = drawnWith([](int, int) { return std::uint8_t(128); });
+    const auto* b = board.pixel(32, 32);
+    const auto* g = grey.pixel(32, 32);
+    EXPECT_GT(int(g[1]), 40) << "the quad is drawn there";
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(int(b[c]), int(g[c]), 12) << "channel " << c;
+}
+
 TEST_F(MeshRendering, TheTextureTransformShiftsTheImage) {
     MeshMaterial m;
     // KHR_texture_transform's offset by half the image in u: left and right swap.
@@ -295,6 +324,74 @@ TEST_F(MeshRendering, WhatStandsStillIsDrawnSimplifiedAndLooksTheSame) {
         mixed.addPart(
             {sphere.positions, {}, {}, sphere.triangles, m, true, std::vector<std::uint8_t>(3, 0)}),
         std::invalid_argument);
+}
+
+TEST_F(MeshRendering, WhatNeverChangesIsDrawnOnceAndThePictureStaysTheSame) {
+    auto context = OffscreenContext::create();
+    Framebuffer fb(128, 128, 0);
+    const Sphere sphere;
+    const Camera camera = facing(5.0f);
+    MeshMaterial m;
+    m.baseColour = {0.9f, 0.7f, 0.6f, 1.0f};
+    // A cap facing the camera moves; the rest of the sphere stands still.
+    std::vector<std::uint8_t> cap(sphere.positions.size(), 0);
+    for (std::size_t k = 0; k < cap.size(); ++k)
+        if (sphere.positions[k].z > 0.5f) cap[k] = kOwnMotion;
+    MeshRenderer each, once;
+    for (MeshRenderer* r : {&each, &once})
+        r->addPart({sphere.positions, {}, {}, sphere.triangles, m, false, cap});
+    const auto drawn = [&](MeshRenderer& r, const Camera& c) {
+        fb.bind();
+        r.draw(c, 128, 128, {.background = {0, 0, 0}});
+        return fb.read();
+    };
+    const std::size_t kept = once.keepStill(camera, 128, 128, {.background = {0, 0, 0}});
+    EXPECT_GT(kept, 0u);
+    EXPECT_LT(kept, once.drawnTriangles());
+    EXPECT_EQ(once.stillTriangles(), kept);
+    const Image rest = drawn(each, camera);
+    EXPECT_EQ(drawn(once, camera).rgb, rest.rgb) << "at rest";
+    // The cap pulled aside: the still triangles around it turn their shading with it, so they
+    // are not in the picture; the frame is the one drawn in full.
+    auto pushed = sphere.positions;
+    for (std::size_t k = 0; k < pushed.size(); ++k)
+        if (cap[k]) pushed[k] += glm::vec3(0.6f, 0.3f, 0.0f) * (pushed[k].z - 0.5f);
+    each.setPositions(0, pushed);
+    once.setPositions(0, pushed);
+    const Image moved = drawn(each, camera);
+    EXPECT_GT(differing(moved, rest), 50u) << "the cap moved";
+    EXPECT_EQ(drawn(once, camera).rgb, moved.rgb) << "the cap pulled aside";
+    // Another camera, or a multisampled target: every triangle is drawn.
+    Camera other = camera;
+    other.yaw += 0.4f;
+    EXPECT_EQ(drawn(once, other).rgb, drawn(each, other).rgb);
+    {
+        Framebuffer ms(128, 128, 4);
+        ms.bind();
+        once.draw(camera, 128, 128, {.background = {0, 0, 0}});
+        const Image a = ms.read();
+        ms.bind();
+        each.draw(camera, 128, 128, {.background = {0, 0, 0}});
+        EXPECT_EQ(a.rgb, ms.read().rgb);
+    }
+    // A still vertex that moves after all (the groups were wrong): the picture is dropped.
+    auto wrong = pushed;
+    for (std::size_t k = 0; k < wrong.size(); ++k)
+        if (!cap[k] && sphere.positions[k].y > 0.6f) wrong[k].x += 0.3f;
+    each.setPositions(0, wrong);
+    once.setPositions(0, wrong);
+    EXPECT_EQ(once.stillTriangles(), 0u);
+    EXPECT_EQ(drawn(once, camera).rgb, drawn(each, camera).rgb) << "a still vertex moved";
+    // Nothing still, nothing kept.
+    MeshRenderer own;
+    own.addPart({sphere.positions,
+                 {},
+                 {},
+                 sphere.triangles,
+                 m,
+                 false,
+                 std::vector<std::uint8_t>(sphere.positions.size(), kOwnMotion)});
+    EXPECT_EQ(own.keepStill(camera, 128, 128), 0u);
 }
 
 TEST_F(MeshRendering, BadPartsAreRefused) {
