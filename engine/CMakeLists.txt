@@ -101,7 +101,18 @@ endif()
 articula_module(character DEPENDS exchange speech library head surface io)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(articula_character PRIVATE assimp::assimp Eigen3::Eigen)
+target_link_libraries(articula_character PRIVATE Eigen3::Eigen)
+# Assimp runs in a process of its own (character/assimp_mesh.hpp): articula-assimp-reader reads
+# the file and sends the mesh back on a pipe (character/assimp_reply.hpp), so a crash inside
+# Assimp is an error about the file. Everything that links the character module gets it built;
+# its build-tree path is baked in for the programs and tests run from the build tree.
+add_executable(articula-assimp-reader src/character/assimp_reader/articula_assimp_reader.cpp
+  src/character/assimp_reply.cpp)
+target_include_directories(articula-assimp-reader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(articula-assimp-reader PRIVATE assimp::assimp glm::glm)
+add_dependencies(articula_character articula-assimp-reader)
+target_compile_definitions(articula_character PRIVATE
+  ARTICULA_ASSIMP_READER_BUILD_PATH="$<TARGET_FILE:articula-assimp-reader>")
 # Its glTF / GLB / VRM are read decoded: Debian's meshoptimizer for EXT_meshopt_compression,
 # draco for KHR_draco_mesh_compression (character/gltf_document.hpp).
 find_package(meshoptimizer REQUIRED)
