@@ -2,7 +2,7 @@
 # top-level CMakeLists.txt then instruments the whole build for coverage, ASan and UBSan).
 # fuzz/run runs them: a short fixed budget from ./test, longer with fuzz/run-long.
 set(ARTICULA_FUZZ_TARGETS fuzz_library fuzz_text fuzz_font fuzz_editor_settings fuzz_recovery
-  fuzz_audio fuzz_take fuzz_cues fuzz_mesh fuzz_assimp fuzz_pocketsphinx)
+  fuzz_audio fuzz_take fuzz_cues fuzz_mesh fuzz_assimp fuzz_assimp_reply fuzz_pocketsphinx)
 
 function(articula_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})
@@ -49,9 +49,12 @@ target_link_libraries(fuzz_cues PRIVATE articula_speech articula_library)
 # export it round-trips through.
 articula_fuzzer(fuzz_mesh)
 target_link_libraries(fuzz_mesh PRIVATE articula_character)
-# Its OBJ / FBX / DAE reader (the OBJ line check, then Assimp) and the face finder after it.
+# Its OBJ / FBX / DAE reader (the OBJ line check, then Assimp in its own process) and the face
+# finder after it; and, in-process, the decoding of what that process sends back.
 articula_fuzzer(fuzz_assimp)
 target_link_libraries(fuzz_assimp PRIVATE articula_character)
+articula_fuzzer(fuzz_assimp_reply)
+target_link_libraries(fuzz_assimp_reply PRIVATE articula_character)
 
 # The PocketSphinx aligner and recogniser: a transcript line, then a recording.
 articula_fuzzer(fuzz_pocketsphinx)

@@ -1,10 +1,17 @@
-// The character's OBJ / FBX / DAE reader (character/assimp_mesh.hpp: our OBJ line check, then
-// Debian's Assimp) on any bytes, the first byte choosing the format: it must never crash, hang
-// or leak, and what it refuses it says naming the file. What it accepts has finite positions,
+// The character's OBJ / FBX / DAE reader (character/assimp_mesh.hpp: our OBJ line check and
+// FBX connection check, then Debian's Assimp in its own process) on any bytes, the first byte
+// choosing the format: it must never crash, hang or leak, and what it refuses it says naming
+// the file. Assimp runs isolated here as in articula, so a crash or a hang inside Assimp (a
+// child's signal, or its 5 s limit here) is a refusal, not a failure of this target; a reply
+// our own reader program sends malformed is (abort). What it accepts has finite positions,
 // triangles inside each primitive and UVs per vertex; the parts' naming (parts.hpp) and the
 // face finder (landmarks.hpp) then take it, finding a face or refusing with a CharacterError.
+// libFuzzer sees the coverage of this process only: our checks, the reply's decoding and the
+// face finder (Debian's libassimp is not instrumented either way). fuzz_assimp_reply fuzzes
+// the decoding on its own, in-process, much faster.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -29,11 +36,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
     }
+    AssimpReadOptions options;
+    options.timeout = std::chrono::seconds(5);  // under libFuzzer's 10 s an input
     CharacterMesh mesh;
     try {
-        mesh = readAssimpMesh(path.string());
+        mesh = readAssimpMesh(path.string(), options);
     } catch (const CharacterError& e) {
-        if (std::string(e.what()).rfind(path.string(), 0) != 0) std::abort();  // not named
+        const std::string what = e.what();
+        if (what.rfind(path.string(), 0) != 0) std::abort();  // not named
+        // Our reader program must always send a well-formed reply, whatever Assimp did.
+        if (what.find("reply is malformed") != std::string::npos ||
+            what.find("reply is longer") != std::string::npos ||
+            what.find("cannot run the Assimp reader") != std::string::npos ||
+            what.find("not installed") != std::string::npos)
+            std::abort();
         return 0;
     }
     if (mesh.primitives.empty()) std::abort();  // "no triangles" is an error, not a result

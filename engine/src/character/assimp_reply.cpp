@@ -145,8 +145,13 @@ CharacterMesh decodeAssimpReply(std::string_view reply, const std::string& path)
         in.malformed("the header says " + std::to_string(payload) + " bytes follow, " +
                          std::to_string(in.left()) + " do",
                      16);
-    if (kind == 1)
-        throw CharacterError(path + ": " + printable(in.text("reason", kMaxAssimpReasonBytes)));
+    if (kind == 1) {  // the whole payload is the reason
+        if (payload > kMaxAssimpReasonBytes)
+            in.malformed("a reason of " + std::to_string(payload) + " bytes (at most " +
+                             std::to_string(kMaxAssimpReasonBytes) + ")",
+                         16);
+        throw CharacterError(path + ": " + printable(std::string(reply.substr(in.at()))));
+    }
 
     CharacterMesh mesh;
     mesh.path = path;
