@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "articula/character/assimp_reply.hpp"
 #include "articula/character/landmarks.hpp"
@@ -20,13 +21,16 @@ using namespace articula::character;
 
 namespace {
 
+template <typename T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {  // NaN-proof, empty-proof
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
 bool samePrimitive(const CharacterPrimitive& a, const CharacterPrimitive& b) {
     return a.mesh == b.mesh && a.materialIndex == b.materialIndex && a.name == b.name &&
            a.material == b.material && a.triangles == b.triangles &&
-           a.positions.size() == b.positions.size() && a.uv.size() == b.uv.size() &&
-           std::memcmp(a.positions.data(), b.positions.data(),
-                       a.positions.size() * sizeof(a.positions[0])) == 0 &&
-           std::memcmp(a.uv.data(), b.uv.data(), a.uv.size() * sizeof(a.uv[0])) == 0;
+           sameBits(a.positions, b.positions) && sameBits(a.uv, b.uv);
 }
 
 }  // namespace

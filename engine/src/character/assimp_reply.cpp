@@ -73,6 +73,7 @@ class Cursor {
     }
     template <typename T>
     void array(T* out, std::size_t n) {  // n * sizeof(T) bytes, already checked by count()
+        if (n == 0) return;              // an empty vector's data() may be null
         std::memcpy(out, bytes_.data() + at_, n * sizeof(T));
         at_ += n * sizeof(T);
     }
