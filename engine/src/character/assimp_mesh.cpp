@@ -282,7 +282,7 @@ CharacterMesh readAssimpMesh(const std::string& path, const AssimpReadOptions& o
     }
     const std::chrono::milliseconds timeout =
         options.timeout.count() > 0 ? options.timeout : assimpReadTimeout(bytes);
-    return decodeAssimpReply(runAssimpReader(path, reader, timeout), path);
+    return decodeAssimpReply(runAssimpReader(path, reader, timeout, options.keepGoing), path);
 }
 
 }  // namespace articula::character

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "articula/character/assimp_mesh.hpp"
 #include "articula/character/assimp_reply.hpp"
 #include "articula/character/character_mesh.hpp"
 
@@ -120,7 +121,8 @@ std::string findAssimpReader(std::string& looked) {
 }
 
 std::string runAssimpReader(const std::string& path, const std::string& reader,
-                            std::chrono::milliseconds timeout) {
+                            std::chrono::milliseconds timeout,
+                            const std::function<bool()>& keepGoing) {
     const Clock::time_point deadline = Clock::now() + timeout;
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
@@ -165,8 +167,13 @@ std::string runAssimpReader(const std::string& path, const std::string& reader,
             late = true;
             break;
         }
+        if (keepGoing && !keepGoing()) {
+            readEnd.reset();
+            child.kill();
+            throw AssimpReadCancelled();
+        }
         pollfd ready{readEnd.fd, POLLIN, 0};
-        const int r = ::poll(&ready, 1, int(std::min<long long>(left.count() + 1, 1 << 30)));
+        const int r = ::poll(&ready, 1, int(std::min<long long>(left.count() + 1, 100)));
         if (r < 0 && errno != EINTR)
             throw CharacterError(
                 path + ": cannot read it: waiting for the Assimp reader: " + std::strerror(errno));

@@ -3,6 +3,7 @@
 // the program, running it on one file, collecting what it writes, and turning its death,
 // failure or silence into an error naming the file.
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace articula::character {
@@ -15,8 +16,10 @@ std::string findAssimpReader(std::string& looked);
 // default signal dispositions) and returns all it wrote, at most kMaxAssimpReplyBytes, once
 // it has exited 0. Throws CharacterError "<path>: ..." when it cannot start, dies of a
 // signal, exits non-zero, writes more than that or runs longer than `timeout` (it is then
-// killed). Its pid is always waited for: no zombie is left, whatever happens.
+// killed). `keepGoing` (may be empty) is asked every 100 ms: false kills the child and throws
+// AssimpReadCancelled. Its pid is always waited for: no zombie is left, whatever happens.
 std::string runAssimpReader(const std::string& path, const std::string& reader,
-                            std::chrono::milliseconds timeout);
+                            std::chrono::milliseconds timeout,
+                            const std::function<bool()>& keepGoing);
 
 }  // namespace articula::character

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "articula/character/assimp_mesh.hpp"
 #include "articula/character/deformer.hpp"
 #include "articula/character/face_fit.hpp"
 #include "articula/character/landmarks.hpp"
@@ -30,7 +31,13 @@ void step(const FitOptions& o, double fraction, std::string_view what) {
 FittedCharacter fitCharacter(const std::string& meshPath, const PoseLibrary& library,
                              const FitOptions& o) {
     step(o, 0.0, "reading the mesh");
-    CharacterMesh mesh = readCharacterMeshFile(meshPath);
+    CharacterMesh mesh;
+    try {  // Cancel works while Assimp reads a large file in its child process
+        mesh = readCharacterMeshFile(
+            meshPath, [&] { return !o.progress || o.progress(0.0, "reading the mesh"); });
+    } catch (const AssimpReadCancelled&) {
+        throw FitCancelled();
+    }
     classifyByName(mesh, o.parts);
     step(o, 0.15, "finding the landmarks");
     FaceLandmarks l;

@@ -9,11 +9,16 @@
 
 namespace articula::character {
 
-CharacterMesh readCharacterMeshFile(const std::string& path) {
+CharacterMesh readCharacterMeshFile(const std::string& path,
+                                    const std::function<bool()>& keepGoing) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
-    if (isAssimpMeshPath(path)) return readAssimpMesh(path);
+    if (isAssimpMeshPath(path)) {
+        AssimpReadOptions options;
+        options.keepGoing = keepGoing;
+        return readAssimpMesh(path, options);
+    }
     if (ext == ".glb" || ext == ".gltf" || ext == ".vrm")
         return characterMeshFromGltf(readGltfDocument(path));
     throw CharacterError(path + ": unknown mesh format \"" + ext +

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -99,6 +100,32 @@ TEST_F(AssimpIsolation, AChildThatHangsIsStoppedAtTheTimeout) {
     // A child that keeps writing but never ends is stopped the same way.
     o.reader = reader("endless", "while :; do echo x; sleep 0.05; done");
     EXPECT_EQ(errorOf(o), obj_ + ": Assimp did not finish reading it in 0.3 s (stopped)");
+}
+
+TEST_F(AssimpIsolation, CancelStopsTheChild) {
+    AssimpReadOptions o;
+    o.reader = reader("hang", "exec sleep 60");
+    int asked = 0;
+    o.keepGoing = [&] { return ++asked < 3; };
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_THROW(readAssimpMesh(obj_, o), AssimpReadCancelled);
+    EXPECT_EQ(asked, 3);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+}
+
+// The editor's Cancel during the read: the fit's progress callback is asked while the child
+// reads, and saying no is FitCancelled, not an error about the file.
+TEST_F(AssimpIsolation, TheFitIsCancelledWhileAssimpReads) {
+    ::setenv("ARTICULA_ASSIMP_READER", reader("hang", "exec sleep 60").c_str(), 1);
+    FitOptions o;
+    int asked = 0;
+    o.progress = [&](double, std::string_view step) {
+        EXPECT_EQ(step, "reading the mesh");
+        return ++asked < 3;
+    };
+    EXPECT_THROW(fitCharacter(obj_, articula::test::shippedRussian(), o), FitCancelled);
+    ::unsetenv("ARTICULA_ASSIMP_READER");
+    EXPECT_EQ(asked, 3);
 }
 
 TEST(AssimpTimeout, GrowsWithTheFile) {

@@ -26,6 +26,7 @@
 // in the build tree). None: "FILE: cannot read it: articula-assimp-reader is not installed".
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "articula/character/assimp_reply.hpp"
@@ -46,6 +47,14 @@ struct AssimpReadOptions {
     std::string reader;  // the articula-assimp-reader to run; empty: found as above
     // 0: assimpReadTimeout(the file's size). The fuzz target sets a few seconds.
     std::chrono::milliseconds timeout{0};
+    // Asked every 100 ms while the child reads; false kills it and throws AssimpReadCancelled
+    // (the editor's Cancel during a long read). May be empty.
+    std::function<bool()> keepGoing;
+};
+
+// The read was cancelled through AssimpReadOptions::keepGoing (not an error about the file).
+struct AssimpReadCancelled : std::exception {
+    const char* what() const noexcept override { return "reading the mesh was cancelled"; }
 };
 
 // Throws CharacterError "<path>: <reason>": missing, unreadable, too large, an OBJ line or an
