@@ -12,7 +12,7 @@
 # restores it; the Landmarks step drags a landmark on the skin (undo, redo, saved and reopened);
 # the Fit step shows the heat map, frames its worst region and refits from the confirmed steps;
 # a changed mesh is named as changed, and File > New character
-# from mesh… fits it in the editor.
+# from mesh… fits it in the editor (and a mesh that crashes Assimp is a message, not a crash).
 set -euo pipefail
 source "$(dirname "$0")/common.bash" "$@"
 export VALIDATOR=${ARTICULA_GLTF_VALIDATOR:-$src/tools/gltf-validator/node_modules/gltf-validator}
@@ -324,6 +324,25 @@ if m["state"]["character"]["path"] != fitted or "fit mean" not in m["state"]["st
 with open(fitted, encoding="utf-8") as f:
     if json.load(f)["mesh"]["path"] != "face.obj":
         fail("the new character file does not name its mesh relative to itself")
+# A mesh that crashes Debian's Assimp (fuzz/corpus/fuzz_assimp/dae_segv_97ee733e, less its
+# first byte, which picks the format there): the fit's worker says so, naming the file, and
+# the editor stays up (Assimp reads in a child process: character/assimp_mesh.hpp).
+crash = os.path.join(work, "crash.dae")
+with open(os.path.join(os.environ["SRC"], "fuzz", "corpus", "fuzz_assimp", "dae_segv_97ee733e"),
+          "rb") as f, open(crash, "wb") as out:
+    out.write(f.read()[1:])
+ed.click("Menu/File")
+ed.click("Menu/File/New character from mesh…")
+ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the mesh dialog")
+ed.type_into("file dialog/##path", crash, lambda m: m["widgets"]["file dialog/##path"]["value"])
+ed.key("Return")
+m = ed.wait(lambda m: m["state"]["modal"] == "Error" and m["state"]["jobs"] == 0,
+            "the fit's error", timeout=120)
+print("refused:", m["state"]["error"].strip())
+if crash + ": Assimp crashed reading it (signal 11, SIGSEGV)" not in m["state"]["error"]:
+    fail("the crash inside Assimp is not said naming the file: " + m["state"]["error"])
+ed.click("Error/OK")
+ed.wait(lambda m: m["state"]["modal"] == "", "the error closed")
 ed.key("ctrl+q")
 ed.wait_exit()
 print("ok")
