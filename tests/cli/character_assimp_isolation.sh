@@ -65,4 +65,18 @@ for entry in "segv:Assimp crashed reading it (signal 11, SIGSEGV)" \
     grep -qF "$tmp/tri.obj: $said" "$tmp/err" || fail "reader $reader: '$said': $(cat "$tmp/err")"
     [ -e "$tmp/r.json" ] && fail "reader $reader: nothing written"
 done
+
+# Where the reader is found when ARTICULA_ASSIMP_READER is not set: beside the program (an
+# installed bin/), then ../libexec/articula/, before the build tree's baked-in one. A stand-in
+# that exits 3 shows which ran.
+mkdir -p "$tmp/prefix/bin" "$tmp/prefix/libexec/articula"
+cp "$articula" "$tmp/prefix/bin/articula"
+fake prefix/libexec/articula/articula-assimp-reader 'exit 3'
+"$tmp/prefix/bin/articula" character fit "$tmp/tri.obj" -o "$tmp/r.json" >/dev/null 2>"$tmp/err"
+grep -qF "$tmp/tri.obj: the Assimp reader failed (exit 3)" "$tmp/err" ||
+    fail "the reader in ../libexec/articula/ is used: $(cat "$tmp/err")"
+fake prefix/bin/articula-assimp-reader 'exit 4'
+"$tmp/prefix/bin/articula" character fit "$tmp/tri.obj" -o "$tmp/r.json" >/dev/null 2>"$tmp/err"
+grep -qF "$tmp/tri.obj: the Assimp reader failed (exit 4)" "$tmp/err" ||
+    fail "the reader beside the program comes first: $(cat "$tmp/err")"
 finish
