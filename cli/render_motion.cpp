@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <future>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -32,19 +33,17 @@ void drawProgress(std::size_t done, std::size_t total, double elapsed) {
 }  // namespace
 
 int renderMotion(const MotionOptions& o) {
-    Phrase phrase = preparePhrase(o.phrase, "render");
-    std::optional<render::CharacterScene> character;
-    if (!o.character.empty()) {
-        try {
-            character.emplace(render::loadCharacterScene(
+    // The character's mesh (Assimp in its own process, or a glTF decoded) and its binding load
+    // on a second thread while the phrase is read and spoken: a short phrase's video spent a
+    // third of its time before the first frame.
+    std::future<render::CharacterScene> characterLoad;
+    if (!o.character.empty())
+        characterLoad = std::async(std::launch::async, [&o] {
+            return render::loadCharacterScene(
                 o.character, o.view,
-                o.mouthFraming ? render::CharacterFraming::Mouth : render::CharacterFraming::Face));
-        } catch (const character::CharacterError& e) {
-            throw PhraseError(1, e.what());
-        }
-        for (const auto& note : character->notes)
-            std::fprintf(stderr, "articula render: %s\n", printable(note).c_str());
-    }
+                o.mouthFraming ? render::CharacterFraming::Mouth : render::CharacterFraming::Face);
+        });
+    Phrase phrase = preparePhrase(o.phrase, "render");
     const Timeline& timeline = *phrase.timeline;
     const PoseField field(phrase.library);
     // A video carries what is heard (the espeak speech, the recording); PNG frames cannot, so
@@ -58,7 +57,18 @@ int renderMotion(const MotionOptions& o) {
                          "articula render: PNG frames carry no sound; `articula say ... --wav "
                          "FILE` writes the speech on the same clock\n");
     }
+    // ffmpeg starts (its libraries, x264) while the character's binding is still being made.
     auto sink = render::openFrameSink(o.output, o.width, o.height, o.fps, wav ? wav->path() : "");
+    std::optional<render::CharacterScene> character;
+    if (characterLoad.valid()) {
+        try {
+            character.emplace(characterLoad.get());
+        } catch (const character::CharacterError& e) {
+            throw PhraseError(1, e.what());
+        }
+        for (const auto& note : character->notes)
+            std::fprintf(stderr, "articula render: %s\n", printable(note).c_str());
+    }
 
     render::VideoSettings settings;
     settings.width = o.width;
