@@ -149,10 +149,12 @@ void Editor::buildPlaybackActions() {
     t.add({.id = "export.character",
            .name = "Character with visemes…",
            .menu = "Export",
-           .enabled = [this] { return character_ && !characterJob_; },
+           .enabled = [this] { return character_ && character_->fitted() && !characterJob_; },
            .run = [this] { openFileDialog(FileDialogMode::ExportCharacter); },
            .why =
                [this] {
+                   if (character_ && !character_->fitted())
+                       return std::string("The character is not fitted yet (the Fit tab).");
                    return std::string(character_ ? "The character is being exported."
                                                  : "No character is open (open a character "
                                                    "file, articula character fit's output).");

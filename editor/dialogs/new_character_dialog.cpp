@@ -1,12 +1,15 @@
-// File > New character from mesh…: the mesh chosen in the file dialog is fitted on a worker
-// thread (jobs/fit_job) with the library open now; its progress window shows the step and
-// Cancel; the character file goes next to the mesh (STEM.char.json, never over another file)
-// and opens when the fit is done, with its figures in the status line.
+// File > New character from mesh…: the mesh chosen in the file dialog is read, its parts and
+// landmarks found, and shown as a character not fitted yet (CharacterDocument::fromMesh) for
+// the Parts and Landmarks steps; Fit (the Fit tab) then fits it on a worker thread
+// (jobs/fit_job) with the library open, its progress window showing the step and Cancel. The
+// fit is one undo step (fit_character_command.hpp) and is written at once next to the mesh
+// (STEM.char.json, never over another file), with its figures in the status line.
 
 #include <cstdio>
 #include <filesystem>
 
 #include "session/editor.hpp"
+#include "session/fit_character_command.hpp"
 #include "ui/job_progress.hpp"
 #include "ui/widgets.hpp"
 
@@ -27,12 +30,65 @@ bool Editor::startFit(const std::string& meshPath) {
     fs::path out = mesh.parent_path() / (mesh.stem().string() + ".char.json");
     for (int k = 2; fs::exists(out, ec) && k < 1000; ++k)
         out = mesh.parent_path() / (mesh.stem().string() + "-" + std::to_string(k) + ".char.json");
+    const PoseLibrary library = doc_.library();
+    guardUnsaved("making a new character", [this, meshPath, out, library] {
+        std::unique_ptr<CharacterDocument> read;
+        try {
+            read = CharacterDocument::fromMesh(meshPath, library, out.string());
+        } catch (const std::exception& e) {
+            showError("Cannot read " + std::filesystem::path(meshPath).filename().string(),
+                      e.what());
+            return;
+        }
+        // The new character's document: the library to fit, its file still to be written
+        // (the first Fit saves it there).
+        adoptDocument(Document(library, out.string()));
+        character_ = std::move(read);
+        panelRequest_ = Panel::Parts;
+        frameFace();
+        const std::string found =
+            character_->detectError().empty()
+                ? "the landmarks were found"
+                : "the landmarks were NOT found (place them by hand in the Landmarks step)";
+        setStatus("Read " + meshPath + ": " + std::to_string(character_->setup().roles.size()) +
+                  " parts, " + found + ". Confirm the parts and the landmarks, then Fit.");
+    });
+    return true;
+}
+
+bool Editor::startCharacterFit() {
+    if (fitJob_ || !character_) return false;
+    std::string why;
+    if (!characterFittable(&why)) {
+        setStatus(why);
+        return false;
+    }
     FitJobInput input;
-    input.meshPath = meshPath;
-    input.characterPath = out.string();
+    input.meshPath = character_->meshPath();
+    input.characterPath = character_->path();
     input.library = doc_.library();
+    input.mesh = character_->setupMesh();
+    input.mesh->path = character_->meshPath();
+    input.landmarks = character_->setup().landmarks;
     fitJob_ = std::make_unique<FitJob>(std::move(input));
-    setStatus("Fitting " + meshPath + "…");
+    refitFrom_ = {documentSerial_, doc_.revision()};
+    setStatus((character_->fitted() ? "Refitting " : "Fitting ") + character_->meshPath() + "…");
+    return true;
+}
+
+bool Editor::characterFittable(std::string* why) const {
+    if (!character_) return cannotRun(why, "No character is open.");
+    if (fitJob_) return cannotRun(why, "A fit is running.");
+    const CharacterSetup& setup = character_->setup();
+    bool skin = false;
+    for (const auto role : setup.roles) skin = skin || role == character::PartRole::Skin;
+    if (!skin) return cannotRun(why, "No part is skin: give the face its role in the Parts step.");
+    if (setup.landmarks.seamUpper.size() < 3)
+        return cannotRun(why,
+                         "There is no lip seam: place the mouth corners on the mouth's opening "
+                         "in the Landmarks step (the seam is traced between them).");
+    if (!(setup.landmarks.headHeight() > 0))
+        return cannotRun(why, "The crown must lie above the chin (the Landmarks step).");
     return true;
 }
 
@@ -45,36 +101,40 @@ void Editor::pollFitJob() {
         return;
     }
     if (job->cancelled()) {
-        setStatus("Cancelled the fit of " + mesh + " (nothing written)");
+        setStatus("Cancelled the fit of " + mesh + " (nothing changed)");
         return;
     }
-    const std::string path = job->input().characterPath;
     const character::FitFigures f = job->figures();
-    if (job->input().mesh) {  // a refit: the file holds the document's library and setup
-        auto reopen = [this, path, f] {
-            if (!openCharacter(path)) return;
-            char figures[160];
-            std::snprintf(figures, sizeof figures,
-                          ": fit mean %.2f %%, p95 %.2f %%, max %.2f %% of the head height",
-                          f.meanPercent, f.p95Percent, f.maxPercent);
-            setStatus("Refitted " + path + figures);
-            panelRequest_ = Panel::Fit;
-        };
-        // Edited (or another document opened) while it ran: ask before dropping that.
-        if (refitFrom_ == std::make_tuple(documentSerial_, doc_.revision()))
-            reopen();
-        else
-            guardUnsaved("opening the refitted character", reopen);
+    if (!job->fitted() || !character_) return;
+    // The fit was made from the document as it was when it started: edited since (or another
+    // document opened), its result would undo those edits.
+    if (refitFrom_ != std::make_tuple(documentSerial_, doc_.revision())) {
+        showError("The fit was not applied",
+                  "The library or the character's parts and landmarks changed while the fit "
+                  "ran, so its result would lose those changes. Fit again.");
         return;
     }
-    guardUnsaved("opening the new character", [this, path, f] {
-        if (!openCharacter(path)) return;
-        char figures[160];
-        std::snprintf(figures, sizeof figures,
-                      ": fit mean %.2f %%, p95 %.2f %%, max %.2f %% of the head height",
-                      f.meanPercent, f.p95Percent, f.maxPercent);
-        setStatus("New character " + path + figures);
-    });
+    const bool refit = character_->fitted();
+    character::FittedCharacter fitted = std::move(*job->fitted());
+    PoseLibrary library = fitted.file.library;
+    CharacterDocument::Fit fit = CharacterDocument::makeFit(
+        std::move(fitted.file), std::move(fitted.mesh), character_->meshPath());
+    if (doc_.inGroup()) doc_.endGroup();
+    if (!push(makeFitCharacter(*character_, refit ? "Refit the character" : "Fit the character",
+                               std::move(library), std::move(fit))))
+        return;
+    // Written at once, as `character fit` writes it: the fit is the character file.
+    const std::string err = saveCharacterAs(character_->path());
+    char figures[160];
+    std::snprintf(figures, sizeof figures,
+                  ": fit mean %.2f %%, p95 %.2f %%, max %.2f %% of the head height", f.meanPercent,
+                  f.p95Percent, f.maxPercent);
+    if (!err.empty()) {
+        showError("Cannot save " + character_->path(), err);
+        return;
+    }
+    setStatus((refit ? "Refitted " : "Fitted ") + character_->path() + figures);
+    panelRequest_ = Panel::Fit;
 }
 
 void Editor::drawFitProgress() {

@@ -34,12 +34,14 @@ void FitJob::run() {
         return !cancel_;
     };
     try {
-        const character::FittedCharacter fitted =
+        character::FittedCharacter fitted =
             input_.mesh
                 ? character::fitCharacterFrom(*input_.mesh, input_.landmarks, input_.library, o)
                 : character::fitCharacter(input_.meshPath, input_.library, o);
-        character::saveCharacterFile(fitted.file, input_.characterPath);
+        // A mesh given: the editor takes the result as an undo step and saves it itself.
+        if (!input_.mesh) character::saveCharacterFile(fitted.file, input_.characterPath);
         figures_ = fitted.file.figures;  // read by the editor only after finished_
+        if (input_.mesh) fitted_ = std::move(fitted);
     } catch (const character::FitCancelled&) {
         cancelled_ = true;
     } catch (const std::exception& e) {

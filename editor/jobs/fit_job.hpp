@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include "articula/character/character_fit.hpp"
 #include "articula/character/character_mesh.hpp"
 #include "articula/character/face_fit.hpp"
 #include "articula/character/landmarks.hpp"
@@ -19,9 +20,9 @@ struct FitJobInput {
     std::string meshPath;       // the user's mesh (glTF / GLB / VRM, OBJ, FBX, DAE)
     std::string characterPath;  // where the character file goes
     PoseLibrary library;        // a copy: the library fitted to the mesh
-    // A refit (the character's Fit step): the mesh already read with the roles the user
-    // confirmed and the landmarks as they were left, for fitCharacterFrom; none: fitCharacter
-    // finds both.
+    // The character's Fit step: the mesh already read with the roles the user confirmed and
+    // the landmarks as they were left, for fitCharacterFrom (the result is kept for the editor,
+    // nothing written); none: fitCharacter finds both and the file is written.
     std::optional<character::CharacterMesh> mesh;
     character::FaceLandmarks landmarks;
 };
@@ -41,6 +42,8 @@ class FitJob {
     std::string error() const;  // after finished(): "" on success and on cancel
     const character::FitFigures& figures() const { return figures_; }  // after success
     const FitJobInput& input() const { return input_; }
+    // After a successful fit of a given mesh: the fitted character (moved out: once).
+    std::optional<character::FittedCharacter>& fitted() { return fitted_; }
 
   private:
     void run();
@@ -50,6 +53,7 @@ class FitJob {
     mutable std::mutex mutex_;
     std::string step_, error_;
     character::FitFigures figures_;
+    std::optional<character::FittedCharacter> fitted_;
     std::thread thread_;
 };
 

@@ -15,6 +15,25 @@ namespace articula::editor {
 
 void Editor::drawCharacterFit() {
     if (!character_) return;
+    std::string why;
+    const bool fittable = characterFittable(&why);
+    if (!character_->fitted()) {
+        ImGui::TextWrapped(
+            "Not fitted yet. Fit fits the library's head to the mesh with the parts and "
+            "landmarks as the Parts and Landmarks steps have them, and writes the character "
+            "file next to the mesh.");
+        if (!character_->detectError().empty()) {
+            const std::string text = "The landmarks were not found: " + character_->detectError();
+            ImGui::TextWrapped("%s", text.c_str());
+            ui::record("detect error", "text", text);
+        }
+        ImGui::BeginDisabled(!fittable);
+        if (ui::button("Fit")) startCharacterFit();
+        ImGui::EndDisabled();
+        ui::tooltip(fittable ? "Fit the head to the mesh (a worker thread; one undo step)"
+                             : why.c_str());
+        return;
+    }
     const character::FitFigures& f = character_->file().figures;
     ImGui::TextWrapped(
         "Distance of the face's vertices to the fitted surface, in %% of the head "
@@ -23,30 +42,12 @@ void Editor::drawCharacterFit() {
         f.meanPercent, f.p95Percent, f.maxPercent);
     if (ui::button("Frame the worst region")) frameWorstFitRegion();
     ui::tooltip("Point the camera at the part of the face the surface fits worst");
-    ImGui::BeginDisabled(bool(fitJob_));
-    if (ui::button("Refit")) startRefit();
+    ImGui::BeginDisabled(!fittable);
+    if (ui::button("Refit")) startCharacterFit();
     ImGui::EndDisabled();
-    ui::tooltip(
-        "Fit the head again with the roles and landmarks set here, and save the "
-        "character file with the library as it is now");
-}
-
-bool Editor::startRefit() {
-    if (fitJob_ || !character_) return false;
-    FitJobInput input;
-    input.meshPath = character_->meshPath();
-    input.characterPath = character_->path();
-    input.library = doc_.library();
-    input.mesh = *character_->scene().mesh;
-    input.mesh->path = character_->meshPath();
-    const CharacterSetup& setup = character_->setup();
-    for (std::size_t k = 0; k < input.mesh->primitives.size() && k < setup.roles.size(); ++k)
-        input.mesh->primitives[k].role = setup.roles[k];
-    input.landmarks = setup.landmarks;
-    fitJob_ = std::make_unique<FitJob>(std::move(input));
-    refitFrom_ = {documentSerial_, doc_.revision()};
-    setStatus("Refitting " + character_->path() + "…");
-    return true;
+    ui::tooltip(fittable ? "Fit the head again with the roles and landmarks set here, and save "
+                           "the character file with the library as it is now (one undo step)"
+                         : why.c_str());
 }
 
 void Editor::frameWorstFitRegion() {

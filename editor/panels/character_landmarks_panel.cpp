@@ -20,7 +20,7 @@ void Editor::drawCharacterLandmarks() {
     if (ui::button("Re-detect")) {
         try {
             push(makeRedetectLandmarks(character_->setup(),
-                                       character::findLandmarks(*character_->scene().mesh)));
+                                       character::findLandmarks(character_->setupMesh())));
         } catch (const std::exception& e) {
             showError("The landmarks cannot be found", e.what());
         }

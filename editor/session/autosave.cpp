@@ -26,7 +26,8 @@ void Editor::autosave(double now) {
         return;
     autosave_.lastWrite = now;
     try {
-        writeRecovery(doc_);
+        // A character's parts and landmarks are edits too: kept with the library.
+        writeRecovery(doc_, character_ && character_->fitted() ? character_->setupJson() : "");
         autosave_.revision = doc_.revision();
     } catch (const std::exception& e) {
         setStatus(std::string("autosave failed: ") + e.what());

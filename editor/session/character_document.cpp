@@ -1,8 +1,13 @@
 #include "session/character_document.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "articula/character/character.hpp"
+#include "articula/character/mesh_reader.hpp"
+#include "articula/character/parts.hpp"
+#include "articula/head/head_model.hpp"
 
 namespace articula::editor {
 namespace {
@@ -64,24 +69,157 @@ std::unique_ptr<CharacterDocument> CharacterDocument::open(const std::string& ch
     }
     d->meshPath_ = where;
     character::CharacterMesh mesh = character::loadCharacterMesh(file, characterPath);
-    d->scene_ =
-        render::characterScene(std::move(file), std::move(mesh), where, render::ViewPreset::Front);
+    Fit fit = makeFit(std::move(file), std::move(mesh), where);
+    d->swapFit(fit);
     for (const auto& p : d->scene_.mesh->primitives) {
         d->setup_.partNames.push_back(p.name);
         d->setup_.roles.push_back(p.role);
     }
     d->setup_.landmarks = d->scene_.file->landmarks;
-    const character::Similarity& s = d->scene_.file->headToMesh;
-    for (const auto& p : d->scene_.mesh->primitives) {
-        std::vector<glm::vec3> head(p.positions.size());
-        for (std::size_t i = 0; i < head.size(); ++i) head[i] = toHead(s, p.positions[i]);
-        d->restHead_.push_back(std::move(head));
-    }
-    d->shownHead_ = d->restHead_;
     return d;
 }
 
+CharacterDocument::Fit CharacterDocument::makeFit(character::CharacterFile file,
+                                                  character::CharacterMesh mesh,
+                                                  const std::string& meshPath) {
+    Fit fit;
+    fit.scene = render::characterScene(std::move(file), std::move(mesh), meshPath,
+                                       render::ViewPreset::Front);
+    const character::Similarity& s = fit.scene.file->headToMesh;
+    for (const auto& p : fit.scene.mesh->primitives) {
+        std::vector<glm::vec3> head(p.positions.size());
+        for (std::size_t i = 0; i < head.size(); ++i) head[i] = toHead(s, p.positions[i]);
+        fit.restHead.push_back(std::move(head));
+    }
+    return fit;
+}
+
+void CharacterDocument::swapFit(Fit& other) {
+    std::swap(scene_, other.scene);
+    std::swap(restHead_, other.restHead);
+    shownHead_ = restHead_;
+    posedFit_.clear();
+    fitDistances_.reset();
+    setupMeshFor_ = ~std::uint64_t(0);
+    ++fitRevision_;
+    ++poseRevision_;
+}
+
+namespace {
+
+// The skin's bounds in the fit space (every part's when none is skin).
+std::pair<glm::dvec3, glm::dvec3> skinBounds(const character::CharacterMesh& mesh) {
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const bool anyRole : {false, true}) {
+        for (const auto& p : mesh.primitives)
+            if (anyRole || p.role == character::PartRole::Skin)
+                for (const auto& v : p.positions) {
+                    lo = glm::min(lo, glm::dvec3(v));
+                    hi = glm::max(hi, glm::dvec3(v));
+                }
+        if (lo.x <= hi.x) break;
+    }
+    if (!(lo.x <= hi.x)) lo = hi = glm::dvec3(0.0);
+    return {lo, hi};
+}
+
+// A first guess of the landmarks where findLandmarks found none: a face's proportions on the
+// skin's bounds (y up, +z forward, as the fit space assumes), each put on the skin seen from
+// the front (the crown from above). The user drags them where they belong.
+character::FaceLandmarks guessedLandmarks(const character::CharacterMesh& mesh) {
+    const auto [lo, hi] = skinBounds(mesh);
+    const glm::dvec3 size = glm::max(hi - lo, glm::dvec3(1e-6));
+    auto onSkin = [&](double fx, double fy) {
+        const glm::dvec3 p(lo.x + fx * size.x, lo.y + fy * size.y, hi.z + size.z);
+        const auto hit =
+            character::pickMesh(mesh, p, {0.0, 0.0, -1.0}, character::PickParts::SkinOnly);
+        return hit ? glm::dvec3(hit->point) : glm::dvec3(p.x, p.y, hi.z);
+    };
+    character::FaceLandmarks l;
+    // The head's own left is +x.
+    l.eyeOuterLeft = onSkin(0.72, 0.62);
+    l.eyeInnerLeft = onSkin(0.58, 0.62);
+    l.eyeInnerRight = onSkin(0.42, 0.62);
+    l.eyeOuterRight = onSkin(0.28, 0.62);
+    l.noseTip = onSkin(0.5, 0.45);
+    l.upperLip = onSkin(0.5, 0.34);
+    l.mouthCornerLeft = onSkin(0.62, 0.31);
+    l.mouthCornerRight = onSkin(0.38, 0.31);
+    l.lowerLip = onSkin(0.5, 0.27);
+    l.chin = onSkin(0.5, 0.12);
+    const glm::dvec3 top(lo.x + 0.5 * size.x, hi.y + size.y, lo.z + 0.5 * size.z);
+    const auto crown =
+        character::pickMesh(mesh, top, {0.0, -1.0, 0.0}, character::PickParts::SkinOnly);
+    l.crown = crown ? glm::dvec3(crown->point) : glm::dvec3(top.x, hi.y, top.z);
+    try {
+        character::retraceSeam(mesh, l);
+    } catch (const std::exception&) {
+        // No seam yet: the Fit step says so until the corners are placed on the mouth.
+    }
+    return l;
+}
+
+}  // namespace
+
+std::unique_ptr<CharacterDocument> CharacterDocument::fromMesh(const std::string& meshPath,
+                                                               const PoseLibrary& library,
+                                                               const std::string& characterPath) {
+    character::CharacterMesh mesh = character::readCharacterMeshFile(meshPath);
+    character::classifyByName(mesh, {});
+    std::unique_ptr<CharacterDocument> d(new CharacterDocument());
+    d->path_ = characterPath;
+    d->meshPath_ = meshPath;
+    character::FaceLandmarks landmarks;
+    try {
+        landmarks = character::findLandmarks(mesh);
+        character::classifyTeeth(mesh, landmarks, {});
+    } catch (const character::CharacterError& e) {
+        d->detectError_ = e.what();
+        landmarks = guessedLandmarks(mesh);
+    }
+    character::CharacterFile file;
+    file.library = library;
+    file.meshPath = meshPath;
+    file.landmarks = landmarks;
+    for (const auto& p : mesh.primitives)
+        file.parts.push_back({p.mesh, p.primitive, p.name, p.material, p.role, p.positions.size()});
+    // Into head space by the bounds: the skin's box onto the head's rest net's box (y up, +z
+    // forward), so the head's camera and the editor's scales fit it before any fit.
+    glm::dvec3 hlo(1e300), hhi(-1e300);
+    for (const auto& p : toCartesian(library.head.rest))
+        hlo = glm::min(hlo, p), hhi = glm::max(hhi, p);
+    const auto [lo, hi] = skinBounds(mesh);
+    character::Similarity& s = file.headToMesh;
+    s.scale = hhi.y > hlo.y && hi.y > lo.y ? (hi.y - lo.y) / (hhi.y - hlo.y) : 1.0;
+    s.translation = 0.5 * (lo + hi) - s.scale * 0.5 * (hlo + hhi);
+    for (const auto& p : mesh.primitives) {
+        d->setup_.partNames.push_back(p.name);
+        d->setup_.roles.push_back(p.role);
+    }
+    d->setup_.landmarks = landmarks;
+    Fit fit;
+    fit.scene = render::unfittedCharacterScene(std::move(file), std::move(mesh), meshPath);
+    for (const auto& p : fit.scene.mesh->primitives) {
+        std::vector<glm::vec3> head(p.positions.size());
+        for (std::size_t i = 0; i < head.size(); ++i) head[i] = toHead(s, p.positions[i]);
+        fit.restHead.push_back(std::move(head));
+    }
+    d->swapFit(fit);
+    return d;
+}
+
+const character::CharacterMesh& CharacterDocument::setupMesh() const {
+    if (!setupMesh_ || setupMeshFor_ != setup_.revision) {
+        setupMesh_ = *scene_.mesh;
+        for (std::size_t k = 0; k < setupMesh_->primitives.size() && k < setup_.roles.size(); ++k)
+            setupMesh_->primitives[k].role = setup_.roles[k];
+        setupMeshFor_ = setup_.revision;
+    }
+    return *setupMesh_;
+}
+
 void CharacterDocument::pose(const std::vector<glm::dvec3>& net) {
+    if (!fitted()) return;
     render::posedPositions(scene_, net, posedFit_, deltas_);
     const character::Similarity& s = scene_.file->headToMesh;
     for (const int p : scene_.deformer->movingPrimitives()) {
@@ -94,6 +232,7 @@ void CharacterDocument::pose(const std::vector<glm::dvec3>& net) {
 }
 
 std::optional<character::SurfacePoint> CharacterDocument::pick(const Ray& ray) const {
+    if (!fitted()) return std::nullopt;
     const auto hit = character::pickMesh(*scene_.mesh, ray.origin, ray.direction,
                                          character::PickParts::SkinOnly, &shownHead_);
     if (!hit) return std::nullopt;
@@ -105,17 +244,28 @@ glm::dvec3 CharacterDocument::fitToHead(const glm::dvec3& fit) const {
 }
 
 std::optional<glm::dvec3> CharacterDocument::pickRestSkin(const Ray& ray) const {
-    const auto hit = character::pickMesh(*scene_.mesh, ray.origin, ray.direction,
+    const character::CharacterMesh& mesh = setupMesh();  // the skin as the Parts step has it
+    const auto hit = character::pickMesh(mesh, ray.origin, ray.direction,
                                          character::PickParts::SkinOnly, &restHead_);
     if (!hit) return std::nullopt;
     // The hit's triangle and weights on the fit-space positions (the hit point itself lies on
     // the head-space copy).
-    const auto& prim = scene_.mesh->primitives[hit->primitive];
+    const auto& prim = mesh.primitives[hit->primitive];
     glm::dvec3 p(0.0);
     for (int c = 0; c < 3; ++c)
         p += hit->barycentric[c] *
              glm::dvec3(prim.positions[prim.triangles[3 * std::size_t(hit->triangle) + c]]);
     return p;
+}
+
+bool CharacterDocument::restSkinHides(const glm::dvec3& eye, const glm::dvec3& point) const {
+    const glm::dvec3 d = point - eye;
+    const double length = glm::length(d);
+    if (!(length > 0.0)) return false;
+    const auto hit = character::pickMesh(setupMesh(), eye, d / length,
+                                         character::PickParts::SkinOnly, &restHead_);
+    // A little short of the point: the skin it lies on (and grazing rays by it) do not count.
+    return hit && hit->distance < length * 0.985;
 }
 
 const character::FitDistances& CharacterDocument::fitDistances() const {
@@ -124,6 +274,9 @@ const character::FitDistances& CharacterDocument::fitDistances() const {
 }
 
 std::string CharacterDocument::save(const PoseLibrary& library, const std::string& path) {
+    if (!fitted())
+        return "The character is not fitted yet: confirm its parts and landmarks, then Fit (the "
+               "Fit tab). Only a fitted character can be saved.";
     character::CharacterFile out = *scene_.file;
     out.library = library;
     out.meshPath = pathFromCharacter(meshPath_, path);
@@ -144,6 +297,67 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
     scene_.file->landmarks = out.landmarks;
     scene_.file->parts = out.parts;
     meshMoved_ = false;
+    return {};
+}
+
+std::string CharacterDocument::setupJson() const {
+    nlohmann::json j;
+    j["roles"] = nlohmann::json::array();
+    for (const auto role : setup_.roles) j["roles"].push_back(character::partRoleName(role));
+    j["landmarks"] = nlohmann::json::object();
+    for (const auto& [name, p] : character::namedLandmarks(setup_.landmarks))
+        j["landmarks"][name] = {p.x, p.y, p.z};
+    for (const auto& [key, row] : {std::pair{"seam_upper", &setup_.landmarks.seamUpper},
+                                   std::pair{"seam_lower", &setup_.landmarks.seamLower}}) {
+        j[key] = nlohmann::json::array();
+        for (const auto& p : *row) j[key].push_back({p.x, p.y, p.z});
+    }
+    return j.dump();
+}
+
+std::string CharacterDocument::restoreSetup(const std::string& text) {
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (!j.is_object()) return "the kept parts and landmarks are not a JSON object";
+    auto point = [](const nlohmann::json& v, glm::dvec3& out) {
+        if (!v.is_array() || v.size() != 3) return false;
+        for (int k = 0; k < 3; ++k) {
+            if (!v[k].is_number()) return false;
+            out[k] = v[k].get<double>();
+            if (!std::isfinite(out[k])) return false;
+        }
+        return true;
+    };
+    CharacterSetup s = setup_;
+    const auto& roles = j.value("roles", nlohmann::json());
+    if (!roles.is_array() || roles.size() != s.roles.size())
+        return "/roles: not one role per part of the mesh (" + std::to_string(s.roles.size()) + ")";
+    for (std::size_t k = 0; k < roles.size(); ++k) {
+        const auto role = roles[k].is_string()
+                              ? character::parsePartRole(roles[k].get<std::string>())
+                              : std::nullopt;
+        if (!role) return "/roles/" + std::to_string(k) + ": not a role";
+        s.roles[k] = *role;
+    }
+    const auto& marks = j.value("landmarks", nlohmann::json());
+    auto slots = character::landmarkPoints(s.landmarks);
+    const auto names = character::namedLandmarks(s.landmarks);
+    for (std::size_t k = 0; k < names.size(); ++k)
+        if (!marks.is_object() || !marks.contains(names[k].first) ||
+            !point(marks[names[k].first], *slots[k]))
+            return "/landmarks/" + names[k].first + ": not a point [x, y, z]";
+    for (const auto& [key, row] : {std::pair{"seam_upper", &s.landmarks.seamUpper},
+                                   std::pair{"seam_lower", &s.landmarks.seamLower}}) {
+        const auto& v = j.value(key, nlohmann::json());
+        if (!v.is_array()) return std::string("/") + key + ": not a list of points";
+        row->assign(v.size(), glm::dvec3(0.0));
+        for (std::size_t k = 0; k < v.size(); ++k)
+            if (!point(v[k], (*row)[k]))
+                return std::string("/") + key + "/" + std::to_string(k) + ": not a point";
+    }
+    if (s.landmarks.seamUpper.size() != s.landmarks.seamLower.size())
+        return "/seam_lower: not as long as /seam_upper";
+    ++s.revision;
+    setup_ = std::move(s);
     return {};
 }
 

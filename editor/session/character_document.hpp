@@ -45,6 +45,35 @@ class CharacterDocument {
     // and where) or std::runtime_error.
     static std::unique_ptr<CharacterDocument> open(const std::string& characterPath,
                                                    const std::string& meshPath = {});
+    // A mesh before its first fit (File > New character from mesh…): read, its parts classified
+    // (classifyByName, classifyTeeth) and its landmarks found (findLandmarks). When they cannot
+    // be found, detectError() says why and the landmarks are a first guess on the skin's front
+    // for the user to place by hand. The mesh is carried into head space by its skin's bounds
+    // (the library's head's rest net); `characterPath` is where the fitted file will go.
+    // Throws character::CharacterError (the mesh cannot be read).
+    static std::unique_ptr<CharacterDocument> fromMesh(const std::string& meshPath,
+                                                       const PoseLibrary& library,
+                                                       const std::string& characterPath);
+
+    // False before the first fit: nothing deforms, nothing picks (u, v), no visemes, no save.
+    bool fitted() const { return scene_.deformer != nullptr; }
+    // Why the landmarks were not found on the mesh ("" when they were, or for a fitted file).
+    const std::string& detectError() const { return detectError_; }
+    // The mesh with the roles as the Parts step has them (detection, the seam, the snapping).
+    const character::CharacterMesh& setupMesh() const;
+
+    // What a fit gives the document (FitCharacterCommand swaps it in and out, so a fit and a
+    // refit are undo steps): the scene with its file, mesh and deformer, and the mesh in head
+    // space. setup() is not part of it: the user's roles and landmarks stay as they are.
+    struct Fit {
+        render::CharacterScene scene;
+        std::vector<std::vector<glm::vec3>> restHead;
+    };
+    static Fit makeFit(character::CharacterFile file, character::CharacterMesh mesh,
+                       const std::string& meshPath);
+    void swapFit(Fit& other);
+    // Changes with every swapFit (what the viewport's copies of the mesh are keyed by).
+    std::uint64_t fitRevision() const { return fitRevision_; }
 
     const std::string& path() const { return path_; }
     const std::string& meshPath() const { return meshPath_; }
@@ -54,7 +83,7 @@ class CharacterDocument {
     // True when the mesh was found elsewhere than the file said: saving writes the new path.
     bool meshMoved() const { return meshMoved_; }
 
-    // Poses the mesh for a deformed head net (head space, nu*nv).
+    // Poses the mesh for a deformed head net (head space, nu*nv); nothing before the first fit.
     void pose(const std::vector<glm::dvec3>& net);
     // Per part, its rest positions in head space (the renderer's rest).
     const std::vector<std::vector<glm::vec3>>& restHead() const { return restHead_; }
@@ -68,6 +97,12 @@ class CharacterDocument {
     CharacterSetup& setup() { return setup_; }
     const CharacterSetup& setup() const { return setup_; }
 
+    // setup() as JSON for the recovery file ({"roles": [...], "landmarks": {name: [x, y, z]},
+    // "seam_upper": [...], "seam_lower": [...]}), and back: restoreSetup takes what
+    // setupJson wrote (for this mesh: as many roles as parts) and returns "" or why not.
+    std::string setupJson() const;
+    std::string restoreSetup(const std::string& json);
+
     // The skin under a view ray (head space), as (u, v) on the head's surface through the
     // bind; nullopt when the ray misses the skin or hits it outside the face.
     std::optional<character::SurfacePoint> pick(const Ray& ray) const;
@@ -78,6 +113,10 @@ class CharacterDocument {
     // landmark snaps to. nullopt when the ray misses the skin.
     std::optional<glm::dvec3> pickRestSkin(const Ray& ray) const;
 
+    // Whether the rest skin hides head-space point `point` from `eye` (the Landmarks step's
+    // occlusion: its mesh is drawn at rest). A point on the skin itself is not hidden by it.
+    bool restSkinHides(const glm::dvec3& eye, const glm::dvec3& point) const;
+
     // How far each skin vertex lies from the fitted surface (the Fit step's heat map), worked
     // out on the first call. Throws character::CharacterError (no head height).
     const character::FitDistances& fitDistances() const;
@@ -85,18 +124,20 @@ class CharacterDocument {
     // Writes the character file atomically at `path` (and makes it path()): the file's parts,
     // landmarks (setup()'s) and fit with `library`, the mesh's path relative to the new file's
     // folder.
-    // "" on success, else the error.
+    // "" on success, else the error (a character not fitted yet is refused: nothing to write).
     std::string save(const PoseLibrary& library, const std::string& path);
 
   private:
     CharacterDocument() = default;
-    std::string path_, meshPath_;
+    std::string path_, meshPath_, detectError_;
     bool meshMoved_ = false;
     render::CharacterScene scene_;
     CharacterSetup setup_;
     mutable std::optional<character::FitDistances> fitDistances_;
     std::vector<std::vector<glm::vec3>> restHead_, posedFit_, shownHead_, deltas_;
-    std::uint64_t poseRevision_ = 0;
+    std::uint64_t poseRevision_ = 0, fitRevision_ = 0;
+    mutable std::optional<character::CharacterMesh> setupMesh_;
+    mutable std::uint64_t setupMeshFor_ = ~std::uint64_t(0);
 };
 
 }  // namespace articula::editor

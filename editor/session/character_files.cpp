@@ -71,6 +71,8 @@ void Editor::closeCharacter() {
     characterHeatFor_ = ~std::uint64_t(0);
     characterTintFor_ = ~std::uint64_t(0);
     characterDrawn_ = ~std::uint64_t(0);
+    characterFitDrawn_ = ~std::uint64_t(0);
+    landmarksSeenFor_.reset();
 }
 
 }  // namespace articula::editor

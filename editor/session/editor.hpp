@@ -343,12 +343,19 @@ class Editor {
     void drawCharacterLandmarks();
     // ---- panels/character_fit_panel.cpp: the Fit step (Refit, the heat map's worst region)
     void drawCharacterFit();
-    bool startRefit();  // fitJob_ with the confirmed parts and landmarks, into the same file
+    // Fit (the first) or Refit: fitJob_ with the confirmed parts and landmarks; pollFitJob
+    // pushes the result as one undo step and writes the character file.
+    bool startCharacterFit();
+    bool characterFittable(std::string* why) const;  // a skin part, a lip seam, a head height
     void frameWorstFitRegion();
-    bool characterHeatShown() const { return character_ && panel_ == Panel::Fit; }
+    bool characterHeatShown() const {
+        return character_ && character_->fitted() && panel_ == Panel::Fit;
+    }
     // ---- viewport/character_landmarks_view.cpp: the landmarks and lip seam over the mesh
     bool characterLandmarksShown() const { return character_ && panel_ == Panel::Landmarks; }
     void drawLandmarkOverlay(ImDrawList* dl);
+    // Per landmark, then per seam point (upper row, lower row): seen, not behind the skin.
+    const std::vector<char>& landmarksSeen() const;
     bool beginLandmarkDrag(ImVec2 mouse);  // true: a landmark was grabbed (one undo group)
     void dragLandmark(ImVec2 mouse);       // snaps it to the rest skin under the mouse
     void endLandmarkDrag();                // retraces the seam into the same step
@@ -363,7 +370,9 @@ class Editor {
     void drawCharacterExportProgress();
 
     // ---- dialogs/new_character_dialog.cpp
-    bool startFit(const std::string& meshPath);  // starts fitJob_
+    // Reads the mesh and finds its parts and landmarks: a character not fitted yet becomes
+    // the document (after the unsaved-changes question), on the Parts step.
+    bool startFit(const std::string& meshPath);
     void pollFitJob();
     void drawFitProgress();
 
@@ -547,8 +556,9 @@ class Editor {
     std::unique_ptr<VisemeThumbnailsJob> visemeJob_;
     std::string visemeStripError_;
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
-    std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
-    bool characterSurface_ = false;                     // View > Head surface over the character
+    std::uint64_t characterDrawn_ = ~std::uint64_t(0);     // the pose revision uploaded
+    std::uint64_t characterFitDrawn_ = ~std::uint64_t(0);  // the fit the renderers were made for
+    bool characterSurface_ = false;                        // View > Head surface over the character
     // The Parts step's tinted copy of the mesh, and the setup revision it shows.
     std::unique_ptr<render::MeshRenderer> characterTint_;
     std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;
@@ -557,6 +567,10 @@ class Editor {
     // The document (serial, revision) a Refit started from: unchanged when it ends, the
     // refitted file holds all of it and reopens without asking.
     std::tuple<std::uint64_t, std::uint64_t> refitFrom_{~std::uint64_t(0), 0};
+    mutable std::vector<char> landmarksSeen_;  // landmarksSeen(), for the key below
+    mutable std::optional<std::tuple<float, float, float, float, float, float, float, float, float,
+                                     float, float, std::uint64_t, std::uint64_t>>
+        landmarksSeenFor_;
     struct FindMesh {
         std::optional<MeshProblem> problem;
         std::string path;  // the field

@@ -69,6 +69,12 @@ nlohmann::json Editor::observableState() const {
         character = {
             {"path", character_->path()},
             {"mesh", character_->meshPath()},
+            {"fitted", character_->fitted()},
+            {"step", panel_ == Panel::Parts       ? "parts"
+                     : panel_ == Panel::Landmarks ? "landmarks"
+                     : panel_ == Panel::Fit       ? "fit"
+                                                  : ""},
+            {"detect_error", character_->detectError()},
             {"parts", character_->scene().mesh->primitives.size()},
             {"vertices", character_->scene().mesh->vertexCount()},
             {"posed", character_->poseRevision()},

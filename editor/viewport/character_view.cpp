@@ -13,6 +13,13 @@ namespace articula::editor {
 
 void Editor::drawCharacter(int w, int h) {
     const render::CharacterScene& scene = character_->scene();
+    if (characterFitDrawn_ != character_->fitRevision()) {
+        // Fitted (or the fit undone): another mesh in head space, another bind.
+        characterRenderer_.reset();
+        characterTint_.reset();
+        characterHeat_.reset();
+        characterFitDrawn_ = character_->fitRevision();
+    }
     if (!characterRenderer_) {
         characterRenderer_ = std::make_unique<render::MeshRenderer>();
         for (const auto& texture : scene.scene.textures) characterRenderer_->addTexture(texture);
@@ -24,11 +31,14 @@ void Editor::drawCharacter(int w, int h) {
         }
         characterDrawn_ = ~std::uint64_t(0);
     }
-    if (characterDrawn_ != character_->poseRevision()) {
-        const auto& shown = character_->shownHead();
+    // The Landmarks step shows the rest pose: the landmarks are points of the rest skin.
+    const bool rest = characterLandmarksShown();
+    const std::uint64_t drawn = 2 * character_->poseRevision() + (rest ? 1 : 0);
+    if (characterDrawn_ != drawn && scene.deformer) {
+        const auto& shown = rest ? character_->restHead() : character_->shownHead();
         for (const int p : scene.deformer->movingPrimitives())
             characterRenderer_->setPositions(p, shown[p]);
-        characterDrawn_ = character_->poseRevision();
+        characterDrawn_ = drawn;
     }
     if (characterHeatShown()) {
         drawCharacterHeat(w, h);
@@ -44,7 +54,7 @@ void Editor::drawCharacter(int w, int h) {
     const std::uint64_t key = setup.revision * 1000003u + character_->poseRevision();
     if (!characterTint_ || characterTintFor_ != key) {
         characterTint_ = std::make_unique<render::MeshRenderer>();
-        const auto& shown = character_->shownHead();
+        const auto& shown = character_->fitted() ? character_->shownHead() : character_->restHead();
         for (std::size_t k = 0; k < scene.scene.parts.size(); ++k) {
             const auto& p = scene.scene.parts[k];
             render::MeshMaterial m;

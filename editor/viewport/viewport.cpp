@@ -429,7 +429,8 @@ void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
         o.clear = false;
         o.surface = characterSurface_ || o.overlay;
         o.surfaceAlpha = 0.45f;
-        scene_->draw(view_.camera, w, h, o);
+        // Not fitted yet: the head's surface, net and markers are not on this mesh.
+        if (character_->fitted()) scene_->draw(view_.camera, w, h, o);
     } else {
         scene_->draw(view_.camera, w, h, o);
     }
@@ -464,9 +465,10 @@ std::vector<DamageRect> Editor::viewportDamage() {
     }
     updateMarkers();
     // The Parts step's tint (opened, closed, a role changed) is part of the image.
-    const std::uint64_t tint = characterTinted()      ? character_->setup().revision * 4 + 1
-                               : characterHeatShown() ? 2
-                                                      : 0;
+    const std::uint64_t tint = characterTinted()           ? character_->setup().revision * 4 + 1
+                               : characterHeatShown()      ? 2
+                               : characterLandmarksShown() ? 3
+                                                           : 0;
     if (tint != characterTintKey_) characterTintKey_ = tint, surfaceMoved();
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;

@@ -45,7 +45,7 @@ void Editor::updateVisemeStrip() {
             glBindTexture(GL_TEXTURE_2D, 0);
         }
     }
-    if (!character_ || visemeJob_ || doc_.inGroup()) return;
+    if (!character_ || !character_->fitted() || visemeJob_ || doc_.inGroup()) return;
     const auto key = std::make_tuple(documentSerial_, doc_.revision());
     if (visemeStripFor_ == key) return;
     visemeStripFor_ = key;
@@ -57,7 +57,7 @@ void Editor::updateVisemeStrip() {
 }
 
 void Editor::drawVisemeStrip() {
-    if (!character_) return;
+    if (!character_ || !character_->fitted()) return;
     const float s = float(scale_);
     const ImVec2 size{kThumbWidth * 0.6f * s, kThumbHeight * 0.6f * s};
     // As many a row as the viewport is wide (all 15 in one row from about 1000 pixels).

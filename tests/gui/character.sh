@@ -306,8 +306,8 @@ if m["state"]["character"] is not None:
     fail("a changed mesh was opened")
 ed.key("ctrl+q")
 ed.wait_exit()
-# File > New character from mesh…: the changed mesh fitted again in the editor, on a worker
-# thread with its steps as progress; the new character opens with its figures.
+# File > New character from mesh…: the changed mesh read, then fitted in the editor (the Fit
+# step's Fit), on a worker thread with its steps as progress; the figures in the status line.
 ed = Editor(os.environ["EDITOR_BIN"], [os.path.join(os.environ["SRC"], "poses", "ru.json")], work)
 ed.wait(lambda m: m["state"]["path"].endswith("ru.json"), "the library")
 ed.click("Menu/File")
@@ -315,7 +315,13 @@ ed.click("Menu/File/New character from mesh…")
 ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the mesh dialog")
 ed.type_into("file dialog/##path", moved, lambda m: m["widgets"]["file dialog/##path"]["value"])
 ed.key("Return")
-m = ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["jobs"] == 0, "the fit",
+m = ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["modal"] == "",
+            "the mesh read")
+if m["state"]["character"]["fitted"]:
+    fail("the new character was fitted before its parts and landmarks were confirmed")
+ed.click("Library/Fit")
+ed.click("Library/Fit/Fit")
+m = ed.wait(lambda m: m["state"]["character"]["fitted"] and m["state"]["jobs"] == 0, "the fit",
             timeout=120)
 print("fitted:", m["state"]["status"])
 fitted = os.path.join(work, "meshes", "face.char.json")

@@ -145,22 +145,21 @@ Camera characterCamera(const character::CharacterFile& c, ViewPreset view,
     return camera;
 }
 
-CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
-                              const std::string& meshPath, ViewPreset view,
-                              CharacterFraming framing) {
-    CharacterScene v;
-    v.file = std::make_unique<character::CharacterFile>(std::move(file));
-    v.mesh = std::make_unique<character::CharacterMesh>(std::move(mesh));
-    v.deformer = std::make_unique<character::Deformer>(*v.file, *v.mesh);
+namespace {
+
+// The parts and materials of `v`'s mesh, each part's motion groups from the deformer when
+// there is one (none: everything stands still).
+void addParts(const std::string& meshPath, CharacterScene& v) {
     for (std::size_t k = 0; k < v.mesh->primitives.size(); ++k) {
         const auto& p = v.mesh->primitives[k];
         MeshScenePart part;
         // What stands still or rides on the jaw may be drawn simplified; bound skin never.
         using Motion = character::Deformer::VertexMotion;
-        for (const Motion m : v.deformer->vertexMotion(int(k)))
-            part.motionGroups.push_back(m == Motion::Still ? 0
-                                        : m == Motion::Jaw ? 1
-                                                           : render::kOwnMotion);
+        if (v.deformer)
+            for (const Motion m : v.deformer->vertexMotion(int(k)))
+                part.motionGroups.push_back(m == Motion::Still ? 0
+                                            : m == Motion::Jaw ? 1
+                                                               : render::kOwnMotion);
         part.positions = p.positions;
         part.uvs = p.uv;
         part.triangles = p.triangles;
@@ -174,10 +173,31 @@ CharacterScene characterScene(character::CharacterFile file, character::Characte
         v.scene.parts.push_back(std::move(part));
     }
     if (isGltfFamily(meshPath)) gltfMaterials(meshPath, v);
+}
+
+}  // namespace
+
+CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
+                              const std::string& meshPath, ViewPreset view,
+                              CharacterFraming framing) {
+    CharacterScene v;
+    v.file = std::make_unique<character::CharacterFile>(std::move(file));
+    v.mesh = std::make_unique<character::CharacterMesh>(std::move(mesh));
+    v.deformer = std::make_unique<character::Deformer>(*v.file, *v.mesh);
+    addParts(meshPath, v);
     v.camera = characterCamera(*v.file, view, framing);
     // The jaw opens by a tenth of the head's height at most: a quarter is a safe bound.
     v.scene.motionBound = float(0.25 * v.file->landmarks.headHeight());
     v.scene.simplifyPixels = 0.5f;
+    return v;
+}
+
+CharacterScene unfittedCharacterScene(character::CharacterFile file, character::CharacterMesh mesh,
+                                      const std::string& meshPath) {
+    CharacterScene v;
+    v.file = std::make_unique<character::CharacterFile>(std::move(file));
+    v.mesh = std::make_unique<character::CharacterMesh>(std::move(mesh));
+    addParts(meshPath, v);
     return v;
 }
 

@@ -105,16 +105,32 @@ std::string recoveryPathFor(const std::string& documentPath) {
     return (fs::path(recoveryDirectory()) / name).string();
 }
 
-void writeRecovery(const Document& doc) {
+void writeRecovery(const Document& doc, const std::string& characterSetup) {
     const std::string file = recoveryPathFor(doc.path());
     detail::ensurePrivateDirectory(fs::path(file).parent_path().string());
     // The library text is embedded verbatim: it is a JSON object, exactly as a save writes it.
+    std::string setup;
+    if (!characterSetup.empty()) {
+        const std::optional<Json> j = parseJson(characterSetup);
+        if (!j || !j->is_object())
+            throw std::runtime_error(file + ": the character setup to keep is not a JSON object");
+        setup = ",\n  \"character_setup\": " + j->dump();
+    }
     const std::string text =
         "{\n  \"articula_recovery\": " + std::to_string(kRecoveryFormatVersion) +
         ",\n  \"original_path\": " + nlohmann::json(detail::absolutePath(doc.path())).dump() +
-        ",\n  \"written_at_ms\": " + std::to_string(nowMs()) +
+        ",\n  \"written_at_ms\": " + std::to_string(nowMs()) + setup +
         ",\n  \"library\": " + serializeLibrary(doc.library()) + "\n}\n";
     writeFileAtomically(file, text);
+}
+
+std::string recoveredCharacterSetup(const RecoveryFile& file) {
+    std::string text;
+    if (!readFile(file.path, text)) return {};
+    const std::optional<Json> j = parseJson(text);
+    if (!j || !j->is_object() || !j->contains("character_setup")) return {};
+    const Json& setup = (*j)["character_setup"];
+    return setup.is_object() ? setup.dump() : std::string();
 }
 
 std::vector<RecoveryFile> listRecoveries() {

@@ -105,6 +105,29 @@ TEST(Recovery, UntitledDocumentsRestoreUntitled) {
     EXPECT_EQ(restored.library().findPose("а")->label, "A");
 }
 
+// A character's unsaved parts and landmarks (the editor's JSON) are kept with the library and
+// read back as they were; a recovery file without them gives "", and text that is not an
+// object is refused before anything is written.
+TEST(Recovery, KeepsACharacterSetupWithTheLibrary) {
+    TempDir dir;
+    ScopedEnv s("ARTICULA_STATE_DIR", dir.path());
+    Document doc(editingTestLibrary(), dir.file("hero.char.json"));
+    doc.push(makeSetPoseLabel("а", "A"));
+    writeRecovery(doc, R"({"roles": ["skin", "eyes"], "landmarks": {"chin": [0, -6, 11]}})");
+    auto found = findRecovery();
+    ASSERT_TRUE(found);
+    const auto setup = nlohmann::json::parse(recoveredCharacterSetup(*found));
+    EXPECT_EQ(setup["roles"][1], "eyes");
+    EXPECT_EQ(setup["landmarks"]["chin"][1], -6);
+    EXPECT_EQ(restoreRecovery(*found).library().findPose("а")->label, "A");
+    writeRecovery(doc);
+    found = findRecovery();
+    ASSERT_TRUE(found);
+    EXPECT_EQ(recoveredCharacterSetup(*found), "");
+    EXPECT_THROW(writeRecovery(doc, "[1, 2]"), std::runtime_error);
+    EXPECT_THROW(writeRecovery(doc, "{not json"), std::runtime_error);
+}
+
 TEST(Recovery, FindsTheNewestAndSkipsOtherFiles) {
     TempDir dir;
     ScopedEnv s("ARTICULA_STATE_DIR", dir.path());

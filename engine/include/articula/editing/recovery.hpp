@@ -11,7 +11,8 @@
 // normalised path>.json, or untitled.json for a document without a file.
 //
 // A recovery file is JSON: {"articula_recovery": 1, "original_path": "/abs/ru.json" (or ""),
-// "written_at_ms": <Unix time in ms>, "library": <the library as library_io writes it>}.
+// "written_at_ms": <Unix time in ms>, "character_setup": {...} (optional),
+// "library": <the library as library_io writes it>}.
 //
 // Editor flow: every few seconds, if doc.isDirty() and doc.revision() changed since the last
 // write, writeRecovery(doc). After a successful save, and on a clean quit, discardRecovery
@@ -39,7 +40,10 @@ std::string recoveryPathFor(const std::string& documentPath);
 // Writes the document's library, with its original path, to recoveryPathFor(doc.path())
 // atomically (atomic_file.hpp), creating the directory (mode 0700) as needed. Does not change
 // the document (it stays dirty). Throws std::runtime_error naming the file on failure.
-void writeRecovery(const Document& doc);
+// `characterSetup`, when not empty, is a JSON object kept with the library as
+// "character_setup" (the editor's unsaved parts and landmarks of a character); it is not read
+// here. Throws std::runtime_error when it is not a JSON object.
+void writeRecovery(const Document& doc, const std::string& characterSetup = {});
 
 struct RecoveryFile {
     std::string path;          // the recovery file
@@ -57,6 +61,8 @@ std::optional<RecoveryFile> findRecovery();
 // does not have these changes). Throws LibraryLoadError (issues reported under the recovery
 // file's path) when the file is not a valid recovery file or its library has errors.
 Document restoreRecovery(const RecoveryFile& file);
+// The "character_setup" object of a recovery file as JSON text ("" when there is none).
+std::string recoveredCharacterSetup(const RecoveryFile& file);
 
 // Removes the recovery file of the document at documentPath / of doc / the given file. A
 // missing file is not an error; a file that cannot be removed throws std::runtime_error.

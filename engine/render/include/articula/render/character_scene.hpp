@@ -23,8 +23,8 @@ struct CharacterScene {
     // move when the CharacterScene does.
     std::unique_ptr<character::CharacterFile> file;
     std::unique_ptr<character::CharacterMesh> mesh;
-    std::unique_ptr<character::Deformer> deformer;
-    MeshScene scene;  // part k is mesh.primitives[k]
+    std::unique_ptr<character::Deformer> deformer;  // null: not fitted (unfittedCharacterScene)
+    MeshScene scene;                                // part k is mesh.primitives[k]
     Camera camera;
     std::vector<std::string> notes;  // what was drawn differently than the file says, for stderr
 };
@@ -40,6 +40,12 @@ CharacterScene loadCharacterScene(const std::string& characterPath, ViewPreset v
 CharacterScene characterScene(character::CharacterFile file, character::CharacterMesh mesh,
                               const std::string& meshPath, ViewPreset view,
                               CharacterFraming framing = CharacterFraming::Face);
+
+// The mesh alone before its first fit (the editor's New character from mesh steps): its parts,
+// materials and textures as characterScene makes them, but no deformer (deformer is null:
+// nothing moves) and no camera; `file` is kept as given (its headToMesh places the mesh).
+CharacterScene unfittedCharacterScene(character::CharacterFile file, character::CharacterMesh mesh,
+                                      const std::string& meshPath);
 
 // The camera that frames the character's face (or its mouth): between the eyes and the mouth,
 // seen along the face's own forward turned by the view preset's yaw.
