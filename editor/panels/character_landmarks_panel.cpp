@@ -15,8 +15,9 @@ namespace articula::editor {
 void Editor::drawCharacterLandmarks() {
     if (!character_) return;
     ImGui::TextWrapped(
-        "Drag a landmark in the viewport to move it on the skin; the lip seam "
-        "is traced again between the mouth corners. Refit to apply.");
+        "Drag a landmark in the viewport to move it on the skin; the lip seam is traced again "
+        "between the mouth corners. %s",
+        character_->fitted() ? "Refit to apply." : "Then Fit (the Fit tab).");
     if (ui::button("Re-detect")) {
         try {
             push(makeRedetectLandmarks(character_->setup(),

@@ -28,8 +28,9 @@ void Editor::drawCharacterParts() {
     const CharacterSetup& setup = character_->setup();
     const auto& primitives = character_->scene().mesh->primitives;
     ImGui::TextWrapped(
-        "Each part's role: the skin is fitted and moves, the lower teeth and "
-        "tongue follow the jaw, the rest stands still. Refit to apply.");
+        "Each part's role: the skin is fitted and moves, the lower teeth and tongue follow the "
+        "jaw, the rest stands still. %s",
+        character_->fitted() ? "Refit to apply." : "Then the Landmarks step, then Fit.");
     for (std::size_t k = 0; k < setup.roles.size() && k < primitives.size(); ++k) {
         const std::string title =
             (setup.partNames[k].empty() ? "part " + std::to_string(k) : setup.partNames[k]) + " (" +

@@ -204,6 +204,8 @@ if m["state"]["character"]["landmarks"]["chin"] != moved or not m["state"]["char
     fail("the reopened character's landmark is not where it was left: %s" % m["state"]["character"]["landmarks"])
 
 # An unsaved landmark move is in the recovery file: after a crash, Restore brings it back.
+ed.wait(lambda m: m["state"]["character"]["visemes"] == 15, "the viseme strip (the canvas below it)",
+        timeout=90)
 step("Landmarks")
 ed.wait(lambda m: "Viewport/landmark nose_tip" in m["widgets"], "the landmarks")
 nose = ed.state()["character"]["landmarks"]["nose_tip"]
