@@ -363,8 +363,8 @@ std::string CharacterDocument::restoreSetup(const std::string& text) {
 
 glm::vec3 partRoleTint(character::PartRole role) {
     switch (role) {
-        case character::PartRole::Skin:
-            return {0.85f, 0.62f, 0.50f};
+        case character::PartRole::Skin:  // green, not a skin colour: it reads as a role
+            return {0.50f, 0.78f, 0.42f};
         case character::PartRole::Eyes:
             return {0.25f, 0.55f, 0.95f};
         case character::PartRole::UpperTeeth:

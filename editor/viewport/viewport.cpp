@@ -469,7 +469,8 @@ std::vector<DamageRect> Editor::viewportDamage() {
                                : characterHeatShown()      ? 2
                                : characterLandmarksShown() ? 3
                                                            : 0;
-    if (tint != characterTintKey_) characterTintKey_ = tint, surfaceMoved();
+    // The whole mesh changes colour (or pose: the Landmarks step shows the rest): all of it.
+    if (tint != characterTintKey_) characterTintKey_ = tint, sceneChanged();
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;
     viewKey_ = {sceneVersion_,
