@@ -253,6 +253,20 @@ with open(char, encoding="utf-8") as f:
     refitted = json.load(f)
 if refitted["landmarks"]["nose_tip"] != moved or len(refitted["library"]["muscles"]) != n0 + 1:
     fail("the refitted character file lacks the moved landmark or the library")
+# The refit is one undo step: undone, the fit before it is back (the file holds the refit:
+# unsaved); redone, the document is as saved again.
+if m["state"]["undo"] != "Refit the character":
+    fail("the refit is not an undo step: " + m["state"]["undo"])
+refit_mean = c["fit"]["mean"]
+ed.move(5, 300)
+ed.key("ctrl+z")
+m = ed.wait(lambda m: m["state"]["undo"] != "Refit the character", "the refit undone")
+if not m["state"]["dirty"] or m["state"]["character"]["fit"]["mean"] == refit_mean:
+    fail("undoing the refit did not bring the fit before it back: %s" % m["state"]["character"]["fit"])
+ed.key("ctrl+shift+z")
+m = ed.wait(lambda m: m["state"]["undo"] == "Refit the character", "the refit redone")
+if m["state"]["dirty"] or m["state"]["character"]["fit"]["mean"] != refit_mean:
+    fail("redoing the refit did not bring it back as saved")
 ed.key("ctrl+q")
 ed.wait_exit()
 
@@ -319,7 +333,10 @@ m = ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["modal"
             "the mesh read")
 if m["state"]["character"]["fitted"]:
     fail("the new character was fitted before its parts and landmarks were confirmed")
-ed.click("Library/Fit")
+for attempt in range(3):  # the tab bar may still be settling (the character's tabs just added)
+    ed.click("Library/Fit")
+    if ed.until(lambda m: m["state"]["character"]["step"] == "fit", "the Fit step", timeout=5):
+        break
 ed.click("Library/Fit/Fit")
 m = ed.wait(lambda m: m["state"]["character"]["fitted"] and m["state"]["jobs"] == 0, "the fit",
             timeout=120)
