@@ -310,6 +310,15 @@ m = ed.fresh()
 c = m["state"]["character"]
 print("placed:", {n: [round(v, 2) for v in c["landmarks"][n]] for n in names}, "seam", c["landmarks"]["seam"])
 step("Fit")
+# The fit's window shows its step and cancels: nothing changes.
+ed.click("Library/Fit/Fit")
+m = ed.wait(lambda m: "Fit/progress" in m["widgets"], "the fit's progress window")
+print("fitting:", m["widgets"]["Fit/progress"]["value"])
+ed.click("Fit/Cancel")
+m = ed.wait(lambda m: m["state"]["jobs"] == 0, "the fit cancelled", timeout=60)
+print("cancelled:", m["state"]["status"])
+if m["state"]["character"]["fitted"] or "Cancelled" not in m["state"]["status"]:
+    fail("Cancel did not stop the fit: %s" % m["state"]["status"])
 ed.click("Library/Fit/Fit")
 m = ed.wait(lambda m: m["state"]["modal"] == "Error" or (m["state"]["jobs"] == 0 and
             m["state"]["character"]["fitted"]), "the rescued fit", timeout=120)
