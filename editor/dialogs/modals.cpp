@@ -40,16 +40,7 @@ void Editor::drawModals() {
                 adoptDocument(restoreRecovery(*modals_.recovery));
                 attachCharacterOfDocument();  // autosaved work on a character stays one
                 setStatus("Restored the autosaved library (not saved yet)");
-                // With the character's parts and landmarks as they were left.
-                const std::string setup = recoveredCharacterSetup(*modals_.recovery);
-                if (character_ && !setup.empty()) {
-                    const std::string why = character_->restoreSetup(setup);
-                    setStatus(why.empty() ? "Restored the autosaved character: library, parts "
-                                            "and landmarks (not saved yet)"
-                                          : "Restored the autosaved library; its parts and "
-                                            "landmarks are not: " +
-                                                why);
-                }
+                restoreCharacterSetup(recoveredCharacterSetup(*modals_.recovery));
             } catch (const std::exception& e) {
                 showError("Cannot restore the autosaved library", e.what());
             }

@@ -27,7 +27,7 @@ void Editor::autosave(double now) {
     autosave_.lastWrite = now;
     try {
         // A character's parts and landmarks are edits too: kept with the library.
-        writeRecovery(doc_, character_ && character_->fitted() ? character_->setupJson() : "");
+        writeRecovery(doc_, character_ ? character_->setupJson() : "");
         autosave_.revision = doc_.revision();
     } catch (const std::exception& e) {
         setStatus(std::string("autosave failed: ") + e.what());

@@ -302,6 +302,8 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
 
 std::string CharacterDocument::setupJson() const {
     nlohmann::json j;
+    j["mesh"] = std::filesystem::absolute(meshPath_).lexically_normal().string();
+    j["fitted"] = fitted();
     j["roles"] = nlohmann::json::array();
     for (const auto role : setup_.roles) j["roles"].push_back(character::partRoleName(role));
     j["landmarks"] = nlohmann::json::object();

@@ -97,8 +97,9 @@ class CharacterDocument {
     CharacterSetup& setup() { return setup_; }
     const CharacterSetup& setup() const { return setup_; }
 
-    // setup() as JSON for the recovery file ({"roles": [...], "landmarks": {name: [x, y, z]},
-    // "seam_upper": [...], "seam_lower": [...]}), and back: restoreSetup takes what
+    // setup() as JSON for the recovery file ({"mesh": absolute path, "fitted": bool, "roles":
+    // [...], "landmarks": {name: [x, y, z]}, "seam_upper": [...], "seam_lower": [...]}; a
+    // character not fitted yet is made again from "mesh"), and back: restoreSetup takes what
     // setupJson wrote (for this mesh: as many roles as parts) and returns "" or why not.
     std::string setupJson() const;
     std::string restoreSetup(const std::string& json);

@@ -1,6 +1,7 @@
 // The character as the editor's document: opening a character file (its library is edited, its
 // mesh shown), a mesh that moved or changed (asked for, never a silent failure), saving it.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "articula/character/character.hpp"
 #include "session/editor.hpp"
@@ -60,6 +61,32 @@ void Editor::attachCharacterOfDocument() {
     } catch (const std::exception& e) {
         showError("The restored library's character cannot be shown", e.what());
     }
+}
+
+void Editor::restoreCharacterSetup(const std::string& setup) {
+    if (setup.empty()) return;
+    if (!character_) {
+        // A character not fitted yet has no file: it is made again from its mesh.
+        const nlohmann::json j = nlohmann::json::parse(setup, nullptr, false);
+        if (!j.is_object() || !j.value("mesh", nlohmann::json()).is_string() ||
+            j.value("fitted", true))
+            return;
+        try {
+            character_ = CharacterDocument::fromMesh(j["mesh"].get<std::string>(), doc_.library(),
+                                                     doc_.path());
+            documentChanged();
+        } catch (const std::exception& e) {
+            setStatus(std::string("Restored the autosaved library; its character's mesh "
+                                  "cannot be read: ") +
+                      e.what());
+            return;
+        }
+    }
+    const std::string why = character_->restoreSetup(setup);
+    setStatus(why.empty()
+                  ? "Restored the autosaved character: library, parts and landmarks "
+                    "(not saved yet)"
+                  : "Restored the autosaved library; its parts and landmarks are not: " + why);
 }
 
 void Editor::closeCharacter() {

@@ -328,6 +328,9 @@ class Editor {
     // The document's file is a character file but no character is open (restored autosaved
     // work): its mesh is opened under the document, so Save writes the character file again.
     void attachCharacterOfDocument();
+    // The recovery file's character_setup (CharacterDocument::setupJson): the parts and
+    // landmarks put back, and a character not fitted yet made again from its mesh.
+    void restoreCharacterSetup(const std::string& setup);
     void drawFindMeshModal();  // dialogs/character_mesh_dialog.cpp
     // ---- viewport/viseme_strip.cpp
     void updateVisemeStrip();  // polls and starts the thumbnails' job

@@ -309,6 +309,26 @@ for rnd in range(3):
 m = ed.fresh()
 c = m["state"]["character"]
 print("placed:", {n: [round(v, 2) for v in c["landmarks"][n]] for n in names}, "seam", c["landmarks"]["seam"])
+# Not fitted yet and unsaved: a crash keeps the placed landmarks (the recovery file names the
+# mesh), and Restore makes the unfitted character again with them.
+placed = c["landmarks"]
+def kept_placed():
+    for name in os.listdir(recovery_dir) if os.path.isdir(recovery_dir) else []:
+        with open(os.path.join(recovery_dir, name), encoding="utf-8") as f:
+            setup = json.load(f).get("character_setup")
+        if setup and not setup["fitted"] and all(setup["landmarks"][n] == placed[n] for n in names):
+            return True
+    return False
+ed.wait(lambda m: kept_placed(), "the placed landmarks autosaved")
+ed.kill()
+ed = Editor(os.environ["EDITOR_BIN"], [], work)
+ed.wait(lambda m: m["state"]["modal"] == "Recover unsaved work?", "the recovery offer")
+ed.click("Recover unsaved work?/Restore")
+m = ed.wait(lambda m: m["state"]["character"] is not None, "the restored unfitted character")
+print("restored:", m["state"]["status"])
+c = m["state"]["character"]
+if c["fitted"] or any(c["landmarks"][n] != placed[n] for n in names) or not m["state"]["dirty"]:
+    fail("the restored unfitted character lacks the placed landmarks: %s" % c)
 step("Fit")
 # The fit's window shows its step and cancels: nothing changes.
 ed.click("Library/Fit/Fit")
