@@ -45,9 +45,10 @@ void Editor::buildFileActions() {
            .enabled = [this] { return !fitJob_; },
            .run = [this] { openFileDialog(FileDialogMode::NewCharacter); },
            .why = [] { return std::string("A fit is running."); },
-           .help = "Fit the open library's head to your mesh (glTF / GLB / VRM, OBJ, FBX, DAE; "
-                   "parts and landmarks found automatically, as articula character fit) on a "
-                   "worker thread with progress and Cancel, then open the character"});
+           .help = "Read your mesh (glTF / GLB / VRM, OBJ, FBX, DAE) and find its parts and "
+                   "landmarks, as articula character fit does; confirm or change them in the "
+                   "Parts and Landmarks steps, then Fit (a worker thread with progress and "
+                   "Cancel; one undo step)"});
     t.add({.id = "file.recent",
            .name = "Open Recent",
            .menu = "File",
