@@ -40,6 +40,7 @@ void Editor::drawModals() {
                 adoptDocument(restoreRecovery(*modals_.recovery));
                 attachCharacterOfDocument();  // autosaved work on a character stays one
                 setStatus("Restored the autosaved library (not saved yet)");
+                restoreCharacterSetup(recoveredCharacterSetup(*modals_.recovery));
             } catch (const std::exception& e) {
                 showError("Cannot restore the autosaved library", e.what());
             }
