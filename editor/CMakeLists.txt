@@ -11,7 +11,7 @@ articula_editor_folder(ui)            # widgets, slider ranges, the ui-map, the 
 articula_editor_folder(present)       # damage, partial present, the viewport's cache, frame times
 articula_editor_folder(audio)         # the player, the playback clock, the waveform
 articula_editor_folder(settings)      # the settings file and the command line's options
-articula_editor_folder(jobs)          # background work: video and mesh export
+articula_editor_folder(jobs)          # background work (BackgroundJob): exports, the fit
 articula_editor_folder(session DEPENDS ui present audio settings jobs)  # the Editor: document, undo, files
 articula_editor_folder(viewport DEPENDS session ui present audio)       # camera, picking, the face drawn
 articula_editor_folder(panels DEPENDS session ui present audio jobs settings)  # the tiled panels

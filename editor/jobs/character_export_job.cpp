@@ -6,28 +6,11 @@
 
 namespace articula::editor {
 
-CharacterExportJob::CharacterExportJob(CharacterExportInput input) : input_(std::move(input)) {
-    thread_ = std::thread([this] { run(); });
-}
+namespace {
 
-CharacterExportJob::~CharacterExportJob() {
-    cancel_ = true;
-    thread_.join();
-}
-
-std::string CharacterExportJob::error() const {
-    std::lock_guard lock(mutex_);
-    return error_;
-}
-
-std::string CharacterExportJob::summary() const {
-    std::lock_guard lock(mutex_);
-    return summary_;
-}
-
-void CharacterExportJob::run() {
+std::string exportCharacter(const CharacterExportInput& input, JobControl& control) {
     using namespace character;
-    const CharacterExportSettings& s = input_.settings;
+    const CharacterExportSettings& s = input.settings;
     CharacterFileExportOptions o;
     if (s.oculus) o.sets.push_back(VisemeSet::Oculus);
     if (s.vrchat) o.sets.push_back(VisemeSet::VRChat);
@@ -35,31 +18,27 @@ void CharacterExportJob::run() {
     if (s.arkitMouth) o.sets.push_back(VisemeSet::ArkitMouth);
     o.replace = s.replace;
     o.compress = s.meshopt ? GltfCompression::Meshopt : GltfCompression::None;
-    o.progress = [this](double fraction) {
-        progress_ = fraction;
-        return !cancel_;
+    o.progress = [&control](double fraction) {
+        control.setProgress(fraction);
+        return !control.cancelRequested();
     };
-    try {
-        std::optional<Speech> speech;
-        if (s.animation && input_.phrase) {
-            speech.emplace(speakExportPhrase(*input_.phrase, input_.character.library));
-            o.timeline = &speech->timeline;
-            o.animationName = gltfAnimationName(input_.phrase->text);
-        }
-        const CharacterFileExportResult r =
-            exportCharacterFile(input_.character, input_.characterPath, o, input_.output);
-        std::string text = std::to_string(r.summary.targets) + " morph targets on " +
-                           std::to_string(r.summary.primitives.size()) + " primitives";
-        if (r.summary.keys) text += ", " + std::to_string(r.summary.keys) + " keys";
-        std::lock_guard lock(mutex_);
-        summary_ = text;
-    } catch (const ExportCancelled&) {
-        cancelled_ = true;
-    } catch (const std::exception& e) {
-        std::lock_guard lock(mutex_);
-        error_ = e.what();
+    std::optional<Speech> speech;
+    if (s.animation && input.phrase) {
+        speech.emplace(speakExportPhrase(*input.phrase, input.character.library));
+        o.timeline = &speech->timeline;
+        o.animationName = gltfAnimationName(input.phrase->text);
     }
-    finished_ = true;
+    const CharacterFileExportResult r =
+        exportCharacterFile(input.character, input.characterPath, o, input.output);
+    std::string text = std::to_string(r.summary.targets) + " morph targets on " +
+                       std::to_string(r.summary.primitives.size()) + " primitives";
+    if (r.summary.keys) text += ", " + std::to_string(r.summary.keys) + " keys";
+    return text;
 }
+
+}  // namespace
+
+CharacterExportJob::CharacterExportJob(CharacterExportInput input)
+    : BackgroundJob(std::move(input), &exportCharacter) {}
 
 }  // namespace articula::editor

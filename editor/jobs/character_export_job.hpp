@@ -4,14 +4,12 @@
 // (character/character_file_export.hpp), from copies of the character file (with the library
 // as it is now, unsaved edits included) and of the phrase taken when it starts. The file is
 // written atomically once complete: a cancelled or failed export leaves the old file (or none).
-#include <atomic>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "articula/character/character.hpp"
 #include "articula/character/character_export.hpp"
+#include "jobs/background_job.hpp"
 #include "jobs/video_job.hpp"  // ExportPhrase
 
 namespace articula::editor {
@@ -32,29 +30,12 @@ struct CharacterExportInput {
     CharacterExportSettings settings;
 };
 
-class CharacterExportJob {
+// Its result is the summary ("15 morph targets on 2 primitives, 38 keys").
+class CharacterExportJob : public BackgroundJob<CharacterExportInput, std::string> {
   public:
     explicit CharacterExportJob(CharacterExportInput input);  // starts the thread
-    ~CharacterExportJob();                                    // cancels and waits
-    CharacterExportJob(const CharacterExportJob&) = delete;
-    CharacterExportJob& operator=(const CharacterExportJob&) = delete;
-
-    void cancel() { cancel_ = true; }
-    bool finished() const { return finished_; }
-    double progress() const { return progress_; }  // 0..1
-    bool cancelled() const { return cancelled_; }
-    std::string error() const;    // after finished(): "" on success and on cancel
-    std::string summary() const;  // "15 morph targets on 2 primitives, 38 keys"
-    const std::string& output() const { return input_.output; }
-
-  private:
-    void run();
-    CharacterExportInput input_;
-    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false};
-    std::atomic<double> progress_{0.0};
-    mutable std::mutex mutex_;
-    std::string error_, summary_;
-    std::thread thread_;
+    const std::string& summary() const { return result(); }   // after success
+    const std::string& output() const { return input().output; }
 };
 
 }  // namespace articula::editor

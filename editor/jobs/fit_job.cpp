@@ -5,48 +5,25 @@
 
 namespace articula::editor {
 
-FitJob::FitJob(FitJobInput input) : input_(std::move(input)) {
-    thread_ = std::thread([this] { run(); });
-}
+namespace {
 
-FitJob::~FitJob() {
-    cancel_ = true;
-    thread_.join();
-}
-
-std::string FitJob::step() const {
-    std::lock_guard lock(mutex_);
-    return step_;
-}
-
-std::string FitJob::error() const {
-    std::lock_guard lock(mutex_);
-    return error_;
-}
-
-void FitJob::run() {
+character::FitFigures fit(const FitJobInput& input, JobControl& control) {
     character::FitOptions o;
-    o.characterPath = input_.characterPath;
-    o.progress = [this](double fraction, std::string_view step) {
-        progress_ = fraction;
-        std::lock_guard lock(mutex_);
-        step_ = std::string(step);
-        return !cancel_;
+    o.characterPath = input.characterPath;
+    o.progress = [&control](double fraction, std::string_view step) {
+        control.setProgress(fraction);
+        control.setStep(step);
+        return !control.cancelRequested();
     };
-    try {
-        const character::FittedCharacter fitted =
-            input_.mesh
-                ? character::fitCharacterFrom(*input_.mesh, input_.landmarks, input_.library, o)
-                : character::fitCharacter(input_.meshPath, input_.library, o);
-        character::saveCharacterFile(fitted.file, input_.characterPath);
-        figures_ = fitted.file.figures;  // read by the editor only after finished_
-    } catch (const character::FitCancelled&) {
-        cancelled_ = true;
-    } catch (const std::exception& e) {
-        std::lock_guard lock(mutex_);
-        error_ = e.what();
-    }
-    finished_ = true;
+    const character::FittedCharacter fitted =
+        input.mesh ? character::fitCharacterFrom(*input.mesh, input.landmarks, input.library, o)
+                   : character::fitCharacter(input.meshPath, input.library, o);
+    character::saveCharacterFile(fitted.file, input.characterPath);
+    return fitted.file.figures;
 }
+
+}  // namespace
+
+FitJob::FitJob(FitJobInput input) : BackgroundJob(std::move(input), &fit) {}
 
 }  // namespace articula::editor

@@ -2,16 +2,14 @@
 // File > New character from mesh…: `articula character fit` on a worker thread (the engine's
 // fitCharacter: parts and landmarks found automatically), with its steps as progress and
 // Cancel between them; the character file is written atomically when the fit succeeded.
-#include <atomic>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "articula/character/character_mesh.hpp"
 #include "articula/character/face_fit.hpp"
 #include "articula/character/landmarks.hpp"
 #include "articula/head/pose_library.hpp"
+#include "jobs/background_job.hpp"
 
 namespace articula::editor {
 
@@ -26,31 +24,11 @@ struct FitJobInput {
     character::FaceLandmarks landmarks;
 };
 
-class FitJob {
+// Its result is the fit's figures; step() names the fit's step under way.
+class FitJob : public BackgroundJob<FitJobInput, character::FitFigures> {
   public:
-    explicit FitJob(FitJobInput input);  // starts the thread
-    ~FitJob();                           // cancels and waits
-    FitJob(const FitJob&) = delete;
-    FitJob& operator=(const FitJob&) = delete;
-
-    void cancel() { cancel_ = true; }
-    bool finished() const { return finished_; }
-    double progress() const { return progress_; }
-    std::string step() const;  // "fitting the surface"
-    bool cancelled() const { return cancelled_; }
-    std::string error() const;  // after finished(): "" on success and on cancel
-    const character::FitFigures& figures() const { return figures_; }  // after success
-    const FitJobInput& input() const { return input_; }
-
-  private:
-    void run();
-    FitJobInput input_;
-    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false};
-    std::atomic<double> progress_{0.0};
-    mutable std::mutex mutex_;
-    std::string step_, error_;
-    character::FitFigures figures_;
-    std::thread thread_;
+    explicit FitJob(FitJobInput input);                                // starts the thread
+    const character::FitFigures& figures() const { return result(); }  // after success
 };
 
 }  // namespace articula::editor

@@ -22,43 +22,26 @@ const char* meshFormatExtension(MeshFormat format) {
     return "";
 }
 
-MeshExportJob::MeshExportJob(MeshExportInput input) : input_(std::move(input)) {
-    thread_ = std::thread([this] { run(); });
-}
+namespace {
 
-MeshExportJob::~MeshExportJob() {
-    cancel_ = true;
-    thread_.join();
-}
-
-std::string MeshExportJob::error() const {
-    std::lock_guard lock(mutex_);
-    return error_;
-}
-
-std::string MeshExportJob::summary() const {
-    std::lock_guard lock(mutex_);
-    return summary_;
-}
-
-std::string MeshExportJob::writeGltfFile() {
-    const MeshExportSettings& s = input_.settings;
-    const Speech speech = speakExportPhrase(input_.phrase, input_.library);
+std::string writeGltfFile(const MeshExportInput& input, JobControl& control) {
+    const MeshExportSettings& s = input.settings;
+    const Speech speech = speakExportPhrase(input.phrase, input.library);
     GltfExportOptions o;
     o.container = s.format == MeshFormat::Gltf ? GltfContainer::Text : GltfContainer::Binary;
     o.allPoses = s.allPoses && !s.bake;
     o.bake = s.bake;
     o.fps = s.fps;
-    o.animationName = gltfAnimationName(input_.phrase.text);
+    o.animationName = gltfAnimationName(input.phrase.text);
     o.su = s.su;
     o.sv = s.sv;
-    o.progress = [this](double fraction) {
-        progress_ = fraction;
-        return !cancel_;
+    o.progress = [&control](double fraction) {
+        control.setProgress(fraction);
+        return !control.cancelRequested();
     };
-    planGltf(input_.library, speech.timeline, o);  // limits before the file is opened
-    AtomicOutputStream out(input_.output);
-    const GltfExportSummary summary = writeGltf(out, input_.library, speech.timeline, o);
+    planGltf(input.library, speech.timeline, o);  // limits before the file is opened
+    AtomicOutputStream out(input.output);
+    const GltfExportSummary summary = writeGltf(out, input.library, speech.timeline, o);
     if (!out.error().empty()) throw std::runtime_error(out.error());
     out.commit();
     return std::to_string(summary.targetNames.size()) +
@@ -66,14 +49,14 @@ std::string MeshExportJob::writeGltfFile() {
            " " + summary.interpolation + " keys";
 }
 
-std::string MeshExportJob::writeObjFile() {
-    const MeshExportSettings& s = input_.settings;
-    const PoseLibrary& lib = input_.library;
+std::string writeObjFile(const MeshExportInput& input, JobControl& control) {
+    const MeshExportSettings& s = input.settings;
+    const PoseLibrary& lib = input.library;
     const PoseField field(lib);
     std::vector<glm::dvec3> net;
     std::string what;
     if (s.objAtTime) {
-        const Speech speech = speakExportPhrase(input_.phrase, lib);
+        const Speech speech = speakExportPhrase(input.phrase, lib);
         if (!(s.objTime >= 0.0 && s.objTime <= speech.timeline.duration()))
             throw std::invalid_argument("the time " + std::to_string(s.objTime) +
                                         " s is outside the phrase (0 .. " +
@@ -87,30 +70,26 @@ std::string MeshExportJob::writeObjFile() {
         net = field.net({&one, 1});
         what = "pose " + s.objPose;
     }
-    progress_ = 0.5;
+    control.setProgress(0.5);
     const SeamedMesh mesh(lib.head.spec, s.su, s.sv);
-    AtomicOutputStream out(input_.output);
+    AtomicOutputStream out(input.output);
     writeObj(out, mesh, mesh.tessellator().evaluate(net), "articula head mesh (" + what + ")");
     if (!out.error().empty()) throw std::runtime_error(out.error());
-    if (cancel_) throw GltfExportCancelled();
+    control.throwIfCancelled();
     out.commit();
     return what;
 }
 
-void MeshExportJob::run() {
-    try {
-        std::string summary =
-            input_.settings.format == MeshFormat::Obj ? writeObjFile() : writeGltfFile();
-        std::lock_guard lock(mutex_);
-        summary_ = std::move(summary);
-        progress_ = 1.0;
-    } catch (const GltfExportCancelled&) {
-        cancelled_ = true;
-    } catch (const std::exception& e) {
-        std::lock_guard lock(mutex_);
-        error_ = e.what();
-    }
-    finished_ = true;
+std::string exportMesh(const MeshExportInput& input, JobControl& control) {
+    std::string summary = input.settings.format == MeshFormat::Obj ? writeObjFile(input, control)
+                                                                   : writeGltfFile(input, control);
+    control.setProgress(1.0);
+    return summary;
 }
+
+}  // namespace
+
+MeshExportJob::MeshExportJob(MeshExportInput input)
+    : BackgroundJob(std::move(input), &exportMesh) {}
 
 }  // namespace articula::editor

@@ -4,13 +4,11 @@
 // the engine's writeGltf (docs/GLTF.md), whose progress the editor polls; OBJ is the face at
 // a pose or at a time of the phrase, as `articula mesh` writes it. The file is replaced
 // atomically once complete: a cancelled or failed export leaves the old file (or none).
-#include <atomic>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "articula/head/pose_library.hpp"
 #include "articula/speech/speech_options.hpp"
+#include "jobs/background_job.hpp"
 #include "jobs/video_job.hpp"  // ExportPhrase
 
 namespace articula::editor {
@@ -37,32 +35,12 @@ struct MeshExportInput {
     MeshExportSettings settings;
 };
 
-class MeshExportJob {
+// Its result is the summary ("8 morph targets, 13 linear keys").
+class MeshExportJob : public BackgroundJob<MeshExportInput, std::string> {
   public:
-    explicit MeshExportJob(MeshExportInput input);  // starts the thread
-    ~MeshExportJob();                               // cancels and waits for the thread
-    MeshExportJob(const MeshExportJob&) = delete;
-    MeshExportJob& operator=(const MeshExportJob&) = delete;
-
-    void cancel() { cancel_ = true; }
-    bool finished() const { return finished_; }
-    double progress() const { return progress_; }  // 0..1
-    // After finished(): what happened (error() is empty on success and on cancel).
-    bool cancelled() const { return cancelled_; }
-    std::string error() const;
-    std::string summary() const;  // "8 morph targets, 13 keys" etc., after success
-    const std::string& output() const { return input_.output; }
-
-  private:
-    void run();
-    std::string writeGltfFile();
-    std::string writeObjFile();
-    MeshExportInput input_;
-    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false};
-    std::atomic<double> progress_{0.0};
-    mutable std::mutex mutex_;
-    std::string error_, summary_;
-    std::thread thread_;
+    explicit MeshExportJob(MeshExportInput input);           // starts the thread
+    const std::string& summary() const { return result(); }  // after success
+    const std::string& output() const { return input().output; }
 };
 
 // The file extension of a format, with the dot.

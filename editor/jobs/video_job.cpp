@@ -20,53 +20,41 @@ Speech speakExportPhrase(const ExportPhrase& phrase, const PoseLibrary& library)
     return speech;
 }
 
-VideoJob::VideoJob(VideoJobInput input) : input_(std::move(input)) {
-    thread_ = std::thread([this] { run(); });
+namespace {
+
+VideoJobResult renderPhraseVideo(const VideoJobInput& input, JobControl& control) {
+    const PoseLibrary& lib = input.library;
+    const Speech speech = speakExportPhrase(input.phrase, lib);
+    const Timeline& timeline = speech.timeline;
+    const PoseField field(lib);
+    VideoJobResult result;
+    result.frames = frameCount(timeline.duration(), input.fps);
+    control.setProgress(0, result.frames);
+    render::VideoSettings settings;
+    settings.width = input.width;
+    settings.height = input.height;
+    settings.captionText = input.phrase.text;
+    std::optional<TemporaryWav> wav;
+    if (speech.audio && render::frameSinkKind(input.output) == render::FrameSinkKind::Video)
+        wav.emplace(input.output, *speech.audio);
+    result.withSound = wav.has_value();
+    // The sink is destroyed before the job says it finished: a cancelled video's temporary
+    // file is gone by then.
+    auto sink = render::openFrameSink(input.output, input.width, input.height, input.fps,
+                                      wav ? wav->path() : "");
+    const bool complete = render::renderVideo(lib.head, settings, result.frames,
+                                              render::phraseFrames(timeline, field, input.fps),
+                                              *sink, [&](std::size_t done, std::size_t total) {
+                                                  control.setProgress(done, total);
+                                                  return !control.cancelRequested();
+                                              });
+    sink.reset();
+    if (!complete) throw JobCancelled();
+    return result;
 }
 
-VideoJob::~VideoJob() {
-    cancel_ = true;
-    thread_.join();
-}
+}  // namespace
 
-std::string VideoJob::error() const {
-    std::lock_guard lock(errorMutex_);
-    return error_;
-}
-
-void VideoJob::run() {
-    try {
-        const PoseLibrary& lib = input_.library;
-        const Speech speech = speakExportPhrase(input_.phrase, lib);
-        const Timeline& timeline = speech.timeline;
-        const PoseField field(lib);
-        const std::size_t frames = frameCount(timeline.duration(), input_.fps);
-        total_ = frames;
-        render::VideoSettings settings;
-        settings.width = input_.width;
-        settings.height = input_.height;
-        settings.captionText = input_.phrase.text;
-        std::optional<TemporaryWav> wav;
-        if (speech.audio && render::frameSinkKind(input_.output) == render::FrameSinkKind::Video)
-            wav.emplace(input_.output, *speech.audio);
-        withSound_ = wav.has_value();
-        // The sink is destroyed before the job says it finished: a cancelled video's
-        // temporary file is gone by then.
-        auto sink = render::openFrameSink(input_.output, input_.width, input_.height, input_.fps,
-                                          wav ? wav->path() : "");
-        const bool complete = render::renderVideo(lib.head, settings, frames,
-                                                  render::phraseFrames(timeline, field, input_.fps),
-                                                  *sink, [&](std::size_t done, std::size_t) {
-                                                      done_ = done;
-                                                      return !cancel_;
-                                                  });
-        sink.reset();
-        cancelled_ = !complete;
-    } catch (const std::exception& e) {
-        std::lock_guard lock(errorMutex_);
-        error_ = e.what();
-    }
-    finished_ = true;
-}
+VideoJob::VideoJob(VideoJobInput input) : BackgroundJob(std::move(input), &renderPhraseVideo) {}
 
 }  // namespace articula::editor

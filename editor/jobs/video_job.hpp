@@ -5,13 +5,10 @@
 // the export starts, so editing during the export is safe. The editor polls progress() and
 // may cancel(); a cancelled or failed video leaves no file (the sink writes to a temporary
 // file renamed into place at the end).
-#include <atomic>
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "articula/align/forced_alignment.hpp"
 #include "articula/audio/audio_clip.hpp"
@@ -19,6 +16,7 @@
 #include "articula/speech/pipeline.hpp"
 #include "articula/speech/speech_options.hpp"
 #include "articula/speech/timeline.hpp"
+#include "jobs/background_job.hpp"
 
 namespace articula::editor {
 
@@ -49,31 +47,18 @@ struct VideoJobInput {
     double fps = 30.0;
 };
 
-class VideoJob {
+struct VideoJobResult {
+    std::size_t frames = 0;
+    bool withSound = false;  // the video carries what is heard
+};
+
+class VideoJob : public BackgroundJob<VideoJobInput, VideoJobResult> {
   public:
     explicit VideoJob(VideoJobInput input);  // starts the thread
-    ~VideoJob();                             // cancels and waits for the thread
-    VideoJob(const VideoJob&) = delete;
-    VideoJob& operator=(const VideoJob&) = delete;
-
-    void cancel() { cancel_ = true; }
-    bool finished() const { return finished_; }
-    std::size_t framesDone() const { return done_; }
-    std::size_t framesTotal() const { return total_; }
-    bool withSound() const { return withSound_; }  // the video carries what is heard
-    // After finished(): what happened (error() is empty on success and on cancel).
-    bool cancelled() const { return cancelled_; }
-    std::string error() const;
-    const std::string& output() const { return input_.output; }
-
-  private:
-    void run();
-    VideoJobInput input_;
-    std::atomic<bool> cancel_{false}, finished_{false}, cancelled_{false}, withSound_{false};
-    std::atomic<std::size_t> done_{0}, total_{0};
-    mutable std::mutex errorMutex_;
-    std::string error_;
-    std::thread thread_;
+    std::size_t framesDone() const { return progressDetail().done(); }
+    std::size_t framesTotal() const { return progressDetail().total(); }
+    bool withSound() const { return result().withSound; }  // after success
+    const std::string& output() const { return input().output; }
 };
 
 }  // namespace articula::editor

@@ -3,14 +3,12 @@
 // Oculus visemes, its mouth framed, rendered on a worker thread with its own offscreen context
 // (render/character_scene.hpp's renderCharacterStills) from copies of the character file (its
 // library the document's as it was when the job started) and mesh.
-#include <atomic>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "articula/character/character.hpp"
 #include "articula/render/image.hpp"
+#include "jobs/background_job.hpp"
 
 namespace articula::editor {
 
@@ -20,27 +18,20 @@ struct VisemeThumbnail {
     render::Image image;
 };
 
-class VisemeThumbnailsJob {
+struct VisemeThumbnailsInput {
+    character::CharacterFile file;  // its library the document's when the job started
+    character::CharacterMesh mesh;
+    std::string meshPath;
+    int width = 0, height = 0;
+};
+
+// Its result: the thumbnails in the Oculus order (take() after finished()).
+class VisemeThumbnailsJob
+    : public BackgroundJob<VisemeThumbnailsInput, std::vector<VisemeThumbnail>> {
   public:
     VisemeThumbnailsJob(character::CharacterFile file, character::CharacterMesh mesh,
-                        std::string meshPath, int width, int height);
-    ~VisemeThumbnailsJob();  // waits for the thread
-    VisemeThumbnailsJob(const VisemeThumbnailsJob&) = delete;
-    VisemeThumbnailsJob& operator=(const VisemeThumbnailsJob&) = delete;
-
-    bool finished() const { return finished_; }
-    // After finished(): the thumbnails in the Oculus order, or the error.
-    std::vector<VisemeThumbnail> take();
-    std::string error() const;
-
-  private:
-    void run(character::CharacterFile file, character::CharacterMesh mesh, std::string meshPath,
-             int width, int height);
-    std::atomic<bool> finished_{false};
-    mutable std::mutex mutex_;
-    std::vector<VisemeThumbnail> thumbnails_;
-    std::string error_;
-    std::thread thread_;
+                        std::string meshPath, int width, int height);  // starts the thread
+    std::vector<VisemeThumbnail> take() { return takeResult(); }
 };
 
 }  // namespace articula::editor
