@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "articula/character/character.hpp"
+#include "articula/character/fit_distance.hpp"
 
 namespace articula::editor {
 namespace {
@@ -135,6 +136,9 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
             if (primitives[k].mesh == part.mesh && primitives[k].primitive == part.primitive)
                 part.role = setup_.roles[k];
     try {
+        // Moved landmarks or changed roles (without a Refit) change which vertices are the
+        // face: the file's figures are measured again, so they stay its heat map's.
+        character::remeasureFit(out, *scene_.mesh);
         character::saveCharacterFile(out, path);
     } catch (const std::exception& e) {
         return e.what();
@@ -143,6 +147,8 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
     scene_.file->meshPath = out.meshPath;
     scene_.file->landmarks = out.landmarks;
     scene_.file->parts = out.parts;
+    scene_.file->figures = out.figures;
+    fitDistances_.reset();  // the heat map of the saved landmarks
     meshMoved_ = false;
     return {};
 }

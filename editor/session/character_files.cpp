@@ -47,7 +47,10 @@ std::string Editor::saveCharacterAs(const std::string& path) {
         doc_.saveWith(path, [this](const PoseLibrary& library, const std::string& where) {
             return character_->save(library, where);
         });
-    if (err.empty()) afterSave(before);
+    if (err.empty()) {
+        characterHeat_.reset();  // the saved landmarks and roles are measured again
+        afterSave(before);
+    }
     return err;
 }
 

@@ -86,10 +86,9 @@ void Editor::drawCharacterHeat(int w, int h) {
         }
         const int texture = characterHeat_->addTexture(ramp);
         const auto& shown = character_->shownHead();
-        // Red at the file's max figure: a single outlier of fitDistances (it can exceed that
-        // figure) would leave the rest of the face all blue. Beyond it stays red.
-        const double figure = character_->file().figures.maxPercent;
-        const double top = figure > 0.0 ? figure : d && d->maxPercent > 0.0 ? d->maxPercent : 1.0;
+        // Red at the max figure: the file's, which is fitDistances' own (one measure,
+        // character/fit_distance.hpp).
+        const double top = d && d->maxPercent > 0.0 ? d->maxPercent : 1.0;
         for (std::size_t k = 0; k < scene.scene.parts.size(); ++k) {
             const auto& p = scene.scene.parts[k];
             std::vector<glm::vec2> uv(shown[k].size(), glm::vec2(0.5f / kRamp, 0.5f));

@@ -238,6 +238,12 @@ before = m["state"]["camera"]["distance"], m["state"]["character"]["camera_targe
 ed.click("Library/Fit/Frame the worst region")
 m = ed.wait(lambda m: "worst fit region" in m["state"]["status"], "the worst region framed")
 print(m["state"]["status"], m["state"]["camera"], m["state"]["character"]["camera_target"])
+# One measure: the heat map's worst distance is the Fit tab's max figure, also with the nose
+# tip moved and saved since the fit (character/fit_distance.hpp).
+worst = float(m["state"]["status"].split("(")[1].split(" %")[0])
+if abs(worst - m["state"]["character"]["fit"]["max"]) > 0.006:
+    fail("the heat map's worst %.2f %% is not the Fit tab's max %.2f %%" %
+         (worst, m["state"]["character"]["fit"]["max"]))
 if m["state"]["camera"]["distance"] >= before[0] or m["state"]["character"]["camera_target"] == before[1]:
     fail("Frame the worst region did not move the camera closer to it")
 ed.click("Library/Fit/Refit")

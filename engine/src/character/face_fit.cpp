@@ -9,6 +9,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "articula/character/fit_distance.hpp"
 #include "articula/surface/bspline_basis.hpp"
 #include "skin_graph.hpp"
 #include "surface_projection.hpp"
@@ -362,22 +363,9 @@ FitResult fitHead(const CharacterMesh& mesh, const FaceLandmarks& l, const FaceR
         for (int i = 0; i < nu; ++i) pole += net[i + nu * (nv - 1)];
         for (int i = 0; i < nu; ++i) net[i + nu * (nv - 1)] = pole / double(nu);
     }
-    // 5. The figures, over every face vertex, in the mesh's units.
-    const BSplineSurface fitted(spec, net);
-    const SurfaceProjector projector(fitted);
-    std::vector<double> dist;
-    dist.reserve(data.size());
-    for (const auto& d : data) dist.push_back(projector.project(d.p).distance * sim.scale);
-    std::sort(dist.begin(), dist.end());
-    const double height = l.headHeight();
-    double sum = 0;
-    for (double d : dist) sum += d;
-    result.figures.headHeight = height;
-    result.figures.samples = int(dist.size());
-    result.figures.meanPercent = 100.0 * sum / double(dist.size()) / height;
-    result.figures.p95Percent =
-        100.0 * dist[std::min(dist.size() - 1, std::size_t(0.95 * double(dist.size())))] / height;
-    result.figures.maxPercent = 100.0 * dist.back() / height;
+    // 5. The figures, over every face vertex, in the mesh's units: the one measure the
+    // editor's heat map takes too.
+    result.figures = measureFit(mesh, regions, l, BSplineSurface(spec, net), sim).figures;
     // 6. Back to the model's spherical control points.
     result.head = templateHead;
     for (int c = 0; c < nc; ++c) {
