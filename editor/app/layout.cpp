@@ -37,7 +37,10 @@ void Editor::layoutWindows() {
         layout_.first && !layout_.reset ? ImGuiCond_FirstUseEver : ImGuiCond_Always;
     layout_.first = layout_.reset = false;
     const float minW = 120.0f * s;
-    layout_.leftW = std::clamp(layout_.leftW, minW, std::max(minW, W * 0.45f));
+    // The Library is never narrower than its tab bar (up to its widest): ImGui would shorten
+    // the labels to "Pa…", "La…" (issue 20: seven tabs with a character open).
+    const float leftMin = std::clamp(libraryTabsWidth(), minW, std::max(minW, W * 0.45f));
+    layout_.leftW = std::clamp(layout_.leftW, leftMin, std::max(leftMin, W * 0.45f));
     layout_.rightW = std::clamp(layout_.rightW, minW, std::max(minW, W * 0.45f));
     layout_.timelineH = std::clamp(layout_.timelineH, 80.0f * s, std::max(80.0f * s, H * 0.6f));
     const float midH = std::max(50.0f, H - menuH - statusH - layout_.timelineH);
@@ -71,6 +74,26 @@ void Editor::layoutWindows() {
     drawStatusBar();
 }
 
+namespace {
+// The Library's tabs: the library's, then the character's (when one is open).
+constexpr const char* kLibraryTabs[] = {"Poses", "Muscles", "Net", "Info"};
+constexpr const char* kCharacterTabs[] = {"Parts", "Landmarks", "Fit"};
+}  // namespace
+
+// The Library window's width that shows every tab's label whole: ImGui's tab (frame padding
+// on both sides of the text) and the spacing between tabs, and the window's padding.
+float Editor::libraryTabsWidth() const {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float w = 2.0f * style.WindowPadding.x;
+    auto add = [&](const char* label) {
+        w += ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x + style.ItemInnerSpacing.x;
+    };
+    for (const char* label : kLibraryTabs) add(label);
+    if (character_)
+        for (const char* label : kCharacterTabs) add(label);
+    return std::ceil(w + 2.0f);  // the tab bar's own rounding
+}
+
 void Editor::drawLibraryWindow() {
     if (ui::begin("Library", nullptr, kPanelFlags)) {
         if (ImGui::BeginTabBar("panels")) {
@@ -96,13 +119,14 @@ void Editor::drawLibraryWindow() {
                 }
                 ImGui::EndTabItem();
             };
-            tab("Poses", Panel::Poses, &Editor::drawPosesList);
-            tab("Muscles", Panel::Muscles, &Editor::drawMusclesList);
-            tab("Net", Panel::Net, &Editor::drawNetList);
-            tab("Info", Panel::Info, &Editor::drawLibraryInfo);
-            if (character_) tab("Parts", Panel::Parts, &Editor::drawCharacterParts);
-            if (character_) tab("Landmarks", Panel::Landmarks, &Editor::drawCharacterLandmarks);
-            if (character_) tab("Fit", Panel::Fit, &Editor::drawCharacterFit);
+            tab(kLibraryTabs[0], Panel::Poses, &Editor::drawPosesList);
+            tab(kLibraryTabs[1], Panel::Muscles, &Editor::drawMusclesList);
+            tab(kLibraryTabs[2], Panel::Net, &Editor::drawNetList);
+            tab(kLibraryTabs[3], Panel::Info, &Editor::drawLibraryInfo);
+            if (character_) tab(kCharacterTabs[0], Panel::Parts, &Editor::drawCharacterParts);
+            if (character_)
+                tab(kCharacterTabs[1], Panel::Landmarks, &Editor::drawCharacterLandmarks);
+            if (character_) tab(kCharacterTabs[2], Panel::Fit, &Editor::drawCharacterFit);
             panelRequest_.reset();
             ImGui::EndTabBar();
         }

@@ -159,6 +159,7 @@ class Editor {
     void drawStatusBar();
     void drawModals();
     void drawLibraryWindow();
+    float libraryTabsWidth() const;  // the Library window's width that shows its tabs whole
     void drawInspectorWindow();
     void updateTitle();
     void newDocument();
