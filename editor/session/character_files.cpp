@@ -71,6 +71,7 @@ void Editor::closeCharacter() {
     characterRenderer_.reset();
     characterTint_.reset();
     characterHeat_.reset();
+    characterDamage_.reset();
     characterHeatFor_ = ~std::uint64_t(0);
     characterTintFor_ = ~std::uint64_t(0);
     characterDrawn_ = ~std::uint64_t(0);

@@ -44,6 +44,7 @@
 #include "jobs/fit_job.hpp"
 #include "jobs/mesh_export_job.hpp"
 #include "jobs/viseme_thumbnails_job.hpp"
+#include "present/mesh_damage.hpp"
 #include "present/ui_damage.hpp"
 #include "present/view_cache.hpp"
 #include "session/character_document.hpp"
@@ -442,10 +443,13 @@ class Editor {
     // not only the shown surface or its markers moving (those the viewport can redraw where
     // they happened: viewportDamage).
     std::uint64_t sceneVersion_ = 0, structureVersion_ = 0;
+    double viewDamage_ = 0.0;      // the share of the canvas the last frame drew again
+    std::uint64_t viewDraws_ = 0;  // drawHead calls (whole or part): the ui-map's view_draws
     void sceneChanged() { ++sceneVersion_, ++structureVersion_; }
     void surfaceMoved() { ++sceneVersion_; }
     std::vector<render::Marker> markers_;
     std::vector<render::Marker> movedMarkers_;  // old and new places since viewportDamage
+    std::vector<DamageRect> viewportDamageRects();  // viewportDamage's, before it is measured
     // Occlusion by the shown net's tessellation (per scene version), and the control points
     // seen (per scene version and eye).
     mutable Derived<SurfaceOcclusion, std::uint64_t> occlusion_;
@@ -549,7 +553,9 @@ class Editor {
     std::string visemeStripError_;
     std::unique_ptr<render::MeshRenderer> characterRenderer_;
     std::uint64_t characterDrawn_ = ~std::uint64_t(0);  // the pose revision uploaded
-    bool characterSurface_ = false;                     // View > Head surface over the character
+    MeshDamage characterDamage_;  // the posed character's part of viewportDamage
+    std::vector<std::span<const std::uint32_t>> characterTriangles_;  // its parts' triangles
+    bool characterSurface_ = false;  // View > Head surface over the character
     // The Parts step's tinted copy of the mesh, and the setup revision it shows.
     std::unique_ptr<render::MeshRenderer> characterTint_;
     std::uint64_t characterTintFor_ = ~std::uint64_t(0), characterTintKey_ = 0;

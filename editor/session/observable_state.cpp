@@ -153,6 +153,8 @@ nlohmann::json Editor::observableState() const {
          (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0) + (characterJob_ ? 1 : 0) + (fitJob_ ? 1 : 0)},
         {"scale", scale_},
         {"tessellation", tessellationInfo()},
+        {"view_draws", viewDraws_},
+        {"view_damage", viewDamage_},
         {"frame_ms", {{"p50", ft.p50}, {"p95", ft.p95}, {"max", ft.max}}}};
 }
 

@@ -283,10 +283,9 @@ void Editor::updateFace() {
     if (changed) {
         scene_->setNet(net_);
         if (character_) {
-            // The mesh moves with the net: all of the canvas may change (the damage boxes
-            // follow the head's surface only).
+            // The mesh moves with the net: viewportDamage boxes its moved triangles.
             character_->pose(net_);
-            sceneChanged();
+            surfaceMoved();
         } else {
             surfaceMoved();
         }

@@ -406,6 +406,7 @@ render::Sampling Editor::viewSampling() {
 
 // `scissor` (x, y, w, h in GL's window coordinates) narrows what is drawn to part of it.
 void Editor::drawHead(int x, int y, int w, int h, const int* scissor) {
+    ++viewDraws_;
     render::DrawOptions o;
     o.controlNet = view_.showNet || view_.tool == Tool::Grid;
     o.markers = true;
@@ -456,6 +457,16 @@ Editor::CanvasPixels Editor::canvasPixels() const {
 }
 
 std::vector<DamageRect> Editor::viewportDamage() {
+    std::vector<DamageRect> rects = viewportDamageRects();
+    // The share of the canvas this frame draws again (the ui-map's view_damage).
+    const CanvasPixels c = canvasPixels();
+    double area = 0.0;
+    for (const DamageRect& r : rects) area += double(r.x1 - r.x0) * double(r.y1 - r.y0);
+    viewDamage_ = c.shown && c.w > 0 && c.h > 0 ? area / (double(c.w) * double(c.h)) : 0.0;
+    return rects;
+}
+
+std::vector<DamageRect> Editor::viewportDamageRects() {
     const CanvasPixels c = canvasPixels();
     if (!scene_ || !c.shown) {
         windowView_.reset();
@@ -467,7 +478,7 @@ std::vector<DamageRect> Editor::viewportDamage() {
     const std::uint64_t tint = characterTinted()      ? character_->setup().revision * 4 + 1
                                : characterHeatShown() ? 2
                                                       : 0;
-    if (tint != characterTintKey_) characterTintKey_ = tint, surfaceMoved();
+    if (tint != characterTintKey_) characterTintKey_ = tint, sceneChanged();  // all of it
     const bool onion = compare_.mode == CompareMode::Onion && compareScene_ && onionShown_;
     const bool netDrawn = view_.showNet || view_.tool == Tool::Grid;
     viewKey_ = {sceneVersion_,
@@ -496,14 +507,28 @@ std::vector<DamageRect> Editor::viewportDamage() {
     // The control net's lines follow the net too: with them drawn, any change is the whole.
     if (windowView_.update({key, c.x, c.top}) || netDrawn || onion) {
         scene_->markShown();
+        if (character_) characterDamage_.markShown(character_->shownHead());
         return {whole};
     }
     std::vector<DamageRect> rects;
+    const auto add = [&](const render::PixelBox& b) {  // y up in the canvas -> y down
+        rects.push_back({float(c.x + b.x0), float(c.top + c.h - b.y1), float(c.x + b.x1),
+                         float(c.top + c.h - b.y0)});
+    };
+    // The head's surface: over a character it is drawn only on request (or with the heat map).
+    const bool headSurface =
+        !character_ || characterSurface_ || (view_.showHeat && muscles_.selected >= 0);
     const std::optional<render::PixelBox> surface =
         scene_->changedSinceShown(view_.camera, c.w, c.h);
-    if (surface)  // y up in the canvas -> y down in the window
-        rects.push_back({float(c.x + surface->x0), float(c.top + c.h - surface->y1),
-                         float(c.x + surface->x1), float(c.top + c.h - surface->y0)});
+    if (surface && headSurface) add(*surface);
+    if (character_) {  // the posed mesh: the box around its moved triangles
+        const auto& parts = character_->scene().scene.parts;
+        characterTriangles_.clear();
+        for (const auto& p : parts) characterTriangles_.emplace_back(p.triangles);
+        if (const auto box = characterDamage_.changedSinceShown(
+                view_.camera, c.w, c.h, character_->shownHead(), characterTriangles_))
+            add(*box);
+    }
     if (!moved.empty()) {  // each marker's square, where it was and where it is
         const render::ViewportRect pixels{double(c.x), double(c.top), double(c.w), double(c.h)};
         DamageRect box{1e30f, 1e30f, -1e30f, -1e30f};
