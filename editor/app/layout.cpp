@@ -78,6 +78,11 @@ namespace {
 // The Library's tabs: the library's, then the character's (when one is open).
 constexpr const char* kLibraryTabs[] = {"Poses", "Muscles", "Net", "Info"};
 constexpr const char* kCharacterTabs[] = {"Parts", "Landmarks", "Fit"};
+// The tabs' padding beside their labels: half the frames' (the seven tabs then fit a Library
+// that leaves the viewport room for the viseme strip's two rows at 1280 pixels).
+float tabPaddingX() {
+    return std::max(1.0f, std::round(0.5f * ImGui::GetStyle().FramePadding.x));
+}
 }  // namespace
 
 // The Library window's width that shows every tab's label whole: ImGui's tab (frame padding
@@ -86,7 +91,7 @@ float Editor::libraryTabsWidth() const {
     const ImGuiStyle& style = ImGui::GetStyle();
     float w = 2.0f * style.WindowPadding.x;
     auto add = [&](const char* label) {
-        w += ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x + style.ItemInnerSpacing.x;
+        w += ImGui::CalcTextSize(label).x + 2.0f * tabPaddingX() + style.ItemInnerSpacing.x;
     };
     for (const char* label : kLibraryTabs) add(label);
     if (character_)
@@ -96,11 +101,19 @@ float Editor::libraryTabsWidth() const {
 
 void Editor::drawLibraryWindow() {
     if (ui::begin("Library", nullptr, kPanelFlags)) {
-        if (ImGui::BeginTabBar("panels")) {
+        // The bar keeps the padding it was begun with for its labels' clipping; each tab
+        // measures itself with the one at its BeginTabItem.
+        const ImVec2 tabPadding{tabPaddingX(), ImGui::GetStyle().FramePadding.y};
+        ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, tabPadding);
+        const bool bar = ImGui::BeginTabBar("panels");
+        ImGui::PopStyleVar();
+        if (bar) {
             auto tab = [&](const char* label, Panel p, void (Editor::*draw)()) {
                 ImGuiTabItemFlags flags = 0;
                 if (panelRequest_ == p) flags |= ImGuiTabItemFlags_SetSelected;
+                ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, tabPadding);
                 const bool open = ImGui::BeginTabItem(label, nullptr, flags);
+                ImGui::PopStyleVar();  // the tab's contents keep the frames' padding
                 ui::record(label, "tab", open);
                 if (!open) return;
                 {
