@@ -126,9 +126,11 @@ void Editor::pollVideoJob() {
         showError("Export of the video " + job->output() + " failed", job->error());
     else if (job->cancelled())
         setStatus("Cancelled the video " + job->output() + " (nothing written)");
-    else
+    else {
         setStatus("Wrote " + job->output() + " (" + std::to_string(job->framesTotal()) + " frames" +
                   (job->withSound() ? ", with sound" : "") + ")");
+        rememberExportDirectory(job->output());
+    }
 }
 
 void Editor::drawVideoProgress() {

@@ -138,6 +138,11 @@ bool sameFile(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void Editor::rememberExportDirectory(const std::string& written) {
+    std::error_code ec;
+    dialog_.exportDirectory = fs::absolute(written, ec).parent_path().string();
+}
+
 void Editor::openFileDialog(FileDialogMode mode) {
     dialog_.mode = mode;
     dialog_.error.clear();
@@ -406,7 +411,8 @@ void Editor::acceptFileDialog() {
             return;
         }
         dialog_.replaceConfirmed.clear();
-        dialog_.exportDirectory = fs::absolute(path, ec).parent_path().string();
+        // The folder is remembered once the export succeeded (rememberExportDirectory): by
+        // the export itself below, or when its job finishes.
     }
     switch (dialog_.mode) {
         case FileDialogMode::Open: {
@@ -445,7 +451,10 @@ void Editor::acceptFileDialog() {
             }
             return;
         case FileDialogMode::ExportPng:
-            if (exportPng(path)) dialog_.mode = FileDialogMode::None;
+            if (exportPng(path)) {
+                dialog_.mode = FileDialogMode::None;
+                rememberExportDirectory(path);
+            }
             return;
         case FileDialogMode::ExportVideo:
             if (exportVideo(path)) dialog_.mode = FileDialogMode::None;
@@ -462,11 +471,16 @@ void Editor::acceptFileDialog() {
             return;
         case FileDialogMode::ExportJson:
         case FileDialogMode::ExportCsv:
-            if (exportTrack(path, dialog_.mode == FileDialogMode::ExportCsv))
+            if (exportTrack(path, dialog_.mode == FileDialogMode::ExportCsv)) {
                 dialog_.mode = FileDialogMode::None;
+                rememberExportDirectory(path);
+            }
             return;
         case FileDialogMode::ExportCues:
-            if (exportCues(path)) dialog_.mode = FileDialogMode::None;
+            if (exportCues(path)) {
+                dialog_.mode = FileDialogMode::None;
+                rememberExportDirectory(path);
+            }
             return;
         case FileDialogMode::ImportCues:
             if (importCues(path)) dialog_.mode = FileDialogMode::None;

@@ -113,8 +113,10 @@ void Editor::pollMeshExportJob() {
         showError("Export of " + job->output() + " failed", job->error());
     else if (job->cancelled())
         setStatus("Cancelled the export of " + job->output() + " (nothing written)");
-    else
+    else {
         setStatus("Wrote " + job->output() + " (" + job->summary() + ")");
+        rememberExportDirectory(job->output());
+    }
 }
 
 void Editor::drawMeshExportProgress() {

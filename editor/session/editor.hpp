@@ -370,6 +370,8 @@ class Editor {
     void drawFitProgress();
 
     // ---- dialogs/file_dialog.cpp
+    // Exports open where the last successful one went (this session).
+    void rememberExportDirectory(const std::string& written);
     void openFileDialog(FileDialogMode mode);
     void drawFileDialog();
     void listDirectory();
@@ -448,7 +450,7 @@ class Editor {
     void sceneChanged() { ++sceneVersion_, ++structureVersion_; }
     void surfaceMoved() { ++sceneVersion_; }
     std::vector<render::Marker> markers_;
-    std::vector<render::Marker> movedMarkers_;  // old and new places since viewportDamage
+    std::vector<render::Marker> movedMarkers_;      // old and new places since viewportDamage
     std::vector<DamageRect> viewportDamageRects();  // viewportDamage's, before it is measured
     // Occlusion by the shown net's tessellation (per scene version), and the control points
     // seen (per scene version and eye).
