@@ -105,7 +105,7 @@ void Editor::pollFitJob() {
         return;
     }
     const character::FitFigures f = job->figures();
-    if (!job->fitted() || !character_) return;
+    if (!job->result().fitted || !character_) return;
     // The fit was made from the document as it was when it started: edited since (or another
     // document opened), its result would undo those edits.
     if (refitFrom_ != std::make_tuple(documentSerial_, doc_.revision())) {
@@ -115,7 +115,7 @@ void Editor::pollFitJob() {
         return;
     }
     const bool refit = character_->fitted();
-    character::FittedCharacter fitted = std::move(*job->fitted());
+    character::FittedCharacter fitted = std::move(*job->takeResult().fitted);
     PoseLibrary library = fitted.file.library;
     CharacterDocument::Fit fit = CharacterDocument::makeFit(
         std::move(fitted.file), std::move(fitted.mesh), character_->meshPath());

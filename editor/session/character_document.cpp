@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "articula/character/character.hpp"
+#include "articula/character/fit_distance.hpp"
 #include "articula/character/mesh_reader.hpp"
 #include "articula/character/parts.hpp"
 #include "articula/head/head_model.hpp"
@@ -288,6 +289,9 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
             if (primitives[k].mesh == part.mesh && primitives[k].primitive == part.primitive)
                 part.role = setup_.roles[k];
     try {
+        // Moved landmarks or changed roles (without a Refit) change which vertices are the
+        // face: the file's figures are measured again, so they stay its heat map's.
+        character::remeasureFit(out, *scene_.mesh);
         character::saveCharacterFile(out, path);
     } catch (const std::exception& e) {
         return e.what();
@@ -296,6 +300,8 @@ std::string CharacterDocument::save(const PoseLibrary& library, const std::strin
     scene_.file->meshPath = out.meshPath;
     scene_.file->landmarks = out.landmarks;
     scene_.file->parts = out.parts;
+    scene_.file->figures = out.figures;
+    fitDistances_.reset();  // the heat map of the saved landmarks
     meshMoved_ = false;
     return {};
 }

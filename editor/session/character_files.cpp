@@ -48,7 +48,10 @@ std::string Editor::saveCharacterAs(const std::string& path) {
         doc_.saveWith(path, [this](const PoseLibrary& library, const std::string& where) {
             return character_->save(library, where);
         });
-    if (err.empty()) afterSave(before);
+    if (err.empty()) {
+        characterHeat_.reset();  // the saved landmarks and roles are measured again
+        afterSave(before);
+    }
     return err;
 }
 
@@ -95,6 +98,7 @@ void Editor::closeCharacter() {
     characterRenderer_.reset();
     characterTint_.reset();
     characterHeat_.reset();
+    characterDamage_.reset();
     characterHeatFor_ = ~std::uint64_t(0);
     characterTintFor_ = ~std::uint64_t(0);
     characterDrawn_ = ~std::uint64_t(0);
