@@ -42,7 +42,7 @@ void Editor::buildFileActions() {
     t.add({.id = "file.newCharacter",
            .name = "New character from mesh…",
            .menu = "File",
-           .enabled = [this] { return !fitJob_; },
+           .enabled = [this] { return !fitJob_ && !readJob_; },
            .run = [this] { openFileDialog(FileDialogMode::NewCharacter); },
            .why = [] { return std::string("A fit is running."); },
            .help = "Read your mesh (glTF / GLB / VRM, OBJ, FBX, DAE) and find its parts and "

@@ -1,9 +1,10 @@
-// File > New character from mesh…: the mesh chosen in the file dialog is read, its parts and
-// landmarks found, and shown as a character not fitted yet (CharacterDocument::fromMesh) for
-// the Parts and Landmarks steps; Fit (the Fit tab) then fits it on a worker thread
-// (jobs/fit_job) with the library open, its progress window showing the step and Cancel. The
-// fit is one undo step (fit_character_command.hpp) and is written at once next to the mesh
-// (STEM.char.json, never over another file), with its figures in the status line.
+// File > New character from mesh…: the mesh chosen in the file dialog is read on a worker
+// thread (startCharacterRead, its window with Cancel), its parts and landmarks found, and shown as
+// a character not fitted yet (CharacterDocument::fromMesh) for the Parts and Landmarks steps; Fit
+// (the Fit tab) then fits it on a worker thread (jobs/fit_job) with the library open, its progress
+// window showing the step and Cancel. The fit is one undo step (fit_character_command.hpp) and is
+// written at once next to the mesh (STEM.char.json, never over another file), with its figures in
+// the status line.
 
 #include <cstdio>
 #include <filesystem>
@@ -17,7 +18,7 @@ namespace articula::editor {
 
 bool Editor::startFit(const std::string& meshPath) {
     namespace fs = std::filesystem;
-    if (fitJob_) {
+    if (fitJob_ || readJob_) {
         dialog_.error = "A fit is running already: wait for it or cancel it.";
         return false;
     }
@@ -32,28 +33,53 @@ bool Editor::startFit(const std::string& meshPath) {
         out = mesh.parent_path() / (mesh.stem().string() + "-" + std::to_string(k) + ".char.json");
     const PoseLibrary library = doc_.library();
     guardUnsaved("making a new character", [this, meshPath, out, library] {
-        std::unique_ptr<CharacterDocument> read;
-        try {
-            read = CharacterDocument::fromMesh(meshPath, library, out.string());
-        } catch (const std::exception& e) {
-            showError("Cannot read " + std::filesystem::path(meshPath).filename().string(),
-                      e.what());
-            return;
-        }
-        // The new character's document: the library to fit, its file still to be written
-        // (the first Fit saves it there).
-        adoptDocument(Document(library, out.string()));
-        character_ = std::move(read);
-        panelRequest_ = Panel::Parts;
-        frameFace();
-        const std::string found =
-            character_->detectError().empty()
-                ? "the landmarks were found"
-                : "the landmarks were NOT found (place them by hand in the Landmarks step)";
-        setStatus("Read " + meshPath + ": " + std::to_string(character_->setup().roles.size()) +
-                  " parts, " + found + ". Confirm the parts and the landmarks, then Fit.");
+        if (readJob_ || fitJob_) return;
+        readJob_ = startCharacterRead({meshPath, out.string(), library});
+        readFrom_ = {documentSerial_, doc_.revision()};
+        setStatus("Reading " + meshPath + "…");
     });
     return true;
+}
+
+void Editor::pollCharacterRead() {
+    if (!readJob_ || !readJob_->finished()) return;
+    const std::unique_ptr<CharacterReadJob> job = std::move(readJob_);
+    const std::string& meshPath = job->input().meshPath;
+    if (job->cancelled()) {
+        setStatus("Cancelled reading " + meshPath + " (nothing changed)");
+        return;
+    }
+    if (!job->error().empty()) {
+        showError("Cannot read " + std::filesystem::path(meshPath).filename().string(),
+                  job->error());
+        return;
+    }
+    // Unsaved changes were settled before the read began; anything edited since would be lost.
+    if (readFrom_ != std::make_tuple(documentSerial_, doc_.revision())) {
+        showError("The mesh was not opened",
+                  "The library changed while " + meshPath +
+                      " was being read. Choose File > New character from mesh… again.");
+        return;
+    }
+    // The new character's document: the library to fit, its file still to be written (the
+    // first Fit saves it there).
+    adoptDocument(Document(job->input().library, job->input().characterPath));
+    character_ = job->takeResult();
+    panelRequest_ = Panel::Parts;
+    frameFace();
+    const std::string found =
+        character_->detectError().empty()
+            ? "the landmarks were found"
+            : "the landmarks were NOT found (place them by hand in the Landmarks step)";
+    setStatus("Read " + meshPath + ": " + std::to_string(character_->setup().roles.size()) +
+              " parts, " + found + ". Confirm the parts and the landmarks, then Fit.");
+}
+
+void Editor::drawCharacterReadProgress() {
+    if (!readJob_) return;
+    if (ui::jobProgressWindow("Read mesh", float(scale_), readJob_->input().meshPath,
+                              readJob_->progress(), readJob_->step()))
+        readJob_->cancel();
 }
 
 bool Editor::startCharacterFit() {

@@ -162,10 +162,10 @@ character::FaceLandmarks guessedLandmarks(const character::CharacterMesh& mesh) 
 
 }  // namespace
 
-std::unique_ptr<CharacterDocument> CharacterDocument::fromMesh(const std::string& meshPath,
-                                                               const PoseLibrary& library,
-                                                               const std::string& characterPath) {
-    character::CharacterMesh mesh = character::readCharacterMeshFile(meshPath);
+std::unique_ptr<CharacterDocument> CharacterDocument::fromMesh(
+    const std::string& meshPath, const PoseLibrary& library, const std::string& characterPath,
+    const std::function<bool()>& keepGoing) {
+    character::CharacterMesh mesh = character::readCharacterMeshFile(meshPath, keepGoing);
     character::classifyByName(mesh, {});
     std::unique_ptr<CharacterDocument> d(new CharacterDocument());
     d->path_ = characterPath;
@@ -383,6 +383,17 @@ glm::vec3 partRoleTint(character::PartRole role) {
             break;
     }
     return {0.55f, 0.55f, 0.55f};
+}
+
+std::unique_ptr<CharacterReadJob> startCharacterRead(CharacterReadInput input) {
+    return std::make_unique<CharacterReadJob>(std::move(input), [](const CharacterReadInput& in,
+                                                                   JobControl& control) {
+        control.setStep("reading the mesh, finding its face");
+        auto read = CharacterDocument::fromMesh(in.meshPath, in.library, in.characterPath,
+                                                [&control] { return !control.cancelRequested(); });
+        control.throwIfCancelled();  // a glTF is read whole: Cancel counts once it is
+        return read;
+    });
 }
 
 }  // namespace articula::editor

@@ -9,6 +9,7 @@
 // document; this keeps everything else of the file (mesh path and sha256, parts, landmarks,
 // fit figures) for saving it back.
 #include <cstdint>
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "articula/editing/character_commands.hpp"
 #include "articula/render/character_scene.hpp"
 #include "articula/surface/surface_pick.hpp"
+#include "jobs/background_job.hpp"
 
 namespace articula::editor {
 
@@ -50,10 +52,12 @@ class CharacterDocument {
     // be found, detectError() says why and the landmarks are a first guess on the skin's front
     // for the user to place by hand. The mesh is carried into head space by its skin's bounds
     // (the library's head's rest net); `characterPath` is where the fitted file will go.
-    // Throws character::CharacterError (the mesh cannot be read).
+    // Throws character::CharacterError (the mesh cannot be read). `keepGoing` (may be empty)
+    // is asked while Assimp reads: false stops the read (character::AssimpReadCancelled).
     static std::unique_ptr<CharacterDocument> fromMesh(const std::string& meshPath,
                                                        const PoseLibrary& library,
-                                                       const std::string& characterPath);
+                                                       const std::string& characterPath,
+                                                       const std::function<bool()>& keepGoing = {});
 
     // False before the first fit: nothing deforms, nothing picks (u, v), no visemes, no save.
     bool fitted() const { return scene_.deformer != nullptr; }
@@ -140,5 +144,15 @@ class CharacterDocument {
     mutable std::optional<character::CharacterMesh> setupMesh_;
     mutable std::uint64_t setupMeshFor_ = ~std::uint64_t(0);
 };
+
+// File > New character from mesh…'s read (fromMesh) on a worker thread: Assimp in its child
+// process, a glTF decoded, the landmarks found and the textures decoded take about a second,
+// which the window's thread would spend frozen.
+struct CharacterReadInput {
+    std::string meshPath, characterPath;
+    PoseLibrary library;  // the library the new character is made with
+};
+using CharacterReadJob = BackgroundJob<CharacterReadInput, std::unique_ptr<CharacterDocument>>;
+std::unique_ptr<CharacterReadJob> startCharacterRead(CharacterReadInput input);
 
 }  // namespace articula::editor

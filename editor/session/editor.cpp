@@ -169,6 +169,7 @@ void Editor::frame(double dt) {
     pollVideoJob();
     pollMeshExportJob();
     pollCharacterExportJob();
+    pollCharacterRead();
     pollFitJob();
     updateVisemeStrip();
 
@@ -181,6 +182,7 @@ void Editor::frame(double dt) {
     drawVideoProgress();
     drawMeshExportProgress();
     drawCharacterExportProgress();
+    drawCharacterReadProgress();
     drawFitProgress();
     drawHelpWindow();
     drawFileDialog();

@@ -378,6 +378,8 @@ class Editor {
     // Reads the mesh and finds its parts and landmarks: a character not fitted yet becomes
     // the document (after the unsaved-changes question), on the Parts step.
     bool startFit(const std::string& meshPath);
+    void pollCharacterRead();  // the read of startFit's mesh done: its Parts step opens
+    void drawCharacterReadProgress();
     void pollFitJob();
     void drawFitProgress();
 
@@ -555,6 +557,7 @@ class Editor {
     CharacterExportSettings characterExport_;           // the Export dialog's options
     std::unique_ptr<CharacterExportJob> characterJob_;  // the character being exported
     std::unique_ptr<FitJob> fitJob_;                    // File > New character from mesh
+    std::unique_ptr<CharacterReadJob> readJob_;         // its mesh being read
     // The viseme strip: its thumbnails (GL textures), what they were made for (document serial,
     // revision), the job making the next ones.
     struct VisemeStripEntry {
@@ -579,7 +582,9 @@ class Editor {
     // The document (serial, revision) a Refit started from: unchanged when it ends, the
     // refitted file holds all of it and reopens without asking.
     std::tuple<std::uint64_t, std::uint64_t> refitFrom_{~std::uint64_t(0), 0};
-    mutable std::vector<char> landmarksSeen_;  // landmarksSeen(), for the key below
+    std::tuple<std::uint64_t, std::uint64_t> readFrom_{~std::uint64_t(0),
+                                                       0};  // the same, for readJob_
+    mutable std::vector<char> landmarksSeen_;               // landmarksSeen(), for the key below
     mutable std::optional<std::tuple<float, float, float, float, float, float, float, float, float,
                                      float, float, std::uint64_t, std::uint64_t>>
         landmarksSeenFor_;

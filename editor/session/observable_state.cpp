@@ -155,8 +155,8 @@ nlohmann::json Editor::observableState() const {
         {"file_dialog_error", dialog_.error},
         {"status", statusShown()},
         {"error", modals_.errorMessage},
-        {"jobs",
-         (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0) + (characterJob_ ? 1 : 0) + (fitJob_ ? 1 : 0)},
+        {"jobs", (videoJob_ ? 1 : 0) + (meshJob_ ? 1 : 0) + (characterJob_ ? 1 : 0) +
+                     (fitJob_ ? 1 : 0) + (readJob_ ? 1 : 0)},
         {"scale", scale_},
         {"tessellation", tessellationInfo()},
         {"view_draws", viewDraws_},
