@@ -136,7 +136,14 @@ TEST(FitProgress, StepsComeInOrderAndCancelStopsTheFit) {
     ASSERT_GE(steps.size(), 4u);
     EXPECT_EQ(steps.front(), "reading the mesh");
     EXPECT_EQ(steps.back(), "binding");
-    for (std::size_t k = 1; k < fractions.size(); ++k) EXPECT_GT(fractions[k], fractions[k - 1]);
+    // A step may be asked again while it runs (the Assimp read asks every 100 ms whether to
+    // go on, at the same fraction); each new step is further on.
+    for (std::size_t k = 1; k < fractions.size(); ++k) {
+        if (steps[k] == steps[k - 1])
+            EXPECT_EQ(fractions[k], fractions[k - 1]) << steps[k];
+        else
+            EXPECT_GT(fractions[k], fractions[k - 1]) << steps[k];
+    }
     // Cancelled at the first step: nothing else is asked.
     int calls = 0;
     o.progress = [&](double, std::string_view) { return ++calls, false; };
