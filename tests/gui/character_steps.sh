@@ -63,8 +63,9 @@ def new_character(path):
     ed.wait(lambda m: m["state"]["modal"] == "file dialog", "the mesh dialog")
     ed.type_into("file dialog/##path", path, lambda m: m["widgets"]["file dialog/##path"]["value"])
     ed.key("Return")
-    return ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["modal"] == "",
-                   "the mesh read")
+    # Read on a worker thread; the frame after it lands opens the Parts step.
+    return ed.wait(lambda m: m["state"]["character"] is not None and m["state"]["modal"] == "" and
+                   m["state"]["character"]["step"] == "parts", "the mesh read, its Parts step open")
 
 # 1. Parts, before any fit: the mesh is read, its parts listed with their roles and tinted.
 m = new_character(mesh)
